@@ -1,0 +1,57 @@
+"""splinekit: the curves of a keyframe-animation lecture, as a numpy library.
+
+Points are the rows of an ``(n, dim)`` array; the lecture's 4x4 matrices are
+used exactly as printed, so one cubic segment is ``u(t) @ M.T @ points``
+(the slides' ``r(t) = P · M · u(t)`` with points as columns).
+"""
+
+from .basis import (
+    M_B,
+    M_CR,
+    M_H,
+    M_I,
+    M_S,
+    ExactMatrix,
+    blending,
+    derive_matrix,
+    interpolation_matrix,
+    power_basis,
+)
+from .bezier import Bezier, BezierSpline, bernstein, bernstein_matrix
+from .bspline import BSpline, bspline_basis
+from .continuity import continuity
+from .curve import Curve
+from .hermite import CatmullRom, Hermite, KochanekBartels
+from .natural import NaturalSpline
+from .polynomial import PiecewiseCubic, PolynomialCurve
+from .segments import PiecewisePolynomial
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "M_B",
+    "M_CR",
+    "M_H",
+    "M_I",
+    "M_S",
+    "BSpline",
+    "Bezier",
+    "BezierSpline",
+    "CatmullRom",
+    "Curve",
+    "ExactMatrix",
+    "Hermite",
+    "KochanekBartels",
+    "NaturalSpline",
+    "PiecewiseCubic",
+    "PiecewisePolynomial",
+    "PolynomialCurve",
+    "bernstein",
+    "bernstein_matrix",
+    "blending",
+    "bspline_basis",
+    "continuity",
+    "derive_matrix",
+    "interpolation_matrix",
+    "power_basis",
+]

@@ -1,0 +1,154 @@
+"""Input checks shared by every public entry point.
+
+Each function either returns a clean numpy array or raises a ``ValueError`` /
+``TypeError`` whose message names the argument and says what was expected,
+so that a student reading the message knows what to change.
+"""
+
+from __future__ import annotations
+
+import numbers
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "as_points",
+    "as_parameter",
+    "as_derivative",
+    "as_increasing",
+    "as_finite_array",
+    "as_real",
+    "check_domain",
+    "check_three_k_plus_one",
+]
+
+# Parameters this close to an end of the domain (relative to its length) are
+# rounding, not extrapolation: they are clipped onto the end.
+DOMAIN_TOLERANCE = 1e-12
+
+
+def _describe(value: Any) -> str:
+    """Short description of a value for an error message."""
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape}"
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def as_finite_array(value: Any, name: str, *, dtype=float) -> np.ndarray:
+    """Convert to a float array and reject NaN / infinite entries."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be numbers, got the string {value!r}")
+    try:
+        array = np.asarray(value, dtype=dtype)
+    except (TypeError, ValueError) as error:
+        raise TypeError(f"{name} must be numbers, got {_describe(value)}") from error
+    if not np.all(np.isfinite(array)):
+        bad = np.argwhere(~np.isfinite(array))
+        where = tuple(int(i) for i in bad[0]) if array.ndim else ()
+        raise ValueError(
+            f"{name} must be finite, but contains NaN or infinity"
+            + (f" (first at index {where if len(where) > 1 else where[0]})" if where else "")
+        )
+    return array
+
+
+def as_real(value: Any, name: str) -> float:
+    """A single finite real number."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.ndarray, np.generic)):
+        raise TypeError(f"{name} must be a real number, got {_describe(value)}")
+    array = as_finite_array(value, name)
+    if array.ndim != 0:
+        raise TypeError(f"{name} must be a single number, got {_describe(value)}")
+    return float(array)
+
+
+def as_points(
+    points: Any,
+    name: str = "points",
+    *,
+    min_count: int = 2,
+    dims: tuple[int, ...] = (1, 2, 3),
+) -> np.ndarray:
+    """Control points as an ``(n, dim)`` float array.
+
+    A 1-D sequence of numbers is read as ``n`` points of dimension 1.
+    """
+    array = as_finite_array(points, name)
+    if array.ndim == 1:
+        array = array[:, None]
+    if array.ndim != 2:
+        raise ValueError(
+            f"{name} must be an (n, dim) array with one point per row, got shape {array.shape}"
+        )
+    count, dim = array.shape
+    if dim not in dims:
+        allowed = ", ".join(map(str, dims))
+        raise ValueError(
+            f"{name} must have {allowed} coordinates per point (columns), got {dim}; "
+            "points are the rows of the array"
+        )
+    if count < min_count:
+        raise ValueError(f"{name} needs at least {min_count} points, got {count}")
+    return array
+
+
+def check_three_k_plus_one(count: int, name: str = "points") -> int:
+    """Number of 4-point groups sharing their ends: ``count = 3k + 1``, k >= 1."""
+    if count < 4 or (count - 1) % 3:
+        below = max(4, 3 * ((count - 1) // 3) + 1)
+        above = 3 * ((count - 1) // 3 + 1) + 1
+        hint = f"{below} or {above}" if below != above and below <= count else f"{max(4, above)}"
+        raise ValueError(
+            f"{name} must hold 3k+1 points (4, 7, 10, ...) so that groups of four share their "
+            f"end points, got {count}; try {hint}"
+        )
+    return (count - 1) // 3
+
+
+def as_increasing(values: Any, name: str, *, count: int | None = None) -> np.ndarray:
+    """A 1-D array of strictly increasing finite numbers."""
+    array = as_finite_array(values, name)
+    if array.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D sequence of numbers, got shape {array.shape}")
+    if count is not None and array.size != count:
+        raise ValueError(f"{name} must have {count} entries (one per point), got {array.size}")
+    if array.size >= 2:
+        steps = np.diff(array)
+        if np.any(steps <= 0):
+            i = int(np.argmax(steps <= 0))
+            kind = "repeated" if steps[i] == 0 else "decreasing"
+            raise ValueError(
+                f"{name} must be strictly increasing, but entry {i + 1} ({array[i + 1]:g}) "
+                f"follows {array[i]:g} ({kind})"
+            )
+    return array
+
+
+def as_derivative(derivative: Any) -> int:
+    """A derivative order: a non-negative integer."""
+    if isinstance(derivative, bool) or not isinstance(derivative, numbers.Integral):
+        raise TypeError(
+            f"derivative must be a non-negative integer (0, 1, 2, ...), got {_describe(derivative)}"
+        )
+    if derivative < 0:
+        raise ValueError(f"derivative must be a non-negative integer, got {derivative}")
+    return int(derivative)
+
+
+def check_domain(t: np.ndarray, domain: tuple[float, float], name: str = "t") -> np.ndarray:
+    """Reject parameters outside ``domain``; clip rounding-sized overshoot onto the ends."""
+    start, end = domain
+    slack = DOMAIN_TOLERANCE * max(1.0, end - start)
+    if t.size and (t.min() < start - slack or t.max() > end + slack):
+        worst = t.min() if t.min() < start - slack else t.max()
+        raise ValueError(
+            f"{name} must lie in the domain [{start:g}, {end:g}], got {worst:g}"
+        )
+    return np.clip(t, start, end)
+
+
+def as_parameter(t: Any, domain: tuple[float, float], name: str = "t") -> np.ndarray:
+    """Parameter values as a finite float array inside ``domain``."""
+    return check_domain(as_finite_array(t, name), domain, name)

@@ -1,0 +1,160 @@
+"""Bézier curves: one curve of any degree, and piecewise cubic Bézier
+splines (syllabus section 3)."""
+
+from __future__ import annotations
+
+from math import comb
+from typing import Any
+
+import numpy as np
+
+from ._validation import as_finite_array, as_parameter, as_points, as_real, check_three_k_plus_one
+from .basis import M_B
+from .curve import Curve
+from .segments import PiecewisePolynomial, segment_coefficients
+
+__all__ = ["Bezier", "BezierSpline", "bernstein", "bernstein_matrix"]
+
+
+def bernstein_matrix(degree: int) -> np.ndarray:
+    """Bernstein polynomials of ``degree`` in the power basis.
+
+    Entry ``[i, k]`` is the coefficient of ``t^k`` in
+    ``B_{i,n}(t) = C(n, i) t^i (1 - t)^(n - i)``, the lecture's convention
+    (rows: control points, columns: powers); ``bernstein_matrix(3)`` is
+    ``M_B``.
+    """
+    n = int(degree)
+    if n < 0:
+        raise ValueError(f"degree must be a non-negative integer, got {degree}")
+    matrix = np.zeros((n + 1, n + 1))
+    for i in range(n + 1):
+        for k in range(i, n + 1):
+            matrix[i, k] = comb(n, i) * comb(n - i, k - i) * (-1) ** (k - i)
+    return matrix
+
+
+def bernstein(degree: int, t: Any) -> np.ndarray:
+    """Values of the Bernstein polynomials ``B_{i,n}(t)``, i = 0..n.
+
+    ``B_{i,n}(t) = C(n, i) t^i (1 - t)^(n - i)``: non-negative on [0, 1]
+    and summing to one (partition of unity).
+
+    Returns
+    -------
+    ndarray, shape (N, degree + 1), or (degree + 1,) for scalar ``t``
+    """
+    n = int(degree)
+    if n < 0:
+        raise ValueError(f"degree must be a non-negative integer, got {degree}")
+    values = as_finite_array(t, "t")
+    scalar = values.ndim == 0
+    values = np.atleast_1d(values).reshape(-1, 1)
+    i = np.arange(n + 1)
+    binomials = np.array([comb(n, k) for k in i], dtype=float)
+    rows = binomials * values**i * (1.0 - values) ** (n - i)
+    return rows[0] if scalar else rows
+
+
+class Bezier(Curve):
+    """A Bézier curve of degree ``n - 1`` through its end points, t in [0, 1].
+
+    ``r(t) = sum_i B_{i,n-1}(t) p_i``. For a cubic this is
+    ``r(t) = P · M_B · u(t)`` and it is evaluated through the shared
+    piecewise-polynomial engine; higher degrees use the Bernstein form, which
+    stays accurate where the power basis would not. Derivatives come from the
+    hodograph, the Bézier curve of the differences ``n (p_{i+1} - p_i)``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        Control points, n >= 2.
+    """
+
+    _power_basis_degree = 3
+
+    def __init__(self, points: Any):
+        points = as_points(points, "points", min_count=2)
+        self._freeze(points)
+        self._domain = (0.0, 1.0)
+        self._hodographs: dict[int, np.ndarray] = {0: self._points}
+        self._engine: PiecewisePolynomial | None = None
+        if self.degree <= self._power_basis_degree:
+            coefficients = segment_coefficients(bernstein_matrix(self.degree), points[None])
+            self._engine = PiecewisePolynomial(coefficients, [0.0, 1.0], points)
+
+    @property
+    def degree(self) -> int:
+        return len(self._points) - 1
+
+    def hodograph(self) -> Bezier:
+        """The derivative curve ``r'(t)``: a Bézier curve of degree ``n - 1``
+        with control points ``n (p_{i+1} - p_i)``."""
+        if self.degree < 1:
+            raise ValueError("a Bézier curve of degree 0 has no hodograph")
+        return Bezier(self._difference_points(1))
+
+    def _difference_points(self, derivative: int) -> np.ndarray:
+        points = self._hodographs.get(derivative)
+        if points is None:
+            previous = self._difference_points(derivative - 1)
+            points = (len(previous) - 1) * np.diff(previous, axis=0)
+            self._hodographs[derivative] = points
+        return points
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        if self._engine is not None:
+            return self._engine._evaluate(t, derivative)
+        if derivative > self.degree:
+            return np.zeros((t.size, self.dim))
+        control = self._difference_points(derivative)
+        step = 16384
+        parts = [
+            bernstein(len(control) - 1, t[i : i + step]) @ control
+            for i in range(0, t.size, step)
+        ]
+        return np.concatenate(parts) if parts else np.empty((0, self.dim))
+
+    def de_casteljau(self, t: float) -> list[np.ndarray]:
+        """All levels of de Casteljau's algorithm at one parameter ``t``.
+
+        Level 0 holds the control points; level ``j + 1`` the points
+        ``(1 - t) q_i + t q_{i+1}`` of level ``j``; the last level is the
+        single curve point ``r(t)``. These are the skeleton lines of the
+        construction figure.
+        """
+        value = float(as_parameter(as_real(t, "t"), self._domain, "t"))
+        levels = [self._points.copy()]
+        while len(levels[-1]) > 1:
+            q = levels[-1]
+            levels.append((1.0 - value) * q[:-1] + value * q[1:])
+        return levels
+
+    def split(self, t: float) -> tuple[Bezier, Bezier]:
+        """The two Bézier curves of the same degree covering ``[0, t]`` and
+        ``[t, 1]``, read off the de Casteljau skeleton."""
+        levels = self.de_casteljau(t)
+        left = np.array([level[0] for level in levels])
+        right = np.array([level[-1] for level in reversed(levels)])
+        return Bezier(left), Bezier(right)
+
+
+class BezierSpline(PiecewisePolynomial):
+    """Piecewise cubic Bézier curve: 3k + 1 points, k segments on ``[0, k]``.
+
+    Segment ``i`` uses ``p_{3i} .. p_{3i+3}`` with ``M_B``; neighbours share
+    their end point. The curve is C1 at a joint only where the handles
+    ``p_{3i-1}, p_{3i}, p_{3i+1}`` are collinear and equally long.
+    """
+
+    def __init__(self, points: Any):
+        points = as_points(points, "points", min_count=4)
+        k = check_three_k_plus_one(len(points))
+        groups = np.stack([points[3 * i : 3 * i + 4] for i in range(k)])
+        super().__init__(segment_coefficients(M_B, groups), np.arange(k + 1.0), points)
+
+    def piece(self, i: int) -> Bezier:
+        """Segment ``i`` as a :class:`Bezier` curve on its own."""
+        if not 0 <= int(i) < self.segments:
+            raise ValueError(f"i must be in 0..{self.segments - 1}, got {i}")
+        return Bezier(self._points[3 * int(i) : 3 * int(i) + 4])

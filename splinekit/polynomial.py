@@ -1,0 +1,126 @@
+"""Polynomial interpolation: one polynomial through all points, or cubics
+through groups of four (syllabus section 2)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ._validation import as_increasing, as_points, check_three_k_plus_one
+from .basis import M_I, interpolation_matrix
+from .curve import Curve
+from .segments import PiecewisePolynomial, segment_coefficients
+
+__all__ = ["PolynomialCurve", "PiecewiseCubic"]
+
+
+class PolynomialCurve(Curve):
+    """The interpolating polynomial of degree ``n - 1`` through ``n`` points.
+
+    ``r(t_k) = p_k`` for parameters ``t_k`` (default: uniform on ``[0, 1]``,
+    the lecture's ``t_k = k / (n - 1)``). For four points this is the curve
+    ``r(t) = P · M_I · u(t)``; :attr:`coefficients` gives that power-basis
+    route (``C = P · A^-1``). Evaluation itself uses the barycentric form,
+    which stays accurate for the degrees a lesson shows, and derivatives the
+    Newton form; neither solves a Vandermonde system.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        The points to interpolate, n >= 2.
+    times : array_like, shape (n,), optional
+        Strictly increasing parameters ``t_k``; the domain is
+        ``[t_0, t_{n-1}]``.
+    """
+
+    def __init__(self, points: Any, times: Any = None):
+        points = as_points(points, "points", min_count=2)
+        n = len(points)
+        if times is None:
+            times = np.linspace(0.0, 1.0, n)
+        times = as_increasing(times, "times", count=n)
+        self._freeze(points)
+        self._times = times
+        self._times.setflags(write=False)
+        self._domain = (float(times[0]), float(times[-1]))
+        # barycentric weights w_k = 1 / prod_{j != k} (t_k - t_j), rescaled
+        differences = times[:, None] - times[None, :]
+        np.fill_diagonal(differences, 1.0)
+        scale = 4.0 / (times[-1] - times[0])
+        weights = 1.0 / np.prod(differences * scale, axis=1)
+        self._weights = weights / np.max(np.abs(weights))
+        # Newton divided differences, one column per coordinate
+        table = points.copy()
+        newton = [table[0].copy()]
+        for level in range(1, n):
+            table = (table[1:] - table[:-1]) / (times[level:] - times[: n - level])[:, None]
+            newton.append(table[0].copy())
+        self._newton = np.array(newton)
+
+    @property
+    def times(self) -> np.ndarray:
+        """The interpolation parameters ``t_k``."""
+        return self._times
+
+    @property
+    def degree(self) -> int:
+        return len(self._points) - 1
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """Power-basis coefficients ``c_0 .. c_{n-1}`` as rows, shape ``(n, dim)``.
+
+        Solves ``C · A = P`` with ``A`` the matrix whose column ``k`` is
+        ``u(t_k)``: for four uniform points ``A^-1 = M_I``. This is the
+        lecture's route and costs O(n^3); its conditioning grows quickly
+        with the degree.
+        """
+        return interpolation_matrix(self._times).T @ self._points
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        method = self._barycentric if derivative == 0 else self._newton_derivative
+        # chunks bound the (points x nodes) temporaries
+        parts = [method(t[i : i + 16384], derivative) for i in range(0, t.size, 16384)]
+        return np.concatenate(parts) if parts else np.empty((0, self.dim))
+
+    def _barycentric(self, t: np.ndarray, derivative: int = 0) -> np.ndarray:
+        nodes = self._times
+        difference = t[:, None] - nodes[None, :]
+        exact = difference == 0.0
+        difference[exact] = 1.0
+        terms = self._weights[None, :] / difference
+        values = (terms @ self._points) / terms.sum(axis=1)[:, None]
+        hit_rows, hit_nodes = np.nonzero(exact)
+        values[hit_rows] = self._points[hit_nodes]
+        return values
+
+    def _newton_derivative(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        # p_k = a_k + (t - t_k) p_{k+1};  p_k^(j) = j p_{k+1}^(j-1) + (t - t_k) p_{k+1}^(j)
+        n = len(self._points)
+        if derivative >= n:
+            return np.zeros((t.size, self.dim))
+        levels = np.zeros((derivative + 1, t.size, self.dim))
+        levels[0] = self._newton[n - 1]
+        for k in range(n - 2, -1, -1):
+            shift = (t - self._times[k])[:, None]
+            for j in range(derivative, 0, -1):
+                levels[j] = j * levels[j - 1] + shift * levels[j]
+            levels[0] = self._newton[k] + shift * levels[0]
+        return levels[derivative]
+
+
+class PiecewiseCubic(PiecewisePolynomial):
+    """Interpolating cubics through groups of four points sharing their ends.
+
+    Points ``p0..p3, p3..p6, p6..p9, ...`` (3k + 1 points) give ``k``
+    segments, each ``r_i(t') = P_i · M_I · u(t')``; segment ``i`` runs over
+    ``t in [i, i+1]`` and passes through its four points at
+    ``t' = 0, 1/3, 2/3, 1``. Local control, but only C0 at the joints.
+    """
+
+    def __init__(self, points: Any):
+        points = as_points(points, "points", min_count=4)
+        k = check_three_k_plus_one(len(points))
+        groups = np.stack([points[3 * i : 3 * i + 4] for i in range(k)])
+        super().__init__(segment_coefficients(M_I, groups), np.arange(k + 1.0), points)
