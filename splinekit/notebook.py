@@ -1,0 +1,38 @@
+"""Showing figures in the lessons as plain images.
+
+A lesson shows a static picture beside every live widget, so that it reads
+on GitHub and nbviewer where no kernel runs. :func:`static` renders a
+figure to PNG, displays it as an image (not as an interactive canvas, even
+under ``%matplotlib widget``) and closes it.
+"""
+
+from __future__ import annotations
+
+import io
+
+from matplotlib.figure import Figure
+
+__all__ = ["static"]
+
+
+def static(figure: Figure, dpi: int = 100) -> None:
+    """Display ``figure`` as a PNG image in the notebook and close it.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure to show; it is closed afterwards, so it is not shown a
+        second time as a live canvas.
+    dpi : int, default 100
+        Resolution of the image.
+    """
+    if not isinstance(figure, Figure):
+        raise TypeError(f"figure must be a matplotlib Figure, got {type(figure).__name__}")
+    from IPython.display import Image, display
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
+    import matplotlib.pyplot as plt
+
+    plt.close(figure)
+    display(Image(data=buffer.getvalue(), format="png"))
