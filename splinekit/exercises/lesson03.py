@@ -1,0 +1,126 @@
+"""Self-checks for lesson 03, piecewise cubics and blending functions
+(syllabus section 2).
+
+Each check takes the student's answer and shows ✓ or a hint::
+
+    from splinekit.exercises import lesson03 as check
+    check.exercise_1([0, 1, 2, 3])
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..basis import M_I, blending
+from ._core import close, exercise
+
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+
+
+def _integers(answer: Any) -> list[int] | None:
+    """The answer as a list of integers, or None if it is not one."""
+    if answer is None or isinstance(answer, (str, bytes)):
+        return None
+    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
+        answer = [answer]
+    try:
+        array = np.asarray(list(answer), dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
+        return None
+    return [int(v) for v in array]
+
+
+def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
+    if answer is None or isinstance(answer, (str, bytes)):
+        return None
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.shape != shape or not np.all(np.isfinite(array)):
+        return None
+    return array
+
+
+@exercise("Exercise 1")
+def exercise_1(indices: Any) -> tuple[bool, str]:
+    """Indices of the four points that ``r(2.75)`` of a 13-point piecewise cubic uses."""
+    values = _integers(indices)
+    if values is None or len(values) != 4:
+        return False, "give the four point indices as a list of integers, e.g. [0, 1, 2, 3]."
+    if values == [6, 7, 8, 9]:
+        return True, ""
+    if values == [2, 3, 4, 5]:
+        return False, (
+            "segment i does not start at p_i: the groups share end points, so segment i "
+            "starts at p_{3i}."
+        )
+    if values == [9, 10, 11, 12]:
+        return False, "use the floor rule: i = floor(t), not the segment after it."
+    return False, "find the segment with i = floor(t), then its points p_{3i} .. p_{3i+3}."
+
+
+@exercise("Exercise 2")
+def exercise_2(segments: Any) -> tuple[bool, str]:
+    """Which segments of a 13-point piecewise cubic change when ``p6`` moves."""
+    values = _integers(segments)
+    if values is None:
+        return False, "give the segment numbers as a list of integers, e.g. [0, 2]."
+    chosen = set(values)
+    if chosen == {1, 2}:
+        return True, ""
+    if chosen in ({1}, {2}):
+        return False, "p6 is a joint: it is the last point of one group and the first of the next."
+    if chosen == {0, 1, 2, 3}:
+        return False, "that would be no local control; each segment only sees its own four points."
+    if chosen == {6}:
+        return False, "there are only segments 0..3; which groups p_{3i} .. p_{3i+3} contain p6?"
+    return False, "list the groups p_{3i} .. p_{3i+3} that contain p6."
+
+
+@exercise("Exercise 3")
+def exercise_3(weights: Any) -> tuple[bool, str]:
+    """The blending weights ``b(1/2) = M_I · u(1/2)``."""
+    expected = blending(M_I, 0.5)
+    array = _array(weights, (4,))
+    if array is None:
+        return False, "the answer is four weights b_0 .. b_3, an array of shape (4,)."
+    if close(array, expected):
+        return True, ""
+    u = np.array([1.0, 0.5, 0.25, 0.125])
+    if close(array, M_I.T @ u):
+        return False, "transposed: b(t) = M_I · u(t), i.e. M_I @ u (rows of M_I belong to the p_i)."
+    if abs(array.sum() - 1.0) > 1e-9:
+        return False, "the weights of an interpolating cubic sum to 1; compute M_I @ u(1/2)."
+    if np.all(array >= 0):
+        return False, "two of the weights are negative; compute M_I @ u(1/2)."
+    return False, "compute u = (1, t, t², t³) at t = 1/2 and then M_I @ u."
+
+
+@exercise("Exercise 4")
+def exercise_4(lowest: Any) -> tuple[bool, str]:
+    """Lowest y of the cubic through (0, 0), (1, 1), (2, 0), (3, 0) on t in [0, 1]."""
+    if isinstance(lowest, (str, bytes)) or lowest is None:
+        return False, "the answer is one number, the smallest y of the curve."
+    try:
+        value = float(np.asarray(lowest, dtype=float))
+    except (TypeError, ValueError):
+        return False, "the answer is one number, the smallest y of the curve."
+    if not np.isfinite(value):
+        return False, "the answer is one finite number."
+    t = np.linspace(0.0, 1.0, 200001)
+    expected = float(blending(M_I, t)[:, 1].min())  # y(t) = b_1(t): only p1 has y != 0
+    if abs(value - expected) <= 5e-4:
+        return True, ""
+    if value >= 0:
+        return False, (
+            "the curve dips below the x axis. Its y is 1 · b_1(t): find the minimum of "
+            "b_1 on [0, 1]."
+        )
+    return False, (
+        "y(t) = b_1(t); sample it finely on [0, 1] (e.g. 10001 values) and take the minimum."
+    )
