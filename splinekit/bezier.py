@@ -74,7 +74,16 @@ class Bezier(Curve):
     _power_basis_degree = 3
 
     def __init__(self, points: Any):
-        points = as_points(points, "points", min_count=2)
+        self._setup(as_points(points, "points", min_count=2))
+
+    @classmethod
+    def _from_valid_points(cls, points: np.ndarray) -> Bezier:
+        """A curve from points already checked (a hodograph may have one point)."""
+        curve = cls.__new__(cls)
+        curve._setup(points)
+        return curve
+
+    def _setup(self, points: np.ndarray) -> None:
         self._freeze(points)
         self._domain = (0.0, 1.0)
         self._hodographs: dict[int, np.ndarray] = {0: self._points}
@@ -92,7 +101,7 @@ class Bezier(Curve):
         with control points ``n (p_{i+1} - p_i)``."""
         if self.degree < 1:
             raise ValueError("a Bézier curve of degree 0 has no hodograph")
-        return Bezier(self._difference_points(1))
+        return Bezier._from_valid_points(self._difference_points(1))
 
     def _difference_points(self, derivative: int) -> np.ndarray:
         points = self._hodographs.get(derivative)
