@@ -86,8 +86,12 @@ class PolynomialCurve(Curve):
 
     def _barycentric(self, t: np.ndarray, derivative: int = 0) -> np.ndarray:
         nodes = self._times
-        difference = t[:, None] - nodes[None, :]
-        exact = difference == 0.0
+        # differences relative to the domain length (the barycentric quotient
+        # does not change under a common scale); closer than 1e-150 to a node
+        # w_k / (t - t_k) could overflow to inf and give inf / inf = NaN, and
+        # the value there is p_k to far below rounding
+        difference = (t[:, None] - nodes[None, :]) * (1.0 / (nodes[-1] - nodes[0]))
+        exact = np.abs(difference) <= 1e-150
         difference[exact] = 1.0
         terms = self._weights[None, :] / difference
         values = (terms @ self._points) / terms.sum(axis=1)[:, None]
