@@ -43,9 +43,9 @@ def test_exercise_1_hints(wrong, words):
 
 
 def right_frame():
-    x = unit(check.A - check.P)
-    w = check.B - check.P
-    z = unit(w - (w @ x) * x)
+    z = unit(check.B - check.P)
+    w = check.A - check.P
+    x = unit(w - (w @ z) * z)
     return np.column_stack([x, np.cross(z, x), z])
 
 
@@ -60,10 +60,10 @@ def test_exercise_2_hints():
     frame = right_frame()
     x, y, z = frame.T
     assert "columns" in check.exercise_2(frame.T).message
-    raw = check.A - check.P
-    assert "unit vector" in check.exercise_2(np.column_stack([raw, y, z])).message
-    zb = unit(check.B - check.P)
-    assert "perpendicular" in check.exercise_2(np.column_stack([x, np.cross(zb, x), zb])).message
+    raw = check.B - check.P
+    assert "unit vector" in check.exercise_2(np.column_stack([x, y, raw])).message
+    xa = unit(check.A - check.P)
+    assert "perpendicular" in check.exercise_2(np.column_stack([xa, np.cross(z, xa), z])).message
     assert "left-handed" in check.exercise_2(np.column_stack([x, -y, z])).message
     assert "z × x" in check.exercise_2(np.column_stack([x, x, z])).message
     assert "3x3" in check.exercise_2(frame[:2]).message

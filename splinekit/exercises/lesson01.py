@@ -86,10 +86,14 @@ def exercise_1(answer: Any) -> tuple[bool, str]:
 
 
 def _frame() -> np.ndarray:
-    """The frame of exercise 2 (the reference answer): columns x, y, z."""
-    x = _unit(A - P)
-    w = B - P
-    z = _unit(w - (w @ x) * x)
+    """The frame of exercise 2 (the reference answer): columns x, y, z.
+
+    The library's order (``rotation.frame_from_points``): z first, then the
+    part of ``a - p`` perpendicular to z, then ``y = z × x``.
+    """
+    z = _unit(B - P)
+    w = A - P
+    x = _unit(w - (w @ z) * z)
     y = np.cross(z, x)
     return np.column_stack([x, y, z])
 
@@ -110,17 +114,17 @@ def exercise_2(answer: Any) -> tuple[bool, str]:
     if close(M.T, expected, atol=1e-6, rtol=0):
         return False, "the axes go into the columns, not the rows: np.column_stack([x, y, z])."
     x, y, z = M.T
-    if not close(x, expected[:, 0], atol=1e-6, rtol=0):
-        if close(x, A - P, atol=1e-6, rtol=0):
-            return False, "x = a - p is not a unit vector yet: divide it by its length."
-        return False, "the x axis is the direction from p to a, scaled to length 1."
-    if close(z, _unit(B - P), atol=1e-6, rtol=0):
+    if not close(z, expected[:, 2], atol=1e-6, rtol=0):
+        if close(z, B - P, atol=1e-6, rtol=0):
+            return False, "z = b - p is not a unit vector yet: divide it by its length."
+        return False, "the z axis is the direction from p to b, scaled to length 1."
+    if close(x, _unit(A - P), atol=1e-6, rtol=0):
         return False, (
-            "b - p is not perpendicular to x: subtract its x part, (w·x) x with w = b - p, "
+            "a - p is not perpendicular to z: subtract its z part, (w·z) z with w = a - p, "
             "then normalize."
         )
-    if not close(z, expected[:, 2], atol=1e-6, rtol=0):
-        return False, "z: take w = b - p, remove its x part, w - (w·x) x, and normalize it."
+    if not close(x, expected[:, 0], atol=1e-6, rtol=0):
+        return False, "x: take w = a - p, remove its z part, w - (w·z) z, and normalize it."
     if close(y, -expected[:, 1], atol=1e-6, rtol=0):
         return False, "that frame is left-handed; y = z × x makes x × y = z (right-handed)."
     return False, "y is the cross product z × x (np.cross(z, x))."
