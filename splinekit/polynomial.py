@@ -94,10 +94,11 @@ class PolynomialCurve(Curve):
         exact = np.abs(difference) <= 1e-150
         difference[exact] = 1.0
         terms = self._weights[None, :] / difference
-        values = (terms @ self._points) / terms.sum(axis=1)[:, None]
-        hit_rows, hit_nodes = np.nonzero(exact)
-        values[hit_rows] = self._points[hit_nodes]
-        return values
+        # at a node the row becomes one-hot, so the value is exactly p_k (and
+        # the other terms cannot cancel the denominator to 0 / 0)
+        hit = exact.any(axis=1)
+        terms[hit] = exact[hit]
+        return (terms @ self._points) / terms.sum(axis=1)[:, None]
 
     def _newton_derivative(self, t: np.ndarray, derivative: int) -> np.ndarray:
         # p_k = a_k + (t - t_k) p_{k+1};  p_k^(j) = j p_{k+1}^(j-1) + (t - t_k) p_{k+1}^(j)
