@@ -266,6 +266,14 @@ def test_polynomial_curve_is_finite_right_beside_a_node():
     assert_allclose(tiny([1e-100 + 1e-260, 1.5e-100]), [[1.0], [15 / 8]], atol=1e-12)
 
 
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_polynomial_curve_at_its_nodes_is_exact_without_warnings():
+    for count in (2, 3, 8):
+        points = RNG.normal(size=(count, 2))
+        curve = sk.PolynomialCurve(points)
+        assert_array_equal(curve(curve.times), points)
+
+
 def test_polynomial_curve_high_degree_is_finite():
     points = RNG.normal(size=(60, 2))
     curve = sk.PolynomialCurve(points)
