@@ -1,0 +1,134 @@
+"""Self-checks for lesson 04, Bézier curves (syllabus section 3).
+
+Each check takes the student's answer and shows ✓ or a hint::
+
+    from splinekit.exercises import lesson04 as check
+    check.exercise_1([[3, 9], [3, -9]])
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..basis import M_B, M_I, blending
+from ._core import close, exercise
+
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+
+#: Control points of exercises 1 and 3 (rows p0 .. p3).
+POINTS_1 = np.array([[0.0, 0.0], [1.0, 3.0], [4.0, 3.0], [5.0, 0.0]])
+POINTS_3 = np.array([[0.0, 0.0], [0.0, 4.0], [4.0, 4.0], [4.0, 0.0]])
+#: Exercise 4: the points p2, p3 around the joint of a piecewise Bézier curve.
+P2_4 = np.array([3.0, 3.0])
+P3_4 = np.array([4.0, 2.0])
+
+
+def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
+    """The answer as a finite float array of ``shape``, or None."""
+    if answer is None or isinstance(answer, (str, bytes)):
+        return None
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.shape != shape or not np.all(np.isfinite(array)):
+        return None
+    return array
+
+
+@exercise("Exercise 1")
+def exercise_1(derivatives: Any) -> tuple[bool, str]:
+    """The end tangents ``r'(0)`` and ``r'(1)`` of the Bézier curve on ``POINTS_1``."""
+    p0, p1, p2, p3 = POINTS_1
+    expected = np.array([3 * (p1 - p0), 3 * (p3 - p2)])
+    array = _array(derivatives, (2, 2))
+    if array is None:
+        return False, "give a 2x2 array: the first row r'(0), the second row r'(1)."
+    if close(array, expected):
+        return True, ""
+    if close(array, expected / 3):
+        return False, (
+            "right direction, wrong length: the control points sit at t = 0, 1/3, 2/3, 1, "
+            "so the slope is the difference divided by 1/3."
+        )
+    if close(array[0], expected[0]) and close(array[1], -expected[1]):
+        return False, "r'(1) points from p2 towards p3 (the curve arrives at p3): 3 (p3 - p2)."
+    if close(array[0], expected[0]):
+        return False, "r'(0) is right; r'(1) uses the last two points: 3 (p3 - p2)."
+    if close(array[1], expected[1]):
+        return False, "r'(1) is right; r'(0) uses the first two points: 3 (p1 - p0)."
+    return False, "use the Bézier conditions r'(0) = 3 (p1 - p0) and r'(1) = 3 (p3 - p2)."
+
+
+@exercise("Exercise 2")
+def exercise_2(weights: Any) -> tuple[bool, str]:
+    """The Bernstein weights ``b(1/3)`` of the cubic Bézier curve."""
+    expected = blending(M_B, 1 / 3)
+    array = _array(weights, (4,))
+    if array is None:
+        return False, "the answer is four weights b_0 .. b_3, an array of shape (4,)."
+    if close(array, expected):
+        return True, ""
+    if close(array, expected[::-1]):
+        return False, (
+            "reversed: b_0 = (1 - t)^3 belongs to p0 and is the largest weight near t = 0."
+        )
+    if close(array, blending(M_I, 1 / 3)):
+        return False, (
+            "those are the weights of the interpolating cubic (it passes through p1 at t = 1/3); "
+            "a Bézier curve uses the Bernstein polynomials."
+        )
+    if np.any(array < 0):
+        return False, "Bernstein polynomials are never negative on [0, 1]."
+    if abs(array.sum() - 1.0) > 1e-9:
+        return False, (
+            f"your weights sum to {array.sum():.4g}; Bernstein weights always sum to 1 "
+            "(partition of unity). Check the factors 3."
+        )
+    return False, "evaluate (1-t)^3, 3t(1-t)^2, 3t^2(1-t), t^3 at t = 1/3."
+
+
+@exercise("Exercise 3")
+def exercise_3(point: Any) -> tuple[bool, str]:
+    """The curve point ``r(1/2)`` of the Bézier curve on ``POINTS_3`` (de Casteljau)."""
+    expected = blending(M_B, 0.5) @ POINTS_3
+    array = _array(point, (2,))
+    if array is None:
+        return False, "the answer is one point (x, y), an array of shape (2,)."
+    if close(array, expected):
+        return True, ""
+    if close(array, POINTS_3.mean(axis=0)):
+        return False, (
+            "that is the plain average of the four points; de Casteljau takes midpoints of "
+            "midpoints, three levels deep."
+        )
+    level1 = (POINTS_3[:-1] + POINTS_3[1:]) / 2
+    level2 = (level1[:-1] + level1[1:]) / 2
+    if any(close(array, q) for q in level1) or any(close(array, q) for q in level2):
+        return False, "that is an intermediate point of the skeleton: keep going until one is left."
+    return False, (
+        "at t = 1/2 every step takes midpoints: 4 points -> 3 -> 2 -> 1. The last one is r(1/2)."
+    )
+
+
+@exercise("Exercise 4")
+def exercise_4(p4: Any) -> tuple[bool, str]:
+    """The handle ``p4`` that makes a piecewise Bézier curve C1 at the joint ``p3``."""
+    array = _array(p4, (2,))
+    if array is None:
+        return False, "the answer is one point p4 = (x, y), an array of shape (2,)."
+    incoming = P3_4 - P2_4
+    outgoing = array - P3_4
+    if close(outgoing, incoming):
+        return True, ""
+    cross = incoming[0] * outgoing[1] - incoming[1] * outgoing[0]
+    if abs(cross) < 1e-9 and outgoing @ incoming > 0:
+        return False, (
+            "the direction is right, so the curve has no visible corner, but the speed jumps: "
+            "3 (p3 - p2) = 3 (p4 - p3) needs handles of equal length."
+        )
+    if close(array, P2_4):
+        return False, "p4 must lie on the other side of p3, opposite p2."
+    return False, "the tangents 3 (p3 - p2) and 3 (p4 - p3) must be equal; solve for p4."

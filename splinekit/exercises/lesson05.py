@@ -1,0 +1,152 @@
+"""Self-checks for lesson 05, uniform cubic B-splines (syllabus section 4).
+
+Each check takes the student's answer and shows ✓ or a hint::
+
+    from splinekit.exercises import lesson05 as check
+    check.exercise_2((3, 0.25))
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..bspline import BSpline
+from ._core import close, exercise
+
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+
+#: Exercise 1: the three points p_{i+1}, p_{i+2}, p_{i+3} around the joint of r_i and r_{i+1}.
+JOINT_POINTS = np.array([[0.0, 0.0], [3.0, 6.0], [6.0, 0.0]])
+#: Exercise 2: a plain B-spline on 9 control points, evaluated at this parameter.
+FLOOR_COUNT, FLOOR_T = 9, 3.25
+#: Exercise 3: a plain B-spline on 10 control points; this point moves.
+LOCAL_COUNT, LOCAL_MOVED = 10, 5
+#: Exercise 4: this many points, ends tripled.
+ENDS_COUNT = 6
+
+
+def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
+    """The answer as a finite float array of ``shape``, or None."""
+    if answer is None or isinstance(answer, (str, bytes)):
+        return None
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.shape != shape or not np.all(np.isfinite(array)):
+        return None
+    return array
+
+
+def _integers(answer: Any) -> list[int] | None:
+    """The answer as a list of integers, or None if it is not one."""
+    if answer is None or isinstance(answer, (str, bytes, dict)):
+        return None
+    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
+        answer = [answer]
+    try:
+        array = np.asarray(list(answer), dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
+        return None
+    return [int(v) for v in array]
+
+
+@exercise("Exercise 1")
+def exercise_1(joint: Any) -> tuple[bool, str]:
+    """Joint point ``r_i(1)`` and tangent ``r_i'(1)`` from ``p_{i+1}, p_{i+2}, p_{i+3}``."""
+    a, b, c = JOINT_POINTS
+    point = (a + 4 * b + c) / 6
+    tangent = (c - a) / 2
+    array = _array(joint, (2, 2))
+    if array is None:
+        return False, "give a 2x2 array: the first row the point r_i(1), the second r_i'(1)."
+    if close(array, [point, tangent]):
+        return True, ""
+    hints = []
+    if close(array[0], point):
+        pass
+    elif close(array[0], b):
+        hints.append("a B-spline does not pass through its control points: r_i(1) != p_{i+2}")
+    elif close(array[0], (a + b + c) / 3):
+        hints.append("the middle point is weighted most: weights 1, 4, 1 over 6")
+    else:
+        hints.append("r_i(1) = (p_{i+1} + 4 p_{i+2} + p_{i+3}) / 6")
+    if close(array[1], tangent):
+        pass
+    elif close(array[1], c - a):
+        hints.append(
+            "p_{i+1} and p_{i+3} span a parameter interval of length 2: "
+            "divide their difference by 2"
+        )
+    elif close(array[1], a - c) or close(array[1], (a - c) / 2):
+        hints.append("the tangent points from p_{i+1} towards p_{i+3}")
+    else:
+        hints.append("r_i'(1) = (p_{i+3} - p_{i+1}) / 2")
+    return False, "; ".join(hints) + "."
+
+
+@exercise("Exercise 2")
+def exercise_2(segment_and_local: Any) -> tuple[bool, str]:
+    """Segment ``i`` and local ``t'`` of ``t = 3.25`` on a plain 9-point B-spline."""
+    array = _array(segment_and_local, (2,))
+    if array is None:
+        return False, "give two numbers (i, t_local), e.g. (0, 0.5)."
+    i = int(np.floor(FLOOR_T))
+    local = FLOOR_T - i
+    if close(array, [i, local]):
+        return True, ""
+    if close(array[1], FLOOR_T):
+        return False, "t' is the local parameter in [0, 1]: subtract the start i of the segment."
+    if array[0] != np.round(array[0]):
+        return False, "the segment number i is an integer: i = floor(t)."
+    if not close(array[0], i):
+        return False, "segment i runs over [i, i + 1] on a plain uniform B-spline: i = floor(t)."
+    return False, "t' = t - i."
+
+
+@exercise("Exercise 3")
+def exercise_3(segments: Any) -> tuple[bool, str]:
+    """Segments of a plain 10-point B-spline that change when ``p_5`` moves."""
+    values = _integers(segments)
+    if values is None:
+        return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
+    chosen = set(values)
+    last = LOCAL_COUNT - 4  # segments 0 .. n - 3 for n + 1 points
+    expected = set(range(max(LOCAL_MOVED - 3, 0), min(LOCAL_MOVED, last) + 1))
+    if chosen == expected:
+        return True, ""
+    if chosen == set(range(LOCAL_MOVED, LOCAL_MOVED + 4)):
+        return False, (
+            "segment j uses p_j .. p_{j+3}, so p_5 enters the segments j with j <= 5 <= j + 3 "
+            "(it is b_0 of segment 5, b_3 of segment 2)."
+        )
+    if any(v < 0 or v > last for v in chosen):
+        return False, f"{LOCAL_COUNT} points give segments 0 .. {last} only."
+    if len(chosen) != 4:
+        return False, "a control point of a cubic B-spline acts on exactly four segments."
+    return False, "which segments j have p_5 among their points p_j .. p_{j+3}?"
+
+
+@exercise("Exercise 4")
+def exercise_4(domain: Any) -> tuple[bool, str]:
+    """The parameter domain of ``BSpline`` on 6 points with ``repeat_ends=True``."""
+    array = _array(domain, (2,))
+    if array is None:
+        return False, "give the domain as two numbers (start, end), e.g. (0, 1)."
+    points = np.column_stack([np.arange(ENDS_COUNT), np.zeros(ENDS_COUNT)])
+    expected = BSpline(points, repeat_ends=True).domain
+    plain = BSpline(points).domain
+    if close(array, expected):
+        return True, ""
+    if close(array, plain):
+        return False, "that is the plain B-spline; the tripled ends add two points at each end."
+    if close(array, [0, ENDS_COUNT - 1]):
+        return False, (
+            "that is the slides' loose t in [0, n]; the library counts segments: "
+            "with n + 1 points and tripled ends there are n + 2 of them."
+        )
+    return False, "count the control points after tripling the ends; each segment has length 1."
