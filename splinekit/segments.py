@@ -72,11 +72,16 @@ class PiecewisePolynomial(Curve):
                 "coefficients must have shape (segments, order, dim), got "
                 f"{coefficients.shape}"
             )
+        if 0 in coefficients.shape:
+            raise ValueError(
+                "coefficients must have shape (segments, order, dim) with at least one "
+                f"segment, one power and one coordinate, got {coefficients.shape}"
+            )
         knots = as_increasing(knots, "knots", count=coefficients.shape[0] + 1)
         self._set_segments(coefficients, knots)
         if points is None:
             points = np.vstack([coefficients[:, 0], self._segment_end()])
-        self._freeze(points)
+        self._freeze(as_finite_array(points, "points"))
 
     # -- construction -----------------------------------------------------
     def _set_segments(self, coefficients: np.ndarray, knots: np.ndarray) -> None:
@@ -153,14 +158,21 @@ class PiecewisePolynomial(Curve):
         index = np.asarray(segment)
         if not np.issubdtype(index.dtype, np.integer):
             raise TypeError(f"segment must be an integer index, got {segment!r}")
-        if index.size and (index.min() < 0 or index.max() >= self.segments):
+        outside = (index < 0) | (index >= self.segments)
+        if np.any(outside):
             raise ValueError(
-                f"segment must be in 0..{self.segments - 1}, got {int(np.max(np.abs(index)))}"
+                f"segment must be in 0..{self.segments - 1}, got {int(index[outside].flat[0])}"
             )
         local_values = as_finite_array(local, "local")
         if local_values.size and (local_values.min() < 0 or local_values.max() > 1):
             raise ValueError("local must lie in [0, 1]")
-        index, local_values = np.broadcast_arrays(index, local_values)
+        try:
+            index, local_values = np.broadcast_arrays(index, local_values)
+        except ValueError as error:
+            raise ValueError(
+                f"segment and local must broadcast to one shape, got shapes {index.shape} "
+                f"and {local_values.shape}"
+            ) from error
         shape = index.shape
         result = self._horner(
             index.reshape(-1).astype(np.intp), local_values.reshape(-1).astype(float), derivative
