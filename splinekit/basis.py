@@ -176,16 +176,23 @@ def interpolation_matrix(times: Any) -> np.ndarray:
 # --------------------------------------------------------------------------
 
 
-def _fraction(value: Any) -> Fraction:
+def _fraction(value: Any, name: str = "value") -> Fraction:
+    """An exact fraction from an int, a Fraction, a float or a string like ``"1/6"``."""
+    expected = f"{name} must be a number or a fraction such as '1/6', got {value!r}"
     if isinstance(value, Fraction):
         return value
     if isinstance(value, (int, np.integer)):
         return Fraction(int(value))
     if isinstance(value, str):
-        return Fraction(value.strip())
+        try:
+            return Fraction(value.strip())
+        except (ValueError, ZeroDivisionError) as error:
+            raise ValueError(expected) from error
     if isinstance(value, (float, np.floating)):
+        if not np.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {value!r}")
         return Fraction(float(value)).limit_denominator(10**6)
-    raise TypeError(f"expected a number or a fraction such as '1/6', got {value!r}")
+    raise TypeError(expected)
 
 
 class ExactMatrix:
@@ -196,7 +203,13 @@ class ExactMatrix:
     """
 
     def __init__(self, entries: list[list[Fraction]]):
-        self.entries = [[_fraction(v) for v in row] for row in entries]
+        try:
+            rows = [list(row) for row in entries]
+        except TypeError as error:
+            raise TypeError(f"entries must be a list of rows, got {entries!r}") from error
+        if not rows or not rows[0] or any(len(row) != len(rows[0]) for row in rows):
+            raise ValueError("entries must be a non-empty list of rows of equal length")
+        self.entries = [[_fraction(v, "entries") for v in row] for row in rows]
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -268,7 +281,7 @@ def _solve_exact(matrix: list[list[Fraction]], rhs: list[list[Fraction]]) -> lis
         for r in range(n):
             if r != col and rows[r][col] != 0:
                 f = rows[r][col]
-                rows[r] = [a - f * b for a, b in zip(rows[r], rows[col])]
+                rows[r] = [a - f * b for a, b in zip(rows[r], rows[col], strict=True)]
     return [row[n:] for row in rows]
 
 
@@ -305,7 +318,12 @@ def derive_matrix(conditions: Any) -> ExactMatrix:
      [0,  0,  3, -3]
      [0,  0,  0,  1]]
     """
-    items = list(conditions)
+    try:
+        items = list(conditions)
+    except TypeError as error:
+        raise TypeError(
+            f"conditions must be a sequence of (derivative, t, weights) triples, got {conditions!r}"
+        ) from error
     if len(items) == 0:
         raise ValueError("conditions must hold (derivative, t, weights) triples, got none")
     size = len(items)
@@ -319,8 +337,18 @@ def derive_matrix(conditions: Any) -> ExactMatrix:
                 f"conditions[{index}] must be a triple (derivative, t, weights), got {item!r}"
             ) from error
         d = as_derivative(d)
-        t = _fraction(t)
-        weights = [_fraction(w) for w in weights]
+        t = _fraction(t, f"conditions[{index}] t")
+        given = weights
+        try:
+            if isinstance(weights, (str, bytes)):
+                raise TypeError("a string is a sequence of characters, not of weights")
+            weights = list(weights)
+        except TypeError as error:
+            raise TypeError(
+                f"conditions[{index}] weights must be a sequence of {size} numbers (one per "
+                f"control point), got {given!r}"
+            ) from error
+        weights = [_fraction(w, f"conditions[{index}] weights") for w in weights]
         if len(weights) != size:
             raise ValueError(
                 f"conditions[{index}] has {len(weights)} weights; expected one per control "
