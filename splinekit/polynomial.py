@@ -48,14 +48,17 @@ class PolynomialCurve(Curve):
         differences = times[:, None] - times[None, :]
         np.fill_diagonal(differences, 1.0)
         scale = 4.0 / (times[-1] - times[0])
-        weights = 1.0 / np.prod(differences * scale, axis=1)
-        self._weights = weights / np.max(np.abs(weights))
-        # Newton divided differences, one column per coordinate
-        table = points.copy()
-        newton = [table[0].copy()]
-        for level in range(1, n):
-            table = (table[1:] - table[:-1]) / (times[level:] - times[: n - level])[:, None]
-            newton.append(table[0].copy())
+        # for hundreds of points these tables overflow; evaluation then
+        # reports it (see _evaluate) instead of returning NaN
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            weights = 1.0 / np.prod(differences * scale, axis=1)
+            self._weights = weights / np.max(np.abs(weights))
+            # Newton divided differences, one column per coordinate
+            table = points.copy()
+            newton = [table[0].copy()]
+            for level in range(1, n):
+                table = (table[1:] - table[:-1]) / (times[level:] - times[: n - level])[:, None]
+                newton.append(table[0].copy())
         self._newton = np.array(newton)
 
     @property
@@ -81,8 +84,19 @@ class PolynomialCurve(Curve):
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
         method = self._barycentric if derivative == 0 else self._newton_derivative
         # chunks bound the (points x nodes) temporaries
-        parts = [method(t[i : i + 16384], derivative) for i in range(0, t.size, 16384)]
-        return np.concatenate(parts) if parts else np.empty((0, self.dim))
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            parts = [method(t[i : i + 16384], derivative) for i in range(0, t.size, 16384)]
+        result = np.concatenate(parts) if parts else np.empty((0, self.dim))
+        bad = ~np.isfinite(result).all(axis=1)
+        if np.any(bad):
+            raise ValueError(
+                f"points: {len(self._points)} points are too many for one polynomial of "
+                f"degree {self.degree}; floating point overflows or cancels completely at "
+                f"t = {t[bad][0]:g}"
+                + (f" (derivative {derivative})" if derivative else "")
+                + "; use fewer points or a piecewise curve"
+            )
+        return result
 
     def _barycentric(self, t: np.ndarray, derivative: int = 0) -> np.ndarray:
         nodes = self._times
