@@ -281,6 +281,22 @@ def test_polynomial_curve_high_degree_is_finite():
     assert np.isfinite(curve(np.linspace(0, 1, 1001))).all()
 
 
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_polynomial_curve_of_too_many_points_says_so_instead_of_nan():
+    t = np.linspace(0, 1, 501)
+    for count in (300, 500, 3000):
+        curve = sk.PolynomialCurve(np.sin(np.linspace(0, 3, count))[:, None])
+        for d in (0, 1):
+            try:
+                values = curve(t, d)
+            except ValueError as error:
+                assert f"{count} points are too many" in str(error)
+            else:
+                assert np.isfinite(values).all()
+    with pytest.raises(ValueError, match="^points: 3000 points are too many for one polynomial"):
+        curve(t)
+
+
 def test_bezier_cubic_uses_M_B_and_high_degree_is_bernstein():
     control = RNG.normal(size=(4, 3))
     t = RNG.uniform(0, 1, 100)
