@@ -42,6 +42,10 @@ def as_finite_array(value: Any, name: str, *, dtype=float) -> np.ndarray:
         raise TypeError(f"{name} must be numbers, got the string {value!r}")
     try:
         array = np.asarray(value, dtype=dtype)
+    except OverflowError as error:  # a Python int beyond the float range
+        raise ValueError(
+            f"{name} must be finite, but contains a number too large for a float"
+        ) from error
     except (TypeError, ValueError) as error:
         raise TypeError(f"{name} must be numbers, got {_describe(value)}") from error
     if not np.all(np.isfinite(array)):
