@@ -24,6 +24,17 @@ from .curve import Curve
 from .hermite import CatmullRom, Hermite, KochanekBartels
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
+from .rotation import (
+    axis_angle,
+    frame_from_points,
+    look_at_frame,
+    matrix_from_quaternion,
+    quaternion_from_matrix,
+    rotation_2d,
+    rotation_angle,
+    slerp,
+    slerp_matrices,
+)
 from .segments import PiecewisePolynomial
 
 __version__ = "0.1.0"
@@ -46,12 +57,21 @@ __all__ = [
     "PiecewiseCubic",
     "PiecewisePolynomial",
     "PolynomialCurve",
+    "axis_angle",
     "bernstein",
     "bernstein_matrix",
     "blending",
     "bspline_basis",
     "continuity",
     "derive_matrix",
+    "frame_from_points",
     "interpolation_matrix",
+    "look_at_frame",
+    "matrix_from_quaternion",
     "power_basis",
+    "quaternion_from_matrix",
+    "rotation_2d",
+    "rotation_angle",
+    "slerp",
+    "slerp_matrices",
 ]

@@ -21,6 +21,9 @@ __all__ = [
     "as_real",
     "check_domain",
     "check_three_k_plus_one",
+    "as_rotations",
+    "as_choice",
+    "as_direction",
 ]
 
 # Parameters this close to an end of the domain (relative to its length) are
@@ -156,3 +159,72 @@ def check_domain(t: np.ndarray, domain: tuple[float, float], name: str = "t") ->
 def as_parameter(t: Any, domain: tuple[float, float], name: str = "t") -> np.ndarray:
     """Parameter values as a finite float array inside ``domain``."""
     return check_domain(as_finite_array(t, name), domain, name)
+
+# Tolerance for "is a rotation matrix": |R^T R - I| and |det R - 1| per entry.
+# Keys typed with a few decimals (cos 30 deg = 0.866) are accepted; a scaled
+# or sheared matrix is not.
+ROTATION_TOLERANCE = 1e-6
+
+
+def as_rotations(
+    value: Any, name: str, *, count: int | None = None, dim: int | None = None
+) -> np.ndarray:
+    """Rotation matrices as an ``(n, dim, dim)`` array (columns: the axes).
+
+    Each matrix must be orthonormal (``R^T R = I``) and right-handed
+    (``det R = +1``), within :data:`ROTATION_TOLERANCE`; a reflection or a
+    scaled matrix is rejected with the index of the first bad key.
+    """
+    array = as_finite_array(value, name)
+    if array.ndim != 3 or array.shape[1] != array.shape[2] or array.shape[1] not in (2, 3):
+        expected = f"({count if count is not None else 'n'}, {dim or 'dim'}, {dim or 'dim'})"
+        raise ValueError(
+            f"{name} must be an array of shape {expected}: one rotation matrix per key, "
+            f"columns x, y(, z); got shape {array.shape}"
+        )
+    if dim is not None and array.shape[1] != dim:
+        raise ValueError(
+            f"{name} must hold {dim}x{dim} matrices to match {dim}-D positions, "
+            f"got {array.shape[1]}x{array.shape[2]}"
+        )
+    if count is not None and array.shape[0] != count:
+        raise ValueError(
+            f"{name} must have one matrix per key ({count}), got {array.shape[0]}"
+        )
+    identity = np.eye(array.shape[1])
+    gram = np.einsum("nji,njk->nik", array, array)
+    off = np.abs(gram - identity).max(axis=(1, 2))
+    if np.any(off > ROTATION_TOLERANCE):
+        i = int(np.argmax(off > ROTATION_TOLERANCE))
+        raise ValueError(
+            f"{name}[{i}] is not a rotation matrix: its columns are not orthonormal "
+            f"(|R^T R - I| = {off[i]:.3g}); give unit, mutually perpendicular axes"
+        )
+    det = np.linalg.det(array)
+    if np.any(np.abs(det - 1) > ROTATION_TOLERANCE):
+        i = int(np.argmax(np.abs(det - 1) > ROTATION_TOLERANCE))
+        raise ValueError(
+            f"{name}[{i}] is not a rotation matrix: det = {det[i]:.3g}, expected +1 "
+            "(a reflection is left-handed; columns must be x, y, z with z = x cross y)"
+        )
+    return array
+
+
+def as_choice(value: Any, name: str, choices: tuple[str, ...]) -> str:
+    """One of a fixed set of names."""
+    allowed = ", ".join(map(repr, choices))
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be one of {allowed}; got {_describe(value)}")
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {allowed}; got {value!r}")
+    return value
+
+
+def as_direction(value: Any, name: str) -> np.ndarray:
+    """A 3-D direction vector: three finite numbers, not all zero."""
+    vector = as_finite_array(value, name)
+    if vector.shape != (3,):
+        raise ValueError(f"{name} must be a 3-D vector such as (0, 0, 1), got shape {vector.shape}")
+    if not np.linalg.norm(vector) > 0:
+        raise ValueError(f"{name} must not be the zero vector")
+    return vector
