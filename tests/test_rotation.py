@@ -197,7 +197,11 @@ def test_slerp_is_unit_and_takes_the_short_arc(values, t):
     total = sk.rotation_angle(R0, R1)  # <= pi: the shorter way round
     along = sk.rotation_angle(R0, sk.matrix_from_quaternion(q))
     assert along == pytest.approx(t * total, abs=1e-9)
-    # -q1 is the same rotation: the same path
+    # -q1 is the same rotation: the same path (unless q0 . q1 = 0: a half turn
+    # apart, both ways round are equally short and the choice is arbitrary)
+    cosine = np.dot(q0, q1) / np.linalg.norm(q0) / np.linalg.norm(q1)
+    if abs(cosine) < 1e-6:
+        return
     np.testing.assert_allclose(
         sk.matrix_from_quaternion(sk.slerp(q0, -q1, t)), sk.matrix_from_quaternion(q), atol=1e-12
     )
