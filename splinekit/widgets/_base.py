@@ -1,0 +1,511 @@
+"""What every live figure of the lessons shares.
+
+- **Figure**: made under ``plt.ioff()`` and kept out of pyplot's list of
+  figures, so it is shown exactly once (where the widget is displayed) and a
+  later ``plt.show()`` or ``plt.close("all")`` leaves it alone. Under
+  ``%matplotlib widget`` it gets an ipympl canvas; otherwise an Agg canvas
+  whose picture is shown as an image widget.
+- **Updates**: artists are created once; an update computes the new data
+  first, then moves the artists with ``set_data`` and redraws only them on
+  top of a saved background (blitting: restore the background, draw the
+  animated artists, hand the frame to the canvas). A full draw (axis limits
+  or static parts changed) saves a new background.
+- **Errors**: an event handler never raises. A failing update leaves the
+  figure at its last good state and shows a short message in the widget.
+- **Dragging**: a press within a few points of a draggable point picks the
+  nearest one; motion moves it (a cheap preview), release finishes it (full
+  quality).
+- **Static image**: displaying ``.widget`` also puts an ``image/png`` of the
+  current figure into the output, which is what a notebook shows where no
+  widget frontend runs (nbconvert, nbval, GitHub).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import itertools
+import logging
+from collections.abc import Callable, Iterable
+from typing import Any
+
+import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+
+from .._validation import as_finite_array
+
+try:
+    import ipywidgets as widgets
+except ImportError as error:  # pragma: no cover - the lessons extra installs it
+    raise ImportError(
+        "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
+    ) from error
+
+__all__ = ["LiveFigure", "new_figure"]
+
+log = logging.getLogger("splinekit.widgets")
+
+_IPYMPL_BACKENDS = {"widget", "ipympl", "module://ipympl.backend_nbagg"}
+_figure_numbers = itertools.count(1)
+
+#: Pick radius of a draggable point, in typographic points (1/72 inch).
+PICK_RADIUS = 10.0
+
+
+def _wants_ipympl(canvas: str | None) -> bool:
+    if canvas is None:
+        return str(matplotlib.get_backend()).lower() in _IPYMPL_BACKENDS
+    if canvas not in ("agg", "ipympl"):
+        raise ValueError(
+            f"canvas must be None (follow the matplotlib backend), 'agg' or 'ipympl', got "
+            f"{canvas!r}"
+        )
+    return canvas == "ipympl"
+
+
+def new_figure(figsize: tuple[float, float], canvas: str | None = None) -> Figure:
+    """A figure for a widget, outside pyplot's figure list.
+
+    Parameters
+    ----------
+    figsize : (width, height) in inches, at 100 dpi.
+    canvas : None, "agg" or "ipympl"
+        ``None`` follows the matplotlib backend: an ipympl canvas under
+        ``%matplotlib widget``, an Agg canvas otherwise.
+    """
+    import matplotlib.pyplot as plt
+
+    use_ipympl = _wants_ipympl(canvas)
+    with plt.ioff():
+        figure = Figure(figsize=figsize, dpi=100)
+        if use_ipympl:
+            from ipympl.backend_nbagg import Canvas, FigureManager
+
+            drawing = Canvas(figure)
+            FigureManager(drawing, next(_figure_numbers))
+            drawing.header_visible = False
+            drawing.footer_visible = False
+            drawing.toolbar_visible = False  # pan/zoom would fight the fixed limits
+            drawing.resizable = False
+        else:
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+            FigureCanvasAgg(figure)
+    return figure
+
+
+def as_index(value: Any, name: str, count: int) -> int:
+    """A point number in ``0 .. count - 1``."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer point number, got {value!r}")
+    if not 0 <= value < count:
+        raise ValueError(f"{name} must be in 0..{count - 1}, got {value}")
+    return int(value)
+
+
+def as_xy(value: Any, name: str = "xy") -> np.ndarray:
+    """One 2-D point ``(x, y)`` of finite numbers."""
+    point = as_finite_array(value, name)
+    if point.shape != (2,):
+        raise ValueError(f"{name} must be one point (x, y), got shape {point.shape}")
+    return point
+
+
+def short_message(error: BaseException) -> str:
+    """One line a student can read: the message, with the kind of error only
+    when it is not a plain ``ValueError``."""
+    text = str(error).strip().splitlines()[0] if str(error).strip() else ""
+    if not isinstance(error, ValueError) or not text:
+        text = f"{type(error).__name__}: {text}" if text else type(error).__name__
+    return text if len(text) <= 240 else text[:237] + "..."
+
+
+class _Panel(widgets.VBox):
+    """The displayed box: controls, message, canvas. Its display bundle also
+    carries a PNG of the figure, the picture shown without a widget frontend."""
+
+    def __init__(self, children: Iterable, owner: LiveFigure, **kwargs: Any):
+        super().__init__(children=list(children), **kwargs)
+        self._owner = owner
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
+        data = super()._repr_mimebundle_(**kwargs)
+        owner = self._owner
+        owner._displayed = True
+        png = owner.to_png()
+        data["image/png"] = base64.b64encode(png).decode("ascii")
+        if owner._image is not None:
+            owner._image.value = png
+        return data
+
+
+class LiveFigure:
+    """Base class of the widgets: one figure, its controls and its state.
+
+    A subclass
+
+    1. creates its axes and artists and registers the moving ones with
+       :meth:`_animate`,
+    2. builds its controls (ipywidgets) and binds them with :meth:`_bind`,
+    3. implements ``_compute(state, preview) -> frame`` (pure: may raise) and
+       ``_show(frame)`` (moves the artists), and calls :meth:`_start`.
+
+    State is a dict; :meth:`_apply` turns a change of state into a redraw or
+    into a message, never into an exception.
+    """
+
+    def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
+        self.figure = new_figure(figsize, canvas)
+        self.controls: dict[str, widgets.Widget] = {}
+        self.last_error: BaseException | None = None
+        self._state: dict[str, Any] = {}
+        self._frame: Any = None
+        self._animated: list = []
+        self._background = None
+        self._bindings: list[tuple[widgets.Widget, str, Callable[[Any], Any]]] = []
+        self._syncing = False
+        self._drag: tuple[str, int, Any] | None = None
+        self._displayed = False
+        self._stale_background = False
+        self._draw_pending = False
+        self._image: widgets.Image | None = None
+        self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
+        self._message_text = ""
+        self._panel: _Panel | None = None
+        canvas_ = self.figure.canvas
+        self._connections = [
+            canvas_.mpl_connect("draw_event", self._on_draw),
+            canvas_.mpl_connect("button_press_event", self.on_press),
+            canvas_.mpl_connect("motion_notify_event", self.on_motion),
+            canvas_.mpl_connect("button_release_event", self.on_release),
+        ]
+
+    # -- what a notebook uses --------------------------------------------
+    @property
+    def widget(self) -> widgets.VBox:
+        """The box to display: controls, message line, live figure."""
+        if self._panel is None:
+            canvas = self.figure.canvas
+            if isinstance(canvas, widgets.DOMWidget):
+                view = canvas
+            else:  # no ipympl: the figure as an image, refreshed on every update
+                self._image = widgets.Image(format="png")
+                view = self._image
+            self._panel = _Panel([self._controls_box(), self._message, view], owner=self)
+        return self._panel
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    @property
+    def message(self) -> str:
+        """The text of the message line (empty when the last update worked)."""
+        return self._message_text
+
+    @property
+    def state(self) -> dict[str, Any]:
+        """A copy of the current inputs of the figure."""
+        return {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self._state.items()}
+
+    def to_png(self) -> bytes:
+        """The current figure as PNG bytes (everything drawn, full quality)."""
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=self.figure.dpi, metadata={"Software": None})
+        return buffer.getvalue()
+
+    def close(self) -> None:
+        """Close the controls and the canvas widget (frees their comms)."""
+        for control in self.controls.values():
+            control.close()
+        self._message.close()
+        if self._panel is not None:
+            self._panel.close()
+        if self._image is not None:
+            self._image.close()
+        canvas = self.figure.canvas
+        for cid in self._connections:
+            canvas.mpl_disconnect(cid)
+        if isinstance(canvas, widgets.DOMWidget):
+            canvas.close()
+
+    # -- subclass hooks -------------------------------------------------------
+    def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
+        raise NotImplementedError
+
+    def _show(self, frame: Any) -> None:  # pragma: no cover
+        raise NotImplementedError
+
+    def _controls_box(self) -> widgets.Widget:
+        return widgets.HBox(
+            list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap")
+        )
+
+    def _after(self, state: dict[str, Any], frame: Any) -> None:
+        """Called after a successful update, e.g. to adjust control ranges."""
+
+    def _targets(self) -> list[tuple[str, Any, np.ndarray]]:
+        """Draggable point sets: ``(name, axes, points (n, 2))``."""
+        return []
+
+    def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
+        """Move point ``index`` of the set ``name`` to ``xy``."""
+        return False
+
+    def _picked(self, name: str, index: int) -> None:
+        """A press picked point ``index`` of the set ``name``."""
+
+    # -- state and updates ----------------------------------------------------
+    def _animate(self, *artists: Any) -> None:
+        """Register artists that move: drawn on top of the saved background."""
+        for artist in artists:
+            for one in getattr(artist, "artists", (artist,)):
+                one.set_animated(True)
+                self._animated.append(one)
+
+    def _start(self, state: dict[str, Any]) -> None:
+        """First frame: must succeed (bad constructor arguments raise here)."""
+        frame = self._compute(state, False)
+        self._show(frame)
+        self._state, self._frame = dict(state), frame
+        self._after(self._state, frame)
+        self._sync_controls()
+        self._refresh(full=True)
+
+    def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
+        """Change the state; redraw, or show why not and keep the last good state.
+
+        Returns True when the change was made.
+        """
+        state = {**self._state, **changes}
+        try:
+            frame = self._compute(state, preview)
+            self._show(frame)
+            self._after(state, frame)
+        except Exception as error:  # a callback must never throw into the void
+            self._fail(error)
+            return False
+        self._state, self._frame = state, frame
+        self.last_error = None
+        self._set_message("")
+        self._sync_controls()
+        self._refresh(full=full or self._stale_background)
+        return True
+
+    def _fail(self, error: BaseException) -> None:
+        log.debug("update refused", exc_info=error)
+        self.last_error = error
+        self._set_message(short_message(error), error=True)
+        if self._frame is not None:
+            try:  # put back the artists of the last good state
+                self._show(self._frame)
+                self._after(self._state, self._frame)
+            except Exception as again:  # pragma: no cover - the last frame was drawn before
+                log.debug("could not restore the last frame", exc_info=again)
+        self._sync_controls()
+        try:
+            self._refresh()
+        except Exception as again:  # pragma: no cover
+            log.debug("could not redraw", exc_info=again)
+
+    def _set_static(self, artist: Any, text: str | None = None, visible: bool | None = None):
+        """Change an artist of the background (a readout that rarely changes:
+        drawing text costs more than all lines); the next refresh is full."""
+        if text is not None and artist.get_text() != text:
+            artist.set_text(text)
+            self._stale_background = True
+        if visible is not None and artist.get_visible() != visible:
+            artist.set_visible(visible)
+            self._stale_background = True
+
+    def _set_message(self, text: str, error: bool = False) -> None:
+        """Show ``text`` in the message line (red for an error); "" clears it."""
+        if text == self._message_text:
+            return
+        self._message_text = text
+        color = "#b00020" if error else "#555"
+        self._message.value = (
+            f"<span style='color:{color}'>{html.escape(text)}</span>" if text else ""
+        )
+
+    # -- controls ---------------------------------------------------------------
+    def _bind(
+        self,
+        name: str,
+        control: widgets.Widget,
+        key: str | None = None,
+        full: bool = False,
+        to_state: Callable[[Any], Any] = lambda v: v,
+        from_state: Callable[[Any], Any] = lambda v: v,
+    ) -> widgets.Widget:
+        """Register ``control`` under ``name``; its value drives ``state[key]``."""
+        key = key or name
+        self.controls[name] = control
+
+        def changed(change: dict) -> None:
+            if self._syncing:
+                return
+            try:
+                value = to_state(change["new"])
+            except Exception as error:
+                self._fail(error)
+                return
+            self._apply(full=full, **{key: value})
+
+        control.observe(changed, names="value")
+        self._bindings.append((control, key, from_state))
+        return control
+
+    def _sync_controls(self) -> None:
+        """Make the controls show the state (after a drag or a refused change)."""
+        self._syncing = True
+        try:
+            for control, key, from_state in self._bindings:
+                if key in self._state:
+                    value = from_state(self._state[key])
+                    if control.value != value:
+                        control.value = value
+            self._sync_extra()
+        finally:
+            self._syncing = False
+
+    def _sync_extra(self) -> None:
+        """Controls that are not a plain copy of one state entry."""
+
+    # -- drawing ----------------------------------------------------------------
+    def _on_draw(self, event: Any) -> None:
+        canvas = self.figure.canvas
+        if canvas.is_saving():  # savefig draws everything, animated artists included
+            return
+        self._background = canvas.copy_from_bbox(self.figure.bbox)
+        self._stale_background = False
+        self._draw_pending = False
+        self._draw_animated()
+
+    def _draw_animated(self) -> None:
+        renderer = self.figure.canvas.get_renderer()
+        for artist in sorted(self._animated, key=lambda a: a.get_zorder()):
+            if artist.get_visible() and artist.axes is not None and artist.axes.get_visible():
+                artist.draw(renderer)
+
+    def _refresh(self, full: bool = False) -> None:
+        """Show the current artists: blit them on the background, or, when
+        static parts changed (``full``), draw the whole figure."""
+        canvas = self.figure.canvas
+        if full or self._background is None:
+            self._background = None
+            if not self._draw_pending:  # one request until the frontend has drawn
+                self._draw_pending = True
+                canvas.draw_idle()  # Agg: draws now; ipympl: the frontend asks for a draw
+        else:
+            canvas.restore_region(self._background)
+            self._draw_animated()
+            canvas.blit(self.figure.bbox)
+        if self._image is not None and self._displayed:
+            self._image.value = self._buffer_png()
+
+    def _buffer_png(self) -> bytes:
+        from PIL import Image
+
+        buffer = io.BytesIO()
+        pixels = np.asarray(self.figure.canvas.buffer_rgba())
+        Image.fromarray(pixels).save(buffer, format="png")
+        return buffer.getvalue()
+
+    # -- dragging ---------------------------------------------------------------
+    def _nearest(self, event: Any) -> tuple[str, int, Any] | None:
+        radius = PICK_RADIUS * self.figure.dpi / 72.0
+        best = None
+        for name, ax, points in self._targets():
+            if ax is not event.inaxes or not ax.get_visible() or len(points) == 0:
+                continue
+            pixels = ax.transData.transform(np.asarray(points, dtype=float))
+            distance = np.hypot(pixels[:, 0] - event.x, pixels[:, 1] - event.y)
+            index = int(np.argmin(distance))
+            if distance[index] <= radius and (best is None or distance[index] < best[0]):
+                best = (float(distance[index]), name, index, ax)
+        return None if best is None else best[1:]
+
+    @staticmethod
+    def _event_xy(ax: Any, event: Any) -> np.ndarray:
+        """Data coordinates of the pointer in ``ax``, held inside the axis
+        limits (the pointer may leave the axes while dragging)."""
+        x, y = ax.transData.inverted().transform((event.x, event.y))
+        x0, x1 = sorted(ax.get_xlim())
+        y0, y1 = sorted(ax.get_ylim())
+        return np.array([min(max(x, x0), x1), min(max(y, y0), y1)])
+
+    def _navigating(self) -> bool:
+        toolbar = getattr(self.figure.canvas, "toolbar", None)
+        return bool(getattr(toolbar, "mode", ""))
+
+    def on_press(self, event: Any) -> None:
+        """``button_press_event``: pick the nearest draggable point."""
+        try:
+            if event.button != 1 or event.inaxes is None or self._navigating():
+                return
+            found = self._nearest(event)
+            if found is None:
+                return
+            self._drag = found
+            name, index, _ = found
+            self._picked(name, index)
+        except Exception as error:
+            self._drag = None
+            self._fail(error)
+
+    def on_motion(self, event: Any) -> None:
+        """``motion_notify_event``: move the picked point (cheap preview)."""
+        if self._drag is None:
+            return
+        try:
+            name, index, ax = self._drag
+            self._drag_to(name, index, self._event_xy(ax, event), True)
+        except Exception as error:
+            self._fail(error)
+
+    def on_release(self, event: Any) -> None:
+        """``button_release_event``: finish the drag at full quality."""
+        if self._drag is None:
+            return
+        name, index, ax = self._drag
+        self._drag = None
+        try:
+            self._drag_to(name, index, self._event_xy(ax, event), False)
+        except Exception as error:
+            self._fail(error)
+
+
+def fixed_limits(ax: Any, points: np.ndarray, margin: float = 0.15, equal: bool = True) -> None:
+    """Set limits around ``points`` with a relative ``margin`` once, and keep
+    them (no autoscaling on later updates). With ``equal`` the limits have
+    the proportions of the axes box, so an equal aspect fills the box."""
+    points = np.asarray(points, dtype=float)
+    low, high = points.min(axis=0), points.max(axis=0)
+    span = np.maximum(high - low, 1e-9) * (1.0 + 2.0 * margin)
+    if equal:
+        figure = ax.get_figure()
+        box = ax.get_position(original=True)
+        ratio = (box.width * figure.get_figwidth()) / (box.height * figure.get_figheight())
+        if span[0] / span[1] < ratio:
+            span[0] = span[1] * ratio
+        else:
+            span[1] = span[0] / ratio
+        ax.set_aspect("equal", adjustable="box")
+    center = (low + high) / 2
+    ax.set_xlim(center[0] - span[0] / 2, center[0] + span[0] / 2)
+    ax.set_ylim(center[1] - span[1] / 2, center[1] + span[1] / 2)
+    ax.set_autoscale_on(False)
+
+
+def slider(
+    description: str, value: float, low: float, high: float, step: float = 0.01, **kwargs: Any
+) -> widgets.FloatSlider:
+    """A float slider with the house defaults (live updates, compact)."""
+    kwargs.setdefault("continuous_update", True)
+    kwargs.setdefault("readout_format", ".2f")
+    return widgets.FloatSlider(
+        value=value, min=low, max=high, step=step, description=description,
+        style={"description_width": "initial"}, layout=widgets.Layout(width="260px"), **kwargs,
+    )

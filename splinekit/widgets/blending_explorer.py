@@ -1,0 +1,230 @@
+"""BlendingExplorer: the blending functions ``b(t) = M · u(t)`` of a basis
+matrix beside the segment they build, ``r(t) = sum_i b_i(t) g_i``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as widgets
+import numpy as np
+from matplotlib.transforms import offset_copy
+
+from .. import plot
+from .._validation import as_finite_array, as_points, as_real
+from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
+from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+
+__all__ = ["BlendingExplorer", "BASES"]
+
+#: The lecture's bases: key -> (label, matrix, geometry names).
+BASES = {
+    "M_I": ("interpolation M_I", M_I, ("p0", "p1", "p2", "p3")),
+    "M_B": ("Bézier M_B", M_B, ("p0", "p1", "p2", "p3")),
+    "M_S": ("B-spline M_S", M_S, ("p0", "p1", "p2", "p3")),
+    "M_CR": ("Catmull-Rom M_CR", M_CR, ("p0", "p1", "p2", "p3")),
+    "M_H": ("Hermite M_H", M_H, ("p0", "p1", "m0", "m1")),
+}
+
+DEFAULT_POINTS = np.array([[0.5, 0.5], [1.5, 3.0], [4.0, 3.2], [5.0, 0.8]])
+
+#: Hermite tangents are drawn as handles at p0 + m0 / HANDLE and
+#: p1 - m1 / HANDLE (where a Bézier curve has its inner control points).
+HANDLE = 3.0
+
+
+def _geometry(key: str, handles: np.ndarray) -> np.ndarray:
+    """The geometry rows ``g_i`` the matrix multiplies, from the four points
+    on screen. For M_H the screen shows ``p0, p0 + m0/3, p1 - m1/3, p1``
+    (where a Bézier curve has its control points), so the rows are
+    ``(p0, p1, 3 (h1 - p0), 3 (p1 - h2))``."""
+    if key != "M_H":
+        return handles
+    p0, h1, h2, p1 = handles
+    return np.array([p0, p1, HANDLE * (h1 - p0), HANDLE * (p1 - h2)])
+
+
+def _rows_on_screen(key: str) -> list[int]:
+    """Which geometry row each on-screen point stands for."""
+    return [0, 2, 3, 1] if key == "M_H" else [0, 1, 2, 3]
+
+
+class BlendingExplorer(LiveFigure):
+    """A ``t`` slider over the blending functions of a basis matrix.
+
+    Left: ``b_0(t) .. b_3(t)`` with a cursor at ``t``. Right: the four
+    geometry points (drag them), each drawn with an area proportional to its
+    weight ``|b_i(t)|`` (a ring when the weight is negative), the segment
+    ``r(t) = G · M · u(t)`` and the curve point at ``t``, the weighted sum.
+    With ``M_H`` the last two rows are tangents, shown as handles at
+    ``p0 + m0/3`` and ``p1 - m1/3``: on the same four points, Hermite and
+    Bézier then draw the same curve.
+
+    Parameters
+    ----------
+    basis : str, default "M_B"
+        A key of :data:`BASES`, or of ``bases``.
+    points : array_like, shape (4, 2), optional
+    t : float, default 0.35
+    bases : dict, optional
+        More bases: ``{"name": 4x4 matrix}``, geometry read as four points.
+    canvas : None, "agg" or "ipympl"
+    """
+
+    def __init__(
+        self,
+        basis: str = "M_B",
+        points: Any = None,
+        t: float = 0.35,
+        bases: dict | None = None,
+        canvas: str | None = None,
+    ):
+        self.bases = dict(BASES)
+        for name, matrix in (bases or {}).items():
+            matrix = as_finite_array(matrix, f"bases[{name!r}]")
+            if matrix.shape != (4, 4):
+                raise ValueError(f"bases[{name!r}] must be a 4x4 matrix, got {matrix.shape}")
+            self.bases[str(name)] = (str(name), matrix, ("g0", "g1", "g2", "g3"))
+        if basis not in self.bases:
+            raise ValueError(f"basis must be one of {', '.join(self.bases)}; got {basis!r}")
+        points = as_points(DEFAULT_POINTS if points is None else points, "points",
+                           min_count=4, dims=(2,))
+        if len(points) != 4:
+            raise ValueError(f"points must be 4 points (one cubic segment), got {len(points)}")
+        t = as_real(t, "t")
+        if not 0 <= t <= 1:
+            raise ValueError(f"t must lie in [0, 1], got {t:g}")
+        super().__init__(figsize=(9.0, 3.8), canvas=canvas)
+        left = self.figure.add_axes((0.06, 0.12, 0.36, 0.78))
+        right = self.figure.add_axes((0.5, 0.06, 0.48, 0.9))
+        self.axes = (left, right)
+        left.set_xlim(0, 1)
+        left.set_ylim(-0.45, 1.15)
+        left.set_autoscale_on(False)
+        left.axhline(0, color="0.8", linewidth=0.8, zorder=0)
+        left.set_xlabel("t", fontsize=9, labelpad=1)
+        left.tick_params(labelsize=8)
+        left.locator_params(nbins=5)
+        self.blending = plot.blending_functions(left, self.bases[basis][1], t)
+        right.set_aspect("equal", adjustable="box")
+        fixed_limits(right, points, margin=0.3)
+        right.tick_params(labelsize=8)
+        right.locator_params(nbins=5)
+        colors = list(plot.BLENDING_COLORS)
+        (self.segment,) = right.plot([], [], color="black", linewidth=2, zorder=2)
+        (self.polygon,) = right.plot([], [], color="0.6", linestyle="--", linewidth=1, zorder=1)
+        self.spokes = [right.plot([], [], color=c, linewidth=1.0, zorder=1)[0] for c in colors]
+        self.weights = right.scatter(points[:, 0], points[:, 1], s=np.full(4, 50.0),
+                                     facecolors=colors, edgecolors=colors, linewidths=1.5,
+                                     zorder=3)
+        (self.handles,) = right.plot(points[:, 0], points[:, 1], linestyle="none", marker="o",
+                                     markersize=4, color="black", zorder=4)
+        (self.point,) = right.plot([], [], linestyle="none", marker="o", markersize=9,
+                                   color="black", markerfacecolor="yellow", zorder=5)
+        offset = offset_copy(right.transData, fig=self.figure, x=7, y=5, units="points")
+        self.labels = [right.text(0, 0, "", fontsize=9, color=c, zorder=6, transform=offset)
+                       for c in colors]
+        # the weights change with every t: an HTML line is cheaper than figure text
+        self.readout = widgets.HTML()
+        self._animate(self.blending, self.segment, self.polygon, *self.spokes, self.weights,
+                      self.handles, self.point, *self.labels)
+
+        options = [(label, key) for key, (label, _, _) in self.bases.items()]
+        self._bind("basis", widgets.Dropdown(options=options, value=basis, description="basis",
+                                             layout=widgets.Layout(width="240px")))
+        self._bind("t", slider("t", t, 0.0, 1.0, 0.01))
+        self._start({"basis": basis, "t": t, "points": points})
+
+    # -- public actions -------------------------------------------------------
+    def set_t(self, t: float) -> bool:
+        """Move the cursor to ``t`` in [0, 1]."""
+        return self._apply(t=t)
+
+    def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
+        """Move geometry point ``index`` (0..3) to ``xy``."""
+        try:
+            index, xy = as_index(index, "index", 4), as_xy(xy)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        points = self._state["points"].copy()
+        points[index] = xy
+        return self._apply(preview=preview, points=points)
+
+    @property
+    def weights_at_t(self) -> np.ndarray:
+        """``b(t)`` at the current ``t``."""
+        return self._frame["weights"].copy()
+
+    @property
+    def curve_point(self) -> np.ndarray:
+        """``r(t) = sum_i b_i(t) g_i`` at the current ``t``."""
+        return self._frame["point"].copy()
+
+    # -- state -> picture -------------------------------------------------------
+    def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
+        key = state["basis"]
+        if key not in self.bases:
+            raise ValueError(f"basis must be one of {', '.join(self.bases)}; got {key!r}")
+        _, matrix, names = self.bases[key]
+        t = as_real(state["t"], "t")
+        if not 0 <= t <= 1:
+            raise ValueError(f"t must lie in [0, 1], got {t:g}")
+        handles = state["points"]
+        geometry = _geometry(key, handles)
+        grid = np.linspace(0.0, 1.0, 101)
+        weights = blending(matrix, t)
+        return {
+            "matrix": matrix, "t": t, "names": names, "handles": handles, "key": key,
+            "segment": blending(matrix, grid) @ geometry,
+            "weights": weights, "point": weights @ geometry,
+        }
+
+    def _show(self, frame: dict[str, Any]) -> None:
+        self.blending.update(frame["matrix"], frame["t"])
+        handles, point = frame["handles"], frame["point"]
+        rows = _rows_on_screen(frame["key"])
+        weights = frame["weights"][rows]  # the weight of each point on screen
+        colors = [plot.BLENDING_COLORS[r] for r in rows]
+        self.segment.set_data(frame["segment"][:, 0], frame["segment"][:, 1])
+        if frame["key"] == "M_H":  # two tangent handles, not one polygon
+            x = [handles[0, 0], handles[1, 0], np.nan, handles[2, 0], handles[3, 0]]
+            y = [handles[0, 1], handles[1, 1], np.nan, handles[2, 1], handles[3, 1]]
+            self.polygon.set_data(x, y)
+        else:
+            self.polygon.set_data(handles[:, 0], handles[:, 1])
+        self.handles.set_data(handles[:, 0], handles[:, 1])
+        self.weights.set_offsets(handles)
+        self.weights.set_sizes(30.0 + 600.0 * np.abs(weights))
+        self.weights.set_edgecolors(colors)
+        self.weights.set_facecolors(
+            [c if w >= 0 else "none" for c, w in zip(colors, weights, strict=True)]
+        )
+        for spoke, handle, w, row, color in zip(
+            self.spokes, handles, weights, rows, colors, strict=True
+        ):
+            # a tangent is weighted as a vector, not as a point: no spoke
+            is_point = frame["names"][row].startswith(("p", "g"))
+            spoke.set_data([point[0], handle[0]], [point[1], handle[1]])
+            spoke.set_color(color)
+            spoke.set_alpha(float(min(1.0, 0.15 + abs(w))))
+            spoke.set_visible(is_point)
+        self.point.set_data([point[0]], [point[1]])
+        for label, handle, row in zip(self.labels, handles, rows, strict=True):
+            label.set_position((handle[0], handle[1]))
+            label.set_text(frame["names"][row])
+            label.set_color(plot.BLENDING_COLORS[row])
+        self.readout.value = (
+            f"t = {frame['t']:.2f}: b(t) = ("
+            + ", ".join(f"{w:.3f}" for w in frame["weights"])
+            + f"), sum {frame['weights'].sum():.3f}"
+        )
+
+    def _controls_box(self) -> widgets.Widget:
+        return widgets.VBox([widgets.HBox([self.controls["basis"], self.controls["t"]]),
+                             self.readout])
+
+    def _targets(self):
+        return [("points", self.axes[1], self._state["points"])]
+
+    def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
+        return self.move_point(index, xy, preview=preview)

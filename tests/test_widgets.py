@@ -1,0 +1,360 @@
+"""splinekit.widgets driven without a browser: slider values, matplotlib mouse
+events on the canvas, a seeded random-move fuzz, and the static image."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import base64  # noqa: E402
+import io  # noqa: E402
+
+import ipywidgets  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.backend_bases import MouseEvent  # noqa: E402
+from PIL import Image  # noqa: E402
+
+import splinekit as sk  # noqa: E402
+from splinekit import widgets  # noqa: E402
+from splinekit.widgets.curve_editor import make_curve  # noqa: E402
+
+# -- driving a figure like a mouse does ---------------------------------------
+
+
+def send(figure, name, ax, xy, button=1):
+    """Deliver a matplotlib mouse event at data point ``xy`` of ``ax``."""
+    px, py = ax.transData.transform(np.asarray(xy, dtype=float))
+    event = MouseEvent(name, figure.canvas, px, py, button=button)
+    figure.canvas.callbacks.process(name, event)
+    return event
+
+
+def drag(figure, ax, start, path):
+    send(figure, "button_press_event", ax, start)
+    for xy in path:
+        send(figure, "motion_notify_event", ax, xy)
+    send(figure, "button_release_event", ax, path[-1] if len(path) else start)
+
+
+# matplotlib rounds event positions to whole pixels: about 0.02 data units here
+PIXEL = 0.03
+
+
+def line_xy(line):
+    x, y = line.get_data()
+    return np.column_stack([np.asarray(x, float), np.asarray(y, float)])
+
+
+def assert_drawable(live):
+    png = live.to_png()
+    image = Image.open(io.BytesIO(png))
+    width, height = image.size
+    assert (width, height) == tuple(int(v) for v in live.figure.bbox.size)
+    # and the blit path still works
+    live._refresh()
+
+
+def random_points_in(ax, rng, count):
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    return np.column_stack([rng.uniform(x0, x1, count), rng.uniform(y0, y1, count)])
+
+
+# -- CurveEditor ------------------------------------------------------------------
+
+
+@pytest.fixture
+def editor():
+    live = widgets.CurveEditor()
+    yield live
+    live.close()
+
+
+def test_curve_editor_defaults(editor):
+    assert isinstance(editor.widget, ipywidgets.VBox)
+    assert editor.figure is editor.ax.figure
+    assert editor.state["kind"] == "catmull-rom"
+    np.testing.assert_allclose(line_xy(editor.polygon.line), editor.points)
+    assert editor.message == ""
+    assert "C¹" in editor.text.get_text()
+
+
+def test_curve_editor_drag_moves_point_curve_and_sliders(editor):
+    ax = editor.ax
+    start = editor.points[2]
+    target = np.array([5.0, 5.5])
+    drag(editor.figure, ax, start, [start + 0.3, (start + target) / 2, target])
+    moved = editor.points[2]
+    np.testing.assert_allclose(moved, target, atol=PIXEL)
+    np.testing.assert_allclose(line_xy(editor.polygon.line)[2], moved)
+    # Catmull-Rom interpolates: the curve line passes through the moved point
+    curve_line = line_xy(editor.curve.line)
+    assert np.min(np.linalg.norm(curve_line - moved, axis=1)) < 1e-12
+    assert editor.state["selected"] == 2
+    assert editor.controls["selected"].value == 2
+    assert editor.controls["x"].value == pytest.approx(moved[0])
+    np.testing.assert_allclose(line_xy(editor.selected)[0], moved)
+
+
+def test_curve_editor_press_far_from_points_does_nothing(editor):
+    before = editor.points
+    far = np.array([editor.ax.get_xlim()[1] - 0.01, editor.ax.get_ylim()[0] + 0.01])
+    drag(editor.figure, editor.ax, far, [far - 1])
+    np.testing.assert_array_equal(editor.points, before)
+
+
+def test_curve_editor_drag_outside_the_axes_is_held_at_the_limits(editor):
+    ax = editor.ax
+    start = editor.points[0]
+    send(editor.figure, "button_press_event", ax, start)
+    x1, y1 = ax.get_xlim()[1], ax.get_ylim()[1]
+    send(editor.figure, "motion_notify_event", ax, (x1 + 50, y1 + 50))
+    send(editor.figure, "button_release_event", ax, (x1 + 50, y1 + 50))
+    np.testing.assert_allclose(editor.points[0], (x1, y1), atol=PIXEL)
+    assert editor.points[0][0] <= x1 and editor.points[0][1] <= y1
+
+
+def test_curve_editor_slider_fallback_moves_selected_point(editor):
+    editor.controls["selected"].value = 4
+    editor.controls["x"].value = 7.25
+    editor.controls["y"].value = 3.5
+    np.testing.assert_allclose(editor.points[4], (7.25, 3.5))
+    np.testing.assert_allclose(line_xy(editor.polygon.line)[4], (7.25, 3.5))
+
+
+@pytest.mark.parametrize("kind", list(widgets.CURVE_KINDS))
+def test_curve_editor_every_kind_draws_its_curve(editor, kind):
+    editor.controls["kind"].value = kind
+    assert editor.message == ""
+    expected = make_curve(kind, editor.points)
+    t = sk.plot.curve_samples(expected, editor.curve.per_segment)
+    np.testing.assert_allclose(line_xy(editor.curve.line), expected(t), atol=1e-12)
+    start, end = expected.domain
+    assert (editor.controls["t"].min, editor.controls["t"].max) == (start, end)
+    np.testing.assert_allclose(line_xy(editor.marker)[0], expected(editor.state["t"]))
+
+
+def test_curve_editor_t_slider_moves_marker_and_tangent(editor):
+    editor.controls["t"].value = 1.25
+    curve = editor.current_curve
+    np.testing.assert_allclose(line_xy(editor.marker)[0], curve(1.25))
+    segment = np.array(editor.tangent.segments.get_segments())[0]
+    np.testing.assert_allclose(segment[1] - segment[0], curve(1.25, derivative=1) / 3)
+
+
+def test_curve_editor_bezier_spline_skeleton_uses_piece(editor):
+    editor.set_kind("bezier-spline")
+    editor.controls["t"].value = 1.5  # second piece, local 0.5
+    piece = editor.points[3:7]
+    np.testing.assert_allclose(line_xy(editor.skeleton.point)[0], sk.Bezier(piece)(0.5))
+    assert editor.skeleton.levels[0].get_visible()
+
+
+def test_curve_editor_kochanek_bartels_sliders(editor):
+    editor.set_kind("kochanek-bartels")
+    assert not editor.controls["tension"].disabled
+    editor.controls["tension"].value = 0.5
+    expected = sk.KochanekBartels(editor.points, tension=0.5)
+    t = sk.plot.curve_samples(expected, editor.curve.per_segment)
+    np.testing.assert_allclose(line_xy(editor.curve.line), expected(t), atol=1e-12)
+    editor.set_kind("natural")
+    assert editor.controls["tension"].disabled
+
+
+def test_curve_editor_overlays_toggle_visibility(editor):
+    editor.controls["overlays"].value = ("hull",)
+    assert editor.hull.patch.get_visible()
+    assert not editor.polygon.line.get_visible()
+    assert not editor.text.get_visible()
+
+
+def test_curve_editor_bad_move_keeps_last_good_state(editor):
+    before_points = editor.points
+    before_line = line_xy(editor.curve.line)
+    assert editor.move_point(1, (np.nan, 2.0)) is False
+    assert "finite" in editor.message
+    np.testing.assert_array_equal(editor.points, before_points)
+    np.testing.assert_array_equal(line_xy(editor.curve.line), before_line)
+    assert editor.move_point(99, (1.0, 2.0)) is False
+    assert "0..6" in editor.message
+    # the next good move clears the message
+    assert editor.move_point(1, (1.0, 2.0)) is True
+    assert editor.message == ""
+
+
+def test_curve_editor_refused_kind_reverts_dropdown():
+    live = widgets.CurveEditor(points=[[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]])
+    live.controls["kind"].value = "bezier-spline"  # needs 3k+1 points
+    assert "3k+1" in live.message
+    assert live.state["kind"] == "catmull-rom"
+    assert live.controls["kind"].value == "catmull-rom"
+    expected = sk.CatmullRom(live.points)
+    t = sk.plot.curve_samples(expected, live.curve.per_segment)
+    np.testing.assert_allclose(line_xy(live.curve.line), expected(t))
+    live.close()
+
+
+def test_curve_editor_callback_error_becomes_a_message(editor, monkeypatch):
+    def broken(state, preview):
+        raise RuntimeError("boom")
+
+    before = editor.points
+    monkeypatch.setattr(editor, "_compute", broken)
+    drag(editor.figure, editor.ax, before[3], [before[3] + 0.5])  # must not raise
+    assert editor.message == "RuntimeError: boom"
+    np.testing.assert_array_equal(editor.points, before)
+
+
+def test_curve_editor_move_outside_view_widens_limits(editor):
+    assert editor.move_point(0, (-20.0, 30.0))
+    x0, x1 = editor.ax.get_xlim()
+    y0, y1 = editor.ax.get_ylim()
+    assert x0 < -20 < x1 and y0 < 30 < y1
+    assert editor.controls["x"].min <= -20
+
+
+def test_curve_editor_arguments_are_checked():
+    with pytest.raises(ValueError, match="kind"):
+        widgets.CurveEditor(kind="spiral")
+    with pytest.raises(ValueError, match="overlays"):
+        widgets.CurveEditor(overlays=("sparkles",))
+    with pytest.raises(ValueError, match="coordinates"):
+        widgets.CurveEditor(points=np.zeros((5, 3)))
+
+
+def test_curve_editor_fuzz():
+    rng = np.random.default_rng(5)
+    live = widgets.CurveEditor()
+    ax = live.ax
+    kinds = list(widgets.CURVE_KINDS)
+    for step in range(150):
+        choice = rng.integers(6)
+        if choice < 3:  # a drag from a control point
+            start = live.points[rng.integers(len(live.points))]
+            drag(live.figure, ax, start, random_points_in(ax, rng, int(rng.integers(1, 4))))
+        elif choice == 3:
+            live.controls["kind"].value = kinds[rng.integers(len(kinds))]
+        elif choice == 4:
+            name = ["t", "tension", "continuity", "bias", "x", "y"][rng.integers(6)]
+            control = live.controls[name]
+            control.value = float(rng.uniform(control.min, control.max))
+        else:  # presses and moves anywhere, including far from every point
+            xy = random_points_in(ax, rng, 2)
+            drag(live.figure, ax, xy[0], xy[1:])
+        assert live.message == "", (step, live.message)
+    assert np.all(np.isfinite(line_xy(live.curve.line)))
+    assert_drawable(live)
+    live.close()
+
+
+# -- BlendingExplorer ---------------------------------------------------------
+
+
+@pytest.fixture
+def explorer():
+    live = widgets.BlendingExplorer()
+    yield live
+    live.close()
+
+
+def test_blending_explorer_t_slider(explorer):
+    explorer.controls["t"].value = 0.8
+    weights = sk.blending(sk.M_B, 0.8)
+    np.testing.assert_allclose(explorer.blending.dots.get_offsets()[:, 1], weights)
+    point = weights @ explorer.state["points"]
+    np.testing.assert_allclose(line_xy(explorer.point)[0], point)
+    np.testing.assert_allclose(point, sk.Bezier(explorer.state["points"])(0.8))
+    np.testing.assert_allclose(explorer.weights_at_t, weights)
+
+
+@pytest.mark.parametrize("basis", ["M_I", "M_S", "M_CR"])
+def test_blending_explorer_bases(explorer, basis):
+    explorer.controls["basis"].value = basis
+    M = widgets.blending_explorer.BASES[basis][1]
+    grid = explorer.blending.samples
+    np.testing.assert_allclose(explorer.blending.lines[2].get_ydata(), sk.blending(M, grid)[:, 2])
+    segment = line_xy(explorer.segment)
+    np.testing.assert_allclose(segment[0], sk.blending(M, 0.0) @ explorer.state["points"])
+
+
+def test_hermite_on_bezier_handles_draws_the_same_segment(explorer):
+    bezier = line_xy(explorer.segment)
+    explorer.controls["basis"].value = "M_H"
+    np.testing.assert_allclose(line_xy(explorer.segment), bezier, atol=1e-12)
+    labels = [label.get_text() for label in explorer.labels]
+    assert labels == ["p0", "m0", "m1", "p1"]
+
+
+def test_blending_explorer_drag_a_point(explorer):
+    ax = explorer.axes[1]
+    start = explorer.state["points"][1]
+    drag(explorer.figure, ax, start, [(2.0, 4.0)])
+    moved = explorer.state["points"][1]
+    np.testing.assert_allclose(moved, (2.0, 4.0), atol=PIXEL)
+    np.testing.assert_allclose(explorer.weights.get_offsets()[1], moved)
+
+
+def test_blending_explorer_bad_input_is_a_message(explorer):
+    before = explorer.curve_point
+    assert explorer.set_t(1.5) is False
+    assert "[0, 1]" in explorer.message
+    np.testing.assert_allclose(explorer.curve_point, before)
+    assert explorer.move_point(7, (0, 0)) is False
+
+
+def test_blending_explorer_custom_basis():
+    live = widgets.BlendingExplorer(basis="mine", bases={"mine": np.eye(4)}, t=0.5)
+    np.testing.assert_allclose(live.weights_at_t, [1, 0.5, 0.25, 0.125])
+    with pytest.raises(ValueError, match="4x4"):
+        widgets.BlendingExplorer(bases={"bad": np.eye(3)})
+    live.close()
+
+
+def test_blending_explorer_fuzz():
+    rng = np.random.default_rng(11)
+    live = widgets.BlendingExplorer()
+    ax = live.axes[1]
+    for _ in range(150):
+        choice = rng.integers(4)
+        if choice < 2:
+            start = live.state["points"][rng.integers(4)]
+            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+        elif choice == 2:
+            live.controls["t"].value = float(rng.uniform(0, 1))
+        else:
+            live.controls["basis"].value = list(widgets.blending_explorer.BASES)[rng.integers(5)]
+        assert live.message == ""
+    assert_drawable(live)
+    live.close()
+
+
+# -- the displayed widget and its static image ------------------------------------
+
+
+def test_display_bundle_carries_a_png_of_the_current_state(editor):
+    editor.move_point(0, (1.0, 1.5))
+    bundle = editor._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    png = base64.b64decode(bundle["image/png"])
+    image = Image.open(io.BytesIO(png))
+    assert image.size == (640, 440)
+    # without ipympl the panel shows the figure as an image widget
+    view = editor.widget.children[-1]
+    assert isinstance(view, ipywidgets.Image) and view.value == png
+    editor.move_point(0, (1.0, 2.0))  # displayed: each update refreshes the image
+    assert view.value != png
+
+
+def test_ipympl_canvas_in_the_kernel():
+    from ipympl.backend_nbagg import Canvas
+
+    live = widgets.CurveEditor(canvas="ipympl")
+    canvas = live.figure.canvas
+    assert isinstance(canvas, Canvas)
+    assert live.widget.children[-1] is canvas
+    bundle = live.widget._repr_mimebundle_()
+    assert bundle["image/png"]
+    canvas.draw()  # what the frontend asks for once it is there
+    start = live.points[5]
+    drag(live.figure, live.ax, start, [(8.0, 4.0)])
+    np.testing.assert_allclose(live.points[5], (8.0, 4.0), atol=PIXEL)
+    live.close()
