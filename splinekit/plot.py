@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from matplotlib import cbook
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
@@ -173,6 +174,7 @@ def curve(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -> CurveA
     if curve.dim == 3 and getattr(ax, "name", "") != "3d":
         raise ValueError("a 3-D curve needs 3-D axes (projection='3d')")
     t = curve_samples(curve, per_segment)
+    style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "black")
     style.setdefault("linewidth", 2.0)
     (line,) = ax.plot(*_xy(curve(t), t), **style)
@@ -197,6 +199,7 @@ def control_polygon(ax: Axes, points: Any, **style: Any) -> ControlPolygon:
     """Draw the control polygon ``p_0 p_1 ... p_n`` (2-D or 3-D points)."""
     _check_axes(ax)
     points = as_points(points, "points", min_count=1, dims=(2, 3))
+    style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "0.55")
     style.setdefault("linestyle", "--")
     style.setdefault("linewidth", 1.0)
@@ -588,6 +591,7 @@ def speed_profile(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -
     spaced points (syllabus section 6)."""
     _check_axes(ax)
     _check_curve(curve)
+    style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "tab:green")
     style.setdefault("linewidth", 1.8)
     t = curve_samples(curve, per_segment)
@@ -641,6 +645,7 @@ def arc_length_table(ax: Axes, table: Any, **style: Any) -> ArcLengthTableArtist
     ``s^-1`` is read off this graph sideways."""
     _check_axes(ax)
     parameter, s = _table_columns(table)
+    style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "tab:blue")
     style.setdefault("marker", ".")
     style.setdefault("markersize", 5)
@@ -681,6 +686,7 @@ def motion_curve(
     ``[0, 1]``: flat ends mean ease in / ease out (syllabus section 6)."""
     _check_axes(ax)
     grid = np.linspace(0.0, 1.0, int(samples))
+    style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "tab:purple")
     style.setdefault("linewidth", 2.0)
     (line,) = ax.plot(grid, _motion_values(motion, grid), **style)
