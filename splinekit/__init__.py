@@ -5,6 +5,8 @@ used exactly as printed, so one cubic segment is ``u(t) @ M.T @ points``
 (the slides' ``r(t) = P · M · u(t)`` with points as columns).
 """
 
+from . import motion
+from .arclength import ArcLengthTable, arc_length
 from .basis import (
     M_B,
     M_CR,
@@ -22,6 +24,7 @@ from .bspline import BSpline, bspline_basis
 from .continuity import continuity
 from .curve import Curve
 from .hermite import CatmullRom, Hermite, KochanekBartels
+from .motion import MotionCurve
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
 from .rotation import (
@@ -35,7 +38,9 @@ from .rotation import (
     slerp,
     slerp_matrices,
 )
+from .sampling import sample
 from .segments import PiecewisePolynomial
+from .speed import ConstantSpeed
 
 __version__ = "0.1.0"
 
@@ -45,18 +50,22 @@ __all__ = [
     "M_H",
     "M_I",
     "M_S",
+    "ArcLengthTable",
     "BSpline",
     "Bezier",
     "BezierSpline",
     "CatmullRom",
+    "ConstantSpeed",
     "Curve",
     "ExactMatrix",
     "Hermite",
     "KochanekBartels",
+    "MotionCurve",
     "NaturalSpline",
     "PiecewiseCubic",
     "PiecewisePolynomial",
     "PolynomialCurve",
+    "arc_length",
     "axis_angle",
     "bernstein",
     "bernstein_matrix",
@@ -68,10 +77,12 @@ __all__ = [
     "interpolation_matrix",
     "look_at_frame",
     "matrix_from_quaternion",
+    "motion",
     "power_basis",
     "quaternion_from_matrix",
     "rotation_2d",
     "rotation_angle",
+    "sample",
     "slerp",
     "slerp_matrices",
 ]

@@ -228,3 +228,43 @@ def as_direction(value: Any, name: str) -> np.ndarray:
     if not np.linalg.norm(vector) > 0:
         raise ValueError(f"{name} must not be the zero vector")
     return vector
+
+
+# -- arc length, speed and motion -------------------------------------------
+
+
+def as_count(value: Any, name: str, *, minimum: int = 1, what: str = "") -> int:
+    """A whole number ``>= minimum`` (a number of steps, samples, ...)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(
+            f"{name} must be an integer >= {minimum}{what}, got {_describe(value)}"
+        )
+    if value < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}{what}, got {value}")
+    return int(value)
+
+
+def as_unit_time(t: Any, name: str = "time") -> np.ndarray:
+    """Normalized times: a finite float array inside ``[0, 1]``."""
+    return check_domain(as_finite_array(t, name), (0.0, 1.0), name)
+
+
+def check_callable(value: Any, name: str, expected: str) -> None:
+    """Reject a value that cannot be called (a motion curve, ...)."""
+    if not callable(value):
+        raise TypeError(f"{name} must be {expected}; got {_describe(value)}")
+
+
+def check_unit_interval(values: np.ndarray, name: str, times: np.ndarray) -> np.ndarray:
+    """Values a motion function returned: finite and inside ``[0, 1]``
+    (rounding-sized overshoot is clipped)."""
+    bad = ~np.isfinite(values)
+    slack = DOMAIN_TOLERANCE
+    bad |= (values < -slack) | (values > 1 + slack)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ValueError(
+            f"{name} must map time in [0, 1] to distance in [0, 1], but gives "
+            f"{values.flat[i]:g} at time {times.flat[i]:g}"
+        )
+    return np.clip(values, 0.0, 1.0)

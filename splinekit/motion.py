@@ -1,0 +1,410 @@
+"""Motion curves (distance-time curves): how far along the path the object is
+at each moment (syllabus sections 6-7).
+
+A motion curve maps normalized time ``t in [0, 1]`` to the travelled fraction
+of the path ``d in [0, 1]``, with ``d(0) = 0`` and ``d(1) = 1``. A straight
+line is constant speed; a curve that leaves and reaches its ends flat is
+ease-in / ease-out (slow in / slow out), which gives the impression of weight.
+
+The protocol, shared with the curves of the library::
+
+    motion(t)                 # distance, same shape as t
+    motion(t, derivative=1)   # speed d'(t) (distance per unit time)
+    motion(t, derivative=2)   # acceleration d''(t)
+
+``t`` is a scalar or an array; times outside ``[0, 1]`` raise ``ValueError``.
+Where a motion is accepted (``ConstantSpeed``, ``sample``), a plain
+vectorized function such as ``lambda t: t**2`` works too: :func:`as_motion`
+wraps it (its speed is then a finite difference).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from ._validation import (
+    as_derivative,
+    as_finite_array,
+    as_increasing,
+    as_real,
+    as_unit_time,
+    check_callable,
+    check_unit_interval,
+)
+
+__all__ = [
+    "Motion",
+    "MotionCurve",
+    "ConstantAcceleration",
+    "as_motion",
+    "constant_acceleration",
+    "linear",
+    "smoothstep",
+    "sine",
+]
+
+# derivatives a motion curve offers: distance, speed, acceleration
+MAX_DERIVATIVE = 2
+
+
+class Motion:
+    """A distance-time curve ``d: [0, 1] -> [0, 1]`` with ``d(0) = 0``, ``d(1) = 1``.
+
+    Subclasses implement :meth:`_evaluate` on a validated 1-D time array.
+    Call it as ``motion(t, derivative=0)``: ``derivative=1`` gives the speed,
+    ``derivative=2`` the acceleration; a scalar ``t`` gives a float.
+    """
+
+    name = "motion"
+
+    def __call__(self, t: Any, derivative: int = 0) -> np.ndarray | float:
+        derivative = as_derivative(derivative)
+        if derivative > MAX_DERIVATIVE:
+            raise ValueError(
+                f"derivative must be 0 (distance), 1 (speed) or 2 (acceleration) for a "
+                f"motion curve, got {derivative}"
+            )
+        times = as_unit_time(t, "time")
+        values = self._evaluate(np.ascontiguousarray(times, dtype=float).reshape(-1), derivative)
+        values = values.reshape(times.shape)
+        return float(values) if values.ndim == 0 else values
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:  # pragma: no cover
+        raise NotImplementedError
+
+    def __repr__(self) -> str:
+        return f"<motion curve {self.name}>"
+
+
+class _Polynomial(Motion):
+    """A motion curve given by a polynomial in t (power-basis coefficients)."""
+
+    def __init__(self, name: str, coefficients: list[float], formula: str):
+        self.name = name
+        self.formula = formula
+        self._coefficients = np.polynomial.Polynomial(coefficients)
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        return self._coefficients.deriv(derivative)(t) if derivative else self._coefficients(t)
+
+    def __repr__(self) -> str:
+        return f"<motion curve {self.name}: d(t) = {self.formula}>"
+
+
+class _Sine(Motion):
+    name = "sine"
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        angle = np.pi * t
+        if derivative == 0:
+            return (1.0 - np.cos(angle)) / 2
+        if derivative == 1:
+            return np.pi / 2 * np.sin(angle)
+        return np.pi**2 / 2 * np.cos(angle)
+
+    def __repr__(self) -> str:
+        return "<motion curve sine: d(t) = (1 - cos(pi t)) / 2>"
+
+
+linear: Motion = _Polynomial("linear", [0.0, 1.0], "t")
+"""Constant speed: ``d(t) = t``, ``d'(t) = 1``."""
+
+smoothstep: Motion = _Polynomial("smoothstep", [0.0, 0.0, 3.0, -2.0], "-2 t^3 + 3 t^2")
+"""Ease in / ease out with a cubic: ``d(t) = -2t^3 + 3t^2``, ``d'(t) = 6t(1 - t)``:
+speed zero at both ends, 1.5 in the middle."""
+
+sine: Motion = _Sine()
+"""Ease in / ease out with a cosine: ``d(t) = (1 - cos(pi t)) / 2``,
+``d'(t) = (pi / 2) sin(pi t)``: speed zero at both ends, pi/2 in the middle."""
+
+
+class ConstantAcceleration(Motion):
+    """Parabolic ease in / ease out: a trapezoidal speed profile.
+
+    Accelerate uniformly on ``[0, t1]``, move at the constant speed ``v0`` on
+    ``[t1, t2]``, decelerate uniformly on ``[t2, 1]``. The area under the
+    speed must be 1, so ``v0 = 2 / (1 + t2 - t1)``, and
+
+    - ``d(t) = v0 t^2 / (2 t1)`` on ``[0, t1]``,
+    - ``d(t) = v0 (t - t1 / 2)`` on ``[t1, t2]``,
+    - ``d(t) = 1 - v0 (1 - t)^2 / (2 (1 - t2))`` on ``[t2, 1]``.
+
+    ``t1 = 0, t2 = 1`` is constant speed; ``t1 = t2`` a triangular profile.
+
+    Parameters
+    ----------
+    t1, t2 : float
+        End of the acceleration and start of the deceleration,
+        ``0 <= t1 <= t2 <= 1``.
+    """
+
+    name = "constant_acceleration"
+
+    def __init__(self, t1: float, t2: float):
+        t1 = as_real(t1, "t1")
+        t2 = as_real(t2, "t2")
+        for name, value in (("t1", t1), ("t2", t2)):
+            if not 0.0 <= value <= 1.0:
+                raise ValueError(f"{name} must lie in [0, 1] (a time), got {value:g}")
+        if t1 > t2:
+            raise ValueError(
+                f"t1 (end of acceleration, {t1:g}) must not exceed t2 (start of "
+                f"deceleration, {t2:g})"
+            )
+        self.t1 = t1
+        self.t2 = t2
+        self.v0 = 2.0 / (1.0 + t2 - t1)
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        t1, t2, v0 = self.t1, self.t2, self.v0
+        rising = t < t1
+        falling = t > t2
+        # the phases of zero length never get a point (rising needs t < t1 = 0)
+        a_up = v0 / t1 if t1 > 0 else 0.0
+        a_down = v0 / (1.0 - t2) if t2 < 1 else 0.0
+        if derivative == 0:
+            middle = v0 * (t - t1 / 2)
+            up = a_up * t**2 / 2
+            down = 1.0 - a_down * (1.0 - t) ** 2 / 2
+        elif derivative == 1:
+            middle = np.full_like(t, v0)
+            up = a_up * t
+            down = a_down * (1.0 - t)
+        else:
+            middle = np.zeros_like(t)
+            up = np.full_like(t, a_up)
+            down = np.full_like(t, -a_down)
+        return np.where(rising, up, np.where(falling, down, middle))
+
+    def __repr__(self) -> str:
+        return f"ConstantAcceleration(t1={self.t1:g}, t2={self.t2:g}), v0={self.v0:.6g}"
+
+
+def constant_acceleration(t1: float, t2: float) -> ConstantAcceleration:
+    """Parabolic ease in / ease out, see :class:`ConstantAcceleration`.
+
+    Speed ramps up linearly on ``[0, t1]``, stays at ``v0 = 2 / (1 + t2 - t1)``
+    on ``[t1, t2]`` and ramps down on ``[t2, 1]``.
+    """
+    return ConstantAcceleration(t1, t2)
+
+
+class MotionCurve(Motion):
+    """A monotone distance-time curve through keys ``(times[k], distances[k])``.
+
+    The lecture's step 3 of a keyframe animation: the time-distance profile
+    is itself an interpolation of 2-D keys. This one is a monotone cubic
+    Hermite curve (Fritsch-Carlson): with secants
+    ``delta_k = (d_{k+1} - d_k) / (t_{k+1} - t_k)`` the tangents start from
+    the three-point estimate ``m_k = (h_k delta_{k-1} + h_{k-1} delta_k) /
+    (h_{k-1} + h_k)`` (one-sided at the ends), are set to 0 at a flat
+    neighbouring interval, and are scaled down on every interval where
+    ``alpha^2 + beta^2 > 9`` (``alpha = m_k / delta_k``, ``beta =
+    m_{k+1} / delta_k``) by ``3 / sqrt(alpha^2 + beta^2)``. That keeps
+    every piece monotone: the curve passes through the keys, is C1 and never
+    overshoots (``d`` stays between the neighbouring keys' distances).
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        Strictly increasing key times in ``[0, 1]``.
+    distances : array_like, shape (n,)
+        Non-decreasing distances in ``[0, 1]``. The keys ``(0, 0)`` and
+        ``(1, 1)`` are added when missing (so ``MotionCurve([0.5], [0.2])``
+        has three keys); a key at time 0 must have distance 0 and one at
+        time 1 distance 1.
+    """
+
+    name = "MotionCurve"
+
+    def __init__(self, times: Any, distances: Any):
+        times = as_finite_array(times, "times")
+        distances = as_finite_array(distances, "distances")
+        if times.ndim != 1 or distances.ndim != 1:
+            raise ValueError(
+                "times and distances must be 1-D sequences of numbers, got shapes "
+                f"{times.shape} and {distances.shape}"
+            )
+        if times.shape != distances.shape:
+            raise ValueError(
+                f"times and distances must have one entry per key, got {times.size} times "
+                f"and {distances.size} distances"
+            )
+        times = as_increasing(times, "times")
+        for k, (t, d) in enumerate(zip(times, distances, strict=True)):
+            if not (0.0 <= t <= 1.0 and 0.0 <= d <= 1.0):
+                raise ValueError(
+                    f"key {k} (time {t:g}, distance {d:g}) must lie in [0, 1] x [0, 1]"
+                )
+        steps = np.diff(distances)
+        if np.any(steps < 0):
+            k = int(np.argmax(steps < 0)) + 1
+            raise ValueError(
+                f"distances must not decrease (a motion curve is monotone): key {k} "
+                f"(time {times[k]:g}, distance {distances[k]:g}) lies below key {k - 1} "
+                f"(time {times[k - 1]:g}, distance {distances[k - 1]:g})"
+            )
+        if times.size and times[0] == 0.0 and distances[0] != 0.0:
+            raise ValueError(
+                f"key 0 at time 0 must have distance 0 (the motion starts at the start), "
+                f"got {distances[0]:g}"
+            )
+        if times.size and times[-1] == 1.0 and distances[-1] != 1.0:
+            raise ValueError(
+                f"key {times.size - 1} at time 1 must have distance 1 (the motion ends at "
+                f"the end), got {distances[-1]:g}"
+            )
+        if not times.size or times[0] > 0.0:
+            times, distances = np.r_[0.0, times], np.r_[0.0, distances]
+        if times[-1] < 1.0:
+            times, distances = np.r_[times, 1.0], np.r_[distances, 1.0]
+        self._times = times
+        self._distances = distances
+        self._tangents = fritsch_carlson_tangents(times, distances)
+        for array in (self._times, self._distances, self._tangents):
+            array.setflags(write=False)
+
+    @property
+    def times(self) -> np.ndarray:
+        """Key times, ``(0, 0)`` and ``(1, 1)`` included."""
+        return self._times
+
+    @property
+    def distances(self) -> np.ndarray:
+        """Key distances, starting at 0 and ending at 1."""
+        return self._distances
+
+    @property
+    def tangents(self) -> np.ndarray:
+        """The speed ``d'(t_k)`` at each key (the Hermite tangents)."""
+        return self._tangents
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        times, values, slopes = self._times, self._distances, self._tangents
+        k = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
+        h = times[k + 1] - times[k]
+        u = (t - times[k]) / h
+        d0, d1 = values[k], values[k + 1]
+        m0, m1 = slopes[k] * h, slopes[k + 1] * h
+        # cubic Hermite in the local parameter u, derivatives by the chain rule
+        if derivative == 0:
+            h10 = u * (1 - u) ** 2
+            h01 = u**2 * (3 - 2 * u)
+            h11 = u**2 * (u - 1)
+            # d0 + (small rise): h00 d0 + h01 d1 = d0 + h01 (d1 - d0); adding the rise
+            # to a fixed d0 last keeps rounding from wobbling near a flat key
+            result = d0 + ((d1 - d0) * h01 + m0 * h10 + m1 * h11)
+            # a monotone piece stays between its keys; clip the rounding
+            return np.clip(result, d0, d1)
+        if derivative == 1:
+            g00 = 6 * u * (u - 1)
+            g10 = (1 - u) * (1 - 3 * u)
+            g11 = u * (3 * u - 2)
+            return (g00 * (d0 - d1) + g10 * m0 + g11 * m1) / h
+        g00 = 12 * u - 6
+        g10 = 6 * u - 4
+        g11 = 6 * u - 2
+        return (g00 * (d0 - d1) + g10 * m0 + g11 * m1) / h**2
+
+    def __repr__(self) -> str:
+        pairs = zip(self._times, self._distances, strict=True)
+        keys = ", ".join(f"({t:g}, {d:g})" for t, d in pairs)
+        return f"MotionCurve(keys {keys})"
+
+
+def fritsch_carlson_tangents(times: np.ndarray, distances: np.ndarray) -> np.ndarray:
+    """Tangents that make the cubic Hermite interpolant of monotone data monotone.
+
+    Fritsch and Carlson (1980): three-point estimates, zero next to a flat
+    interval, then ``(alpha, beta)`` pulled into the circle of radius 3.
+    """
+    h = np.diff(times)
+    delta = np.diff(distances) / h
+    tangents = np.empty_like(distances)
+    tangents[0], tangents[-1] = delta[0], delta[-1]
+    if delta.size > 1:
+        inner = (h[1:] * delta[:-1] + h[:-1] * delta[1:]) / (h[:-1] + h[1:])
+        flat = (delta[:-1] == 0) | (delta[1:] == 0)
+        tangents[1:-1] = np.where(flat, 0.0, inner)
+    # a loop over the keys: each interval may scale down its right tangent,
+    # which the next interval then starts from
+    for k in range(delta.size):
+        if delta[k] == 0:
+            tangents[k] = tangents[k + 1] = 0.0
+            continue
+        alpha, beta = tangents[k] / delta[k], tangents[k + 1] / delta[k]
+        radius = np.hypot(alpha, beta)
+        if radius > 3:
+            tangents[k] = 3 * alpha / radius * delta[k]
+            tangents[k + 1] = 3 * beta / radius * delta[k]
+    return tangents
+
+
+class _FunctionMotion(Motion):
+    """A plain function used as a motion curve.
+
+    The function is called on the whole time array; one that only takes
+    scalars is applied element by element. Its speed and acceleration are
+    central finite differences (one-sided at the ends), accurate to about
+    1e-6 for a smooth function.
+    """
+
+    _step = 1e-4
+
+    def __init__(self, function: Callable[[Any], Any]):
+        self.function = function
+        self.name = getattr(function, "__name__", type(function).__name__)
+
+    def _distance(self, t: np.ndarray) -> np.ndarray:
+        try:
+            values = np.asarray(self.function(t), dtype=float)
+        except (TypeError, ValueError):
+            # a scalar-only function, e.g. one written with math.sin
+            values = np.array([float(self.function(float(x))) for x in t])
+        if values.shape != t.shape:
+            try:
+                values = np.broadcast_to(values, t.shape).copy()
+            except ValueError:
+                raise ValueError(
+                    f"motion {self.name!r} must return one distance per time: for "
+                    f"{t.size} times it returned shape {values.shape}"
+                ) from None
+        return check_unit_interval(values, f"motion {self.name!r}", t)
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
+        if derivative == 0:
+            return self._distance(t)
+        h = self._step
+        left = np.clip(t - h, 0.0, 1.0)
+        right = np.clip(t + h, 0.0, 1.0)
+        if derivative == 1:
+            return (self._distance(right) - self._distance(left)) / (right - left)
+        middle = np.clip(t, h, 1.0 - h)
+        samples = self._distance(np.concatenate([middle - h, middle, middle + h]))
+        before, centre, after = np.split(samples, 3)
+        return (before - 2 * centre + after) / h**2
+
+    def __repr__(self) -> str:
+        return f"<motion curve from the function {self.name!r}>"
+
+
+def as_motion(motion: Any, name: str = "motion") -> Motion:
+    """The motion curve to use: ``None`` is :data:`linear`, a :class:`Motion`
+    is itself, any other callable ``f(t) -> distance`` is wrapped.
+
+    Raises ``TypeError`` for anything that is not callable.
+    """
+    if motion is None:
+        return linear
+    if isinstance(motion, Motion):
+        return motion
+    check_callable(
+        motion,
+        name,
+        "a motion curve: a function of time in [0, 1] returning distance in [0, 1], such "
+        "as splinekit.motion.smoothstep, splinekit.MotionCurve(...) or lambda t: t",
+    )
+    return _FunctionMotion(motion)

@@ -1,0 +1,201 @@
+"""Motion (distance-time) curves: ends, monotonicity, speeds, MotionCurve keys."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import splinekit as sk
+from splinekit.motion import Motion, as_motion
+
+T = np.linspace(0.0, 1.0, 2001)
+
+BUILT_IN = {
+    "linear": sk.motion.linear,
+    "smoothstep": sk.motion.smoothstep,
+    "sine": sk.motion.sine,
+    "constant_acceleration(0.2, 0.7)": sk.motion.constant_acceleration(0.2, 0.7),
+    "constant_acceleration(0.5, 0.5)": sk.motion.constant_acceleration(0.5, 0.5),
+    "constant_acceleration(0, 0.6)": sk.motion.constant_acceleration(0.0, 0.6),
+    "MotionCurve": sk.MotionCurve([0.2, 0.5, 0.8], [0.1, 0.5, 0.6]),
+}
+
+
+def central_difference(function, t, h=1e-6):
+    return (function(t + h) - function(t - h)) / (2 * h)
+
+
+@pytest.mark.parametrize("name", BUILT_IN)
+def test_ends_and_monotone(name):
+    motion = BUILT_IN[name]
+    assert motion(0.0) == 0.0
+    assert motion(1.0) == 1.0
+    values = motion(T)
+    assert values.shape == T.shape
+    assert np.all(np.diff(values) >= 0)
+    assert values.min() >= 0.0 and values.max() <= 1.0
+
+
+@pytest.mark.parametrize("name", BUILT_IN)
+def test_speed_and_acceleration_are_derivatives(name):
+    motion = BUILT_IN[name]
+    t = np.linspace(0.013, 0.987, 60)
+    # stay off the phase changes of the trapezoid, where d'' jumps
+    t = t[np.all(np.abs(t[:, None] - np.array([0.2, 0.5, 0.6, 0.7, 0.8])) > 1e-3, axis=1)]
+    np.testing.assert_allclose(
+        motion(t, derivative=1), central_difference(motion, t), rtol=1e-6, atol=1e-7
+    )
+    np.testing.assert_allclose(
+        motion(t, derivative=2),
+        central_difference(lambda x: motion(x, derivative=1), t),
+        rtol=1e-5,
+        atol=1e-5,
+    )
+
+
+def test_formulas():
+    assert sk.motion.smoothstep(0.25) == pytest.approx(-2 * 0.25**3 + 3 * 0.25**2)
+    assert sk.motion.sine(0.25) == pytest.approx((1 - math.cos(math.pi / 4)) / 2)
+    assert sk.motion.smoothstep(0.5, derivative=1) == pytest.approx(1.5)
+    assert sk.motion.sine(0.5, derivative=1) == pytest.approx(math.pi / 2)
+    for motion in (sk.motion.smoothstep, sk.motion.sine):  # ease in and out
+        assert motion(0.0, derivative=1) == pytest.approx(0.0, abs=1e-15)
+        assert motion(1.0, derivative=1) == pytest.approx(0.0, abs=1e-15)
+    np.testing.assert_array_equal(sk.motion.linear(T), T)
+    assert isinstance(sk.motion.linear(0.5), float)
+
+
+def test_constant_acceleration_profile():
+    motion = sk.motion.constant_acceleration(0.25, 0.75)
+    v0 = 2 / (1 + 0.75 - 0.25)
+    assert motion.v0 == pytest.approx(v0)
+    speed = motion(np.array([0.0, 0.125, 0.25, 0.5, 0.75, 0.875, 1.0]), derivative=1)
+    np.testing.assert_allclose(speed, [0, v0 / 2, v0, v0, v0, v0 / 2, 0], atol=1e-15)
+    # parabolic pieces meet the linear middle
+    for joint in (0.25, 0.75):
+        assert motion(joint - 1e-9) == pytest.approx(motion(joint + 1e-9), abs=1e-8)
+    np.testing.assert_allclose(sk.motion.constant_acceleration(0, 1)(T), T, atol=1e-15)
+    assert sk.motion.constant_acceleration(0.3, 0.3)(0.3) == pytest.approx(
+        (2 / 1.0) * 0.3 / 2
+    )
+
+
+def test_constant_acceleration_rejects_bad_phases():
+    with pytest.raises(ValueError, match="t1.*must not exceed t2"):
+        sk.motion.constant_acceleration(0.8, 0.2)
+    with pytest.raises(ValueError, match="t2 must lie in"):
+        sk.motion.constant_acceleration(0.2, 1.5)
+    with pytest.raises(TypeError, match="t1"):
+        sk.motion.constant_acceleration("a", 0.5)
+
+
+@pytest.mark.parametrize("bad", [-0.1, 1.01, [0.5, 2.0], np.nan])
+def test_time_outside_unit_interval(bad):
+    with pytest.raises(ValueError, match="time"):
+        sk.motion.smoothstep(bad)
+
+
+def test_derivative_order_checked():
+    with pytest.raises(ValueError, match="derivative"):
+        sk.motion.sine(0.5, derivative=3)
+    with pytest.raises(TypeError, match="derivative"):
+        sk.motion.sine(0.5, derivative=1.0)
+
+
+def test_motion_curve_hits_keys_and_adds_ends():
+    curve = sk.MotionCurve([0.3, 0.6], [0.5, 0.55])
+    np.testing.assert_array_equal(curve.times, [0.0, 0.3, 0.6, 1.0])
+    np.testing.assert_array_equal(curve(curve.times), [0.0, 0.5, 0.55, 1.0])
+    np.testing.assert_allclose(sk.MotionCurve([0, 1], [0, 1])(T), T, atol=1e-15)
+    np.testing.assert_allclose(sk.MotionCurve([], [])(T), T, atol=1e-15)
+
+
+def test_motion_curve_flat_key_holds():
+    curve = sk.MotionCurve([0.4, 0.6], [0.5, 0.5])
+    hold = np.linspace(0.4, 0.6, 21)
+    np.testing.assert_allclose(curve(hold), 0.5, atol=1e-15)
+    np.testing.assert_allclose(curve(hold, derivative=1), 0.0, atol=1e-12)
+
+
+def test_motion_curve_is_c1_at_keys():
+    curve = sk.MotionCurve([0.2, 0.45, 0.7], [0.3, 0.35, 0.9])
+    for key in curve.times[1:-1]:
+        left = curve(key - 1e-10, derivative=1)
+        right = curve(key + 1e-10, derivative=1)
+        assert left == pytest.approx(right, abs=1e-6)
+
+
+def test_motion_curve_names_the_bad_key():
+    with pytest.raises(ValueError, match="key 2 .*below key 1"):
+        sk.MotionCurve([0.2, 0.4, 0.6], [0.2, 0.5, 0.3])
+    with pytest.raises(ValueError, match="times must be strictly increasing.*entry 1"):
+        sk.MotionCurve([0.5, 0.5], [0.2, 0.3])
+    with pytest.raises(ValueError, match=r"key 1 .*\[0, 1\]"):
+        sk.MotionCurve([0.5, 1.2], [0.2, 0.3])
+    with pytest.raises(ValueError, match="key 0 at time 0 must have distance 0"):
+        sk.MotionCurve([0.0, 0.5], [0.2, 0.3])
+    with pytest.raises(ValueError, match="distance 1"):
+        sk.MotionCurve([0.5, 1.0], [0.2, 0.9])
+    with pytest.raises(ValueError, match="one entry per key"):
+        sk.MotionCurve([0.2, 0.5], [0.3])
+    with pytest.raises(ValueError, match="finite"):
+        sk.MotionCurve([0.2, np.nan], [0.3, 0.4])
+
+
+@st.composite
+def monotone_keys(draw):
+    count = draw(st.integers(1, 7))
+    times = sorted(set(draw(st.lists(st.floats(0.01, 0.99), min_size=count, max_size=count))))
+    times = [t for i, t in enumerate(times) if i == 0 or t - times[i - 1] > 1e-3]
+    steps = draw(
+        st.lists(
+            st.one_of(st.just(0.0), st.floats(0.0, 1.0)),
+            min_size=len(times) + 1,
+            max_size=len(times) + 1,
+        )
+    )
+    total = sum(steps) or 1.0
+    distances = np.cumsum(steps)[:-1] / total
+    return np.array(times), np.clip(distances, 0.0, 1.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(monotone_keys())
+def test_motion_curve_monotone_without_overshoot(keys):
+    times, distances = keys
+    curve = sk.MotionCurve(times, distances)
+    np.testing.assert_allclose(curve(times), distances, atol=1e-15)
+    values = curve(T)
+    # monotone up to rounding: next to a flat key two neighbouring floats can swap
+    assert np.all(np.diff(values) >= -4 * np.finfo(float).eps)
+    # between neighbouring keys the curve stays between their distances
+    k = np.clip(np.searchsorted(curve.times, T, side="right") - 1, 0, curve.times.size - 2)
+    assert np.all(values >= curve.distances[k])
+    assert np.all(values <= curve.distances[k + 1])
+    assert np.all(curve(T, derivative=1) >= -1e-12)
+
+
+def test_plain_functions_as_motion():
+    square = as_motion(lambda t: t**2)
+    assert square(0.5) == pytest.approx(0.25)
+    assert square(0.5, derivative=1) == pytest.approx(1.0, rel=1e-6)
+    scalar_only = as_motion(lambda t: math.sin(math.pi * t / 2))
+    np.testing.assert_allclose(scalar_only([0.0, 1 / 3, 1.0]), [0.0, 0.5, 1.0], atol=1e-12)
+    assert as_motion(None) is sk.motion.linear
+    assert as_motion(sk.motion.sine) is sk.motion.sine
+    assert isinstance(square, Motion)
+
+
+def test_plain_function_must_stay_in_unit_interval():
+    with pytest.raises(ValueError, match="distance in \\[0, 1\\].*time"):
+        as_motion(lambda t: 2 * t)(np.array([0.2, 0.8]))
+    with pytest.raises(ValueError, match="one distance per time"):
+        as_motion(lambda t: np.zeros(3))(np.array([0.2, 0.8]))
+
+
+@pytest.mark.parametrize("bad", [3, "smoothstep", [0, 1]])
+def test_non_callable_motion(bad):
+    with pytest.raises(TypeError, match="motion must be a motion curve"):
+        as_motion(bad)
