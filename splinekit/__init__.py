@@ -24,6 +24,8 @@ from .bspline import BSpline, bspline_basis
 from .continuity import continuity
 from .curve import Curve
 from .hermite import CatmullRom, Hermite, KochanekBartels
+from .keyfile import load_keys, save_keys
+from .keyframes import INTERPOLATIONS, KeyframeAnimation, LinearSpline, direction_path, key_path
 from .motion import MotionCurve
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
@@ -59,7 +61,10 @@ __all__ = [
     "Curve",
     "ExactMatrix",
     "Hermite",
+    "INTERPOLATIONS",
+    "KeyframeAnimation",
     "KochanekBartels",
+    "LinearSpline",
     "MotionCurve",
     "NaturalSpline",
     "PiecewiseCubic",
@@ -73,8 +78,11 @@ __all__ = [
     "bspline_basis",
     "continuity",
     "derive_matrix",
+    "direction_path",
     "frame_from_points",
     "interpolation_matrix",
+    "key_path",
+    "load_keys",
     "look_at_frame",
     "matrix_from_quaternion",
     "motion",
@@ -83,6 +91,7 @@ __all__ = [
     "rotation_2d",
     "rotation_angle",
     "sample",
+    "save_keys",
     "slerp",
     "slerp_matrices",
 ]
