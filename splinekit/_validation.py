@@ -160,6 +160,7 @@ def as_parameter(t: Any, domain: tuple[float, float], name: str = "t") -> np.nda
     """Parameter values as a finite float array inside ``domain``."""
     return check_domain(as_finite_array(t, name), domain, name)
 
+
 # Tolerance for "is a rotation matrix": |R^T R - I| and |det R - 1| per entry.
 # Keys typed with a few decimals (cos 30 deg = 0.866) are accepted; a scaled
 # or sheared matrix is not.
