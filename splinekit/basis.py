@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_derivative, as_finite_array, as_increasing
+from ._validation import as_count, as_derivative, as_finite_array, as_increasing
 
 __all__ = [
     "M_I",
@@ -113,6 +113,7 @@ def power_basis(t: Any, derivative: int = 0, degree: int = 3) -> np.ndarray:
         One row per parameter (a 1-D row for scalar ``t``).
     """
     derivative = as_derivative(derivative)
+    degree = as_count(degree, "degree", minimum=0)
     values = as_finite_array(t, "t")
     scalar = values.ndim == 0
     values = np.atleast_1d(values)

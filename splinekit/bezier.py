@@ -8,7 +8,14 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_finite_array, as_parameter, as_points, as_real, check_three_k_plus_one
+from ._validation import (
+    as_count,
+    as_finite_array,
+    as_parameter,
+    as_points,
+    as_real,
+    check_three_k_plus_one,
+)
 from .basis import M_B
 from .curve import Curve
 from .segments import PiecewisePolynomial, segment_coefficients
@@ -24,9 +31,7 @@ def bernstein_matrix(degree: int) -> np.ndarray:
     (rows: control points, columns: powers); ``bernstein_matrix(3)`` is
     ``M_B``.
     """
-    n = int(degree)
-    if n < 0:
-        raise ValueError(f"degree must be a non-negative integer, got {degree}")
+    n = as_count(degree, "degree", minimum=0)
     matrix = np.zeros((n + 1, n + 1))
     for i in range(n + 1):
         for k in range(i, n + 1):
@@ -44,9 +49,7 @@ def bernstein(degree: int, t: Any) -> np.ndarray:
     -------
     ndarray, shape (N, degree + 1), or (degree + 1,) for scalar ``t``
     """
-    n = int(degree)
-    if n < 0:
-        raise ValueError(f"degree must be a non-negative integer, got {degree}")
+    n = as_count(degree, "degree", minimum=0)
     values = as_finite_array(t, "t")
     scalar = values.ndim == 0
     values = np.atleast_1d(values).reshape(-1, 1)
@@ -164,6 +167,7 @@ class BezierSpline(PiecewisePolynomial):
 
     def piece(self, i: int) -> Bezier:
         """Segment ``i`` as a :class:`Bezier` curve on its own."""
-        if not 0 <= int(i) < self.segments:
+        i = as_count(i, "i", minimum=0)
+        if i >= self.segments:
             raise ValueError(f"i must be in 0..{self.segments - 1}, got {i}")
-        return Bezier(self._points[3 * int(i) : 3 * int(i) + 4])
+        return Bezier(self._points[3 * i : 3 * i + 4])

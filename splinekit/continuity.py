@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._validation import as_count
 from .curve import Curve
 from .segments import PiecewisePolynomial
 
@@ -31,6 +32,7 @@ def continuity(curve: Curve, orders: int = 3) -> np.ndarray:
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinekit curve, got {type(curve).__name__}")
+    orders = as_count(orders, "orders", minimum=1, what=" (derivative orders 0..orders-1)")
     if not isinstance(curve, PiecewisePolynomial) or curve.segments < 2:
         return np.zeros((0, orders))
     joints = curve.segments - 1
