@@ -152,7 +152,16 @@ def animate_2d(
         return body, x_axis, y_axis, clock
 
     update(0)
+    _freeze_layout(figure)
     return FuncAnimation(figure, update, frames=frames, interval=1000.0 / fps, blit=False)
+
+
+def _freeze_layout(figure: Figure) -> None:
+    """Lay the figure out once, then keep that layout for every frame: the
+    artists move, the axes do not, and constrained layout per frame would
+    cost about as much as drawing it."""
+    figure.draw_without_rendering()
+    figure.set_layout_engine("none")
 
 
 def _cone(position: np.ndarray, frame: np.ndarray, depth: float, half_width: float) -> np.ndarray:
@@ -256,6 +265,7 @@ def animate_camera(
         return cone, *axes, sight, target_dot, clock
 
     update(0)
+    _freeze_layout(figure)
     return FuncAnimation(figure, update, frames=frames, interval=1000.0 / fps, blit=False)
 
 
