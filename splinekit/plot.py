@@ -611,14 +611,14 @@ def _table_columns(table: Any) -> tuple[np.ndarray, np.ndarray]:
             "table must be an ArcLengthTable (with columns .u, .segment, .s), got "
             f"{type(table).__name__}"
         ) from error
+    parameter = getattr(table, "t", None)  # ArcLengthTable: the global parameter column
+    if parameter is not None:
+        return np.asarray(parameter, dtype=float), s
     knots = getattr(getattr(table, "curve", None), "knots", None)
     if knots is not None and len(knots) > 1:
         knots = np.asarray(knots, dtype=float)
-        index = segment.astype(np.intp)
-        width = np.diff(knots)
-        parameter = knots[np.clip(index, 0, len(width) - 1)] + u * width[
-            np.clip(index, 0, len(width) - 1)
-        ]
+        index = np.clip(segment.astype(np.intp), 0, len(knots) - 2)
+        parameter = knots[index] + u * np.diff(knots)[index]
     else:
         parameter = segment + u
     return parameter, s

@@ -18,6 +18,11 @@ import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
 from splinekit.widgets.curve_editor import make_curve  # noqa: E402
 
+# ipympl's Toolbar passes its canvas on to traitlets, which warns; not ours to fix
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:Passing unrecognized arguments:DeprecationWarning"
+)
+
 # -- driving a figure like a mouse does ---------------------------------------
 
 
@@ -49,7 +54,7 @@ def assert_drawable(live):
     png = live.to_png()
     image = Image.open(io.BytesIO(png))
     width, height = image.size
-    assert (width, height) == tuple(int(v) for v in live.figure.bbox.size)
+    assert (width, height) == tuple(round(v) for v in live.figure.bbox.size)
     # and the blit path still works
     live._refresh()
 
@@ -357,4 +362,371 @@ def test_ipympl_canvas_in_the_kernel():
     start = live.points[5]
     drag(live.figure, live.ax, start, [(8.0, 4.0)])
     np.testing.assert_allclose(live.points[5], (8.0, 4.0), atol=PIXEL)
+    live.close()
+
+
+# -- SamplingComparison ---------------------------------------------------------
+
+
+@pytest.fixture
+def comparison():
+    live = widgets.SamplingComparison()
+    yield live
+    live.close()
+
+
+def test_sampling_comparison_three_strategies(comparison):
+    curve = make_curve("catmull-rom", comparison.state["points"])
+    n = comparison.state["n"]
+    uniform, by_length, eased = comparison.samples().values()
+    start, end = curve.domain
+    np.testing.assert_allclose(uniform, curve(np.linspace(start, end, n)))
+    np.testing.assert_allclose(by_length, sk.sample(curve, n, by="arc-length"), atol=1e-9)
+    np.testing.assert_allclose(eased, sk.sample(curve, n, by="arc-length",
+                                                motion=sk.motion.smoothstep), atol=1e-9)
+    # equal arc length between neighbours in the middle panel, not in the left one
+    t = sk.ConstantSpeed(curve).parameter(np.linspace(0, 1, n))
+    pieces = np.diff(sk.arc_length(curve, np.full(n, start), t))
+    np.testing.assert_allclose(pieces, pieces[0], rtol=1e-8)
+    np.testing.assert_allclose(line_xy(comparison.ticks[1].dots), by_length)
+
+
+def test_sampling_comparison_time_moves_the_three_dots(comparison):
+    comparison.controls["time"].value = 0.62
+    curve = make_curve("catmull-rom", comparison.state["points"])
+    start, end = curve.domain
+    expected = [curve(start + 0.62 * (end - start)), sk.ConstantSpeed(curve)(0.62),
+                sk.ConstantSpeed(curve, sk.motion.smoothstep)(0.62)]
+    for dot, point in zip(comparison.dots, expected, strict=True):
+        np.testing.assert_allclose(line_xy(dot)[0], point, atol=1e-9)
+
+
+def test_sampling_comparison_n_and_motion(comparison):
+    comparison.controls["n"].value = 7
+    assert len(comparison.ticks[0].dots.get_xdata()) == 7
+    assert len(comparison.ticks[2].ticks.get_segments()) == 7
+    comparison.controls["motion"].value = "sine"
+    assert "sine" in comparison.axes[2].get_title()
+    curve = make_curve("catmull-rom", comparison.state["points"])
+    np.testing.assert_allclose(comparison.samples()["arc length + motion curve"],
+                               sk.sample(curve, 7, by="arc-length", motion=sk.motion.sine),
+                               atol=1e-9)
+
+
+def test_sampling_comparison_drag_moves_all_panels(comparison):
+    ax = comparison.axes[1]
+    start = comparison.state["points"][2]
+    drag(comparison.figure, ax, start, [start + (0.5, -0.5)])
+    moved = comparison.state["points"][2]
+    np.testing.assert_allclose(moved, start + (0.5, -0.5), atol=PIXEL)
+    for polygon in comparison.polygons:
+        np.testing.assert_allclose(line_xy(polygon.line)[2], moved)
+
+
+def test_sampling_comparison_given_curve_and_custom_motion():
+    curve = sk.BSpline([[0, 0], [1, 3], [2, 0], [3, 3], [4, 0]])
+    live = widgets.SamplingComparison(curve=curve, motion=lambda t: t**2, n=5)
+    assert live.state["motion"] == "custom"
+    np.testing.assert_allclose(live.samples()["arc length + motion curve"],
+                               sk.sample(curve, 5, by="arc-length", motion=lambda t: t**2),
+                               atol=1e-9)
+    assert live.move_point(0, (1.0, 1.0)) is False
+    assert "fixed" in live.message
+    with pytest.raises(TypeError, match="motion"):
+        widgets.SamplingComparison(motion=3)
+    live.close()
+
+
+def test_sampling_comparison_fuzz():
+    rng = np.random.default_rng(21)
+    live = widgets.SamplingComparison()
+    kinds = ["catmull-rom", "b-spline", "natural", "bezier", "polynomial"]
+    for _ in range(120):
+        choice = rng.integers(5)
+        if choice < 2:
+            k = int(rng.integers(3))
+            ax = live.axes[k]
+            start = live.state["points"][rng.integers(len(live.state["points"]))]
+            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+        elif choice == 2:
+            live.controls["time"].value = float(rng.uniform(0, 1))
+        elif choice == 3:
+            live.controls["n"].value = int(rng.integers(2, 61))
+        elif rng.integers(2):
+            live.controls["motion"].value = list(widgets.MOTIONS)[rng.integers(4)]
+        else:
+            live.controls["kind"].value = kinds[rng.integers(len(kinds))]
+        assert live.message == "", live.message
+    assert np.all(np.isfinite(live.dot_positions()))
+    assert_drawable(live)
+    live.close()
+
+
+# -- ArcLengthExplorer --------------------------------------------------------------
+
+
+@pytest.fixture
+def arclength():
+    live = widgets.ArcLengthExplorer()
+    yield live
+    live.close()
+
+
+def test_arc_length_explorer_table_like_the_slide(arclength):
+    table = arclength.table
+    assert len(table) == 25  # 3 segments x 8 steps, plus the row (0, 0, 0)
+    np.testing.assert_allclose(arclength.graph.line.get_xdata(), table.t)
+    np.testing.assert_allclose(arclength.graph.line.get_ydata(), table.s)
+    assert len(arclength.rows.dots.get_xdata()) == 25
+
+
+def test_arc_length_explorer_distance_slider(arclength):
+    table = arclength.table
+    s = 0.73 * table.length
+    arclength.controls["s"].value = s
+    lookup = arclength.lookup
+    assert lookup.s == pytest.approx(s)
+    assert lookup.t == pytest.approx(table.parameter(s))
+    curve = make_curve("catmull-rom", arclength.state["points"])
+    np.testing.assert_allclose(line_xy(arclength.found)[0], curve(lookup.t))
+    np.testing.assert_allclose(arclength.drop.get_xdata(), [lookup.t, lookup.t])
+    np.testing.assert_allclose(arclength.level.get_ydata(), [s, s])
+    visited = arclength.visited.get_offsets()
+    np.testing.assert_allclose(visited[:, 1], table.s[list(lookup.visited)])
+    np.testing.assert_allclose(arclength.ends.get_ydata(), table.s[[lookup.lower, lookup.upper]])
+    # the exact point: arc length s from the start
+    exact = line_xy(arclength.exact)[0]
+    np.testing.assert_allclose(exact, sk.ConstantSpeed(curve)(0.73), atol=1e-9)
+    assert "visited" in arclength.table_view.value
+
+
+def test_arc_length_explorer_steps_and_method(arclength):
+    arclength.controls["steps"].value = 2
+    assert len(arclength.table) == 7
+    assert len(arclength.graph.line.get_xdata()) == 7
+    arclength.controls["method"].value = "chord"
+    assert arclength.table.method == "chord"
+    exact = sk.arc_length(make_curve("catmull-rom", arclength.state["points"]))
+    assert arclength.table.length < exact  # chords are shorter than the arcs
+
+
+def test_arc_length_explorer_drag_rebuilds_table(arclength):
+    length = arclength.table.length
+    fraction = arclength.state["fraction"]
+    ax = arclength.axes[0]
+    start = arclength.state["points"][3]
+    drag(arclength.figure, ax, start, [start + (0.0, 2.0)])
+    assert arclength.table.length != pytest.approx(length)
+    assert arclength.controls["s"].max == pytest.approx(arclength.table.length)
+    assert arclength.state["fraction"] == pytest.approx(fraction)  # same share of the length
+
+
+def test_arc_length_explorer_bad_distance(arclength):
+    before = arclength.lookup
+    assert arclength.set_distance(-1.0) is False
+    assert "length" in arclength.message
+    assert arclength.lookup == before
+
+
+def test_arc_length_explorer_fuzz():
+    rng = np.random.default_rng(3)
+    live = widgets.ArcLengthExplorer()
+    ax = live.axes[0]
+    for _ in range(120):
+        choice = rng.integers(5)
+        if choice < 2:
+            start = live.state["points"][rng.integers(4)]
+            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+        elif choice == 2:
+            control = live.controls["s"]
+            control.value = float(rng.uniform(0, control.max))
+        elif choice == 3:
+            live.controls["steps"].value = int(rng.integers(1, 33))
+        else:
+            live.controls["kind"].value = ["catmull-rom", "b-spline", "natural",
+                                           "bezier"][rng.integers(4)]
+        assert live.message == "", live.message
+        lookup = live.lookup
+        assert live.table.s[lookup.lower] <= lookup.s + 1e-9 <= live.table.s[lookup.upper] + 2e-9
+    assert_drawable(live)
+    live.close()
+
+
+# -- MotionCurveEditor --------------------------------------------------------------
+
+
+@pytest.fixture
+def motion_editor():
+    live = widgets.MotionCurveEditor()
+    yield live
+    live.close()
+
+
+def test_motion_editor_drag_a_key(motion_editor):
+    ax = motion_editor.axes[0]
+    drag(motion_editor.figure, ax, motion_editor.keys[0], [(0.2, 0.3)])
+    keys = motion_editor.keys
+    np.testing.assert_allclose(keys[0], (0.2, 0.3), atol=0.01)
+    expected = sk.MotionCurve(keys[:, 0], keys[:, 1])
+    grid = motion_editor.motion_curve.samples
+    np.testing.assert_allclose(motion_editor.motion_curve.line.get_ydata(), expected(grid))
+    np.testing.assert_allclose(motion_editor.speed_line.get_ydata(), expected(grid, 1))
+    np.testing.assert_allclose(motion_editor.motion_curve.keys.get_xdata()[1], keys[0, 0])
+
+
+def test_motion_editor_keeps_monotone(motion_editor):
+    assert motion_editor.move_key(0, (0.5, 0.95)) is True  # above the next key
+    assert "monotone" in motion_editor.message
+    keys = motion_editor.keys
+    assert keys[0, 1] <= keys[1, 1]
+    assert np.all(np.diff(motion_editor.motion_curve.line.get_ydata()) >= 0)
+
+
+def test_motion_editor_refuses_non_monotone_and_stacked_keys(motion_editor):
+    motion_editor.controls["keep_monotone"].value = False
+    before_keys = motion_editor.keys
+    before_line = motion_editor.motion_curve.line.get_ydata().copy()
+    assert motion_editor.move_key(0, (0.5, 0.95)) is False
+    assert "must not decrease" in motion_editor.message
+    np.testing.assert_array_equal(motion_editor.keys, before_keys)
+    np.testing.assert_array_equal(motion_editor.motion_curve.line.get_ydata(), before_line)
+    assert motion_editor.move_key(0, (0.7, 0.5)) is False  # on top of key 1
+    assert "on top of each other" in motion_editor.message
+    # the same refusal by mouse: drag key 0 past key 1 in time
+    ax = motion_editor.axes[0]
+    drag(motion_editor.figure, ax, before_keys[0], [(0.9, 0.2)])
+    assert motion_editor.message
+    np.testing.assert_array_equal(motion_editor.keys, before_keys)
+
+
+def test_motion_editor_time_moves_dot_on_path(motion_editor):
+    motion_editor.controls["time"].value = 0.55
+    motion = motion_editor.motion
+    expected = sk.ConstantSpeed(motion_editor.path, motion)(0.55)
+    np.testing.assert_allclose(line_xy(motion_editor.dot)[0], expected, atol=1e-9)
+    np.testing.assert_allclose(line_xy(motion_editor.cursor)[0], (0.55, motion(0.55)))
+
+
+def test_motion_editor_fuzz():
+    rng = np.random.default_rng(8)
+    live = widgets.MotionCurveEditor()
+    ax = live.axes[0]
+    for _ in range(150):
+        choice = rng.integers(5)
+        if choice < 3:
+            start = live.keys[rng.integers(len(live.keys))]
+            drag(live.figure, ax, start, np.column_stack([rng.uniform(0, 1, 2),
+                                                          rng.uniform(0, 1, 2)]))
+        elif choice == 3:
+            live.controls["time"].value = float(rng.uniform(0, 1))
+        else:
+            live.controls["keep_monotone"].value = bool(rng.integers(2))
+        grid = np.linspace(0, 1, 201)
+        assert np.all(np.diff(live.motion(grid)) >= -1e-12)  # always a monotone curve
+    assert_drawable(live)
+    live.close()
+
+
+# -- CameraPath -------------------------------------------------------------------
+
+
+@pytest.fixture
+def camera():
+    live = widgets.CameraPath()
+    yield live
+    live.close()
+
+
+def z_axis_direction(line):
+    x, y, z = line.get_data_3d()
+    start, end = np.array([x[0], y[0], z[0]]), np.array([x[1], y[1], z[1]])
+    return start, end - start
+
+
+def test_camera_path_look_at_method(camera):
+    camera.controls["time"].value = 2.6
+    animation = camera.animation
+    position = animation.position(2.6)
+    x, y, z = camera.camera.get_data_3d()
+    np.testing.assert_allclose([x[0], y[0], z[0]], position)
+    start, direction = z_axis_direction(camera.current_axes[2])
+    frame = animation.frame(2.6)
+    np.testing.assert_allclose(direction / np.linalg.norm(direction), frame[:, 2])
+    sx, sy, sz = camera.sight.get_data_3d()
+    np.testing.assert_allclose([sx[1], sy[1], sz[1]], animation.look_at(2.6))
+    # the lecture's method looks at the look-at path: no error
+    assert np.max(camera.error_lines["look-at"].get_ydata()) < 1e-6
+
+
+def test_camera_path_other_methods(camera):
+    camera.controls["method"].value = "z-alone"
+    animation = camera.animation
+    t = camera.state["time"]
+    _, direction = z_axis_direction(camera.current_axes[2])
+    raw = animation.naive_direction(t)
+    np.testing.assert_allclose(direction / np.linalg.norm(direction), raw / np.linalg.norm(raw))
+    assert np.all(np.isnan(camera.current_axes[0].get_data_3d()[0]))  # no x axis then
+    assert np.all(np.isnan(camera.current_axes[1].get_data_3d()[2]))
+    assert np.max(camera.error_lines["z-alone"].get_ydata()) > 20  # it looks away
+    camera.controls["method"].value = "slerp"
+    _, direction = z_axis_direction(camera.current_axes[2])
+    np.testing.assert_allclose(direction / np.linalg.norm(direction),
+                               animation.slerp_frame(t)[:, 2])
+
+
+def test_camera_path_interpolation_switch(camera):
+    camera.controls["interpolation"].value = "linear"
+    assert camera.animation.interpolation == "linear"
+    x, y, z = camera.path.get_data_3d()
+    grid = np.linspace(*camera.animation.domain, len(x))
+    np.testing.assert_allclose(np.column_stack([x, y, z]), camera.animation.position(grid))
+
+
+def test_camera_path_bad_time_keeps_state(camera):
+    before = camera.view()
+    assert camera._apply(time=99.0) is False
+    assert "time" in camera.message
+    np.testing.assert_allclose(camera.view()["position"], before["position"])
+
+
+def test_camera_path_fuzz():
+    rng = np.random.default_rng(13)
+    live = widgets.CameraPath()
+    start, end = live.animation.domain
+    for _ in range(120):
+        choice = rng.integers(6)
+        if choice < 4:
+            live.controls["time"].value = float(rng.uniform(start, end))
+        elif choice == 4:
+            live.controls["method"].value = list(widgets.METHODS)[rng.integers(3)]
+        else:
+            live.controls["interpolation"].value = list(sk.INTERPOLATIONS)[rng.integers(5)]
+        # presses on a 3-D axes must not start a drag or raise
+        xy = (rng.uniform(0, 1), rng.uniform(0, 1))
+        send(live.figure, "button_press_event", live.errors, xy)
+        send(live.figure, "button_release_event", live.errors, xy)
+    assert_drawable(live)
+    live.close()
+
+
+# -- every widget: no arguments, a display bundle with a PNG, ipympl too -------------
+
+ALL_WIDGETS = [widgets.CurveEditor, widgets.BlendingExplorer, widgets.SamplingComparison,
+               widgets.ArcLengthExplorer, widgets.MotionCurveEditor, widgets.CameraPath]
+
+
+@pytest.mark.parametrize("cls", ALL_WIDGETS, ids=lambda c: c.__name__)
+def test_every_widget_displays_a_static_image_on_ipympl(cls):
+    from ipympl.backend_nbagg import Canvas
+
+    live = cls(canvas="ipympl")
+    assert isinstance(live.figure.canvas, Canvas)
+    assert live.widget.children[-1] is live.figure.canvas
+    bundle = live._repr_mimebundle_()
+    assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == live.widget.model_id
+    image = Image.open(io.BytesIO(base64.b64decode(bundle["image/png"])))
+    assert image.size == tuple(round(v) for v in live.figure.bbox.size)
+    # the picture is not blank: the animated artists are in it
+    pixels = np.asarray(image.convert("L"))
+    assert (pixels < 128).mean() > 0.002
     live.close()

@@ -1,0 +1,243 @@
+"""ArcLengthExplorer: the lecture's arc-length table (Bogenlängentabelle)
+beside its curve, and one lookup ``s -> t`` step by step."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as widgets
+import numpy as np
+
+from .. import plot
+from .._validation import as_points, as_real
+from ..arclength import ArcLengthTable
+from ..speed import ConstantSpeed
+from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from .curve_editor import CURVE_KINDS, make_curve
+
+__all__ = ["ArcLengthExplorer"]
+
+#: Four points: a Catmull-Rom curve of three segments, like the slide's
+#: table (3 segments x 8 steps).
+DEFAULT_POINTS = np.array([[0.0, 0.0], [2.0, 6.0], [9.0, 7.0], [14.0, 1.0]])
+
+
+class ArcLengthExplorer(LiveFigure):
+    """Find the parameter for a distance along the curve with the table.
+
+    Left: the curve, the points of the table rows (one tick per row), the
+    two rows that bracket the distance and the point the table gives; a
+    ring marks the exact arc-length point for comparison (it separates from
+    the dot when the table is coarse). Right: the table as a graph, ``s``
+    against the parameter ``t``: the distance ``s`` (slider) as a
+    horizontal line, the rows the binary search visits (numbered by colour,
+    light to dark), the bracket, and the interpolated parameter. Beside the
+    figure: the table itself with the visited rows marked, and the steps.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2), optional
+    kind : str, default "catmull-rom"
+        Curve type (a key of :data:`~splinekit.widgets.CURVE_KINDS`).
+    steps : int, default 8
+        Table rows per segment.
+    s : float, optional
+        Distance to look up, default 40% of the length.
+    method : {"quadrature", "chord"}
+        How the table measures each piece.
+    canvas : None, "agg" or "ipympl"
+    """
+
+    def __init__(
+        self,
+        points: Any = None,
+        kind: str = "catmull-rom",
+        steps: int = 8,
+        s: float | None = None,
+        method: str = "quadrature",
+        canvas: str | None = None,
+    ):
+        points = as_points(DEFAULT_POINTS if points is None else points, "points", dims=(2,))
+        curve = make_curve(kind, points)
+        table = ArcLengthTable(curve, steps, method=method)
+        fraction = 0.4 if s is None else as_real(s, "s") / max(table.length, 1e-300)
+        super().__init__(figsize=(9.0, 3.6), canvas=canvas)
+        self._cache: tuple | None = None
+        left = self.figure.add_axes((0.01, 0.03, 0.47, 0.94))
+        right = self.figure.add_axes((0.58, 0.13, 0.4, 0.84))
+        self.axes = (left, right)
+        outline = curve(plot.curve_samples(curve, 32))
+        fixed_limits(left, np.vstack([points, outline]), margin=0.08)
+        left.set_xticks([])
+        left.set_yticks([])
+        self.polygon = plot.control_polygon(left, points, markersize=6, alpha=0.7)
+        self.curve = plot.curve(left, curve, per_segment=48, linewidth=1.5)
+        self.rows = plot.sample_ticks(left, curve, table.t, length=0.5, color="tab:blue")
+        (self.bracket,) = left.plot([], [], linestyle="none", marker="o", markersize=8,
+                                    color="tab:orange", zorder=5)
+        (self.found,) = left.plot([], [], linestyle="none", marker="o", markersize=9,
+                                  color="tab:red", zorder=6)
+        (self.exact,) = left.plot([], [], linestyle="none", marker="o", markersize=15,
+                                  markerfacecolor="none", markeredgecolor="black", zorder=6)
+        start, end = curve.domain
+        right.set_xlim(start, end)
+        self._s_limit = 1.3 * table.length
+        right.set_ylim(0, self._s_limit)
+        right.set_autoscale_on(False)
+        right.set_xlabel("parameter t", fontsize=9, labelpad=1)
+        right.set_ylabel("arc length s", fontsize=9, labelpad=1)
+        right.tick_params(labelsize=8)
+        right.locator_params(nbins=5)
+        self.graph = plot.arc_length_table(right, table)
+        (self.level,) = right.plot([start, end], [0, 0], color="tab:red", linewidth=1.0,
+                                   linestyle="--")
+        (self.drop,) = right.plot([], [], color="tab:red", linewidth=1.0)
+        self.visited = right.scatter([], [], s=40, c=[], cmap="Greys", vmin=-1, vmax=8,
+                                     edgecolors="black", linewidths=0.5, zorder=4)
+        (self.ends,) = right.plot([], [], linestyle="none", marker="o", markersize=8,
+                                  color="tab:orange", zorder=5)
+        (self.answer,) = right.plot([], [], linestyle="none", marker="o", markersize=8,
+                                    color="tab:red", zorder=6)
+        self._animate(self.polygon, self.curve, self.rows, self.bracket, self.found,
+                      self.exact, self.graph, self.level, self.drop, self.visited, self.ends,
+                      self.answer)
+
+        self.table_view = widgets.HTML(layout=widgets.Layout(max_width="520px"))
+        self.controls["s"] = slider("distance s", fraction * table.length, 0.0, table.length,
+                                    table.length / 500)
+        self.controls["s"].observe(self._distance_changed, names="value")
+        self._bind("steps", widgets.IntSlider(value=steps, min=1, max=32,
+                                              description="steps per segment",
+                                              style={"description_width": "initial"},
+                                              layout=widgets.Layout(width="260px")))
+        self._bind("method", widgets.ToggleButtons(options=["quadrature", "chord"],
+                                                   value=method, description="pieces by",
+                                                   style={"button_width": "90px"}))
+        self._bind("kind", widgets.Dropdown(
+            options=[(label, key) for key, label in CURVE_KINDS.items()], value=kind,
+            description="curve", layout=widgets.Layout(width="290px")))
+        self._start({"points": points, "kind": kind, "steps": steps, "method": method,
+                     "fraction": float(fraction)})
+
+    # -- public ---------------------------------------------------------------------
+    def set_distance(self, s: float) -> bool:
+        """Look up the arc length ``s`` (in ``[0, length]``)."""
+        try:
+            value = as_real(s, "s")
+            length = self._frame["table"].length
+            if not 0 <= value <= length:
+                raise ValueError(f"s must lie in [0, {length:.4g}] (the length), got {value:g}")
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        return self._apply(fraction=value / length if length > 0 else 0.0)
+
+    def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
+        """Move control point ``index`` to ``xy``; the table is rebuilt."""
+        try:
+            index, xy = as_index(index, "index", len(self._state["points"])), as_xy(xy)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        points = self._state["points"].copy()
+        points[index] = xy
+        return self._apply(preview=preview, points=points)
+
+    @property
+    def table(self) -> ArcLengthTable:
+        """The table currently shown."""
+        return self._frame["table"]
+
+    @property
+    def lookup(self):
+        """The current lookup (:class:`splinekit.arclength.TableLookup`)."""
+        return self._frame["lookup"]
+
+    # -- state -> picture -----------------------------------------------------------
+    def _tables(self, state: dict[str, Any], preview: bool) -> tuple:
+        """Curve, table and exact solver; rebuilt only when the curve or the
+        table changes (moving the distance slider reuses them)."""
+        key = (state["points"].tobytes(), state["kind"], state["steps"], state["method"])
+        if self._cache is None or self._cache[0] != key:
+            curve = make_curve(state["kind"], state["points"])
+            table = ArcLengthTable(curve, state["steps"], method=state["method"])
+            self._cache = (key, curve, table, None)
+        if not preview and self._cache[3] is None:
+            self._cache = self._cache[:3] + (ConstantSpeed(self._cache[1], steps=8),)
+        return self._cache[1:]
+
+    def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
+        curve, table, exact_solver = self._tables(state, preview)
+        fraction = as_real(state["fraction"], "fraction")
+        if not 0 <= fraction <= 1:
+            raise ValueError(f"s must lie in [0, length], got {fraction:g} of the length")
+        s = fraction * table.length
+        lookup = table.lookup(s)
+        # the exact point needs its own solver: left out while dragging
+        exact = curve(exact_solver.parameter(fraction)) if exact_solver else None
+        return {
+            "curve": curve, "table": table, "lookup": lookup, "s": s,
+            "points": state["points"], "found": curve(lookup.t), "exact": exact,
+            "rows": curve(table.t), "row_tangents": curve(table.t, derivative=1),
+        }
+
+    def _show(self, frame: dict[str, Any]) -> None:
+        table, lookup, curve = frame["table"], frame["lookup"], frame["curve"]
+        self.polygon.update(frame["points"])
+        self.curve.update(curve)
+        self.rows.set_points(frame["rows"], frame["row_tangents"])
+        ends = frame["rows"][[lookup.lower, lookup.upper]]
+        self.bracket.set_data(ends[:, 0], ends[:, 1])
+        self.found.set_data([frame["found"][0]], [frame["found"][1]])
+        if frame["exact"] is not None:
+            self.exact.set_data([frame["exact"][0]], [frame["exact"][1]])
+        self.exact.set_visible(frame["exact"] is not None)
+        self.graph.update(table)
+        start, end = curve.domain
+        s = frame["s"]
+        self.level.set_data([start, end], [s, s])
+        self.drop.set_data([lookup.t, lookup.t], [0, s])
+        visited = np.array(lookup.visited, dtype=int)
+        self.visited.set_offsets(np.column_stack([table.t[visited], table.s[visited]])
+                                 if len(visited) else np.empty((0, 2)))
+        self.visited.set_array(np.arange(len(visited), dtype=float))
+        self.ends.set_data(table.t[[lookup.lower, lookup.upper]],
+                           table.s[[lookup.lower, lookup.upper]])
+        self.answer.set_data([lookup.t], [s])
+        self.table_view.value = lookup._repr_html_()
+
+    def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
+        right = self.axes[1]
+        start, end = frame["curve"].domain
+        length = frame["table"].length
+        if right.get_xlim() != (start, end) or length > self._s_limit:
+            # another curve type or a much longer curve: new fixed limits, full redraw
+            right.set_xlim(start, end)
+            if length > self._s_limit:
+                self._s_limit = 1.3 * length
+                right.set_ylim(0, self._s_limit)
+            self._stale_background = True
+
+    def _sync_extra(self) -> None:
+        length = self._frame["table"].length
+        control = self.controls["s"]
+        if control.max != length:
+            control.max = max(length, 1e-12)
+            control.step = max(length, 1e-12) / 500
+        control.value = self._frame["s"]
+
+    def _distance_changed(self, change: dict) -> None:
+        if not self._syncing:
+            self.set_distance(change["new"])
+
+    def _controls_box(self) -> widgets.Widget:
+        c = self.controls
+        return widgets.HBox([
+            widgets.VBox([c["s"], c["steps"], c["method"], c["kind"]]), self.table_view
+        ], layout=widgets.Layout(flex_flow="row wrap"))
+
+    def _targets(self):
+        return [("points", self.axes[0], self._state["points"])]
+
+    def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
+        return self.move_point(index, xy, preview=preview)

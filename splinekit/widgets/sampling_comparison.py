@@ -1,0 +1,214 @@
+"""SamplingComparison: one curve sampled three ways, side by side: uniform
+parameter steps, constant speed (arc length), and a motion curve."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as widgets
+import numpy as np
+
+from .. import motion as motions
+from .. import plot
+from .._validation import as_points, as_real
+from ..curve import Curve
+from ..speed import ConstantSpeed
+from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from .curve_editor import CURVE_KINDS, make_curve
+
+__all__ = ["SamplingComparison", "MOTIONS"]
+
+#: Points spaced unevenly on purpose: uniform parameter steps bunch up on
+#: the short segments and spread on the long ones.
+DEFAULT_POINTS = np.array([[0.0, 0.0], [0.6, 2.2], [1.4, 3.0], [5.0, 3.4], [8.5, 1.2],
+                           [9.2, 0.0]])
+
+#: Motion curves offered for the third panel: key -> (label, motion).
+MOTIONS = {
+    "smoothstep": ("smoothstep (ease in/out)", motions.smoothstep),
+    "sine": ("sine (ease in/out)", motions.sine),
+    "constant-acceleration": ("constant acceleration (0.3, 0.7)",
+                              motions.constant_acceleration(0.3, 0.7)),
+    "linear": ("linear (constant speed)", motions.linear),
+}
+
+PANELS = ("uniform parameter", "arc length: constant speed", "arc length + motion curve")
+
+
+class SamplingComparison(LiveFigure):
+    """The same curve sampled by parameter, by arc length and by a motion curve.
+
+    Left: ``n`` points at uniform parameter steps ``t_k = k / (n - 1)``
+    (scaled to the domain); middle: ``n`` points at equal arc length, the
+    constant-speed sampling (:class:`~splinekit.ConstantSpeed`, table and
+    Newton steps); right: the arc length follows a motion curve,
+    ``s_k = r(tau_k) * length`` (ease in / ease out bunches the points at the
+    ends). The ``time`` slider moves one dot along each panel with its
+    strategy: compare where the three dots are at the same time. Drag a
+    control point in any panel; all three follow.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2), optional
+        Control points; ignored when ``curve`` is given.
+    kind : str, default "catmull-rom"
+        Curve type (a key of :data:`~splinekit.widgets.CURVE_KINDS`).
+    curve : Curve, optional
+        A ready 2-D curve (then the points cannot be dragged).
+    n : int, default 15
+        Number of samples.
+    motion : str or callable, default "smoothstep"
+        A key of :data:`MOTIONS`, or any motion curve (shown as "custom").
+    time : float, default 0.3
+    canvas : None, "agg" or "ipympl"
+    """
+
+    def __init__(
+        self,
+        points: Any = None,
+        kind: str = "catmull-rom",
+        curve: Curve | None = None,
+        n: int = 15,
+        motion: Any = "smoothstep",
+        time: float = 0.3,
+        canvas: str | None = None,
+    ):
+        self.motions = dict(MOTIONS)
+        if not isinstance(motion, str):
+            motions.as_motion(motion)  # a TypeError names what a motion must be
+            self.motions["custom"] = ("custom", motion)
+            motion = "custom"
+        if motion not in self.motions:
+            raise ValueError(f"motion must be one of {', '.join(self.motions)}; got {motion!r}")
+        if curve is not None:
+            if not isinstance(curve, Curve) or curve.dim != 2:
+                raise TypeError("curve must be a 2-D splinekit curve")
+            points = np.asarray(curve.points, dtype=float)
+            self._fixed_curve = curve
+        else:
+            points = as_points(DEFAULT_POINTS if points is None else points, "points",
+                               dims=(2,))
+            self._fixed_curve = None
+            make_curve(kind, points)  # bad kind or point count raises here
+        super().__init__(figsize=(9.6, 2.6), canvas=canvas)
+        self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
+        self.axes = []
+        first = make_curve(kind, points) if curve is None else curve
+        outline = first(plot.curve_samples(first, 32))
+        colors = ("tab:blue", "tab:green", "tab:purple")
+        self.curves, self.polygons, self.ticks, self.dots = [], [], [], []
+        for k, title in enumerate(PANELS):
+            ax = self.figure.add_axes((0.01 + k * 0.33, 0.02, 0.31, 0.85))
+            ax.set_title(title, fontsize=9, pad=3)
+            fixed_limits(ax, np.vstack([points, outline]), margin=0.06)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            self.axes.append(ax)
+            self.polygons.append(plot.control_polygon(ax, points, markersize=5, alpha=0.6))
+            self.curves.append(plot.curve(ax, first, per_segment=48, color="0.25",
+                                          linewidth=1.2))
+            self.ticks.append(plot.sample_ticks(ax, first, first.knots, length=0.35,
+                                                color=colors[k]))
+            (dot,) = ax.plot([], [], marker="o", markersize=10, color=colors[k],
+                             markeredgecolor="black", zorder=6)
+            self.dots.append(dot)
+        self._animate(*self.polygons, *self.curves, *self.ticks, *self.dots)
+        if curve is not None:
+            for polygon in self.polygons:
+                polygon.set_visible(False)
+
+        self._bind("n", widgets.IntSlider(value=n, min=2, max=60, description="samples n",
+                                          style={"description_width": "initial"},
+                                          layout=widgets.Layout(width="260px")))
+        self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
+        options = [(label, key) for key, (label, _) in self.motions.items()]
+        self._bind("motion", widgets.Dropdown(options=options, value=motion,
+                                              description="motion",
+                                              layout=widgets.Layout(width="290px")))
+        self._bind("kind", widgets.Dropdown(
+            options=[(label, key) for key, label in CURVE_KINDS.items()], value=kind,
+            description="curve", disabled=curve is not None,
+            layout=widgets.Layout(width="290px")))
+        self._start({"points": points, "kind": kind, "n": n, "time": float(time),
+                     "motion": motion})
+
+    # -- public -------------------------------------------------------------------
+    def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
+        """Move control point ``index`` to ``xy`` in all three panels."""
+        try:
+            if self._fixed_curve is not None:
+                raise ValueError("this comparison shows a given curve; its points are fixed")
+            index, xy = as_index(index, "index", len(self._state["points"])), as_xy(xy)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        points = self._state["points"].copy()
+        points[index] = xy
+        return self._apply(preview=preview, points=points)
+
+    def samples(self) -> dict[str, np.ndarray]:
+        """The sample points of each panel, by panel title."""
+        return {title: self._frame["samples"][k].copy() for k, title in enumerate(PANELS)}
+
+    def dot_positions(self) -> np.ndarray:
+        """The three moving dots, shape (3, 2)."""
+        return self._frame["dots"].copy()
+
+    # -- state -> picture ---------------------------------------------------------
+    def _speed(self, curve: Curve, points: np.ndarray, kind: str, preview: bool):
+        key = (points.tobytes(), kind)
+        cached = self._speed_cache
+        if cached is not None and cached[0] == key and (preview or cached[1] == 64):
+            return cached[2]
+        # a coarser starting table while dragging; Newton steps keep it exact
+        steps = 16 if preview else 64
+        speed = ConstantSpeed(curve, steps=steps)
+        self._speed_cache = (key, steps, speed)
+        return speed
+
+    def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
+        points, kind = state["points"], state["kind"]
+        curve = self._fixed_curve or make_curve(kind, points)
+        n = int(state["n"])
+        if n < 2:
+            raise ValueError(f"n must be at least 2 samples, got {n}")
+        time = as_real(state["time"], "time")
+        if not 0 <= time <= 1:
+            raise ValueError(f"time must lie in [0, 1], got {time:g}")
+        if state["motion"] not in self.motions:
+            raise ValueError(f"motion must be one of {', '.join(self.motions)}")
+        motion = motions.as_motion(self.motions[state["motion"]][1])
+        speed = self._speed(curve, points, kind, preview)
+        start, end = curve.domain
+        tau = np.linspace(0.0, 1.0, n)
+        eased = np.asarray(motion(np.append(tau, time)), dtype=float)
+        parameters = [
+            start + np.append(tau, time) * (end - start),
+            np.asarray(speed.parameter(np.append(tau, time)), dtype=float),
+            np.asarray(speed.parameter(np.clip(eased, 0.0, 1.0)), dtype=float),
+        ]
+        values = [curve(t) for t in parameters]
+        derivatives = [curve(t[:-1], derivative=1) for t in parameters]
+        return {
+            "curve": curve, "points": points,
+            "samples": [v[:-1] for v in values], "derivatives": derivatives,
+            "dots": np.array([v[-1] for v in values]), "motion": state["motion"],
+        }
+
+    def _show(self, frame: dict[str, Any]) -> None:
+        for k in range(3):
+            self.curves[k].update(frame["curve"])
+            self.polygons[k].update(frame["points"])
+            self.ticks[k].set_points(frame["samples"][k], frame["derivatives"][k])
+            dot = frame["dots"][k]
+            self.dots[k].set_data([dot[0]], [dot[1]])
+        label = self.motions[frame["motion"]][0].split(" (")[0]
+        self._set_static(self.axes[2].title, f"motion curve: {label}")
+
+    def _targets(self):
+        if self._fixed_curve is not None:
+            return []
+        return [("points", ax, self._state["points"]) for ax in self.axes]
+
+    def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
+        return self.move_point(index, xy, preview=preview)
