@@ -46,6 +46,16 @@ from .speed import ConstantSpeed
 
 __version__ = "0.1.0"
 
+
+def __getattr__(name: str):
+    # sk.plot and sk.widgets load on first use: matplotlib and ipywidgets stay
+    # out of a plain ``import splinekit``
+    if name in ("plot", "widgets"):
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'splinekit' has no attribute {name!r}")
+
 __all__ = [
     "M_B",
     "M_CR",

@@ -24,6 +24,8 @@ __all__ = [
     "as_rotations",
     "as_choice",
     "as_direction",
+    "as_index",
+    "as_xy",
 ]
 
 # Parameters this close to an end of the domain (relative to its length) are
@@ -269,3 +271,23 @@ def check_unit_interval(values: np.ndarray, name: str, times: np.ndarray) -> np.
             f"{values.flat[i]:g} at time {times.flat[i]:g}"
         )
     return np.clip(values, 0.0, 1.0)
+
+
+# -- interactive figures ------------------------------------------------------
+
+
+def as_index(value: Any, name: str, count: int) -> int:
+    """A point number in ``0 .. count - 1`` (which point a widget moves)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer point number, got {_describe(value)}")
+    if not 0 <= value < count:
+        raise ValueError(f"{name} must be in 0..{count - 1}, got {value}")
+    return int(value)
+
+
+def as_xy(value: Any, name: str = "xy") -> np.ndarray:
+    """One 2-D point ``(x, y)`` of finite numbers."""
+    point = as_finite_array(value, name)
+    if point.shape != (2,):
+        raise ValueError(f"{name} must be one point (x, y), got shape {point.shape}")
+    return point

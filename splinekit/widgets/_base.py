@@ -34,8 +34,6 @@ import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
-from .._validation import as_finite_array
-
 try:
     import ipywidgets as widgets
 except ImportError as error:  # pragma: no cover - the lessons extra installs it
@@ -94,23 +92,6 @@ def new_figure(figsize: tuple[float, float], canvas: str | None = None) -> Figur
 
             FigureCanvasAgg(figure)
     return figure
-
-
-def as_index(value: Any, name: str, count: int) -> int:
-    """A point number in ``0 .. count - 1``."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer point number, got {value!r}")
-    if not 0 <= value < count:
-        raise ValueError(f"{name} must be in 0..{count - 1}, got {value}")
-    return int(value)
-
-
-def as_xy(value: Any, name: str = "xy") -> np.ndarray:
-    """One 2-D point ``(x, y)`` of finite numbers."""
-    point = as_finite_array(value, name)
-    if point.shape != (2,):
-        raise ValueError(f"{name} must be one point (x, y), got shape {point.shape}")
-    return point
 
 
 def short_message(error: BaseException) -> str:

@@ -9,10 +9,10 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_points, as_real
+from .._validation import as_index, as_points, as_real, as_xy
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, slider
 from .curve_editor import CURVE_KINDS, make_curve
 
 __all__ = ["ArcLengthExplorer"]

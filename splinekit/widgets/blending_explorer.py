@@ -10,9 +10,9 @@ import numpy as np
 from matplotlib.transforms import offset_copy
 
 from .. import plot
-from .._validation import as_finite_array, as_points, as_real
+from .._validation import as_finite_array, as_index, as_points, as_real, as_xy
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, slider
 
 __all__ = ["BlendingExplorer", "BASES"]
 

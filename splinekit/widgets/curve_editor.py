@@ -9,7 +9,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_points, as_real
+from .._validation import as_index, as_points, as_real, as_xy
 from ..bezier import Bezier, BezierSpline
 from ..bspline import BSpline
 from ..continuity import continuity
@@ -17,7 +17,7 @@ from ..hermite import CatmullRom, KochanekBartels
 from ..natural import NaturalSpline
 from ..polynomial import PiecewiseCubic, PolynomialCurve
 from ..segments import PiecewisePolynomial
-from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, slider
 
 __all__ = ["CurveEditor", "CURVE_KINDS", "make_curve", "continuity_order"]
 

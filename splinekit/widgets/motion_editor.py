@@ -9,12 +9,12 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_finite_array, as_points, as_real
+from .._validation import as_finite_array, as_index, as_points, as_real, as_xy
 from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, slider
 
 __all__ = ["MotionCurveEditor"]
 

@@ -10,10 +10,10 @@ import numpy as np
 
 from .. import motion as motions
 from .. import plot
-from .._validation import as_points, as_real
+from .._validation import as_index, as_points, as_real, as_xy
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, as_index, as_xy, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, slider
 from .curve_editor import CURVE_KINDS, make_curve
 
 __all__ = ["SamplingComparison", "MOTIONS"]
