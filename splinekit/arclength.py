@@ -39,6 +39,13 @@ __all__ = [
 NODES = 10
 RELATIVE_TOLERANCE = 1e-15
 MAX_HALVINGS = 50
+# Rounding noise of the speed itself (relative): where the two estimates differ
+# by no more than this, halving cannot help. A curve evaluated with more noise
+# (a high-degree PolynomialCurve) would halve everywhere at every level, so the
+# number of intervals is also capped: beyond it the current estimates stand.
+NOISE = 64 * np.finfo(float).eps
+STALL = 1e-9
+MAX_INTERVALS = 1 << 15
 # Speeds sampled per piece to find where |p'| has a minimum (see CurvePieces.breaks),
 # and how close to an interval end a minimum may be before it is not split off.
 BREAK_SAMPLES = 128
@@ -263,8 +270,12 @@ class CurvePieces:
 
         Each interval is compared with its two halves (Gauss-Legendre each);
         where the two estimates differ by more than the interval's share of
-        the tolerance it is halved again. The loop runs over halving levels,
-        never over intervals.
+        the tolerance (and more than the rounding noise :data:`NOISE` of its
+        value) it is halved again, unless halving has stopped helping (the
+        noise of a high-degree polynomial's speed, see :data:`STALL`). The
+        loop runs over halving levels, never over intervals; the number of
+        intervals is capped (:data:`MAX_INTERVALS` beyond four per input
+        interval).
         """
         segment = np.asarray(segment, dtype=np.intp)
         a = np.asarray(a, dtype=float)
@@ -278,7 +289,8 @@ class CurvePieces:
         scale = np.abs(coarse).sum()
         total_width = max((b - a).sum(), np.finfo(float).tiny)
         owner = np.arange(a.size)
-        eps = np.finfo(float).eps
+        budget = 4 * a.size + MAX_INTERVALS
+        previous = np.full(a.size, np.inf)  # the parent's discrepancy per width
         for level in range(MAX_HALVINGS + 1):
             middle = (a + b) / 2
             both = self.integrate(
@@ -286,9 +298,15 @@ class CurvePieces:
             )
             left, right = both[: a.size], both[a.size :]
             fine = left + right
-            allowed = np.maximum(rtol * scale * (b - a) / total_width, 8 * eps * np.abs(fine))
-            done = np.abs(fine - coarse) <= allowed
-            if level == MAX_HALVINGS:
+            discrepancy = np.abs(fine - coarse)
+            allowed = np.maximum(rtol * scale * (b - a) / total_width, NOISE * np.abs(fine))
+            done = discrepancy <= allowed
+            # Rounding noise of the speed: the discrepancy is already tiny
+            # relative to the value and halving stopped shrinking it per width
+            # (real convergence shrinks it at least like the width squared).
+            ratio = discrepancy / np.maximum(b - a, np.finfo(float).tiny)
+            done |= (discrepancy <= STALL * np.abs(fine)) & (ratio >= previous / 2)
+            if level == MAX_HALVINGS or 2 * (~done).sum() > budget:
                 done[:] = True
             result += np.bincount(owner[done], weights=fine[done], minlength=result.size)
             keep = ~done
@@ -298,6 +316,7 @@ class CurvePieces:
             segment = np.r_[segment[keep], segment[keep]]
             a, b = np.r_[a[keep], middle[keep]], np.r_[middle[keep], b[keep]]
             coarse = np.r_[left[keep], right[keep]]
+            previous = np.r_[ratio[keep], ratio[keep]]
         return np.bincount(parent, weights=result, minlength=count)
 
     def piece_lengths(self) -> np.ndarray:

@@ -35,7 +35,11 @@ RELATIVE_TOLERANCE = 1e-14
 # (relative to the length) that rule must reach on every grid interval.
 NEWTON_NODES = 6
 GRID_TOLERANCE = 1e-16
-MAX_HALVINGS = 40
+# Relative rounding noise allowed on an interval's value; and a cap on the
+# number of grid intervals (a noisily evaluated curve never passes the test).
+GRID_NOISE = 1e-14
+MAX_GRID = 1 << 12
+GRID_LEVELS = 6
 MAX_ITERATIONS = 100
 # Curves shorter than this times their largest coordinate count as a point.
 STATIONARY = 1e-13
@@ -55,7 +59,10 @@ class SolverGrid:
     its first half (the rule's error on ``[a, u]`` is no larger than on
     ``[a, b]`` for an integrand without a kink). Intervals are first split
     at the minima of the speed (:attr:`CurvePieces.breaks`), where a cusp
-    puts a kink.
+    puts a kink. Intervals still failing after ``GRID_LEVELS`` halvings (or
+    beyond a size budget; a high-degree polynomial evaluated with rounding
+    noise) are marked :attr:`hard`: there Newton's ``s(u)`` comes from the
+    adaptive integral instead of the fixed rule.
     """
 
     def __init__(self, table: ArcLengthTable, nodes: int = NEWTON_NODES):
@@ -71,31 +78,40 @@ class SolverGrid:
         cut = np.bincount(parent, minlength=len(table) - 1)[parent] > 1
         if cut.any():  # intervals split at a minimum of the speed
             lengths[cut] = pieces.integrate_adaptive(segment[cut], a[cut], b[cut])
-        tolerance = GRID_TOLERANCE * self.length
+        floor = GRID_TOLERANCE * self.length
+        budget = 16 * segment.size + MAX_GRID
         kept: list[tuple[np.ndarray, ...]] = []
-        for level in range(MAX_HALVINGS + 1):
+        for level in range(GRID_LEVELS + 1):
             if not segment.size:
                 break
             middle = (a + b) / 2
             left = pieces.integrate_adaptive(segment, a, middle)
             rule = pieces.integrate(np.r_[segment, segment], np.r_[a, a], np.r_[b, middle], nodes)
-            good = (np.abs(rule[: a.size] - lengths) <= tolerance) & (
-                np.abs(rule[a.size :] - left) <= tolerance
+            # an absolute share of the length, or the rounding noise of the value
+            good = (np.abs(rule[: a.size] - lengths) <= floor + GRID_NOISE * lengths) & (
+                np.abs(rule[a.size :] - left) <= floor + GRID_NOISE * left
             )
-            if level == MAX_HALVINGS:
-                good[:] = True
-            kept.append((segment[good], a[good], b[good], lengths[good]))
+            size = sum(part[0].size for part in kept) + 2 * (~good).sum()
+            if level == GRID_LEVELS or size > budget:
+                # the rule is not trusted here: Newton integrates adaptively
+                kept.append((segment, a, b, lengths, ~good))
+                break
+            trusted = np.zeros(good.sum(), dtype=bool)
+            kept.append((segment[good], a[good], b[good], lengths[good], trusted))
             split = ~good
             right = np.maximum(lengths[split] - left[split], 0.0)
             segment = np.r_[segment[split], segment[split]]
             a, b = np.r_[a[split], middle[split]], np.r_[middle[split], b[split]]
             lengths = np.r_[left[split], right]
-        segment, a, b, lengths = (np.concatenate(column) for column in zip(*kept, strict=True))
+        segment, a, b, lengths, hard = (
+            np.concatenate(column) for column in zip(*kept, strict=True)
+        )
         order = np.lexsort((a, segment))
         self.segment = segment[order]
         self.start = a[order]
         self.end = b[order]
         self.lengths = lengths[order]
+        self.hard = hard[order]
         self.s_end = np.cumsum(self.lengths)
         self.s_start = self.s_end - self.lengths
         self.speed_start = pieces.speed(self.segment, self.start)
@@ -140,6 +156,7 @@ class SolverGrid:
         base = self.start[index]  # s(u) is integrated from here, inside one segment
         lo, hi = base.copy(), self.end[index].copy()
         s_base = self.s_start[index]
+        hard = self.hard[index]
         x = self._first_guess(index, targets)
         result = (1.0 - x) * lo + x * hi
         if self.length == 0.0:
@@ -156,7 +173,11 @@ class SolverGrid:
             half = (u - a) / 2
             grid = (a + half)[:, None] + half[:, None] * nodes[None, :]
             speeds = pieces.speed(segment[active], grid)
-            residual = s_base[active] + half * (speeds[:, :-1] @ weights) - targets[active]
+            partial = half * (speeds[:, :-1] @ weights)
+            slow = hard[active]
+            if slow.any():  # intervals where the fixed rule is not exact
+                partial[slow] = pieces.integrate_adaptive(segment[active[slow]], a[slow], u[slow])
+            residual = s_base[active] + partial - targets[active]
             slope = speeds[:, -1]
             done = np.abs(residual) <= tolerance
             result[active[done]] = u[done]

@@ -63,6 +63,18 @@ def test_distance_against_quad(name):
         assert abs(travelled - tau * length) <= 1e-12 * length
 
 
+def test_high_degree_polynomial_stays_bounded_and_accurate():
+    # speeds up to ~1e3 with rounding noise near the ends: halving must stop
+    # at the noise instead of splitting every interval at every level
+    rng = np.random.default_rng(1)
+    rng.normal(size=(8, 2))
+    curve = sk.PolynomialCurve(rng.normal(size=(15, 2)))
+    speed = sk.ConstantSpeed(curve)
+    assert len(speed.grid) < 5_000
+    assert sk.arc_length(curve) == pytest.approx(1086.69615283297, rel=1e-13)
+    assert distance_error(curve, speed, np.linspace(0, 1, 201)) <= 1e-12
+
+
 def test_ends_and_shapes():
     curve = CURVES["b-spline, repeat ends"]
     speed = sk.ConstantSpeed(curve)
