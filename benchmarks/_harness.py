@@ -20,8 +20,10 @@ class Case:
     """One row of the comparison table.
 
     ``ours`` and ``peer`` are zero-argument callables doing the same work;
-    ``per`` divides the times (e.g. per point); ``target`` states the goal
-    as text; ``notes`` holds accuracy or other context.
+    ``per`` divides the times (e.g. per point); ``peer_per`` divides the
+    peer's time instead when it does a different amount of the same work
+    (a slow peer timed on fewer points); ``target`` states the goal as text;
+    ``notes`` holds accuracy or other context.
     """
 
     name: str
@@ -33,6 +35,7 @@ class Case:
     per: float = 1.0
     unit: str = "ms"
     repeats: int | None = None
+    peer_per: float | None = None
     extra: dict = field(default_factory=dict)
 
 

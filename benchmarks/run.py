@@ -31,7 +31,7 @@ def run_cases(cases: list[Case], repeats: int) -> list[str]:
         count = case.repeats or repeats
         ours = median_time(case.ours, count) / case.per
         if case.peer is not None:
-            peer = median_time(case.peer, count) / case.per
+            peer = median_time(case.peer, count) / (case.peer_per or case.per)
             ratio = f"{peer / ours:.2f}x"
             peer_text = f"{case.peer_name}: {format_time(peer, case.unit)}"
         else:
