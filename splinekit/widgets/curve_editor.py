@@ -199,8 +199,12 @@ class CurveEditor(LiveFigure):
         self._bind("selected", widgets.IntSlider(value=0, min=0, max=len(points) - 1,
                                                  description="point",
                                                  layout=widgets.Layout(width="260px")))
-        self.controls["x"] = slider("x", points[0, 0], low_x, high_x, 0.05)
-        self.controls["y"] = slider("y", points[0, 1], low_y, high_y, 0.05)
+        # x / y follow every drag; a live slider would send each value it is
+        # given back rounded to its step, late, and pull the point back
+        self.controls["x"] = slider("x", points[0, 0], low_x, high_x, 0.05,
+                                    continuous_update=False)
+        self.controls["y"] = slider("y", points[0, 1], low_y, high_y, 0.05,
+                                    continuous_update=False)
         self.controls["x"].observe(lambda change: self._coordinate(0, change), names="value")
         self.controls["y"].observe(lambda change: self._coordinate(1, change), names="value")
         self._bind("overlays", widgets.SelectMultiple(
