@@ -43,11 +43,45 @@ CHROMIUM_FLAGS = [
 ]
 
 
+#: Numbers measured by the tests, printed at the end of the run.
+MEASUREMENTS: dict[str, str] = {}
+
+#: Order of the test modules within one lesson (see pytest_collection_modifyitems).
+_MODULE_ORDER = {"test_lessons.py": 0, "test_widgets_browser.py": 1}
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "lesson(name): a browser test that uses the lesson notebook `name`"
+    )
+
+
 def pytest_collection_modifyitems(config, items):
+    """Mark the browser tests, and run them lesson by lesson: the tests of one
+    lesson follow each other, so the lesson is opened and run only once."""
     here = pathlib.Path(__file__).resolve().parent
-    for item in items:
+    ours = []
+    for position, item in enumerate(items):
         if here in pathlib.Path(str(item.fspath)).resolve().parents:
             item.add_marker(pytest.mark.browser)
+            ours.append(position)
+
+    def key(position):
+        item = items[position]
+        lesson = item.get_closest_marker("lesson")
+        module = _MODULE_ORDER.get(pathlib.Path(str(item.fspath)).name, 9)
+        return (0, lesson.args[0], module) if lesson else (1, "", module)
+
+    ordered = [items[p] for p in sorted(ours, key=key)]
+    for position, item in zip(ours, ordered, strict=True):
+        items[position] = item
+
+
+def pytest_terminal_summary(terminalreporter):
+    if MEASUREMENTS:
+        terminalreporter.section("browser measurements")
+        for name, text in MEASUREMENTS.items():
+            terminalreporter.write_line(f"{name}: {text}")
 
 
 def _missing_browser(reason: str):
@@ -181,3 +215,72 @@ def page(browser):
 def screenshots() -> pathlib.Path:
     SCREENSHOTS.mkdir(exist_ok=True)
     return SCREENSHOTS
+
+
+def new_page(browser):
+    """A fresh browser context and page (1280 x 1000, 60 s timeouts), with the
+    page's uncaught errors collected in ``page.errors``."""
+    context = browser.new_context(viewport={"width": 1280, "height": 1000})
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    page.errors = []
+    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    return context, page
+
+
+class LessonRun:
+    """One lesson opened in its own page, all cells run."""
+
+    def __init__(self, name, context, page, seconds, errors, unexecuted):
+        self.name, self.context, self.page = name, context, page
+        self.seconds, self.errors, self.unexecuted = seconds, errors, unexecuted
+        self.touched = False  # a test has dragged or clicked in it
+
+    def close(self):
+        from .jlab import shutdown_kernel
+
+        shutdown_kernel(self.page)
+        self.context.close()
+
+
+class Lessons:
+    """The lesson pages of the session: one open at a time, each run once."""
+
+    def __init__(self, browser, lab):
+        self.browser, self.lab = browser, lab
+        self.current: LessonRun | None = None
+
+    def get(self, name: str, fresh: bool = False) -> LessonRun:
+        """The lesson ``name`` (a file in lessons/), opened and run; ``fresh``
+        runs it again if a test has already clicked in it."""
+        from .jlab import cell_errors, open_notebook, run_all, unexecuted_cells
+
+        current = self.current
+        if current is not None and current.name == name and not (fresh and current.touched):
+            return current
+        self.close()
+        context, page = new_page(self.browser)
+        try:
+            open_notebook(page, self.lab, f"lessons/{name}")
+            seconds = run_all(page)
+            run = LessonRun(name, context, page, seconds, cell_errors(page),
+                            unexecuted_cells(page))
+        except BaseException:
+            context.close()
+            raise
+        self.current = run
+        return run
+
+    def close(self):
+        if self.current is not None:
+            current, self.current = self.current, None
+            current.close()
+
+
+@pytest.fixture(scope="session")
+def lessons(browser, lab):
+    pages = Lessons(browser, lab)
+    try:
+        yield pages
+    finally:
+        pages.close()

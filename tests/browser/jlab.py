@@ -1,12 +1,72 @@
-"""Driving JupyterLab from Playwright like a student: open, run, look, drag."""
+"""Driving JupyterLab from Playwright like a student: open, run, look, drag.
+
+Everything here talks to the page the way a student's browser does (DOM,
+mouse, keyboard); :func:`kernel_value` additionally asks the notebook's own
+kernel a question (where a control point is on the canvas, what the widget's
+state is), over the same connection the notebook uses.
+"""
 
 from __future__ import annotations
 
+import ast
+import json
+import pathlib
+import re
 import time
+from dataclasses import dataclass
 
 ERROR_MARKERS = ("Error displaying widget", "model not found")
 
+#: The colour of a widget's error message line (splinekit.widgets._base).
+WIDGET_ERROR_COLOR = "b00020"
 
+#: A cell that shows a live figure ends with ``name.widget``.
+_DISPLAY = re.compile(r"^([A-Za-z_]\w*)\.widget\s*$")
+
+
+# -- notebooks on disk ------------------------------------------------------------
+@dataclass(frozen=True)
+class Display:
+    """A code cell of a notebook that displays ``name.widget``."""
+
+    cell: int
+    name: str
+
+
+def widget_displays(path: pathlib.Path) -> list[Display]:
+    """The cells of the notebook at ``path`` whose last line is ``name.widget``."""
+    try:
+        notebook = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    found = []
+    for index, cell in enumerate(notebook.get("cells", [])):
+        if cell.get("cell_type") != "code":
+            continue
+        source = cell.get("source", "")
+        lines = [line for line in "".join(source).splitlines() if line.strip()]
+        match = _DISPLAY.match(lines[-1]) if lines else None
+        if match:
+            found.append(Display(index, match.group(1)))
+    return found
+
+
+def write_notebook(path: pathlib.Path, cells: list[str]) -> None:
+    """A minimal notebook of code cells with the default Python kernel."""
+    notebook = {
+        "cells": [
+            {"cell_type": "code", "execution_count": None, "id": f"cell-{i}",
+             "metadata": {}, "outputs": [], "source": source}
+            for i, source in enumerate(cells)
+        ],
+        "metadata": {"kernelspec": {"display_name": "Python 3 (ipykernel)",
+                                    "language": "python", "name": "python3"}},
+        "nbformat": 4, "nbformat_minor": 5,
+    }
+    path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
+
+
+# -- the lab -----------------------------------------------------------------------
 def open_notebook(page, lab, path: str) -> None:
     """Open ``path`` (relative to the server root) and wait for an idle kernel."""
     page.goto(lab.lab_url(path))
@@ -20,6 +80,26 @@ def open_notebook(page, lab, path: str) -> None:
     except Exception:  # no dialog: the usual case
         pass
     wait_for_kernel(page, timeout=90)
+    # more room for the notebook: fold the file browser away
+    page.evaluate(
+        """() => { const shell = window.jupyterapp.shell;
+                   if (!shell.leftCollapsed) shell.collapseLeft(); }"""
+    )
+    mark_cells(page)
+
+
+def mark_cells(page) -> int:
+    """Give every cell node a ``data-test-cell`` attribute with its index."""
+    return page.evaluate(
+        """() => { const cells = window.jupyterapp.shell.currentWidget.content.widgets;
+                   cells.forEach((c, i) => c.node.setAttribute('data-test-cell', String(i)));
+                   return cells.length; }"""
+    )
+
+
+def cell(page, index: int):
+    """The locator of cell ``index`` of the open notebook."""
+    return page.locator(f'.jp-NotebookPanel [data-test-cell="{index}"]')
 
 
 def _kernel_status(page) -> str:
@@ -61,24 +141,118 @@ def run_all(page, timeout: float = 180) -> float:
     return time.monotonic() - start
 
 
-def cell_errors(page) -> list[str]:
-    """Texts of error outputs and of widget display errors in the notebook."""
-    errors = page.evaluate(
-        """() => Array.from(document.querySelectorAll(
-                '.jp-NotebookPanel .jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], '
-                + '.jp-NotebookPanel .jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]'))
-                .map(e => e.textContent.slice(0, 400))"""
+def unexecuted_cells(page) -> list[int]:
+    """Code cells without an execution count (run-all stopped before them)."""
+    return page.evaluate(
+        """() => window.jupyterapp.shell.currentWidget.content.widgets
+                 .map((c, i) => [c.model.type, c.model.executionCount, i])
+                 .filter(([type, count]) => type === 'code' && !count)
+                 .map(([, , i]) => i)"""
     )
-    text = page.inner_text(".jp-NotebookPanel")
-    for marker in ERROR_MARKERS:
-        if marker in text:
-            errors.append(marker)
-    return [e for e in errors if "Traceback" in e or "Error" in e or e in ERROR_MARKERS]
 
 
-def figures(page):
-    """The ipympl figures on the page, in document order."""
-    return page.locator(".jupyter-matplotlib-figure")
+def cell_errors(page) -> list[str]:
+    """Error outputs, tracebacks on stderr and widget display errors, each as
+    ``"cell N: text"``."""
+    return page.evaluate(
+        """(markers) => {
+            const found = [];
+            for (const node of document.querySelectorAll('.jp-NotebookPanel [data-test-cell]')) {
+                const where = 'cell ' + node.getAttribute('data-test-cell') + ': ';
+                for (const e of node.querySelectorAll(
+                        '.jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]'))
+                    found.push(where + e.textContent.slice(0, 600));
+                for (const e of node.querySelectorAll(
+                        '.jp-RenderedText[data-mime-type="application/vnd.jupyter.stderr"]')) {
+                    const text = e.textContent;
+                    if (text.includes('Traceback') || /\\w*Error\\b/.test(text))
+                        found.push(where + 'stderr: ' + text.slice(0, 600));
+                }
+                const outputs = node.querySelector('.jp-Cell-outputWrapper');
+                const text = outputs ? outputs.innerText : '';
+                for (const marker of markers)
+                    if (text.includes(marker)) found.push(where + marker);
+            }
+            return found;
+        }""",
+        list(ERROR_MARKERS),
+    )
+
+
+def widget_messages(scope) -> list[str]:
+    """Error messages a widget shows in its message line (red text)."""
+    return scope.evaluate(
+        """(node, color) => Array.from(node.querySelectorAll(`span[style*="${color}"]`))
+                            .map(e => e.textContent)""",
+        WIDGET_ERROR_COLOR,
+    )
+
+
+def shutdown_kernel(page) -> None:
+    """Stop the kernel of the open notebook (closing the tab would leave it running)."""
+    try:
+        page.evaluate(
+            """async () => { const w = window.jupyterapp.shell.currentWidget;
+                             if (w && w.sessionContext) await w.sessionContext.shutdown(); }"""
+        )
+    except Exception:  # the page may already be gone; the server's end stops it then
+        pass
+
+
+def kernel_value(page, code: str, expression: str):
+    """Run ``code`` in the notebook's kernel, then return the value of
+    ``expression`` (something ``json.dumps`` accepts)."""
+    reply = page.evaluate(
+        """async ([code, expression]) => {
+            const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+            const future = k.requestExecute({code, silent: true, store_history: false,
+                                             user_expressions: {v: expression}});
+            const c = (await future.done).content;
+            if (c.status !== 'ok') return {error: c.ename + ': ' + c.evalue};
+            const v = c.user_expressions.v;
+            if (v.status !== 'ok') return {error: v.ename + ': ' + v.evalue};
+            return {value: v.data['text/plain']};
+        }""",
+        [code, f"__import__('json').dumps({expression})"],
+    )
+    if "error" in reply:
+        raise AssertionError(f"kernel: {reply['error']} (asking {expression})")
+    return json.loads(ast.literal_eval(reply["value"]))
+
+
+# -- screenshots -------------------------------------------------------------------
+def screenshot_notebook(page, stem: pathlib.Path, max_parts: int = 40) -> list[pathlib.Path]:
+    """Screenshots of the whole notebook, one per screenful, top to bottom:
+    ``<stem>_p01.png``, ``<stem>_p02.png``, ... Old parts of ``stem`` go first."""
+    for old in stem.parent.glob(stem.name + "_p*.png"):
+        old.unlink()
+    scroll = """(top) => {
+        const panel = window.jupyterapp.shell.currentWidget.content.node;
+        const all = [panel, ...panel.querySelectorAll('*')];
+        const box = all.find(e => e.scrollHeight > e.clientHeight + 4
+                             && getComputedStyle(e).overflowY !== 'visible') || panel;
+        if (top !== null) box.scrollTop = top;
+        return [box.scrollTop, box.scrollHeight, box.clientHeight];
+    }"""
+    parts = []
+    top, height, visible = page.evaluate(scroll, 0)
+    step = max(visible - 60, 200)  # a little overlap between parts
+    area = page.locator(".jp-NotebookPanel").first
+    for number in range(1, max_parts + 1):
+        page.wait_for_timeout(150)
+        path = stem.parent / f"{stem.name}_p{number:02d}.png"
+        area.screenshot(path=str(path))
+        parts.append(path)
+        if top + visible >= height - 2:
+            break
+        top, height, visible = page.evaluate(scroll, top + step)
+    return parts
+
+
+# -- figures -----------------------------------------------------------------------
+def figures(scope):
+    """The ipympl figures in ``scope`` (page or locator), in document order."""
+    return scope.locator(".jupyter-matplotlib-figure")
 
 
 def event_canvas(figure):
@@ -87,12 +261,102 @@ def event_canvas(figure):
 
 
 def canvas_pixels(page, figure) -> str:
-    """A fingerprint of what the figure's image canvas shows."""
+    """A fingerprint of what the figure's image canvas shows (every pixel):
+    ``WxH:h`` with ``h = sum_i (i + 1) * pixel_i mod 2**32``, the pixels read as
+    little-endian uint32 RGBA (the same as :func:`buffer_fingerprint` in the
+    kernel, see live.PROBE)."""
     return figure.locator("canvas").first.evaluate(
         """(c) => {
-            const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+            if (!c.width || !c.height) return 'empty';
+            const d = new Uint32Array(
+                c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
             let h = 0;
-            for (let i = 0; i < d.length; i += 16) { h = (h * 31 + d[i]) >>> 0; }
+            for (let i = 0; i < d.length; i++) { h = (h + Math.imul(d[i], i + 1)) >>> 0; }
             return c.width + 'x' + c.height + ':' + h;
         }"""
     )
+
+
+def canvas_colors(figure) -> dict:
+    """Size of the image canvas and how many distinct colours it shows."""
+    return figure.locator("canvas").first.evaluate(
+        """(c) => {
+            if (!c.width || !c.height) return {width: c.width, height: c.height, colors: 0};
+            const d = new Uint32Array(
+                c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
+            const seen = new Set();
+            for (let i = 0; i < d.length && seen.size < 1000; i += 7) seen.add(d[i]);
+            return {width: c.width, height: c.height, colors: seen.size};
+        }"""
+    )
+
+
+def wait_for_change(page, figure, before: str, timeout: float = 15, settle: float = 0.4) -> str:
+    """Wait until the canvas differs from ``before`` and then holds still for
+    ``settle`` seconds; return the final fingerprint (``before`` on timeout)."""
+    deadline = time.monotonic() + timeout
+    last, since = before, time.monotonic()
+    while time.monotonic() < deadline:
+        now = canvas_pixels(page, figure)
+        if now != last:
+            last, since = now, time.monotonic()
+        elif last != before and time.monotonic() - since >= settle:
+            return last
+        time.sleep(0.05)
+    return last
+
+
+def drag(page, figure, start: tuple[float, float], end: tuple[float, float],
+         steps: int = 12, pause_ms: float = 25) -> None:
+    """Press at ``start``, move to ``end`` in ``steps`` moves, release; the
+    points are CSS pixels from the top left of the event canvas."""
+    canvas = event_canvas(figure)
+    canvas.scroll_into_view_if_needed()
+    box = canvas.bounding_box()
+    x0, y0 = box["x"] + start[0], box["y"] + start[1]
+    x1, y1 = box["x"] + end[0], box["y"] + end[1]
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for i in range(1, steps + 1):
+        f = i / steps
+        page.mouse.move(x0 + f * (x1 - x0), y0 + f * (y1 - y0))
+        page.wait_for_timeout(pause_ms)
+    page.mouse.up()
+
+
+# -- controls ----------------------------------------------------------------------
+def slider(scope, description: str):
+    """The ipywidgets slider with label ``description`` in ``scope``."""
+    return scope.locator(".widget-slider").filter(
+        has=scope.page.locator(".widget-label", has_text=re.compile(rf"^{re.escape(description)}$"))
+    ).first
+
+
+def slider_labels(scope) -> list[dict]:
+    """Label, readout and enabled state of each slider in ``scope``."""
+    return scope.evaluate(
+        """(node) => Array.from(node.querySelectorAll('.widget-slider')).map(s => ({
+            label: (s.querySelector('.widget-label') || {}).textContent || '',
+            readout: (s.querySelector('.widget-readout') || {}).textContent || '',
+            disabled: s.classList.contains('mod-disabled')
+                      || !!s.querySelector('[disabled]'),
+        }))"""
+    )
+
+
+def readout(control) -> str:
+    return control.locator(".widget-readout").inner_text().strip()
+
+
+def press_slider(control, key: str = "ArrowRight", times: int = 5) -> None:
+    """Focus the slider's handle and press ``key`` ``times`` times."""
+    handle = control.locator(".noUi-handle").first
+    handle.scroll_into_view_if_needed()
+    handle.focus()
+    for _ in range(times):
+        handle.press(key)
+        control.page.wait_for_timeout(40)
+
+
+def dropdowns(scope):
+    return scope.locator(".widget-dropdown select")

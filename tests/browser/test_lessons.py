@@ -1,0 +1,58 @@
+"""Every lesson, run like a student runs it: JupyterLab, Run All, look.
+
+For each ``lessons/NN_*.ipynb`` present at collection time: open it in
+JupyterLab (headless Chromium), run all cells, wait for the kernel to go
+idle, then check that
+
+- every code cell ran (run-all did not stop at an error),
+- no cell shows an error output or a traceback on stderr,
+- no widget failed to display ("Error displaying widget", "model not found"),
+- every ipympl figure drew a picture (a canvas of non-zero size with more
+  than a background colour), and there is one per displayed live figure,
+
+and save screenshots of the whole notebook, one per screenful, as
+``screenshots/lesson_NN_*_pKK.png``.
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+import pytest
+
+from . import jlab
+from .conftest import LESSONS, MEASUREMENTS
+
+NOTEBOOKS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+
+
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param(p.name, id=p.stem, marks=pytest.mark.lesson(p.name)) for p in NOTEBOOKS],
+)
+def test_lesson_runs_in_the_browser(name, lessons, screenshots):
+    run = lessons.get(name, fresh=True)
+    page = run.page
+    MEASUREMENTS[f"run all {name}"] = f"{run.seconds:.1f} s"
+    stem = screenshots / f"lesson_{pathlib.Path(name).stem}"
+    jlab.screenshot_notebook(page, stem)
+
+    assert not run.unexecuted, f"{name}: code cells not run: {run.unexecuted}"
+    assert not run.errors, f"{name}: " + "\n".join(run.errors)
+    figures = jlab.figures(page)
+    count = figures.count()
+    displays = jlab.widget_displays(LESSONS / name)
+    assert count >= len(displays), (
+        f"{name}: {len(displays)} cells display a live figure "
+        f"({', '.join(d.name for d in displays)}), only {count} ipympl figures on the page"
+    )
+    blank = []
+    for index in range(count):
+        figure = figures.nth(index)
+        figure.scroll_into_view_if_needed()
+        seen = jlab.canvas_colors(figure)
+        if seen["width"] == 0 or seen["height"] == 0 or seen["colors"] < 3:
+            blank.append(f"figure {index}: {seen}")
+    assert not blank, f"{name}: ipympl figures without a picture: {blank}"
+    messages = jlab.widget_messages(page.locator(".jp-NotebookPanel").first)
+    assert not messages, f"{name}: widgets show errors: {messages}"
