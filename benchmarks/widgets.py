@@ -11,12 +11,14 @@ What is measured, per update, in this process (no browser):
 - **ipympl**: the same on ``ipympl.backend_nbagg.Canvas`` created in the
   kernel. Its ``syncing_data_url`` is set to False, as an attached frontend
   does with its ``initialized`` message, so no extra full PNG is made per
-  frame. Ours: handler + blit, whose ``refresh_all`` computes the diff image
-  against the last frame and encodes it as PNG, then ``send_binary`` (into
-  the comm; without a kernel the comm is a no-op). The naive peer: clear +
-  replot + ``canvas.draw()``, which does the same diff + PNG. What this
-  leaves out: the websocket transfer and the browser's decode and paint,
-  and ``draw_idle``'s round trip (ours never needs it while dragging).
+  frame. Ours: handler (its ``draw_idle`` sends the frontend a "draw"
+  event), then the frontend's "draw" request is delivered the way ipympl
+  delivers it (``canvas.handle_event({"type": "draw"})``): blit on the
+  saved background, ``refresh_all`` computes the diff image against the
+  last frame, encodes it as PNG and hands it to ``send_binary`` (into the
+  comm; without a kernel the comm is a no-op). The naive peer: clear +
+  replot + ``canvas.draw()``, which does the same diff + PNG. Left out: the
+  websocket round trip and the browser's decode and paint.
 
 Both use a 100-dpi figure (device pixel ratio 1); on a HiDPI screen ipympl
 doubles the dpi and the pixel work grows about fourfold.
@@ -47,8 +49,13 @@ def _event(live, ax, name, xy):
 def _prepare(live, canvas):
     if canvas == "ipympl":
         live.figure.canvas.syncing_data_url = False  # as after the frontend's "initialized"
-        live.figure.canvas.draw()  # the first frame a frontend asks for
+        _frontend_draw(live)  # the first frame a frontend asks for
     return live
+
+
+def _frontend_draw(live):
+    """What ipympl does when the frontend's "draw" message arrives."""
+    live.figure.canvas.handle_event({"type": "draw"})
 
 
 class NaiveReplot:
@@ -76,6 +83,7 @@ class NaiveReplot:
                 "view": (ax.elev, ax.azim) if ax.name == "3d" else None,
             })
         live._refresh = self.refresh
+        live.figure.canvas.mpl_disconnect(live._connections[0])  # no background to save
 
     def refresh(self, full=False):
         for entry in self.axes:
@@ -155,8 +163,13 @@ def _drag_case(make, canvas, name, ax_of, start_targets):
         start, targets = start_targets(live)
         _event(live, ax, "button_press_event", start)
         cycle = itertools.cycle(targets)
-        cases.append(lambda live=live, ax=ax, cycle=cycle: _event(
-            live, ax, "motion_notify_event", next(cycle)))
+
+        def move(live=live, ax=ax, cycle=cycle, ask=canvas == "ipympl" and not naive):
+            _event(live, ax, "motion_notify_event", next(cycle))
+            if ask:
+                _frontend_draw(live)
+
+        cases.append(move)
     return Case(f"{name}: drag move, {canvas}", cases[0], cases[1], "clear-and-replot",
                 TARGET, _size(live))
 
@@ -169,8 +182,10 @@ def _slider_case(make, canvas, name, control, values):
             NaiveReplot(live)
         cycle = itertools.cycle(values)
 
-        def update(live=live, cycle=cycle):
+        def update(live=live, cycle=cycle, ask=canvas == "ipympl" and not naive):
             live.controls[control].value = next(cycle)
+            if ask:
+                _frontend_draw(live)
 
         cases.append(update)
     return Case(f"{name}: slider '{control}', {canvas}", cases[0], cases[1], "clear-and-replot",

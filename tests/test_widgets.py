@@ -349,6 +349,41 @@ def test_display_bundle_carries_a_png_of_the_current_state(editor):
     assert view.value != png
 
 
+def test_blit_gives_the_same_pixels_as_a_full_draw(editor):
+    editor.move_point(3, (6.0, 4.0))  # Agg: blitted now
+    blitted = np.asarray(editor.figure.canvas.buffer_rgba()).copy()
+    editor._refresh(full=True)
+    np.testing.assert_array_equal(np.asarray(editor.figure.canvas.buffer_rgba()), blitted)
+
+
+def test_ipympl_renders_when_the_frontend_asks(monkeypatch):
+    live = widgets.CurveEditor(canvas="ipympl")
+    canvas = live.figure.canvas
+    canvas.syncing_data_url = False  # what the frontend's "initialized" message does
+    frames, draws = [], []
+    monkeypatch.setattr(canvas, "send_binary", frames.append)
+    canvas.mpl_connect("draw_event", lambda event: draws.append(event))
+    canvas.handle_event({"type": "draw"})  # the frontend's first request: a full draw
+    assert len(frames) == 1 and len(draws) == 1
+    live.move_point(3, (6.0, 4.0))
+    live.move_point(3, (6.5, 4.5))
+    assert len(frames) == 1  # nothing is pushed: the frontend asks when it is ready
+    canvas.handle_event({"type": "draw"})
+    assert len(frames) == 2 and len(draws) == 1  # one blitted frame for both moves
+    assert canvas._current_image_mode == "diff"
+    blitted = np.asarray(canvas.buffer_rgba()).copy()
+    live._background = None
+    canvas.handle_event({"type": "draw"})  # no update of ours asked: full draw
+    assert len(draws) == 2
+    np.testing.assert_array_equal(np.asarray(canvas.buffer_rgba()), blitted)
+    # a changed view (zoom, pan, 3-D rotation) makes the saved background stale
+    live.ax.set_xlim(0, 5)
+    live.move_point(3, (3.0, 4.0))
+    canvas.handle_event({"type": "draw"})
+    assert len(draws) == 3
+    live.close()
+
+
 def test_ipympl_canvas_in_the_kernel():
     from ipympl.backend_nbagg import Canvas
 

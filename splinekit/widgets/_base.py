@@ -150,7 +150,9 @@ class LiveFigure:
         self._drag: tuple[str, int, Any] | None = None
         self._displayed = False
         self._stale_background = False
-        self._draw_pending = False
+        self._background_key: tuple | None = None
+        self._full_next = True
+        self._dirty = False
         self._image: widgets.Image | None = None
         self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
         self._message_text = ""
@@ -161,7 +163,13 @@ class LiveFigure:
             canvas_.mpl_connect("button_press_event", self.on_press),
             canvas_.mpl_connect("motion_notify_event", self.on_motion),
             canvas_.mpl_connect("button_release_event", self.on_release),
+            canvas_.mpl_connect("resize_event", self._invalidate),
         ]
+        # ipympl: render when the frontend asks for a frame (it asks again
+        # only once the last frame has arrived), not as soon as state changes
+        self._webagg = hasattr(canvas_, "handle_draw") and hasattr(canvas_, "get_diff_image")
+        if self._webagg:
+            canvas_.handle_draw = self.handle_draw
 
     # -- what a notebook uses --------------------------------------------
     @property
@@ -360,9 +368,27 @@ class LiveFigure:
         if canvas.is_saving():  # savefig draws everything, animated artists included
             return
         self._background = canvas.copy_from_bbox(self.figure.bbox)
+        self._background_key = self._canvas_key()
         self._stale_background = False
-        self._draw_pending = False
         self._draw_animated()
+
+    def _canvas_key(self) -> tuple:
+        """What the saved background depends on: size, resolution and every
+        axes' view (limits; for 3-D also the viewing angles, which the mouse
+        changes by rotating)."""
+        views = []
+        for ax in self.figure.axes:
+            views.append(tuple(ax.viewLim.bounds))
+            if ax.name == "3d":
+                views.append((ax.elev, ax.azim, ax.roll, *ax.get_w_lims()))
+        return (self.figure.dpi, tuple(self.figure.bbox.size), tuple(views))
+
+    def _background_valid(self) -> bool:
+        return self._background is not None and self._background_key == self._canvas_key()
+
+    def _invalidate(self, event: Any = None) -> None:
+        """The canvas changed size or resolution: the saved background is stale."""
+        self._background = None
 
     def _draw_animated(self) -> None:
         renderer = self.figure.canvas.get_renderer()
@@ -370,21 +396,49 @@ class LiveFigure:
             if artist.get_visible() and artist.axes is not None and artist.axes.get_visible():
                 artist.draw(renderer)
 
-    def _refresh(self, full: bool = False) -> None:
-        """Show the current artists: blit them on the background, or, when
-        static parts changed (``full``), draw the whole figure."""
+    def _render(self, full: bool) -> None:
+        """Put the current artists into the canvas: blit them on the saved
+        background, or draw the whole figure when static parts changed."""
         canvas = self.figure.canvas
-        if full or self._background is None:
+        if full or not self._background_valid():
             self._background = None
-            if not self._draw_pending:  # one request until the frontend has drawn
-                self._draw_pending = True
-                canvas.draw_idle()  # Agg: draws now; ipympl: the frontend asks for a draw
+            canvas.draw()  # the draw_event saves the background, then draws the artists
         else:
             canvas.restore_region(self._background)
             self._draw_animated()
-            canvas.blit(self.figure.bbox)
+            canvas.blit(self.figure.bbox)  # ipympl: diff against the last frame, send it
+
+    def _refresh(self, full: bool = False) -> None:
+        """Show the current state.
+
+        Agg: render now. ipympl: remember whether a full draw is due and ask
+        the frontend for a frame (``draw_idle``); it requests one when its
+        last image has arrived and :meth:`handle_draw` renders the state of
+        that moment, so frames never pile up and the last state is shown.
+        """
+        if self._webagg:
+            self._full_next = self._full_next or full
+            self._dirty = True
+            self.figure.canvas.draw_idle()
+            return
+        self._render(full)
         if self._image is not None and self._displayed:
             self._image.value = self._buffer_png()
+
+    def handle_draw(self, event: Any = None) -> None:
+        """The ipympl frontend asks for a frame (its ``draw`` message).
+
+        A request no update of ours asked for (a resize, a 3-D rotation,
+        the frontend's first frame) gets a full draw.
+        """
+        full = self._full_next or not self._dirty
+        self._full_next = self._dirty = False
+        try:
+            self._render(full)
+        except Exception as error:  # never into the void; a full draw is the safe way
+            self._fail(error)
+            self._background = None
+            self.figure.canvas.draw()
 
     def _buffer_png(self) -> bytes:
         from PIL import Image

@@ -93,7 +93,7 @@ class BlendingExplorer(LiveFigure):
         t = as_real(t, "t")
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
-        super().__init__(figsize=(9.0, 3.8), canvas=canvas)
+        super().__init__(figsize=(8.4, 3.6), canvas=canvas)
         left = self.figure.add_axes((0.06, 0.12, 0.36, 0.78))
         right = self.figure.add_axes((0.5, 0.06, 0.48, 0.9))
         self.axes = (left, right)

@@ -98,7 +98,7 @@ class CameraPath(LiveFigure):
         # default: between keys 1 and 2, where the three methods differ most
         time = (start + 0.425 * (end - start)) if time is None else as_real(time, "time")
         self._keys = (animation.times, animation.positions, animation.look_at_keys)
-        super().__init__(figsize=(9.6, 4.6), canvas=canvas)
+        super().__init__(figsize=(9.0, 4.4), canvas=canvas)
         ax = self.figure.add_axes((0.0, 0.0, 0.6, 1.0), projection="3d")
         errors = self.figure.add_axes((0.68, 0.14, 0.3, 0.76))
         self.ax, self.errors = ax, errors

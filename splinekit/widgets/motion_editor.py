@@ -73,7 +73,7 @@ class MotionCurveEditor(LiveFigure):
         MotionCurve(keys[:, 0], keys[:, 1])  # bad keys raise here, with the reason
         self._speed = ConstantSpeed(self.path)  # the path never changes: one table
         self._ticks = int(ticks)
-        super().__init__(figsize=(9.6, 3.0), canvas=canvas)
+        super().__init__(figsize=(9.0, 2.9), canvas=canvas)
         left = self.figure.add_axes((0.065, 0.15, 0.26, 0.78))
         middle = self.figure.add_axes((0.39, 0.15, 0.26, 0.78))
         right = self.figure.add_axes((0.68, 0.02, 0.31, 0.92))

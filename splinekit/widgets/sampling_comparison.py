@@ -90,7 +90,7 @@ class SamplingComparison(LiveFigure):
                                dims=(2,))
             self._fixed_curve = None
             make_curve(kind, points)  # bad kind or point count raises here
-        super().__init__(figsize=(9.6, 2.6), canvas=canvas)
+        super().__init__(figsize=(9.0, 2.45), canvas=canvas)
         self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
         self.axes = []
         first = make_curve(kind, points) if curve is None else curve
