@@ -1,0 +1,156 @@
+"""Self-checks for lesson 07, arc length and the arc-length table (syllabus section 6).
+
+Each check takes the student's answer and shows ✓ or a hint::
+
+    from splinekit.exercises import lesson07 as check
+    check.exercise_3(80)
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..arclength import ArcLengthTable
+from ..hermite import CatmullRom
+from ._core import close, exercise
+
+__all__ = ["exercise_1", "exercise_2", "exercise_3"]
+
+#: The lesson's keys: a Catmull-Rom curve of 3 segments whose 8-step table
+#: ends at 57.24, like the slide's example table.
+KEYS = np.array([[0.0, 0.0], [-10.0, 9.0], [13.0, 8.0], [0.0, -6.0]])
+#: Exercise 1: p(u) = (3u^2, 4u^2) has speed 10u and s(u) = 5u^2.
+LINE_DIRECTION = np.array([3.0, 4.0])
+#: Exercise 2: the distance looked up in the lesson's table.
+LOOKUP_S = 20.0
+#: Exercise 3: the table error with 8 steps, and the wanted reduction.
+ERROR_FACTOR = 100.0
+BASE_STEPS = 8
+
+
+def _numbers(answer: Any, count: int) -> np.ndarray | None:
+    """The answer as ``count`` finite floats, or None."""
+    if answer is None or isinstance(answer, (str, bytes, dict, set)):
+        return None
+    try:
+        array = np.asarray(answer, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        return None
+    if array.size != count or not np.all(np.isfinite(array)):
+        return None
+    return array
+
+
+def lesson_table(steps: int = 8) -> ArcLengthTable:
+    """The arc-length table printed in the lesson."""
+    return ArcLengthTable(CatmullRom(KEYS), steps)
+
+
+@exercise("Exercise 1")
+def exercise_1(answer: Any) -> tuple[bool, str]:
+    """``s(0.5)`` and the parameter of half the length for ``p(u) = (3u^2, 4u^2)``."""
+    values = _numbers(answer, 2)
+    if values is None:
+        return False, "give two numbers (s(0.5), u), e.g. (1.0, 0.5)."
+    speed = float(np.linalg.norm(2 * LINE_DIRECTION))  # |p'(u)| = 10 u
+    length = speed / 2  # s(u) = 5 u^2, s(1) = 5
+    s_half = length * 0.25
+    u_half = np.sqrt(0.5)
+    s_ok = close(values[0], s_half, atol=1e-3, rtol=0)
+    u_ok = close(values[1], u_half, atol=1e-3, rtol=0)
+    if s_ok and u_ok:
+        return True, ""
+    hints = []
+    if not s_ok:
+        if close(values[0], length / 2, atol=1e-3, rtol=0):
+            hints.append(
+                "s(0.5) is not half the length: the speed |p'(u)| = 10u grows with u, so "
+                "integrate it: s(u) = 5u^2"
+            )
+        elif close(values[0], speed * 0.5, atol=1e-3, rtol=0):
+            hints.append(
+                "that is the speed |p'(0.5)|; the arc length is its integral from 0 to 0.5"
+            )
+        else:
+            hints.append("p'(u) = (6u, 8u), so |p'(u)| = 10u; integrate from 0 to 0.5")
+    if not u_ok:
+        if close(values[1], 0.5, atol=1e-3, rtol=0):
+            hints.append(
+                "half the parameter is not half the length here; solve s(u) = 5u^2 = L/2 "
+                "with L = s(1)"
+            )
+        else:
+            hints.append("the length is L = s(1) = 5; solve 5u^2 = L / 2 for u")
+    return False, "; ".join(hints) + "."
+
+
+@exercise("Exercise 2")
+def exercise_2(answer: Any) -> tuple[bool, str]:
+    """Segment and local ``u`` for the distance ``s = 20`` in the lesson's table."""
+    values = _numbers(answer, 2)
+    if values is None:
+        return False, "give two numbers (segment, u), e.g. (0, 0.5)."
+    table = lesson_table()
+    s = np.round(table.s, 2)  # the table as printed
+    upper = int(np.searchsorted(s, LOOKUP_S, side="left"))
+    lower = upper - 1
+    weight = (LOOKUP_S - s[lower]) / (s[upper] - s[lower])
+    segment = int(table.segment[upper])
+    u_low = table.u[lower] if table.segment[lower] == segment else 0.0
+    u = (1 - weight) * u_low + weight * table.u[upper]
+    segment_ok = close(values[0], segment, atol=1e-9, rtol=0)
+    u_ok = close(values[1], u, atol=2e-3, rtol=0)
+    if segment_ok and u_ok:
+        return True, ""
+    if close(values[1], segment + u, atol=2e-3, rtol=0):
+        return False, (
+            "that is the global parameter t = segment + u; give the segment and the local u "
+            "in [0, 1] separately."
+        )
+    if values[0] != np.round(values[0]):
+        return False, "the segment is a whole number, the index in the table's Segment column."
+    if not segment_ok:
+        return False, (
+            f"find the first row whose arc length is at least {LOOKUP_S:g}: the segment is the "
+            "one in that row."
+        )
+    if close(values[1], table.u[upper], atol=1e-9, rtol=0) or close(
+        values[1], u_low, atol=1e-9, rtol=0
+    ):
+        return False, (
+            "that is a row's u; interpolate between the two rows: w = (s - s_lower) / "
+            "(s_upper - s_lower), u = (1 - w) u_lower + w u_upper."
+        )
+    if not 0 <= values[1] <= 1:
+        return False, "u is the local parameter on the segment, between 0 and 1."
+    return False, (
+        f"the bracketing rows have s just below and just above {LOOKUP_S:g}; then "
+        "u = (1 - w) u_lower + w u_upper with w = (s - s_lower) / (s_upper - s_lower)."
+    )
+
+
+@exercise("Exercise 3")
+def exercise_3(answer: Any) -> tuple[bool, str]:
+    """Steps per segment for a 100 times smaller table error."""
+    values = _numbers(answer, 1)
+    if values is None:
+        return False, "give one number: the steps per segment."
+    steps = float(values[0])
+    expected = BASE_STEPS * np.sqrt(ERROR_FACTOR)  # error ~ steps^-2
+    if 0.9 * expected <= steps <= 1.15 * expected:
+        return True, ""
+    if close(steps, BASE_STEPS * ERROR_FACTOR, rtol=0.1, atol=0):
+        return False, (
+            "the error does not fall like 1/steps but like 1/steps^2 (halving the step "
+            "divides it by 4)."
+        )
+    if steps < expected:
+        return False, (
+            "too few: the error falls like steps^-2; by which factor must the steps grow "
+            "for steps^-2 to shrink 100 times?"
+        )
+    return False, (
+        "more than needed: the error falls like steps^-2, faster than you assumed."
+    )
