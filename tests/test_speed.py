@@ -171,3 +171,48 @@ def test_sample_bad_input():
         sk.sample(curve, 2.5)
     with pytest.raises(TypeError, match="motion"):
         sk.sample(curve, 5, by="arc-length", motion="ease")
+
+
+# -- garbage in, ValueError / TypeError out --------------------------------------
+
+GARBAGE = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**30), 10**30),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.complex_numbers(),
+    st.text(max_size=5),
+    st.lists(st.floats(-2, 2), max_size=4),
+    st.just(np.zeros((2, 2, 2))),
+    st.just(np.array([])),
+    st.dictionaries(st.text(max_size=2), st.integers(), max_size=2),
+)
+TABLE = sk.ArcLengthTable(CURVES["catmull-rom"])
+SPEED = sk.ConstantSpeed(CURVES["catmull-rom"])
+ENTRY_POINTS = [
+    lambda a, b: sk.arc_length(CURVES["catmull-rom"], a, b),
+    lambda a, b: sk.arc_length(a),
+    lambda a, b: sk.ArcLengthTable(CURVES["b-spline"], a),
+    lambda a, b: sk.ArcLengthTable(CURVES["b-spline"], 4, method=a),
+    lambda a, b: TABLE.parameter(a),
+    lambda a, b: TABLE.lookup(a),
+    lambda a, b: SPEED(a),
+    lambda a, b: SPEED.parameter(a),
+    lambda a, b: sk.ConstantSpeed(CURVES["bezier cubic"], a),
+    lambda a, b: sk.ConstantSpeed(CURVES["bezier cubic"], steps=a),
+    lambda a, b: sk.sample(CURVES["bezier cubic"], a, b),
+    lambda a, b: sk.sample(CURVES["bezier cubic"], 5, "arc-length", a),
+    lambda a, b: sk.motion.smoothstep(a, b),
+    lambda a, b: sk.motion.constant_acceleration(a, b),
+    lambda a, b: sk.MotionCurve(a, b),
+    lambda a, b: sk.MotionCurve([0.5], [0.5])(a),
+]
+
+
+@settings(max_examples=150, deadline=None)
+@given(index=st.integers(0, len(ENTRY_POINTS) - 1), a=GARBAGE, b=GARBAGE)
+def test_bad_input_raises_only_value_or_type_errors(index, a, b):
+    try:
+        ENTRY_POINTS[index](a, b)
+    except (ValueError, TypeError):
+        pass
