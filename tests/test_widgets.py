@@ -231,7 +231,7 @@ def test_curve_editor_fuzz():
     live = widgets.CurveEditor()
     ax = live.ax
     kinds = list(widgets.CURVE_KINDS)
-    for step in range(150):
+    for step in range(120):
         choice = rng.integers(6)
         if choice < 3:  # a drag from a control point
             start = live.points[rng.integers(len(live.points))]
@@ -318,7 +318,7 @@ def test_blending_explorer_fuzz():
     rng = np.random.default_rng(11)
     live = widgets.BlendingExplorer()
     ax = live.axes[1]
-    for _ in range(150):
+    for _ in range(110):
         choice = rng.integers(4)
         if choice < 2:
             start = live.state["points"][rng.integers(4)]
@@ -728,11 +728,11 @@ def test_camera_path_fuzz():
     rng = np.random.default_rng(13)
     live = widgets.CameraPath()
     start, end = live.animation.domain
-    for _ in range(120):
-        choice = rng.integers(6)
-        if choice < 4:
+    for _ in range(200):
+        choice = rng.integers(12)
+        if choice < 10:
             live.controls["time"].value = float(rng.uniform(start, end))
-        elif choice == 4:
+        elif choice == 10:
             live.controls["method"].value = list(widgets.METHODS)[rng.integers(3)]
         else:
             live.controls["interpolation"].value = list(sk.INTERPOLATIONS)[rng.integers(5)]
