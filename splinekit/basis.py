@@ -119,6 +119,8 @@ def power_basis(t: Any, derivative: int = 0, degree: int = 3) -> np.ndarray:
     values = np.atleast_1d(values)
     if values.ndim != 1:
         raise ValueError(f"t must be a number or a 1-D array, got shape {values.shape}")
+    # beyond the degree every derivative vanishes (and huge orders must not overflow)
+    derivative = min(derivative, degree + 1)
     k = np.arange(degree + 1)
     exponents = np.maximum(k - derivative, 0)
     rows = _derivative_factors(degree, derivative) * values[:, None] ** exponents

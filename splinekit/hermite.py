@@ -159,7 +159,8 @@ class CatmullRom(PiecewisePolynomial):
             coefficients = hermite_segments(points, tangents, tangents, knots)
         else:
             knots = np.arange(float(len(points)))
-            padded = np.vstack([2 * points[:1] - points[1:2], points, 2 * points[-1:] - points[-2:-1]])
+            first, last = 2 * points[:1] - points[1:2], 2 * points[-1:] - points[-2:-1]
+            padded = np.vstack([first, points, last])
             groups = np.stack([padded[i : i + 4] for i in range(len(points) - 1)])
             coefficients = segment_coefficients(M_CR, groups)
         super().__init__(coefficients, knots, points)

@@ -187,7 +187,7 @@ class PiecewisePolynomial(Curve):
         if table is None:
             order = self._coefficients.shape[1]
             coefficients = self._coefficients
-            for _ in range(derivative):
+            for _ in range(min(derivative, order)):
                 k = np.arange(1, coefficients.shape[1])
                 coefficients = coefficients[:, 1:] * k[None, :, None]
             if coefficients.shape[1] == 0 or derivative >= order:
