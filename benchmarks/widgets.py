@@ -192,6 +192,31 @@ def _slider_case(make, canvas, name, control, values):
                 TARGET, _size(live))
 
 
+def _png_share_case(make, name, control, values):
+    """The part of one ipympl frame that is ipympl's own work: the diff
+    against the last frame and its PNG encoding (the same for any way of
+    drawing), measured on the frames the slider produces."""
+    live = _prepare(make("ipympl"), "ipympl")
+    canvas = live.figure.canvas
+    cycle = itertools.cycle(values)
+
+    def diff_and_png():
+        live.controls[control].value = next(cycle)
+        canvas.restore_region(live._background)
+        live._draw_animated()
+        canvas._png_is_old = True
+        return canvas.get_diff_image()
+
+    def render_only():
+        live.controls[control].value = next(cycle)
+        canvas.restore_region(live._background)
+        live._draw_animated()
+
+    return Case(f"{name}: slider '{control}', ipympl, with diff + PNG", diff_and_png,
+                render_only, "without diff + PNG", "", "peer column: same frame minus "
+                "ipympl's diff and PNG encoding (ratio < 1: PNG share)")
+
+
 def cases(quick: bool) -> list[Case]:
     from splinekit import widgets
 
@@ -233,4 +258,7 @@ def cases(quick: bool) -> list[Case]:
             _slider_case(lambda c: widgets.CameraPath(canvas=c), canvas, "CameraPath (3-D)",
                          "time", [0.5, 1.5, 2.5, 3.5]),
         ]
+    if not quick:
+        result.append(_png_share_case(lambda c: widgets.CurveEditor(canvas=c), "CurveEditor",
+                                      "t", [0.5, 2.0, 3.5, 5.0]))
     return result

@@ -765,3 +765,19 @@ def test_every_widget_displays_a_static_image_on_ipympl(cls):
     pixels = np.asarray(image.convert("L"))
     assert (pixels < 128).mean() > 0.002
     live.close()
+
+
+def test_a_failing_draw_becomes_a_message(editor, monkeypatch):
+    def broken(full):
+        raise RuntimeError("renderer gone")
+
+    monkeypatch.setattr(editor, "_render", broken)
+    assert editor.move_point(2, (4.0, 4.0)) is False  # no exception out of the update
+    assert "renderer gone" in editor.message
+
+
+def test_an_ipympl_widget_leaves_the_backend_alone():
+    backend = matplotlib.get_backend()
+    widgets.BlendingExplorer(canvas="ipympl").close()
+    assert matplotlib.get_backend() == backend
+    assert not isinstance(widgets.BlendingExplorer().figure.canvas, ipywidgets.DOMWidget)

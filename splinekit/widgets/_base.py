@@ -63,6 +63,21 @@ def _wants_ipympl(canvas: str | None) -> bool:
     return canvas == "ipympl"
 
 
+def _ipympl_classes():
+    """ipympl's canvas and manager classes. Importing ipympl for the first
+    time switches matplotlib's backend to it; an explicit ``canvas="ipympl"``
+    must not change the backend of every later figure, so it is put back."""
+    import sys
+
+    first = "ipympl" not in sys.modules
+    previous = matplotlib.get_backend() if first else None
+    from ipympl.backend_nbagg import Canvas, FigureManager
+
+    if first and str(previous).lower() not in _IPYMPL_BACKENDS:
+        matplotlib.use(previous)
+    return Canvas, FigureManager
+
+
 def new_figure(figsize: tuple[float, float], canvas: str | None = None) -> Figure:
     """A figure for a widget, outside pyplot's figure list.
 
@@ -79,7 +94,7 @@ def new_figure(figsize: tuple[float, float], canvas: str | None = None) -> Figur
     with plt.ioff():
         figure = Figure(figsize=figsize, dpi=100)
         if use_ipympl:
-            from ipympl.backend_nbagg import Canvas, FigureManager
+            Canvas, FigureManager = _ipympl_classes()
 
             drawing = Canvas(figure)
             FigureManager(drawing, next(_figure_numbers))
@@ -278,8 +293,12 @@ class LiveFigure:
         self._state, self._frame = state, frame
         self.last_error = None
         self._set_message("")
-        self._sync_controls()
-        self._refresh(full=full or self._stale_background)
+        try:
+            self._sync_controls()
+            self._refresh(full=full or self._stale_background)
+        except Exception as error:  # drawing failed: say so, keep the (valid) state
+            self._fail(error)
+            return False
         return True
 
     def _fail(self, error: BaseException) -> None:
@@ -436,9 +455,12 @@ class LiveFigure:
         try:
             self._render(full)
         except Exception as error:  # never into the void; a full draw is the safe way
-            self._fail(error)
             self._background = None
-            self.figure.canvas.draw()
+            self._fail(error)
+            try:
+                self.figure.canvas.draw()
+            except Exception as again:  # pragma: no cover - nothing left to try
+                log.debug("full draw failed too", exc_info=again)
 
     def _buffer_png(self) -> bytes:
         from PIL import Image
