@@ -50,6 +50,10 @@ MAX_INTERVALS = 1 << 15
 # and how close to an interval end a minimum may be before it is not split off.
 BREAK_SAMPLES = 128
 BREAK_MARGIN = 1e-12
+# Speed minima below this share of a piece's top speed are graded towards
+# (see CurvePieces._graded_breaks); shares below the floor count as zero.
+GRADE_BELOW = 0.25
+GRADE_FLOOR = 1e-14
 
 # Tables longer than this are shown with their middle rows elided.
 SHOW_ROWS = 60
@@ -169,8 +173,6 @@ class CurvePieces:
         inner = speed[:, 1:-1]
         minimum = (inner <= speed[:, :-2]) & (inner < speed[:, 2:])
         segment, column = np.nonzero(minimum)
-        if not segment.size:
-            return np.zeros(0, dtype=np.intp), np.zeros(0)
         low, high = u[column], u[column + 2]
         ratio = (np.sqrt(5.0) - 1) / 2
         # golden section: the bracket shrinks by 0.618 per step, 80 steps
@@ -184,7 +186,48 @@ class CurvePieces:
             low = np.where(lower, low, left)
         where = (low + high) / 2
         inside = (where > BREAK_MARGIN) & (where < 1.0 - BREAK_MARGIN)
-        return segment[inside], where[inside]
+        segment, where = segment[inside], where[inside]
+        # minima at the ends of a piece are not split off, but graded like the others
+        at_start = np.nonzero(speed[:, 0] < speed[:, 1])[0]
+        at_end = np.nonzero(speed[:, -1] < speed[:, -2])[0]
+        centres_segment = np.r_[segment, at_start, at_end]
+        centres = np.r_[where, np.zeros(at_start.size), np.ones(at_end.size)]
+        graded_segment, graded = self._graded_breaks(centres_segment, centres, speed.max(axis=1))
+        segment = np.r_[segment, graded_segment]
+        where = np.r_[where, graded]
+        order = np.lexsort((where, segment))
+        return segment[order], where[order]
+
+    def _graded_breaks(
+        self, segment: np.ndarray, centre: np.ndarray, peak: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Break points closing in geometrically on each sharp speed minimum.
+
+        Near a minimum ``m`` the speed behaves like ``sqrt(m^2 + c^2 d^(2p))``
+        at distance ``d`` (p = 1 or 2): a bend of width about ``(m / M)^(1/p)``
+        with ``M`` the piece's top speed. Two Gauss rules on an interval much
+        wider than that bend both miss it and can agree, so the intervals next
+        to the minimum are cut at ``d = 2^-k`` down to the width ``m / M``.
+        An exact zero (a true cusp) needs no grading: the split at the
+        minimum already leaves a smooth integrand on both sides.
+        """
+        if not segment.size:
+            return np.zeros(0, dtype=np.intp), np.zeros(0)
+        minimum = self.speed(segment, centre)
+        ratio = minimum / np.maximum(peak[segment], np.finfo(float).tiny)
+        sharp = (ratio > GRADE_FLOOR) & (ratio < GRADE_BELOW)
+        if not sharp.any():
+            return np.zeros(0, dtype=np.intp), np.zeros(0)
+        segment, centre, ratio = segment[sharp], centre[sharp], ratio[sharp]
+        levels = np.ceil(np.log2(1.0 / ratio)).astype(np.intp)
+        k = np.arange(1, int(levels.max()) + 1)
+        distance = 2.0 ** -k[None, :]
+        used = k[None, :] <= levels[:, None]
+        points = np.concatenate([centre[:, None] - distance, centre[:, None] + distance], axis=1)
+        owners = np.broadcast_to(segment[:, None], points.shape)
+        keep = np.concatenate([used, used], axis=1)
+        keep &= (points > BREAK_MARGIN) & (points < 1.0 - BREAK_MARGIN)
+        return owners[keep], points[keep]
 
     def split(
         self, segment: np.ndarray, a: np.ndarray, b: np.ndarray

@@ -258,3 +258,28 @@ def test_table_bad_input():
         table.lookup([1.0, 2.0])
     with pytest.raises(TypeError, match="splinekit curve"):
         sk.ArcLengthTable(lambda t: t)
+
+
+def _graded_reference(curve, toward_end=True):
+    """Composite Gauss-Legendre on a grid graded geometrically towards t = end."""
+    x, w = np.polynomial.legendre.leggauss(30)
+    start, end = curve.domain
+    span = end - start
+    edges = np.unique(np.r_[np.linspace(start, end, 101), end - span * np.logspace(0, -13, 500)])
+    a, b = edges[:-1], edges[1:]
+    t = (a + b)[:, None] / 2 + (b - a)[:, None] / 2 * x
+    speed = np.linalg.norm(curve(t.reshape(-1), 1), axis=1).reshape(t.shape)
+    return float(np.sum((b - a) / 2 * (speed @ w)))
+
+
+@pytest.mark.parametrize("epsilon", [1.1920929e-07, 1e-5, 1e-9])
+def test_sharp_bend_at_the_end_of_a_segment(epsilon):
+    # the speed falls to about epsilon / 2 right at t = 1 over a bend of width
+    # about sqrt(epsilon): rules that straddle the bend all miss it alike
+    curve = sk.BSpline(np.array([[1.0, 0.0], [0.0, epsilon], [0.0, 0.0], [0.0, 0.0]]))
+    reference = _graded_reference(curve)
+    assert abs(sk.arc_length(curve) - reference) <= 1e-13 * reference
+    speed = sk.ConstantSpeed(curve)
+    times = np.linspace(0.0, 1.0, 101)
+    travelled = sk.arc_length(curve, end=speed.parameter(times))
+    assert np.abs(travelled - times * reference).max() <= 1e-12 * reference
