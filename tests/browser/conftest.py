@@ -235,6 +235,7 @@ class LessonRun:
         self.name, self.context, self.page = name, context, page
         self.seconds, self.errors, self.unexecuted = seconds, errors, unexecuted
         self.touched = False  # a test has dragged or clicked in it
+        self.opened = 0.0  # seconds from goto to an idle kernel
 
     def close(self):
         from .jlab import shutdown_kernel
@@ -261,10 +262,13 @@ class Lessons:
         self.close()
         context, page = new_page(self.browser)
         try:
+            start = time.monotonic()
             open_notebook(page, self.lab, f"lessons/{name}")
+            opened = time.monotonic() - start
             seconds = run_all(page)
             run = LessonRun(name, context, page, seconds, cell_errors(page),
                             unexecuted_cells(page))
+            run.opened = opened
         except BaseException:
             context.close()
             raise

@@ -232,16 +232,20 @@ def screenshot_notebook(page, stem: pathlib.Path, max_parts: int = 40) -> list[p
         const box = all.find(e => e.scrollHeight > e.clientHeight + 4
                              && getComputedStyle(e).overflowY !== 'visible') || panel;
         if (top !== null) box.scrollTop = top;
-        return [box.scrollTop, box.scrollHeight, box.clientHeight];
+        // where the last cell ends (the notebook has blank room below it)
+        const cells = panel.querySelectorAll('.jp-Cell');
+        const last = cells.length ? cells[cells.length - 1].getBoundingClientRect().bottom : 0;
+        const end = last - box.getBoundingClientRect().top + box.scrollTop + 20;
+        return [box.scrollTop, Math.min(box.scrollHeight, end), box.clientHeight];
     }"""
     parts = []
     top, height, visible = page.evaluate(scroll, 0)
     step = max(visible - 60, 200)  # a little overlap between parts
-    area = page.locator(".jp-NotebookPanel").first
+    box = page.locator(".jp-NotebookPanel").first.bounding_box()
     for number in range(1, max_parts + 1):
-        page.wait_for_timeout(150)
+        page.wait_for_timeout(60)  # one paint after scrolling
         path = stem.parent / f"{stem.name}_p{number:02d}.png"
-        area.screenshot(path=str(path))
+        page.screenshot(path=str(path), clip=box)
         parts.append(path)
         if top + visible >= height - 2:
             break

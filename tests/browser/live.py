@@ -438,6 +438,8 @@ def count_updates(page, figure, name: str = "editor", duration: float = 2.0,
     after = [t for t in times if t > up]
     motion, frames = kernel["motion"], kernel["frames"]
     frame_ms = sorted(1000 * (b - a) for a, b in frames)
+    # between two frames the kernel waits for the page to ask for the next one
+    waits = sorted(1000 * (frames[i + 1][0] - frames[i][1]) for i in range(len(frames) - 1))
     return {
         "source": source,
         "seconds": round(seconds, 3),
@@ -449,6 +451,7 @@ def count_updates(page, figure, name: str = "editor", duration: float = 2.0,
         "kernel_motion_events": len(motion),
         "kernel_frames": len(frames),
         "kernel_frame_ms_median": round(frame_ms[len(frame_ms) // 2], 1) if frames else 0.0,
+        "kernel_gap_between_frames_ms_median": round(waits[len(waits) // 2], 1) if waits else 0.0,
         "release_miss_px": round(miss, 2),
         "foreign_control_changes": len(foreign),
         "browser_shows_kernel_frame": shown,

@@ -17,6 +17,7 @@ and save screenshots of the whole notebook, one per screenful, as
 from __future__ import annotations
 
 import pathlib
+import time
 
 import pytest
 
@@ -33,9 +34,12 @@ NOTEBOOKS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
 def test_lesson_runs_in_the_browser(name, lessons, screenshots):
     run = lessons.get(name, fresh=True)
     page = run.page
-    MEASUREMENTS[f"run all {name}"] = f"{run.seconds:.1f} s"
     stem = screenshots / f"lesson_{pathlib.Path(name).stem}"
-    jlab.screenshot_notebook(page, stem)
+    start = time.monotonic()
+    parts = jlab.screenshot_notebook(page, stem)
+    MEASUREMENTS[f"lesson {name}"] = (
+        f"open {run.opened:.1f} s, run all {run.seconds:.1f} s, "
+        f"{len(parts)} screenshots {time.monotonic() - start:.1f} s")
 
     assert not run.unexecuted, f"{name}: code cells not run: {run.unexecuted}"
     assert not run.errors, f"{name}: " + "\n".join(run.errors)

@@ -50,6 +50,16 @@ def _lesson_output(lessons, lesson: str, display: jlab.Display):
     return page, output
 
 
+def _screenshot(output, path: pathlib.Path) -> None:
+    """The widget's output; only its figure when the output is taller than
+    the window (a screenshot cannot show more than one window of a panel)."""
+    box = output.bounding_box()
+    viewport = output.page.viewport_size
+    target = output if box["height"] < viewport["height"] - 150 else jlab.figures(output).first
+    target.scroll_into_view_if_needed()
+    target.screenshot(path=str(path))
+
+
 @pytest.fixture(scope="module", autouse=True)
 def _differences(screenshots):
     live.DIFFERENCES = screenshots
@@ -64,8 +74,8 @@ def test_lesson_widget(lesson, display, action, lessons, screenshots):
     try:
         seen = ACTIONS[action](page, output, display.name)
     finally:  # what the widget looks like now (also when the check failed)
-        output.screenshot(path=str(
-            screenshots / f"widget_{pathlib.Path(lesson).stem}_{display.name}_{action}.png"))
+        _screenshot(output, screenshots / f"widget_{pathlib.Path(lesson).stem}_"
+                    f"{display.name}_{action}.png")
     MEASUREMENTS[f"{pathlib.Path(lesson).stem} {display.name} {action}"] = json.dumps(
         seen, ensure_ascii=False)
     assert not jlab.widget_messages(output)
@@ -119,7 +129,7 @@ def test_drag_updates_per_second(probe, source, screenshots):
     numbers = live.count_updates(probe, figure, name="editor", duration=2.0, source=source)
     MEASUREMENTS[f"CurveEditor 2 s drag ({source})"] = json.dumps(numbers)
     (screenshots / f"drag_rate_{source}.json").write_text(json.dumps(numbers, indent=1))
-    output.screenshot(path=str(screenshots / f"widget_default_editor_after_{source}_drag.png"))
+    _screenshot(output, screenshots / f"widget_default_editor_after_{source}_drag.png")
     assert numbers["updates_per_second"] >= 5, numbers
     assert numbers["release_miss_px"] < 2.5, (
         f"the point ended {numbers['release_miss_px']} px from where the mouse released it")
