@@ -335,11 +335,13 @@ def fritsch_carlson_tangents(times: np.ndarray, distances: np.ndarray) -> np.nda
         if delta[k] == 0:
             tangents[k] = tangents[k + 1] = 0.0
             continue
-        alpha, beta = tangents[k] / delta[k], tangents[k + 1] / delta[k]
-        radius = np.hypot(alpha, beta)
-        if radius > 3:
-            tangents[k] = 3 * alpha / radius * delta[k]
-            tangents[k + 1] = 3 * beta / radius * delta[k]
+        # alpha^2 + beta^2 > 9 with alpha = m_k / delta_k, beta = m_{k+1} / delta_k,
+        # written without dividing by delta_k (a tiny secant would overflow)
+        norm = np.hypot(tangents[k], tangents[k + 1])
+        if norm > 3 * delta[k]:
+            scale = 3 * delta[k] / norm
+            tangents[k] *= scale
+            tangents[k + 1] *= scale
     return tangents
 
 

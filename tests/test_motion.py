@@ -199,3 +199,12 @@ def test_plain_function_must_stay_in_unit_interval():
 def test_non_callable_motion(bad):
     with pytest.raises(TypeError, match="motion must be a motion curve"):
         as_motion(bad)
+
+
+def test_motion_curve_with_a_subnormal_rise_stays_finite_and_monotone():
+    # a secant of 1e-323 once overflowed alpha, beta = m / delta into inf / inf
+    curve = sk.MotionCurve([0.5], [5e-324])
+    t = np.linspace(0.0, 1.0, 1001)
+    d = curve(t)
+    assert np.all(np.isfinite(d)) and np.all(np.diff(d) >= 0)
+    assert curve(0.5) == 5e-324 and curve(1.0) == 1.0
