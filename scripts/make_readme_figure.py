@@ -25,7 +25,7 @@ curves = {
     "natural spline (C2, interpolating)": sk.NaturalSpline(points),
 }
 fig, axes = plt.subplots(2, 2, figsize=(10, 5.2))
-for ax, (title, curve) in zip(axes.flat, curves.items()):
+for ax, (title, curve) in zip(axes.flat, curves.items(), strict=True):
     t = np.linspace(*curve.domain, 400)
     ax.plot(points[:, 0], points[:, 1], "o--", color="0.6", lw=1, ms=5, label="control points")
     ax.plot(*curve(t).T, lw=2.2, color="C0")
@@ -35,7 +35,10 @@ for ax, (title, curve) in zip(axes.flat, curves.items()):
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
-fig.suptitle("Same keys, four curves of the lecture (dots: equal parameter steps, not equal distances)", fontsize=11)
+fig.suptitle(
+    "Same keys, four curves of the lecture (dots: equal parameter steps, not equal distances)",
+    fontsize=11,
+)
 fig.tight_layout()
 fig.savefig(OUT, dpi=90, bbox_inches="tight", metadata={"Software": None})
 print(OUT)
