@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Result", "report", "close", "exercise"]
+__all__ = ["Result", "report", "close", "exercise", "as_array", "as_numbers", "as_integers"]
 
 
 @dataclass(frozen=True)
@@ -77,3 +77,45 @@ def exercise(name: str) -> Callable[[Callable[..., tuple[bool, str]]], Callable[
         return check
 
     return wrap
+
+
+_NOT_NUMBERS = (str, bytes, dict, set)
+
+
+def as_array(answer: Any, shape: tuple[int, ...], *, reshape: bool = False) -> np.ndarray | None:
+    """The answer as a finite float array of ``shape``, or None if it is not one.
+
+    With ``reshape``, any array of the right number of entries is accepted
+    and reshaped (a 3x3 matrix given as nine numbers).
+    """
+    if answer is None or isinstance(answer, _NOT_NUMBERS):
+        return None
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if not np.all(np.isfinite(array)):
+        return None
+    if reshape:
+        return array.reshape(shape) if array.size == int(np.prod(shape)) else None
+    return array if array.shape == tuple(shape) else None
+
+
+def as_numbers(answer: Any, count: int) -> np.ndarray | None:
+    """The answer as ``count`` finite floats (any nesting), or None."""
+    return as_array(answer, (count,), reshape=True)
+
+
+def as_integers(answer: Any) -> list[int] | None:
+    """The answer as a list of whole numbers (one number is a list of one), or None."""
+    if answer is None or isinstance(answer, _NOT_NUMBERS):
+        return None
+    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
+        answer = [answer]
+    try:
+        array = np.asarray(list(answer), dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
+        return None
+    return [int(v) for v in array]

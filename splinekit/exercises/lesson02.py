@@ -14,7 +14,7 @@ import numpy as np
 
 from ..basis import M_I, power_basis
 from ..polynomial import PolynomialCurve
-from ._core import close, exercise
+from ._core import as_array, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "EXERCISE_3_POINTS"]
 
@@ -31,21 +31,10 @@ EXERCISE_3_POINTS = np.array(
 EXERCISE_3_T = 0.05
 
 
-def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    """The answer as a float array of ``shape``, or None if it is not one."""
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.shape != shape or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
 def _number(answer: Any) -> float | None:
-    array = _array(answer, ())
+    array = as_array(answer, ())
     return None if array is None else float(array)
 
 
@@ -53,7 +42,7 @@ def _number(answer: Any) -> float | None:
 def exercise_1(A: Any) -> tuple[bool, str]:
     """The matrix ``A`` of the conditions ``C · A = P`` for ``t_k = 0, 1/4, 1/2, 1``."""
     expected = power_basis(np.array(EXERCISE_1_TIMES)).T  # column k is u(t_k)
-    array = _array(A, (4, 4))
+    array = as_array(A, (4, 4))
     if array is None:
         return False, (
             "A is a 4x4 array of numbers: one column u(t_k) = (1, t_k, t_k², t_k³) per t_k."
@@ -76,7 +65,7 @@ def exercise_2(point: Any) -> tuple[bool, str]:
     P = EXERCISE_2_POINTS
     u = power_basis(0.5)
     expected = u @ M_I.T @ P
-    array = _array(point, (2,))
+    array = as_array(point, (2,))
     if array is None:
         return False, (
             "the answer is one 2-D point: an array of shape (2,), e.g. u @ M_I.T @ points."
@@ -103,7 +92,7 @@ def exercise_3(change: Any) -> tuple[bool, str]:
     moved = EXERCISE_3_POINTS.copy()
     moved[3, 1] += 1.0
     expected = PolynomialCurve(moved)(EXERCISE_3_T) - before(EXERCISE_3_T)
-    array = _array(change, (2,))
+    array = as_array(change, (2,))
     if array is None:
         return False, "the change is a 2-D vector, shape (2,): new curve point minus old one."
     if close(array, expected, atol=1e-7, rtol=1e-6):

@@ -14,42 +14,19 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_I, blending
-from ._core import close, exercise
+from ._core import as_array, as_integers, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
 
 
-def _integers(answer: Any) -> list[int] | None:
-    """The answer as a list of integers, or None if it is not one."""
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
-        answer = [answer]
-    try:
-        array = np.asarray(list(answer), dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
-        return None
-    return [int(v) for v in array]
 
 
-def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.shape != shape or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
 @exercise("Exercise 1")
 def exercise_1(indices: Any) -> tuple[bool, str]:
     """Indices of the four points that ``r(2.75)`` of a 13-point piecewise cubic uses."""
-    values = _integers(indices)
+    values = as_integers(indices)
     if values is None or len(values) != 4:
         return False, "give the four point indices as a list of integers, e.g. [0, 1, 2, 3]."
     if values == [6, 7, 8, 9]:
@@ -67,7 +44,7 @@ def exercise_1(indices: Any) -> tuple[bool, str]:
 @exercise("Exercise 2")
 def exercise_2(segments: Any) -> tuple[bool, str]:
     """Which segments of a 13-point piecewise cubic change when ``p6`` moves."""
-    values = _integers(segments)
+    values = as_integers(segments)
     if values is None:
         return False, "give the segment numbers as a list of integers, e.g. [0, 2]."
     chosen = set(values)
@@ -86,7 +63,7 @@ def exercise_2(segments: Any) -> tuple[bool, str]:
 def exercise_3(weights: Any) -> tuple[bool, str]:
     """The blending weights ``b(1/2) = M_I · u(1/2)``."""
     expected = blending(M_I, 0.5)
-    array = _array(weights, (4,))
+    array = as_array(weights, (4,))
     if array is None:
         return False, "the answer is four weights b_0 .. b_3, an array of shape (4,)."
     if close(array, expected):

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_B, M_I, blending
-from ._core import close, exercise
+from ._core import as_array, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
 
@@ -25,17 +25,6 @@ P2_4 = np.array([3.0, 3.0])
 P3_4 = np.array([4.0, 2.0])
 
 
-def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    """The answer as a finite float array of ``shape``, or None."""
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.shape != shape or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
 @exercise("Exercise 1")
@@ -43,7 +32,7 @@ def exercise_1(derivatives: Any) -> tuple[bool, str]:
     """The end tangents ``r'(0)`` and ``r'(1)`` of the Bézier curve on ``POINTS_1``."""
     p0, p1, p2, p3 = POINTS_1
     expected = np.array([3 * (p1 - p0), 3 * (p3 - p2)])
-    array = _array(derivatives, (2, 2))
+    array = as_array(derivatives, (2, 2))
     if array is None:
         return False, "give a 2x2 array: the first row r'(0), the second row r'(1)."
     if close(array, expected):
@@ -66,7 +55,7 @@ def exercise_1(derivatives: Any) -> tuple[bool, str]:
 def exercise_2(weights: Any) -> tuple[bool, str]:
     """The Bernstein weights ``b(1/3)`` of the cubic Bézier curve."""
     expected = blending(M_B, 1 / 3)
-    array = _array(weights, (4,))
+    array = as_array(weights, (4,))
     if array is None:
         return False, "the answer is four weights b_0 .. b_3, an array of shape (4,)."
     if close(array, expected):
@@ -94,7 +83,7 @@ def exercise_2(weights: Any) -> tuple[bool, str]:
 def exercise_3(point: Any) -> tuple[bool, str]:
     """The curve point ``r(1/2)`` of the Bézier curve on ``POINTS_3`` (de Casteljau)."""
     expected = blending(M_B, 0.5) @ POINTS_3
-    array = _array(point, (2,))
+    array = as_array(point, (2,))
     if array is None:
         return False, "the answer is one point (x, y), an array of shape (2,)."
     if close(array, expected):
@@ -116,7 +105,7 @@ def exercise_3(point: Any) -> tuple[bool, str]:
 @exercise("Exercise 4")
 def exercise_4(p4: Any) -> tuple[bool, str]:
     """The handle ``p4`` that makes a piecewise Bézier curve C1 at the joint ``p3``."""
-    array = _array(p4, (2,))
+    array = as_array(p4, (2,))
     if array is None:
         return False, "the answer is one point p4 = (x, y), an array of shape (2,)."
     incoming = P3_4 - P2_4

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from ..bspline import BSpline
-from ._core import close, exercise
+from ._core import as_array, as_integers, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
 
@@ -27,32 +27,8 @@ LOCAL_COUNT, LOCAL_MOVED = 10, 5
 ENDS_COUNT = 6
 
 
-def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    """The answer as a finite float array of ``shape``, or None."""
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.shape != shape or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
-def _integers(answer: Any) -> list[int] | None:
-    """The answer as a list of integers, or None if it is not one."""
-    if answer is None or isinstance(answer, (str, bytes, dict)):
-        return None
-    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
-        answer = [answer]
-    try:
-        array = np.asarray(list(answer), dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
-        return None
-    return [int(v) for v in array]
 
 
 @exercise("Exercise 1")
@@ -61,7 +37,7 @@ def exercise_1(joint: Any) -> tuple[bool, str]:
     a, b, c = JOINT_POINTS
     point = (a + 4 * b + c) / 6
     tangent = (c - a) / 2
-    array = _array(joint, (2, 2))
+    array = as_array(joint, (2, 2))
     if array is None:
         return False, "give a 2x2 array: the first row the point r_i(1), the second r_i'(1)."
     if close(array, [point, tangent]):
@@ -92,7 +68,7 @@ def exercise_1(joint: Any) -> tuple[bool, str]:
 @exercise("Exercise 2")
 def exercise_2(segment_and_local: Any) -> tuple[bool, str]:
     """Segment ``i`` and local ``t'`` of ``t = 3.25`` on a plain 9-point B-spline."""
-    array = _array(segment_and_local, (2,))
+    array = as_array(segment_and_local, (2,))
     if array is None:
         return False, "give two numbers (i, t_local), e.g. (0, 0.5)."
     i = int(np.floor(FLOOR_T))
@@ -111,7 +87,7 @@ def exercise_2(segment_and_local: Any) -> tuple[bool, str]:
 @exercise("Exercise 3")
 def exercise_3(segments: Any) -> tuple[bool, str]:
     """Segments of a plain 10-point B-spline that change when ``p_5`` moves."""
-    values = _integers(segments)
+    values = as_integers(segments)
     if values is None:
         return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
     chosen = set(values)
@@ -134,7 +110,7 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
 @exercise("Exercise 4")
 def exercise_4(domain: Any) -> tuple[bool, str]:
     """The parameter domain of ``BSpline`` on 6 points with ``repeat_ends=True``."""
-    array = _array(domain, (2,))
+    array = as_array(domain, (2,))
     if array is None:
         return False, "give the domain as two numbers (start, end), e.g. (0, 1)."
     points = np.column_stack([np.arange(ENDS_COUNT), np.zeros(ENDS_COUNT)])

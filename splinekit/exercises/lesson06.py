@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ._core import close, exercise
+from ._core import as_array, as_integers, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
 
@@ -36,32 +36,8 @@ _NAMES = {
 }
 
 
-def _array(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    """The answer as a finite float array of ``shape``, or None."""
-    if answer is None or isinstance(answer, (str, bytes)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.shape != shape or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
-def _integers(answer: Any) -> list[int] | None:
-    """The answer as a list of integers, or None if it is not one."""
-    if answer is None or isinstance(answer, (str, bytes, dict)):
-        return None
-    if isinstance(answer, (int, np.integer)) and not isinstance(answer, bool):
-        answer = [answer]
-    try:
-        array = np.asarray(list(answer), dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.ndim != 1 or not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
-        return None
-    return [int(v) for v in array]
 
 
 @exercise("Exercise 1")
@@ -69,7 +45,7 @@ def exercise_1(tangent: Any) -> tuple[bool, str]:
     """The Catmull-Rom tangent at the key ``p2`` of ``KEYS``."""
     p1, p2, p3 = KEYS[1:4]
     expected = (p3 - p1) / 2
-    array = _array(tangent, (2,))
+    array = as_array(tangent, (2,))
     if array is None:
         return False, "the answer is one tangent vector (x, y), an array of shape (2,)."
     if close(array, expected):
@@ -89,7 +65,7 @@ def exercise_2(tangent: Any) -> tuple[bool, str]:
     p1, p2, p3 = KEYS[1:4]
     before, after = p2 - p1, p3 - p2
     expected = (1 + BIAS) / 2 * before + (1 - BIAS) / 2 * after
-    array = _array(tangent, (2,))
+    array = as_array(tangent, (2,))
     if array is None:
         return False, "the answer is one tangent vector (x, y), an array of shape (2,)."
     if close(array, expected):
@@ -111,7 +87,7 @@ def exercise_2(tangent: Any) -> tuple[bool, str]:
 @exercise("Exercise 3")
 def exercise_3(segments: Any) -> tuple[bool, str]:
     """Segments of a 7-key Catmull-Rom spline that change when ``p3`` moves."""
-    values = _integers(segments)
+    values = as_integers(segments)
     if values is None:
         return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
     chosen = set(values)

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..arclength import ArcLengthTable
 from ..hermite import CatmullRom
-from ._core import close, exercise
+from ._core import as_numbers, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3"]
 
@@ -30,17 +30,6 @@ ERROR_FACTOR = 100.0
 BASE_STEPS = 8
 
 
-def _numbers(answer: Any, count: int) -> np.ndarray | None:
-    """The answer as ``count`` finite floats, or None."""
-    if answer is None or isinstance(answer, (str, bytes, dict, set)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        return None
-    if array.size != count or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
 def lesson_table(steps: int = 8) -> ArcLengthTable:
@@ -51,7 +40,7 @@ def lesson_table(steps: int = 8) -> ArcLengthTable:
 @exercise("Exercise 1")
 def exercise_1(answer: Any) -> tuple[bool, str]:
     """``s(0.5)`` and the parameter of half the length for ``p(u) = (3u^2, 4u^2)``."""
-    values = _numbers(answer, 2)
+    values = as_numbers(answer, 2)
     if values is None:
         return False, "give two numbers (s(0.5), u), e.g. (1.0, 0.5)."
     speed = float(np.linalg.norm(2 * LINE_DIRECTION))  # |p'(u)| = 10 u
@@ -89,7 +78,7 @@ def exercise_1(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 2")
 def exercise_2(answer: Any) -> tuple[bool, str]:
     """Segment and local ``u`` for the distance ``s = 20`` in the lesson's table."""
-    values = _numbers(answer, 2)
+    values = as_numbers(answer, 2)
     if values is None:
         return False, "give two numbers (segment, u), e.g. (0, 0.5)."
     table = lesson_table()
@@ -134,7 +123,7 @@ def exercise_2(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 3")
 def exercise_3(answer: Any) -> tuple[bool, str]:
     """Steps per segment for a 100 times smaller table error."""
-    values = _numbers(answer, 1)
+    values = as_numbers(answer, 1)
     if values is None:
         return False, "give one number: the steps per segment."
     steps = float(values[0])

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from .. import motion
-from ._core import close, exercise
+from ._core import as_numbers, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3"]
 
@@ -23,23 +23,12 @@ T1, T2, ASKED_TIME = 0.2, 0.6, 0.1
 PATH_LENGTH, ASKED = 12.0, 0.4
 
 
-def _numbers(answer: Any, count: int) -> np.ndarray | None:
-    """The answer as ``count`` finite floats, or None."""
-    if answer is None or isinstance(answer, (str, bytes, dict, set)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        return None
-    if array.size != count or not np.all(np.isfinite(array)):
-        return None
-    return array
 
 
 @exercise("Exercise 1")
 def exercise_1(answer: Any) -> tuple[bool, str]:
     """The two times at which smoothstep moves at its average speed 1."""
-    values = _numbers(answer, 2)
+    values = as_numbers(answer, 2)
     if values is None:
         return False, "give two times (t_early, t_late), e.g. (0.1, 0.9)."
     early, late = np.sort(values)
@@ -64,7 +53,7 @@ def exercise_1(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 2")
 def exercise_2(answer: Any) -> tuple[bool, str]:
     """Cruising speed and ``d(0.1)`` of ``constant_acceleration(0.2, 0.6)``."""
-    values = _numbers(answer, 2)
+    values = as_numbers(answer, 2)
     if values is None:
         return False, "give two numbers (v0, d), e.g. (1.5, 0.1)."
     profile = motion.constant_acceleration(T1, T2)
@@ -101,7 +90,7 @@ def exercise_2(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 3")
 def exercise_3(answer: Any) -> tuple[bool, str]:
     """Distance along a path of length 12 at 40% of the time, smoothstep."""
-    values = _numbers(answer, 1)
+    values = as_numbers(answer, 1)
     if values is None:
         return False, "give one number: the distance along the path."
     value = float(values[0])

@@ -19,7 +19,7 @@ from ..rotation import (
     quaternion_from_matrix,
     slerp,
 )
-from ._core import close, exercise
+from ._core import as_array, close, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3"]
 
@@ -33,23 +33,12 @@ KEY_ANGLE = 120.0
 TURN, HALF = 260.0, 0.25
 
 
-def _numbers(answer: Any, shape: tuple[int, ...]) -> np.ndarray | None:
-    """The answer as a finite float array of ``shape``, or None."""
-    if answer is None or isinstance(answer, (str, bytes, dict, set)):
-        return None
-    try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if array.size != int(np.prod(shape)) or not np.all(np.isfinite(array)):
-        return None
-    return array.reshape(shape)
 
 
 @exercise("Exercise 1")
 def exercise_1(answer: Any) -> tuple[bool, str]:
     """The Gram-Schmidt frame (columns x, y, z) of three given points."""
-    frame = _numbers(answer, (3, 3))
+    frame = as_array(answer, (3, 3), reshape=True)
     if frame is None or np.ndim(answer) != 2:
         return False, "give a 3x3 array whose columns are x, y and z."
     expected = frame_from_points(ORIGIN, X_POINT, Z_POINT)
@@ -78,7 +67,7 @@ def exercise_1(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 2")
 def exercise_2(answer: Any) -> tuple[bool, str]:
     """Length of the half-way linear interpolation of two unit vectors at 120 degrees."""
-    values = _numbers(answer, (1,))
+    values = as_array(answer, (1,), reshape=True)
     if values is None:
         return False, "give one number: the length."
     angle = np.radians(KEY_ANGLE)
@@ -99,7 +88,7 @@ def exercise_2(answer: Any) -> tuple[bool, str]:
 @exercise("Exercise 3")
 def exercise_3(answer: Any) -> tuple[bool, str]:
     """Turn about z at t = 0.25 when slerping to 260 degrees about z."""
-    values = _numbers(answer, (1,))
+    values = as_array(answer, (1,), reshape=True)
     if values is None:
         return False, "give one number: an angle in degrees."
     q0 = quaternion_from_matrix(np.eye(3))
