@@ -301,6 +301,28 @@ class LiveFigure:
             return False
         return True
 
+    def _move_state_point(
+        self, index: Any, xy: Any, preview: bool = False, count: int | None = None
+    ) -> bool:
+        """Replace ``points[index]`` of the state by ``xy``, like a drag.
+
+        Bad arguments (an index outside ``0..count-1``, where ``count``
+        defaults to the number of points, or ``xy`` not two finite numbers)
+        are shown as the widget's message; the figure keeps its last good state.
+        """
+        from .._validation import as_index, as_xy
+
+        points = self._state["points"]
+        try:
+            index = as_index(index, "index", len(points) if count is None else count)
+            xy = as_xy(xy)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        moved = points.copy()
+        moved[index] = xy
+        return self._apply(preview=preview, points=moved)
+
     def _fail(self, error: BaseException) -> None:
         log.debug("update refused", exc_info=error)
         self.last_error = error

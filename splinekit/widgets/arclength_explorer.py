@@ -9,7 +9,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_index, as_points, as_real, as_xy
+from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
 from ._base import LiveFigure, fixed_limits, slider
@@ -134,14 +134,7 @@ class ArcLengthExplorer(LiveFigure):
 
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
         """Move control point ``index`` to ``xy``; the table is rebuilt."""
-        try:
-            index, xy = as_index(index, "index", len(self._state["points"])), as_xy(xy)
-        except (TypeError, ValueError) as error:
-            self._fail(error)
-            return False
-        points = self._state["points"].copy()
-        points[index] = xy
-        return self._apply(preview=preview, points=points)
+        return self._move_state_point(index, xy, preview)
 
     @property
     def table(self) -> ArcLengthTable:

@@ -10,7 +10,7 @@ import numpy as np
 from matplotlib.transforms import offset_copy
 
 from .. import plot
-from .._validation import as_finite_array, as_index, as_points, as_real, as_xy
+from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
 from ._base import LiveFigure, fixed_limits, slider
 
@@ -141,14 +141,7 @@ class BlendingExplorer(LiveFigure):
 
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
         """Move geometry point ``index`` (0..3) to ``xy``."""
-        try:
-            index, xy = as_index(index, "index", 4), as_xy(xy)
-        except (TypeError, ValueError) as error:
-            self._fail(error)
-            return False
-        points = self._state["points"].copy()
-        points[index] = xy
-        return self._apply(preview=preview, points=points)
+        return self._move_state_point(index, xy, preview, count=4)
 
     @property
     def weights_at_t(self) -> np.ndarray:

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import motion as motions
 from .. import plot
-from .._validation import as_index, as_points, as_real, as_xy
+from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
 from ._base import LiveFigure, fixed_limits, slider
@@ -135,16 +135,10 @@ class SamplingComparison(LiveFigure):
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
         """Move control point ``index`` to ``xy`` in all three panels."""
-        try:
-            if self._fixed_curve is not None:
-                raise ValueError("this comparison shows a given curve; its points are fixed")
-            index, xy = as_index(index, "index", len(self._state["points"])), as_xy(xy)
-        except (TypeError, ValueError) as error:
-            self._fail(error)
+        if self._fixed_curve is not None:
+            self._fail(ValueError("this comparison shows a given curve; its points are fixed"))
             return False
-        points = self._state["points"].copy()
-        points[index] = xy
-        return self._apply(preview=preview, points=points)
+        return self._move_state_point(index, xy, preview)
 
     def samples(self) -> dict[str, np.ndarray]:
         """The sample points of each panel, by panel title."""
