@@ -135,6 +135,14 @@ def as_increasing(values: Any, name: str, *, count: int | None = None) -> np.nda
     return array
 
 
+def as_knots(times: Any, count: int) -> np.ndarray:
+    """Parameters of ``count`` points: ``0, 1, ..., count - 1`` by default,
+    else ``times`` checked to be strictly increasing with one entry per point."""
+    if times is None:
+        return np.arange(float(count))
+    return as_increasing(times, "times", count=count)
+
+
 def as_derivative(derivative: Any) -> int:
     """A derivative order: a non-negative integer."""
     if isinstance(derivative, bool) or not isinstance(derivative, numbers.Integral):

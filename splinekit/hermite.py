@@ -7,17 +7,11 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_finite_array, as_increasing, as_points
+from ._validation import as_finite_array, as_knots, as_points
 from .basis import M_CR, M_H
 from .segments import PiecewisePolynomial, segment_coefficients
 
 __all__ = ["Hermite", "CatmullRom", "KochanekBartels", "hermite_segments"]
-
-
-def _knots(times: Any, count: int) -> np.ndarray:
-    if times is None:
-        return np.arange(float(count))
-    return as_increasing(times, "times", count=count)
 
 
 def hermite_segments(
@@ -61,7 +55,7 @@ class Hermite(PiecewisePolynomial):
                 f"tangents must have the shape of points {points.shape} (one tangent per "
                 f"point), got {tangents.shape}"
             )
-        knots = _knots(times, len(points))
+        knots = as_knots(times, len(points))
         self._tangents = np.array(tangents)
         self._tangents.setflags(write=False)
         super().__init__(hermite_segments(points, tangents, tangents, knots), knots, points)
@@ -124,7 +118,7 @@ class KochanekBartels(PiecewisePolynomial):
         C = _kb_parameter(continuity, "continuity", count)[:, None]
         B = _kb_parameter(bias, "bias", count)[:, None]
         self.tension, self.continuity, self.bias = T[:, 0], C[:, 0], B[:, 0]
-        knots = _knots(times, count)
+        knots = as_knots(times, count)
         before, after = _chords(points, knots)
         outgoing = (1 - T) * ((1 + B) * (1 + C) * before + (1 - B) * (1 - C) * after) / 2
         incoming = (1 - T) * ((1 + B) * (1 - C) * before + (1 - B) * (1 + C) * after) / 2
@@ -153,7 +147,7 @@ class CatmullRom(PiecewisePolynomial):
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
         if times is not None:
-            knots = _knots(times, len(points))
+            knots = as_knots(times, len(points))
             before, after = _chords(points, knots)
             tangents = (before + after) / 2
             coefficients = hermite_segments(points, tangents, tangents, knots)

@@ -33,6 +33,7 @@ from ._validation import (
     as_direction,
     as_finite_array,
     as_increasing,
+    as_knots,
     as_points,
     as_rotations,
     check_domain,
@@ -77,10 +78,7 @@ class LinearSpline(PiecewisePolynomial):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
-        if times is None:
-            knots = np.arange(float(len(points)))
-        else:
-            knots = as_increasing(times, "times", count=len(points))
+        knots = as_knots(times, len(points))
         coefficients = np.stack([points[:-1], np.diff(points, axis=0)], axis=1)
         super().__init__(coefficients, knots, points)
 

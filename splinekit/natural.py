@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_increasing, as_points
+from ._validation import as_knots, as_points
 from .hermite import hermite_segments
 from .segments import PiecewisePolynomial
 
@@ -72,10 +72,7 @@ class NaturalSpline(PiecewisePolynomial):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
-        if times is None:
-            knots = np.arange(float(len(points)))
-        else:
-            knots = as_increasing(times, "times", count=len(points))
+        knots = as_knots(times, len(points))
         tangents = natural_tangents(points, knots)
         self.tangents = tangents
         super().__init__(hermite_segments(points, tangents, tangents, knots), knots, points)
