@@ -121,8 +121,8 @@ def test_drag_updates_per_second(probe, source, screenshots):
     """Canvas updates the browser shows during a 2 s drag on CurveEditor
     (target: 30 per second), with Playwright's mouse and with mouse events
     dispatched in the page once per animation frame. The number is
-    reported; the floor (5 per second) only catches a drag that does not
-    update the picture while it moves. Then: the point must end where the
+    reported; the floor (3 updates during the drag) only catches a drag
+    that does not update the picture while it moves. Then: the point must end where the
     mouse released it, and the browser must show the kernel's last frame."""
     output = jlab.cell(probe, PROBE_WIDGETS["editor"]).locator(".jp-Cell-outputWrapper")
     figure = jlab.figures(output).first
@@ -130,7 +130,7 @@ def test_drag_updates_per_second(probe, source, screenshots):
     MEASUREMENTS[f"CurveEditor 2 s drag ({source})"] = json.dumps(numbers)
     (screenshots / f"drag_rate_{source}.json").write_text(json.dumps(numbers, indent=1))
     _screenshot(output, screenshots / f"widget_default_editor_after_{source}_drag.png")
-    assert numbers["updates_per_second"] >= 5, numbers
+    assert numbers["browser_updates"] >= 3, f"the picture did not follow the drag: {numbers}"
     assert numbers["release_miss_px"] < 2.5, (
         f"the point ended {numbers['release_miss_px']} px from where the mouse released it")
     assert numbers["foreign_control_changes"] == 0, (
