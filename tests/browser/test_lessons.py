@@ -41,6 +41,8 @@ def test_lesson_runs_in_the_browser(name, lessons, screenshots):
         f"open {run.opened:.1f} s, run all {run.seconds:.1f} s, "
         f"{len(parts)} screenshots {time.monotonic() - start:.1f} s")
 
+    if page.errors:  # uncaught errors in the page's JavaScript: reported, not judged
+        MEASUREMENTS[f"page errors {name}"] = "; ".join(e[:200] for e in page.errors[:5])
     assert not run.unexecuted, f"{name}: code cells not run: {run.unexecuted}"
     assert not run.errors, f"{name}: " + "\n".join(run.errors)
     figures = jlab.figures(page)
