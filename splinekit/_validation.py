@@ -244,6 +244,11 @@ def as_direction(value: Any, name: str) -> np.ndarray:
 # -- arc length, speed and motion -------------------------------------------
 
 
+# Counts beyond this (steps, samples, degrees, ...) are a typo, not a request:
+# they would overflow a float or exhaust the memory.
+MAX_COUNT = 10**9
+
+
 def as_count(value: Any, name: str, *, minimum: int = 1, what: str = "") -> int:
     """A whole number ``>= minimum`` (a number of steps, samples, ...)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
@@ -252,6 +257,8 @@ def as_count(value: Any, name: str, *, minimum: int = 1, what: str = "") -> int:
         )
     if value < minimum:
         raise ValueError(f"{name} must be an integer >= {minimum}{what}, got {value}")
+    if value > MAX_COUNT:
+        raise ValueError(f"{name} must be at most {MAX_COUNT:,}{what}, got {_describe(value)}")
     return int(value)
 
 

@@ -36,6 +36,8 @@ def bspline_basis(i: int, t: Any, derivative: int = 0) -> np.ndarray:
     """
     if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
         raise TypeError(f"i must be an integer index, got {i!r}")
+    if abs(i) > 2**53:  # beyond this, i - 3 is no longer exact in floating point
+        raise ValueError(f"i must be a control point index of moderate size, got {i:.3g}")
     values = as_finite_array(t, "t")
     shape = values.shape
     flat = values.reshape(-1)

@@ -685,3 +685,13 @@ def test_accepted_edge_values_give_finite_results():
     assert_allclose(sk.BSpline(P7)(4.0 + 1e-13), sk.BSpline(P7)(4.0))
     assert sk.BSpline(P7)(np.empty((0, 3))).shape == (0, 3, 2)
     assert np.isfinite(sk.PolynomialCurve(P4, [0, 1e-9, 2e-9, 3e-9])(1.5e-9)).all()
+
+
+def test_huge_integers_are_a_clear_value_error_not_an_overflow():
+    with pytest.raises(ValueError, match="i must be a control point index"):
+        sk.bspline_basis(10**300, 0.5)
+    curve = sk.BSpline([[0, 0], [1, 1], [2, 0], [3, 1]])
+    with pytest.raises(ValueError, match="steps must be at most"):
+        sk.ArcLengthTable(curve, 10**300)
+    with pytest.raises(ValueError, match="n must be at most"):
+        sk.sample(curve, 10**30)
