@@ -123,7 +123,11 @@ def power_basis(t: Any, derivative: int = 0, degree: int = 3) -> np.ndarray:
     derivative = min(derivative, degree + 1)
     k = np.arange(degree + 1)
     exponents = np.maximum(k - derivative, 0)
-    rows = _derivative_factors(degree, derivative) * values[:, None] ** exponents
+    with np.errstate(over="ignore"):
+        rows = _derivative_factors(degree, derivative) * values[:, None] ** exponents
+    if not np.all(np.isfinite(rows)):
+        worst = values[np.argmax(~np.all(np.isfinite(rows), axis=1))]
+        raise ValueError(f"t = {worst:g} is too large: its powers t^k overflow a float")
     return rows[0] if scalar else rows
 
 

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_finite_array, as_points
+from ._validation import _describe, as_finite_array, as_points
 from .basis import M_S, blending
 from .segments import PiecewisePolynomial, segment_coefficients
 
@@ -37,16 +37,15 @@ def bspline_basis(i: int, t: Any, derivative: int = 0) -> np.ndarray:
     if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
         raise TypeError(f"i must be an integer index, got {i!r}")
     if abs(i) > 2**53:  # beyond this, i - 3 is no longer exact in floating point
-        raise ValueError(f"i must be a control point index of moderate size, got {i:.3g}")
+        raise ValueError(f"i must be a control point index of moderate size, got {_describe(i)}")
     values = as_finite_array(t, "t")
     shape = values.shape
     flat = values.reshape(-1)
     # on [i - j, i - j + 1] the point p_i is weighted by b_j, j = 3 - (t - (i - 3)) // 1
     position = flat - (i - 3)
-    piece = np.floor(position).astype(np.intp)
-    inside = (piece >= 0) & (piece <= 3)
-    piece = np.clip(piece, 0, 3)
-    local = position - piece
+    inside = (position >= 0) & (position < 4)
+    piece = np.floor(np.clip(position, 0, 3)).astype(np.intp)
+    local = np.where(inside, position - piece, 0.0)
     # t = i + 1 belongs to the right end of b_0 (value 0), matching the floor rule
     weights = blending(M_S, local, derivative)
     which = 3 - piece

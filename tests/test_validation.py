@@ -695,3 +695,19 @@ def test_huge_integers_are_a_clear_value_error_not_an_overflow():
         sk.ArcLengthTable(curve, 10**300)
     with pytest.raises(ValueError, match="n must be at most"):
         sk.sample(curve, 10**30)
+
+
+def test_parameters_whose_powers_overflow_are_refused_not_nan():
+    with pytest.raises(ValueError, match="too large"):
+        sk.blending(sk.M_B, 1e200)
+    with pytest.raises(ValueError, match="too large"):
+        sk.power_basis([0.5, 1e120])
+
+
+def test_bspline_basis_far_outside_its_support_is_zero_without_warnings():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        values = sk.bspline_basis(0, np.array([1e300, -1e300, -3.0, 1.0]))
+    assert np.array_equal(values, np.zeros(4))
