@@ -5,8 +5,8 @@ Each segment ``i`` is stored once as power-basis coefficients
 ``(4, dim)``), so ``r_i(t') = sum_k c_{i,k} t'^k``. Evaluating at a global
 parameter ``t``:
 
-1. segment ``i = floor((t - t_0) / h)`` for uniform knots (binary search
-   otherwise); the last segment owns the end point,
+1. segment ``i = floor(t - t_0)`` for the lecture's knots ``t_i = i``
+   (binary search for any other knots); the last segment owns the end point,
 2. local parameter ``t' = (t - t_i) / h_i`` in ``[0, 1]``,
 3. Horner's rule on the gathered coefficients.
 
@@ -94,7 +94,10 @@ class PiecewisePolynomial(Curve):
         self._domain = (float(knots[0]), float(knots[-1]))
         steps = np.diff(knots)
         self._steps = steps
-        self._uniform = bool(np.allclose(steps, steps[0], rtol=1e-13, atol=0.0))
+        # The floor rule is exact for unit steps from an integer start (the
+        # lecture's t_i = i): t - t_0 is then computed without rounding. Other
+        # knots are found by binary search, so t = t_i always lands in segment i.
+        self._uniform = bool(np.all(steps == 1.0) and float(knots[0]).is_integer())
         self._tables: dict[int, np.ndarray] = {}
 
     def _segment_end(self) -> np.ndarray:
@@ -136,7 +139,7 @@ class PiecewisePolynomial(Curve):
     def _locate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         last = self.segments - 1
         if self._uniform:
-            x = (t - self._knots[0]) * (1.0 / self._steps[0])
+            x = t - self._knots[0]
             # x >= 0 after the domain check, so truncation is the floor
             index = x.astype(np.intp)
             np.minimum(index, last, out=index)
@@ -212,6 +215,8 @@ class PiecewisePolynomial(Curve):
 
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
         table = self._table(derivative)
+        if self.segments == 1:
+            return self._evaluate_one_piece(t, table)
         order, dim = table.shape[0], table.shape[1]
         n = t.size
         out = np.empty((dim, n))
@@ -230,4 +235,27 @@ class PiecewisePolynomial(Curve):
                     np.take(rows[k], index, out=g)
                     a += g
                 out[j, start:stop] = a
+        return out.T
+
+    def _evaluate_one_piece(self, t: np.ndarray, table: np.ndarray) -> np.ndarray:
+        """One segment (a single Bézier or Hermite cubic): no lookup, Horner
+        with scalar coefficients."""
+        order, dim = table.shape[0], table.shape[1]
+        start, step = self._knots[0], self._steps[0]
+        n = t.size
+        out = np.empty((dim, n))
+        local = np.empty(min(n, CHUNK))
+        for first in range(0, n, CHUNK):
+            last = min(first + CHUNK, n)
+            x = local[: last - first]
+            np.subtract(t[first:last], start, out=x)
+            if step != 1.0:
+                x *= 1.0 / step
+            np.clip(x, 0.0, 1.0, out=x)
+            for j in range(dim):
+                a = out[j, first:last]
+                a.fill(table[order - 1, j, 0])
+                for k in range(order - 2, -1, -1):
+                    a *= x
+                    a += table[k, j, 0]
         return out.T

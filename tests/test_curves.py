@@ -481,3 +481,13 @@ def test_continuity_shape_and_values():
     assert sk.continuity(sk.BezierSpline(points))[0, 1] < 1e-12
     points[4] = [5, -1]
     assert sk.continuity(sk.BezierSpline(points))[0, 1] > 0.5
+
+
+def test_a_parameter_on_a_knot_belongs_to_the_segment_that_starts_there():
+    # nearly uniform knots whose step times 1/step rounds below 1 at t_1
+    knots = np.array([0.0, 0.35248992, 0.70497984])
+    curve = sk.NaturalSpline(np.zeros((3, 1)), times=knots)
+    segment, local = curve.locate(knots[1])
+    assert int(segment) == 1 and float(local) == 0.0
+    segment, local = curve.locate(knots[2])
+    assert int(segment) == 1 and float(local) == 1.0
