@@ -16,6 +16,7 @@ from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
+from splinekit.widgets._base import shown_value  # noqa: E402
 from splinekit.widgets.curve_editor import make_curve  # noqa: E402
 
 # ipympl's Toolbar passes its canvas on to traitlets, which warns; not ours to fix
@@ -96,7 +97,13 @@ def test_curve_editor_drag_moves_point_curve_and_sliders(editor):
     assert np.min(np.linalg.norm(curve_line - moved, axis=1)) < 1e-12
     assert editor.state["selected"] == 2
     assert editor.controls["selected"].value == 2
-    assert editor.controls["x"].value == pytest.approx(moved[0])
+    # the x / y sliders show the point as a slider in the browser can: on
+    # their 0.01 grid, so their .2f readouts are the coordinates rounded
+    for axis, name in enumerate("xy"):
+        control = editor.controls[name]
+        assert control.value == shown_value(control, moved[axis])
+        assert abs(control.value - moved[axis]) <= control.step / 2 + 1e-12
+        assert f"{control.value:.2f}" == f"{moved[axis]:.2f}"
     np.testing.assert_allclose(line_xy(editor.selected)[0], moved)
 
 
@@ -781,3 +788,161 @@ def test_an_ipympl_widget_leaves_the_backend_alone():
     widgets.BlendingExplorer(canvas="ipympl").close()
     assert matplotlib.get_backend() == backend
     assert not isinstance(widgets.BlendingExplorer().figure.canvas, ipywidgets.DOMWidget)
+
+
+# -- slider values between the kernel and the browser --------------------------------
+#
+# ipywidgets 8 draws a FloatSlider with noUiSlider. A value the kernel sends
+# is mapped to percent of the range, rounded to the step there and mapped
+# back; when that differs from the value it was given, the browser sends it
+# to the kernel as if the student had moved the slider. browser_slider is
+# that arithmetic, transcribed from noUiSlider's toStepping, getStep and
+# fromStepping for one range {min, max} (both sides compute in IEEE doubles).
+
+
+def _math_round(x):
+    """JavaScript's Math.round (halves towards +infinity)."""
+    low = np.floor(x)
+    return low + 1.0 if x - low >= 0.5 else low
+
+
+def browser_slider(value, low, high, step):
+    x_val, x_pct = [float(low), float(high)], [0.0, 100.0]
+
+    def h(pair, distance):  # percent of the range that distance is
+        return 100 * distance / (pair[1] - pair[0])
+
+    value = float(value)
+    if value >= x_val[-1]:
+        percent = 100.0
+    else:
+        a = x_val[0]
+        percent = x_pct[0] + h(x_val, value + abs(a) if a < 0 else value - a) / (
+            100 / (x_pct[1] - x_pct[0]))
+    x_step = h(x_val, float(step)) / (100 / (x_pct[1] - x_pct[0]))
+    if percent != 100 and x_step:
+        percent = x_pct[0] + _math_round((percent - x_pct[0]) / x_step) * x_step
+    percent = max(min(percent, 100.0), 0.0)
+    if percent >= 100:
+        return x_val[-1]
+    return (percent - x_pct[0]) * (100 / (x_pct[1] - x_pct[0])) * (x_val[1] - x_val[0]) / 100 \
+        + x_val[0]
+
+
+def browser_echo(control, value):
+    """What the browser sends back when the kernel puts ``value`` into
+    ``control`` (None: nothing)."""
+    kept = browser_slider(value, control.min, control.max, control.step)
+    return None if kept == value else kept
+
+
+LESSON_07_KEYS = np.array([[0.0, 0.0], [-10.0, 9.0], [13.0, 8.0], [0.0, -6.0]])
+
+
+def test_arc_length_explorer_shows_and_keeps_the_distance_asked_for():
+    live = widgets.ArcLengthExplorer(points=LESSON_07_KEYS, steps=8, s=30.0)
+    control = live.controls["s"]
+    assert live.lookup.s == pytest.approx(30.0, abs=1e-12)
+    assert f"{control.value:.2f}" == "30.00"  # the readout: what the lesson asks for
+    assert browser_echo(control, control.value) is None  # nothing comes back
+    fraction = live.state["fraction"]
+    arrived = []
+    control.observe(arrived.append, names="value")
+    # the value coming back from the browser rounded to the step, in the
+    # browser's arithmetic, in plain arithmetic, unrounded, one unit off
+    for echo in (browser_slider(30.0, control.min, control.max, control.step),
+                 round(30.0 / control.step) * control.step, 30.0,
+                 float(np.nextafter(control.value, np.inf))):
+        control.value = echo
+        assert live.state["fraction"] == fraction, echo
+        assert live.message == ""
+    assert arrived  # some of them did arrive as changes, and were no moves
+    # a student's move still moves the distance
+    control.value = browser_slider(31.0, control.min, control.max, control.step)
+    assert live.lookup.s == pytest.approx(31.0, abs=1e-9)
+    live.close()
+
+
+def test_curve_editor_coordinates_coming_back_rounded_do_not_move_the_point(editor):
+    ax = editor.ax
+    start = editor.points[3]
+    drag(editor.figure, ax, start, [start + (0.3137, -0.2719)])
+    moved = editor.points
+    for axis, name in enumerate("xy"):
+        control = editor.controls[name]
+        assert control.continuous_update  # live again: the slider moves the point as it slides
+        raw = moved[3, axis]
+        for echo in (browser_slider(raw, control.min, control.max, control.step),
+                     round(raw / control.step) * control.step, raw,
+                     float(np.nextafter(control.value, -np.inf))):
+            control.value = echo
+            np.testing.assert_array_equal(editor.points, moved)
+    # the student moves x by three steps: the point follows
+    control = editor.controls["x"]
+    target = browser_slider(control.value + 3 * control.step, control.min, control.max,
+                            control.step)
+    control.value = target
+    assert editor.points[3, 0] == target and editor.points[3, 1] == moved[3, 1]
+
+
+@pytest.mark.parametrize("cls", ALL_WIDGETS, ids=lambda c: c.__name__)
+def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
+    """Drags, slider moves (to values on the slider's grid, as a student's
+    are) and dropdown choices; after each, every float slider holds a value
+    the browser keeps as it is, so it sends nothing back."""
+    rng = np.random.default_rng(11)
+    live = cls()
+    sliders = [c for c in live.controls.values() if isinstance(c, ipywidgets.FloatSlider)]
+    menus = [c for c in live.controls.values() if isinstance(c, ipywidgets.Dropdown)]
+    assert sliders
+
+    def check(after):
+        for control in sliders:
+            echo = browser_echo(control, control.value)
+            assert echo is None, (f"{control.description}={control.value!r} in "
+                                  f"[{control.min!r}, {control.max!r}] step {control.step!r} "
+                                  f"comes back as {echo!r} after {after}")
+
+    check("the start")
+    for _ in range(40):
+        choice = rng.random()
+        targets = [t for t in live._targets() if t[1].get_visible()]
+        if targets and choice < 0.45:
+            _, ax, points = targets[rng.integers(len(targets))]
+            index = int(rng.integers(len(points)))
+            drag(live.figure, ax, points[index], random_points_in(ax, rng, 3))
+            after = "a drag"
+        elif menus and choice < 0.55:
+            menu = menus[rng.integers(len(menus))]
+            if menu.disabled:
+                continue
+            menu.index = int(rng.integers(len(menu.options)))
+            after = f"choosing {menu.value!r}"
+        else:
+            control = sliders[rng.integers(len(sliders))]
+            if control.disabled:
+                continue
+            control.value = browser_slider(rng.uniform(control.min, control.max), control.min,
+                                           control.max, control.step)
+            after = f"moving {control.description}"
+        check(after)
+    live.close()
+
+
+def test_a_new_range_goes_to_the_browser_before_the_value(monkeypatch):
+    """The browser takes the keys of one message in order: the value first
+    would be rounded to the old range and sent back."""
+    live = widgets.ArcLengthExplorer(points=LESSON_07_KEYS, s=30.0)
+    control = live.controls["s"]
+    messages = []
+    monkeypatch.setattr(control, "_send", lambda msg, buffers=None: messages.append(msg))
+    start = live.state["points"][2]
+    drag(live.figure, live.axes[0], start, [start + (1.0, -2.0)])
+    updates = [list(m["state"]) for m in messages if m.get("method") == "update"]
+    assert any("max" in keys and "value" in keys for keys in updates), updates
+    for keys in updates:
+        if "value" in keys:
+            assert keys[-1] == "value", updates
+        # the browser keeps the value it gets under the range of the same message
+    assert browser_echo(control, control.value) is None
+    live.close()

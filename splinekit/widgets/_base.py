@@ -15,6 +15,11 @@
 - **Dragging**: a press within a few points of a draggable point picks the
   nearest one; motion moves it (a cheap preview), release finishes it (full
   quality).
+- **Controls**: a value the kernel puts into a slider is first made one
+  the slider in the browser can show (ipywidgets 8 snaps it to the step
+  grid, in percent of the range, and sends a snapped value back as if the
+  student had moved it); so nothing comes back, and a value that does come
+  back equal to the one just put in is not taken as a move.
 - **Static image**: displaying ``.widget`` also puts an ``image/png`` of the
   current figure into the output, which is what a notebook shows where no
   widget frontend runs (nbconvert, nbval, GitHub).
@@ -27,6 +32,7 @@ import html
 import io
 import itertools
 import logging
+import math
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -50,6 +56,70 @@ _figure_numbers = itertools.count(1)
 
 #: Pick radius of a draggable point, in typographic points (1/72 inch).
 PICK_RADIUS = 10.0
+
+
+def _js_round(x: float) -> float:
+    """JavaScript's ``Math.round``: to the nearest integer, halves up."""
+    low = math.floor(x)
+    return low + 1.0 if x - low >= 0.5 else float(low)
+
+
+def shown_value(control: widgets.Widget, value: Any) -> Any:
+    """The value ``control`` keeps in the browser when the kernel gives it ``value``.
+
+    A ``FloatSlider`` (ipywidgets 8, noUiSlider) maps the value to percent
+    of its range, rounds that to the step (also in percent), maps it back
+    and, when the result differs from what it was given, sends the result
+    to the kernel as a new value. This repeats that arithmetic operation by
+    operation (IEEE doubles on both sides), so the result is a value the
+    slider keeps as it is. ``IntSlider``: rounded and held in its range.
+    Other controls show what they are given.
+    """
+    if isinstance(control, widgets.FloatSlider):
+        low, high, step = float(control.min), float(control.max), float(control.step or 0)
+        value = float(value)
+        span = high - low
+        if value >= high:
+            return high
+        if not span > 0:
+            return low
+        percent = 100.0 * (value - low) / span
+        if percent == 100.0:  # the end of the range is never rounded to the step
+            return high
+        if step > 0:
+            step_percent = 100.0 * step / span
+            percent = _js_round(percent / step_percent) * step_percent
+        percent = max(min(percent, 100.0), 0.0)
+        if percent >= 100.0:
+            return high
+        return percent * span / 100.0 + low
+    if isinstance(control, widgets.IntSlider):
+        return int(min(max(_js_round(float(value)), control.min), control.max))
+    return value
+
+
+def _same(control: widgets.Widget, a: Any, b: Any) -> bool:
+    """``a`` and ``b`` are the same value of ``control`` (floats: up to rounding)."""
+    if isinstance(control, widgets.FloatSlider):
+        scale = max(1.0, abs(a), abs(b), abs(control.max - control.min))
+        return abs(a - b) <= 1e-9 * scale
+    try:
+        return bool(a == b)
+    except Exception:  # pragma: no cover - values that do not compare
+        return False
+
+
+def nice_step(size: float) -> float:
+    """The largest 1, 2 or 5 times a power of ten that is at most ``size``
+    (a slider step under which round values such as 30.0 lie on the grid)."""
+    size = float(size)
+    if not size > 0 or not math.isfinite(size):
+        return 0.01
+    power = 10.0 ** math.floor(math.log10(size))
+    for factor in (5.0, 2.0, 1.0):
+        if factor * power <= size * (1 + 1e-12):
+            return factor * power
+    return power  # pragma: no cover - factor 1 always fits
 
 
 def _wants_ipympl(canvas: str | None) -> bool:
@@ -162,6 +232,7 @@ class LiveFigure:
         self._background = None
         self._bindings: list[tuple[widgets.Widget, str, Callable[[Any], Any]]] = []
         self._syncing = False
+        self._sent: dict[int, tuple[Any, Any]] = {}
         self._drag: tuple[str, int, Any] | None = None
         self._displayed = False
         self._stale_background = False
@@ -373,19 +444,70 @@ class LiveFigure:
         key = key or name
         self.controls[name] = control
 
-        def changed(change: dict) -> None:
-            if self._syncing:
-                return
+        def changed(new: Any) -> None:
             try:
-                value = to_state(change["new"])
+                value = to_state(new)
             except Exception as error:
                 self._fail(error)
                 return
             self._apply(full=full, **{key: value})
 
-        control.observe(changed, names="value")
+        self._listen(control, changed)
         self._bindings.append((control, key, from_state))
         return control
+
+    def _listen(self, control: widgets.Widget, handler: Callable[[Any], Any]) -> None:
+        """Call ``handler(value)`` when the student changes ``control``: not
+        for values the widget puts into it, nor for such a value coming back."""
+
+        def changed(change: dict) -> None:
+            if self._syncing or self._echo(control, change["new"]):
+                return
+            handler(change["new"])
+
+        control.observe(changed, names="value")
+
+    def _put(self, control: widgets.Widget, value: Any, **options: Any) -> None:
+        """Make ``control`` show ``value`` (of the state), with new ``min``,
+        ``max`` or ``step`` if given, in one message to the browser.
+
+        The value sent is :func:`shown_value`, one the slider keeps: it
+        sends nothing back. The state keeps ``value`` itself.
+        """
+        syncing, self._syncing = self._syncing, True
+        try:
+            with control.hold_sync():
+                if "step" in options:
+                    control.step = options.pop("step")
+                low, high = options.pop("min", None), options.pop("max", None)
+                if low is not None and high is not None and low > control.max:
+                    control.max, control.min = high, low  # the new range lies above
+                else:
+                    if low is not None:
+                        control.min = low
+                    if high is not None:
+                        control.max = high
+                for trait, setting in options.items():
+                    setattr(control, trait, setting)
+                shown = shown_value(control, value)
+                self._sent[id(control)] = (value, shown)
+                if control.value != shown:
+                    control.value = shown
+        finally:
+            self._syncing = syncing
+
+    def _echo(self, control: widgets.Widget, value: Any) -> bool:
+        """``value`` arrived as a change of ``control``: is it only the last
+        value the widget put in, or that value as the slider rounds it?
+
+        Such a value is no move of the student's: the control showed it
+        already. Any other value is one, and ends the remembered value.
+        """
+        sent = self._sent.get(id(control))
+        if sent is not None and any(_same(control, value, v) for v in sent):
+            return True
+        self._sent.pop(id(control), None)
+        return False
 
     def _sync_controls(self) -> None:
         """Make the controls show the state (after a drag or a refused change)."""
@@ -393,9 +515,7 @@ class LiveFigure:
         try:
             for control, key, from_state in self._bindings:
                 if key in self._state:
-                    value = from_state(self._state[key])
-                    if control.value != value:
-                        control.value = value
+                    self._put(control, from_state(self._state[key]))
             self._sync_extra()
         finally:
             self._syncing = False
@@ -578,13 +698,29 @@ def fixed_limits(ax: Any, points: np.ndarray, margin: float = 0.15, equal: bool 
     ax.set_autoscale_on(False)
 
 
+class Slider(widgets.FloatSlider):
+    """A ``FloatSlider`` that sends a new range or step *before* the value
+    when both change in one message.
+
+    The browser handles the changed keys of a message in their order: a
+    value handled before its new range is rounded to the old grid and sent
+    back as a change; the range handled first takes the new value with it.
+    """
+
+    def send_state(self, key: Any = None) -> None:
+        if key is not None and not isinstance(key, str):
+            first = ("min", "max", "step")
+            key = sorted(key, key=lambda k: (k == "value", first.index(k) if k in first else 3))
+        super().send_state(key)
+
+
 def slider(
     description: str, value: float, low: float, high: float, step: float = 0.01, **kwargs: Any
-) -> widgets.FloatSlider:
+) -> Slider:
     """A float slider with the house defaults (live updates, compact)."""
     kwargs.setdefault("continuous_update", True)
     kwargs.setdefault("readout_format", ".2f")
-    return widgets.FloatSlider(
+    return Slider(
         value=value, min=low, max=high, step=step, description=description,
         style={"description_width": "initial"}, layout=widgets.Layout(width="260px"), **kwargs,
     )

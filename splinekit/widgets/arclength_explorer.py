@@ -3,6 +3,7 @@ beside its curve, and one lookup ``s -> t`` step by step."""
 
 from __future__ import annotations
 
+import html
 from typing import Any
 
 import ipywidgets as widgets
@@ -12,7 +13,7 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, fixed_limits, slider
+from ._base import LiveFigure, fixed_limits, nice_step, slider
 from .curve_editor import CURVE_KINDS, make_curve
 
 __all__ = ["ArcLengthExplorer"]
@@ -20,6 +21,31 @@ __all__ = ["ArcLengthExplorer"]
 #: Four points: a Catmull-Rom curve of three segments, like the slide's
 #: table (3 segments x 8 steps).
 DEFAULT_POINTS = np.array([[0.0, 0.0], [2.0, 6.0], [9.0, 7.0], [14.0, 1.0]])
+
+
+#: Height of the box with the table and the lookup's steps, in CSS pixels:
+#: with the controls beside it and the figure below, the widget fits a
+#: window about 900 px high.
+TABLE_HEIGHT = 400
+
+
+def _lookup_html(lookup: Any) -> str:
+    """The table with the visited and bracketing rows marked, and the steps
+    of the lookup beside it, in a compact font (the HTML widget's own line
+    height is that of a control row)."""
+    styles = {row: "background:#fff3c4" for row in lookup.visited}
+    notes = {row: f"visited #{i + 1}" for i, row in enumerate(lookup.visited)}
+    for row, name in ((lookup.lower, "lower"), (lookup.upper, "upper")):
+        styles[row] = "background:#ffd27a;font-weight:bold"
+        notes[row] = (notes[row] + ", " if row in notes else "") + name
+    table = lookup.table.to_html(styles=styles, notes=notes)
+    steps = "<br>".join(html.escape(line) for line in lookup.steps())
+    return (
+        "<div style='display:flex;flex-flow:row wrap;gap:0.5em 1.5em;align-items:flex-start;"
+        "font-size:12px;line-height:1.2'>"
+        f"<div style='white-space:nowrap'>{table}</div>"
+        f"<div style='max-width:360px'><code style='font-size:12px'>{steps}</code></div></div>"
+    )
 
 
 class ArcLengthExplorer(LiveFigure):
@@ -102,17 +128,21 @@ class ArcLengthExplorer(LiveFigure):
                       self.exact, self.graph, self.level, self.drop, self.visited, self.ends,
                       self.answer)
 
-        self.table_view = widgets.HTML(layout=widgets.Layout(max_width="520px"))
+        # a box of fixed height (the table scrolls in it): a lookup that marks
+        # other rows must not move the figure below it while a point is dragged
+        self.table_view = widgets.HTML(layout=widgets.Layout(
+            height=f"{TABLE_HEIGHT}px", overflow="auto", flex="1 1 auto"))
+        # a round step (0.1 for a length of 57): round distances lie on its grid
         self.controls["s"] = slider("distance s", fraction * table.length, 0.0, table.length,
-                                    table.length / 500)
-        self.controls["s"].observe(self._distance_changed, names="value")
+                                    nice_step(table.length / 500))
+        self._listen(self.controls["s"], self.set_distance)
         self._bind("steps", widgets.IntSlider(value=steps, min=1, max=32,
                                               description="steps per segment",
                                               style={"description_width": "initial"},
                                               layout=widgets.Layout(width="260px")))
         self._bind("method", widgets.ToggleButtons(options=["quadrature", "chord"],
                                                    value=method, description="pieces by",
-                                                   style={"button_width": "90px"}))
+                                                   style={"button_width": "100px"}))
         self._bind("kind", widgets.Dropdown(
             options=[(label, key) for key, label in CURVE_KINDS.items()], value=kind,
             description="curve", layout=widgets.Layout(width="290px")))
@@ -197,7 +227,7 @@ class ArcLengthExplorer(LiveFigure):
         self.ends.set_data(table.t[[lookup.lower, lookup.upper]],
                            table.s[[lookup.lower, lookup.upper]])
         self.answer.set_data([lookup.t], [s])
-        self.table_view.value = lookup._repr_html_()
+        self.table_view.value = _lookup_html(lookup)
 
     def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
         right = self.axes[1]
@@ -212,22 +242,16 @@ class ArcLengthExplorer(LiveFigure):
             self._stale_background = True
 
     def _sync_extra(self) -> None:
-        length = self._frame["table"].length
-        control = self.controls["s"]
-        if control.max != length:
-            control.max = max(length, 1e-12)
-            control.step = max(length, 1e-12) / 500
-        control.value = self._frame["s"]
-
-    def _distance_changed(self, change: dict) -> None:
-        if not self._syncing:
-            self.set_distance(change["new"])
+        length = max(self._frame["table"].length, 1e-12)
+        self._put(self.controls["s"], self._frame["s"], max=length,
+                  step=nice_step(length / 500))
 
     def _controls_box(self) -> widgets.Widget:
         c = self.controls
         return widgets.HBox([
-            widgets.VBox([c["s"], c["steps"], c["method"], c["kind"]]), self.table_view
-        ], layout=widgets.Layout(flex_flow="row wrap"))
+            widgets.VBox([c["s"], c["steps"], c["method"], c["kind"]],
+                         layout=widgets.Layout(flex="0 0 auto")), self.table_view
+        ], layout=widgets.Layout(flex_flow="row wrap", align_items="flex-start"))
 
     def _targets(self):
         return [("points", self.axes[0], self._state["points"])]

@@ -10,7 +10,7 @@ import numpy as np
 
 from .._validation import as_choice, as_points, as_real
 from ..keyframes import INTERPOLATIONS, KeyframeAnimation
-from ._base import LiveFigure, slider
+from ._base import LiveFigure, nice_step, slider
 
 __all__ = ["CameraPath", "METHODS"]
 
@@ -147,7 +147,7 @@ class CameraPath(LiveFigure):
         (self.error_dot,) = errors.plot([], [], marker="o", color="tab:red", markersize=6)
         self._animate(self.error_cursor, self.error_dot)
 
-        self._bind("time", slider("time", float(time), start, end, (end - start) / 400))
+        self._bind("time", slider("time", float(time), start, end, nice_step((end - start) / 400)))
         self._bind("method", widgets.ToggleButtons(
             options=[(label, key) for key, label in METHODS.items()], value=method,
             style={"button_width": "170px"}), full=True)

@@ -3,6 +3,7 @@ follow, with its control polygon, convex hull, joints and continuity."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import ipywidgets as widgets
@@ -39,7 +40,16 @@ CURVE_KINDS = {
     "kochanek-bartels": "Kochanek-Bartels (TCB)",
 }
 
+#: Step of the x / y sliders.
+COORDINATE_STEP = 0.01
+
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def _grid_range(limits: tuple[float, float], step: float = COORDINATE_STEP) -> tuple[float, float]:
+    """``limits`` widened to multiples of ``step``."""
+    low, high = sorted(limits)
+    return math.floor(low / step) * step, math.ceil(high / step) * step
 
 
 def make_curve(
@@ -187,8 +197,6 @@ class CurveEditor(LiveFigure):
         self._animate(self.hull, self.polygon, self.curve, self.joints, self.selected,
                       self.skeleton, self.tangent, self.marker)
 
-        low_x, high_x = ax.get_xlim()
-        low_y, high_y = ax.get_ylim()
         options = [(label, key) for key, label in CURVE_KINDS.items()]
         self._bind("kind", widgets.Dropdown(options=options, value=kind, description="curve",
                                             layout=widgets.Layout(width="260px")), full=False)
@@ -199,14 +207,13 @@ class CurveEditor(LiveFigure):
         self._bind("selected", widgets.IntSlider(value=0, min=0, max=len(points) - 1,
                                                  description="point",
                                                  layout=widgets.Layout(width="260px")))
-        # x / y follow every drag; a live slider would send each value it is
-        # given back rounded to its step, late, and pull the point back
-        self.controls["x"] = slider("x", points[0, 0], low_x, high_x, 0.05,
-                                    continuous_update=False)
-        self.controls["y"] = slider("y", points[0, 1], low_y, high_y, 0.05,
-                                    continuous_update=False)
-        self.controls["x"].observe(lambda change: self._coordinate(0, change), names="value")
-        self.controls["y"].observe(lambda change: self._coordinate(1, change), names="value")
+        # x / y show the picked point; they step by 0.01 from a multiple of
+        # 0.01, so their readouts round the point's coordinates
+        (low_x, high_x), (low_y, high_y) = _grid_range(ax.get_xlim()), _grid_range(ax.get_ylim())
+        self.controls["x"] = slider("x", points[0, 0], low_x, high_x, COORDINATE_STEP)
+        self.controls["y"] = slider("y", points[0, 1], low_y, high_y, COORDINATE_STEP)
+        self._listen(self.controls["x"], lambda value: self._coordinate(0, value))
+        self._listen(self.controls["y"], lambda value: self._coordinate(1, value))
         self._bind("overlays", widgets.SelectMultiple(
             options=list(self.OVERLAYS), value=tuple(o for o in self.OVERLAYS if o in shown),
             description="show", rows=len(self.OVERLAYS),
@@ -245,15 +252,11 @@ class CurveEditor(LiveFigure):
             return
         fixed_limits(self.ax, np.vstack([self._state["points"], [[x0, y0], [x1, y1]]]),
                      margin=0.05)
-        self._syncing = True
-        try:
-            for axis, name in enumerate("xy"):
-                low, high = (self.ax.get_xlim(), self.ax.get_ylim())[axis]
-                control = self.controls[name]
-                control.max = max(control.max, high)
-                control.min, control.max = low, high
-        finally:
-            self._syncing = False
+        index = self._state["selected"]
+        for axis, name in enumerate("xy"):
+            low, high = _grid_range((self.ax.get_xlim(), self.ax.get_ylim())[axis])
+            self._put(self.controls[name], float(self._state["points"][index, axis]),
+                      min=low, max=high)
         self._refresh(full=True)
 
     def set_kind(self, kind: str) -> bool:
@@ -335,27 +338,20 @@ class CurveEditor(LiveFigure):
     def _sync_extra(self) -> None:
         state, frame = self._state, self._frame
         start, end = frame["domain"]
-        t_slider = self.controls["t"]
-        if (t_slider.min, t_slider.max) != (start, end):
-            t_slider.max = max(t_slider.max, end)
-            t_slider.min = start
-            t_slider.max = end
-        t_slider.value = frame["t"]
+        self._put(self.controls["t"], frame["t"], min=start, max=end)
         kb = state["kind"] == "kochanek-bartels"
         for name in ("tension", "continuity", "bias"):
             self.controls[name].disabled = not kb
         points = state["points"]
         self.controls["selected"].max = len(points) - 1
         index = frame["selected"]
-        self.controls["x"].value = float(points[index, 0])
-        self.controls["y"].value = float(points[index, 1])
+        self._put(self.controls["x"], float(points[index, 0]))
+        self._put(self.controls["y"], float(points[index, 1]))
 
-    def _coordinate(self, axis: int, change: dict) -> None:
-        if self._syncing:
-            return
+    def _coordinate(self, axis: int, value: float) -> None:
         index = self._state["selected"]
         xy = self._state["points"][index].copy()
-        xy[axis] = change["new"]
+        xy[axis] = value
         self.move_point(index, xy)
 
     # -- dragging ----------------------------------------------------------------
