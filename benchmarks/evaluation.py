@@ -25,6 +25,26 @@ def cases(quick: bool) -> list[Case]:
         lambda: reference(t), "scipy BSpline", ">= 2x", f"max diff {error:.1e}",
     ))
 
+    try:
+        from geomdl import BSpline as GeomdlBSpline
+    except ImportError:
+        GeomdlBSpline = None
+    if GeomdlBSpline is not None:
+        # geomdl evaluates point by point in Python: fewer parameters, compared per point
+        few = t[: 200 if quick else 20_000]
+        peer_curve = GeomdlBSpline.Curve(normalize_kv=False)
+        peer_curve.degree = 3
+        peer_curve.ctrlpts = points.tolist()
+        peer_curve.knotvector = list(np.arange(-3.0, 21.0))
+        listed = few.tolist()
+        error = np.abs(ours(few[:500]) - np.array(peer_curve.evaluate_list(listed[:500]))).max()
+        result.append(Case(
+            "uniform B-spline, 20 points, per parameter", lambda: ours(t),
+            lambda: peer_curve.evaluate_list(listed), "geomdl evaluate_list", "",
+            f"splinekit on {n:,}, geomdl on {few.size:,} parameters; max diff {error:.1e}",
+            per=n, peer_per=few.size, unit="ns", repeats=3,
+        ))
+
     natural = sk.NaturalSpline(points)
     cubic = CubicSpline(np.arange(20.0), points, bc_type="natural")
     t2 = rng.uniform(*natural.domain, n)
