@@ -363,32 +363,123 @@ def test_blit_gives_the_same_pixels_as_a_full_draw(editor):
     np.testing.assert_array_equal(np.asarray(editor.figure.canvas.buffer_rgba()), blitted)
 
 
-def test_ipympl_renders_when_the_frontend_asks(monkeypatch):
+def _frame_pixels(png):
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
+
+
+@pytest.fixture
+def paced(monkeypatch):
+    """A CurveEditor on ipympl with its messages to the page recorded."""
     live = widgets.CurveEditor(canvas="ipympl")
     canvas = live.figure.canvas
-    canvas.syncing_data_url = False  # what the frontend's "initialized" message does
-    frames, draws = [], []
+    frames, events = [], []
     monkeypatch.setattr(canvas, "send_binary", frames.append)
-    canvas.mpl_connect("draw_event", lambda event: draws.append(event))
-    canvas.handle_event({"type": "draw"})  # the frontend's first request: a full draw
-    assert len(frames) == 1 and len(draws) == 1
+    monkeypatch.setattr(canvas, "send_event", lambda kind, **kw: events.append(kind))
+    yield live, canvas, frames, events
+    live.close()
+
+
+def test_ipympl_sends_nothing_before_the_page_has_set_up_the_figure(paced):
+    live, canvas, frames, events = paced
     live.move_point(3, (6.0, 4.0))
-    live.move_point(3, (6.5, 4.5))
-    assert len(frames) == 1  # nothing is pushed: the frontend asks when it is ready
-    canvas.handle_event({"type": "draw"})
-    assert len(frames) == 2 and len(draws) == 1  # one blitted frame for both moves
-    assert canvas._current_image_mode == "diff"
-    blitted = np.asarray(canvas.buffer_rgba()).copy()
+    assert frames == [] and live._dirty  # ipympl would also put each frame into _data_url
+    canvas.syncing_data_url = False  # what the page's "initialized" message does
+    canvas.handle_event({"type": "refresh"})  # then the page asks for the figure
+    assert len(frames) == 1 and events.count("draw") == 1 and not live._dirty
+    np.testing.assert_array_equal(_frame_pixels(frames[0]), np.asarray(canvas.buffer_rgba()))
+
+
+def test_ipympl_frames_are_paced_by_the_page(paced):
+    live, canvas, frames, events = paced
+    canvas.syncing_data_url = False
+    canvas.handle_event({"type": "refresh"})
+    draws = []
+    canvas.mpl_connect("draw_event", lambda event: draws.append(event))
+    assert len(frames) == 1
+    canvas.handle_event({"type": "draw"})  # the page has taken it
+    # moves go out at once, each a frame followed by a "draw" event the
+    # page answers when it has taken the frame; at most FRAMES_IN_FLIGHT
+    # frames are unanswered, further moves wait
+    for k in range(5):
+        live.move_point(3, (6.0 + 0.2 * k, 4.0))
+    assert len(frames) == 1 + live.FRAMES_IN_FLIGHT
+    assert events.count("draw") == len(frames) and live._dirty
+    assert draws == []  # blitted on the saved background, no full draw
+    canvas.handle_event({"type": "draw"})  # an answer: the newest state, one frame
+    assert len(frames) == 2 + live.FRAMES_IN_FLIGHT and not live._dirty
+    for _ in range(3):
+        canvas.handle_event({"type": "draw"})
+    assert len(frames) == 2 + live.FRAMES_IN_FLIGHT  # nothing new to send
+    # every frame is a whole image (the page drops an image a newer one
+    # replaces before it has loaded: a dropped difference would leave a ghost)
+    last = _frame_pixels(frames[-1])
+    np.testing.assert_array_equal(last, np.asarray(canvas.buffer_rgba()))
+    assert (last[..., 3] == 255).all()
+    # ... and it shows the last state: the same pixels as a full draw of it
     live._background = None
-    canvas.handle_event({"type": "draw"})  # no update of ours asked: full draw
-    assert len(draws) == 2
-    np.testing.assert_array_equal(np.asarray(canvas.buffer_rgba()), blitted)
+    live._refresh()
+    assert len(draws) == 1
+    np.testing.assert_array_equal(_frame_pixels(frames[-1]), last)
     # a changed view (zoom, pan, 3-D rotation) makes the saved background stale
+    canvas.handle_event({"type": "draw"})
     live.ax.set_xlim(0, 5)
     live.move_point(3, (3.0, 4.0))
+    assert len(draws) == 2
+
+
+def test_ipympl_frames_to_a_page_that_went_away_are_not_waited_for(paced):
+    live, canvas, frames, events = paced
+    canvas.syncing_data_url = False
+    canvas.handle_event({"type": "refresh"})
+    for k in range(4):
+        live.move_point(3, (6.0 + 0.2 * k, 4.0))
+    sent = len(frames)
+    assert live._dirty  # waits for answers
+    canvas.handle_event({"type": "refresh"})  # a reloaded page asks for the figure
+    assert len(frames) == sent + 1 and not live._dirty
+    for k in range(4):
+        live.move_point(3, (5.0 + 0.2 * k, 3.0))
+    sent = len(frames)
+    live._sent_at -= live.FRAME_TIMEOUT + 1  # no answer for that long
+    live.move_point(3, (4.0, 4.0))
+    assert len(frames) == sent + 1
+
+
+def test_ipympl_a_failing_frame_is_a_message_not_a_loop(paced, monkeypatch):
+    live, canvas, frames, events = paced
+    canvas.syncing_data_url = False
+    canvas.handle_event({"type": "refresh"})
     canvas.handle_event({"type": "draw"})
-    assert len(draws) == 3
-    live.close()
+
+    def broken(full):
+        raise RuntimeError("renderer gone")
+
+    monkeypatch.setattr(live, "_render", broken)
+    live.move_point(3, (6.0, 4.0))
+    assert "renderer gone" in live.message
+    sent = len(frames)
+    for _ in range(5):  # the page's answers do not start the failing frame again
+        canvas.handle_event({"type": "draw"})
+    assert len(frames) == sent and not live._dirty
+
+
+def test_ipympl_controls_follow_a_drag_at_most_every_interval(paced):
+    live, canvas, frames, events = paced
+    ax, control = live.ax, live.controls["x"]
+    live.CONTROLS_INTERVAL = 60.0  # so that this test does not depend on its speed
+    start = live.points[3]
+    send(live.figure, "button_press_event", ax, start)  # picks point 3: x shows it
+    picked = control.value
+    assert picked == shown_value(control, start[0])
+    send(live.figure, "motion_notify_event", ax, start + (0.5, 0.0))  # within the interval
+    assert control.value == picked and live.points[3, 0] == pytest.approx(start[0] + 0.5, abs=PIXEL)
+    live._synced_at -= live.CONTROLS_INTERVAL  # the interval has passed
+    send(live.figure, "motion_notify_event", ax, start + (1.0, 0.0))
+    assert control.value == shown_value(control, live.points[3, 0])
+    send(live.figure, "motion_notify_event", ax, start + (1.5, 0.0))  # within the next one
+    assert control.value != shown_value(control, live.points[3, 0])
+    send(live.figure, "button_release_event", ax, start + (1.5, 0.0))  # release: final values
+    assert control.value == shown_value(control, live.points[3, 0])
 
 
 def test_ipympl_canvas_in_the_kernel():

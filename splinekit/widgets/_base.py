@@ -9,12 +9,16 @@
   first, then moves the artists with ``set_data`` and redraws only them on
   top of a saved background (blitting: restore the background, draw the
   animated artists, hand the frame to the canvas). A full draw (axis limits
-  or static parts changed) saves a new background.
+  or static parts changed) saves a new background. On ipympl each frame
+  goes to the page at once as a whole image, paced by the page's answers
+  (at most two frames unanswered; changes meanwhile are sent as one frame
+  when an answer comes), so the page shows frames as fast as it can take
+  them and always ends on the last one.
 - **Errors**: an event handler never raises. A failing update leaves the
   figure at its last good state and shows a short message in the widget.
 - **Dragging**: a press within a few points of a draggable point picks the
-  nearest one; motion moves it (a cheap preview), release finishes it (full
-  quality).
+  nearest one; motion moves it (a cheap preview; the controls follow at
+  most ten times a second), release finishes it (full quality).
 - **Controls**: a value the kernel puts into a slider is first made one
   the slider in the browser can show (ipywidgets 8 snaps it to the step
   grid, in percent of the range, and sends a snapped value back as if the
@@ -33,6 +37,7 @@ import io
 import itertools
 import logging
 import math
+import time
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -56,6 +61,13 @@ _figure_numbers = itertools.count(1)
 
 #: Pick radius of a draggable point, in typographic points (1/72 inch).
 PICK_RADIUS = 10.0
+
+#: ipympl: the page sends a mouse move at most this often (milliseconds),
+#: which caps a drag at 1000 / MOTION_INTERVAL_MS updates a second. Each move
+#: also costs the page work (the message, and the kernel's busy and idle
+#: replies); where the page is the slower side, 16 ms gave fewer frames a
+#: second than ipympl's 33 (see tests/browser, the drag-rate tests).
+MOTION_INTERVAL_MS = 33
 
 
 def _js_round(x: float) -> float:
@@ -172,6 +184,7 @@ def new_figure(figsize: tuple[float, float], canvas: str | None = None) -> Figur
             drawing.footer_visible = False
             drawing.toolbar_visible = False  # pan/zoom would fight the fixed limits
             drawing.resizable = False
+            drawing.pan_zoom_throttle = MOTION_INTERVAL_MS
         else:
             from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -222,6 +235,17 @@ class LiveFigure:
     into a message, never into an exception.
     """
 
+    #: ipympl: frames sent to the page and not acknowledged yet, at most.
+    FRAMES_IN_FLIGHT = 2
+    #: ipympl: seconds without an acknowledgement after which frames in
+    #: flight count as lost (no page, or a page that went away).
+    FRAME_TIMEOUT = 2.0
+    #: While dragging, the controls (sliders, readouts, tables) follow at
+    #: most this often (seconds); the release shows the final values. Each
+    #: control update is a message the page lays out, which a drag's frames
+    #: need more.
+    CONTROLS_INTERVAL = 0.1
+
     def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
         self.figure = new_figure(figsize, canvas)
         self.controls: dict[str, widgets.Widget] = {}
@@ -233,12 +257,16 @@ class LiveFigure:
         self._bindings: list[tuple[widgets.Widget, str, Callable[[Any], Any]]] = []
         self._syncing = False
         self._sent: dict[int, tuple[Any, Any]] = {}
+        self._synced_at = -math.inf
         self._drag: tuple[str, int, Any] | None = None
         self._displayed = False
         self._stale_background = False
         self._background_key: tuple | None = None
         self._full_next = True
         self._dirty = False
+        self._in_flight = 0
+        self._sent_at = 0.0
+        self._pushing = False
         self._image: widgets.Image | None = None
         self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
         self._message_text = ""
@@ -251,11 +279,15 @@ class LiveFigure:
             canvas_.mpl_connect("button_release_event", self.on_release),
             canvas_.mpl_connect("resize_event", self._invalidate),
         ]
-        # ipympl: render when the frontend asks for a frame (it asks again
-        # only once the last frame has arrived), not as soon as state changes
+        # ipympl: frames go out as the state changes, paced by the frontend's
+        # acknowledgements (see _refresh)
         self._webagg = hasattr(canvas_, "handle_draw") and hasattr(canvas_, "get_diff_image")
         if self._webagg:
+            self._ask_ack = canvas_.draw_idle  # ipympl's: sends the frontend a "draw" event
+            canvas_.draw_idle = self._frame_wanted
             canvas_.handle_draw = self.handle_draw
+            self._frontend_refresh = canvas_.handle_refresh
+            canvas_.handle_refresh = self._handle_refresh
 
     # -- what a notebook uses --------------------------------------------
     @property
@@ -365,7 +397,8 @@ class LiveFigure:
         self.last_error = None
         self._set_message("")
         try:
-            self._sync_controls()
+            if not preview or time.monotonic() - self._synced_at >= self.CONTROLS_INTERVAL:
+                self._sync_controls()
             self._refresh(full=full or self._stale_background)
         except Exception as error:  # drawing failed: say so, keep the (valid) state
             self._fail(error)
@@ -511,6 +544,7 @@ class LiveFigure:
 
     def _sync_controls(self) -> None:
         """Make the controls show the state (after a drag or a refused change)."""
+        self._synced_at = time.monotonic()
         self._syncing = True
         try:
             for control, key, from_state in self._bindings:
@@ -572,37 +606,83 @@ class LiveFigure:
     def _refresh(self, full: bool = False) -> None:
         """Show the current state.
 
-        Agg: render now. ipympl: remember whether a full draw is due and ask
-        the frontend for a frame (``draw_idle``); it requests one when its
-        last image has arrived and :meth:`handle_draw` renders the state of
-        that moment, so frames never pile up and the last state is shown.
+        Agg: render now. ipympl: see :meth:`_push_frames`.
         """
         if self._webagg:
             self._full_next = self._full_next or full
             self._dirty = True
-            self.figure.canvas.draw_idle()
+            self._push_frames()
             return
         self._render(full)
         if self._image is not None and self._displayed:
             self._image.value = self._buffer_png()
 
-    def handle_draw(self, event: Any = None) -> None:
-        """The ipympl frontend asks for a frame (its ``draw`` message).
+    def _push_frames(self) -> None:
+        """ipympl: send the current state as a frame if the frontend can take one.
 
-        A request no update of ours asked for (a resize, a 3-D rotation,
-        the frontend's first frame) gets a full draw.
+        Each frame is a full image (never a difference to the last one: the
+        frontend drops an image that a newer one replaces before it has
+        loaded, and a lost difference would leave a ghost) and is followed
+        by a "draw" event, which the frontend answers with a "draw" request
+        once it has taken the frame: its acknowledgement
+        (:meth:`handle_draw`). At most :attr:`FRAMES_IN_FLIGHT` frames are
+        unacknowledged; changes meanwhile only mark the state as not shown
+        yet, and the next acknowledgement sends the newest state. So the
+        frame rate follows what the page can take, frames never pile up, and
+        the last state is always sent. Nothing is sent before a page has
+        set the figure up (its "initialized" message, after which ipympl
+        stops putting each frame into ``_data_url`` as well; a frame in
+        between breaks the page's image and leaves its canvas without a
+        size); the page's "refresh" that follows asks for the first frame.
         """
-        full = self._full_next or not self._dirty
+        if not self._dirty or self._pushing or getattr(self.figure.canvas, "syncing_data_url",
+                                                                   False):
+            return
+        if self._in_flight >= self.FRAMES_IN_FLIGHT:
+            if time.monotonic() - self._sent_at < self.FRAME_TIMEOUT:
+                return
+            self._in_flight = 0  # no answer for long: no page takes frames; start again
+        full = self._full_next
         self._full_next = self._dirty = False
+        self._pushing = True
         try:
+            self._push(full)
+        finally:
+            self._pushing = False
+
+    def _push(self, full: bool) -> None:
+        canvas = self.figure.canvas
+        try:
+            canvas._force_full = True
             self._render(full)
         except Exception as error:  # never into the void; a full draw is the safe way
             self._background = None
             self._fail(error)
+            self._dirty = False  # the full draw below shows what _fail put back
             try:
-                self.figure.canvas.draw()
+                canvas._force_full = True
+                canvas.draw()
             except Exception as again:  # pragma: no cover - nothing left to try
                 log.debug("full draw failed too", exc_info=again)
+        self._in_flight += 1
+        self._sent_at = time.monotonic()
+        self._ask_ack()
+
+    def handle_draw(self, event: Any = None) -> None:
+        """The ipympl frontend's "draw" request: it has taken a frame."""
+        self._in_flight = max(0, self._in_flight - 1)
+        self._push_frames()
+
+    def _frame_wanted(self) -> None:
+        """``canvas.draw_idle`` (ipympl after a resize or a new page, a 3-D
+        rotation): a full frame of the current state."""
+        self._refresh(full=True)
+
+    def _handle_refresh(self, event: Any) -> None:
+        """A page (new or reloaded) asks for the figure: frames in flight to
+        an earlier one are not coming back."""
+        self._in_flight = 0
+        self._frontend_refresh(event)
 
     def _buffer_png(self) -> bytes:
         from PIL import Image

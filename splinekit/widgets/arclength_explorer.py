@@ -227,7 +227,6 @@ class ArcLengthExplorer(LiveFigure):
         self.ends.set_data(table.t[[lookup.lower, lookup.upper]],
                            table.s[[lookup.lower, lookup.upper]])
         self.answer.set_data([lookup.t], [s])
-        self.table_view.value = _lookup_html(lookup)
 
     def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
         right = self.axes[1]
@@ -242,6 +241,9 @@ class ArcLengthExplorer(LiveFigure):
             self._stale_background = True
 
     def _sync_extra(self) -> None:
+        # the table beside the figure follows like a control (during a drag
+        # at most every CONTROLS_INTERVAL)
+        self.table_view.value = _lookup_html(self._frame["lookup"])
         length = max(self._frame["table"].length, 1e-12)
         self._put(self.controls["s"], self._frame["s"], max=length,
                   step=nice_step(length / 500))

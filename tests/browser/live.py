@@ -457,3 +457,59 @@ def count_updates(page, figure, name: str = "editor", duration: float = 2.0,
         "browser_shows_kernel_frame": shown,
         "difference": problem,
     }
+
+
+_ANIMATE = """
+import asyncio as _browser_asyncio, numpy as _browser_np, time as _browser_t
+_browser_anim = {"moves": 0, "stop": _browser_t.perf_counter() + %(seconds)r}
+_browser_anim_start = %(name)s.state["points"][%(index)d].copy()
+def _browser_tick():
+    if _browser_t.perf_counter() > _browser_anim["stop"]:
+        return
+    _browser_anim["moves"] += 1
+    angle = _browser_anim["moves"] / 10
+    %(name)s.move_point(%(index)d, _browser_anim_start
+                        + %(radius)r * _browser_np.array([_browser_np.sin(angle),
+                                                          1 - _browser_np.cos(angle)]),
+                        preview=True)
+    _browser_asyncio.get_running_loop().call_later(0.005, _browser_tick)
+_browser_asyncio.get_running_loop().call_later(0, _browser_tick)
+"""
+
+
+def count_kernel_frames(page, figure, name: str = "editor", duration: float = 2.0,
+                        radius: float = 0.5) -> dict:
+    """The page's side alone: the kernel moves the middle control point of
+    ``name`` every 5 ms for ``duration`` seconds (a timer in the kernel's
+    event loop, no mouse), so frames go out as fast as the page answers
+    them; count the paints in the page, the frames sent, and check that the
+    page ends showing the kernel's last frame."""
+    image_canvas = figure.locator("canvas").first
+    jlab.kernel_value(page, _COUNTERS % name, "1")
+    settle(page, figure, name, "the previous action", strict=False)
+    index = len(geometry(page, name)["targets"][0]["points"]) // 2
+    image_canvas.evaluate(_PAINTS)
+    jlab.kernel_value(page, "_browser_counts['motion'].clear(); "
+                      "_browser_counts['frames'].clear()", "1")
+    start = page.evaluate("() => performance.now()")
+    jlab.kernel_value(page, _ANIMATE % {"name": name, "index": index, "seconds": duration,
+                                        "radius": radius}, "1")
+    page.wait_for_timeout(int(1000 * duration) + 300)
+    shown, _ = kernel_picture(page, figure, name, timeout=15)
+    problem = "" if shown else difference(page, figure, name, f"{name}_kernel_frames")
+    times = [t for t in image_canvas.evaluate("(c) => c.getContext('2d').__updates.slice()")
+             if t >= start]
+    kernel = jlab.kernel_value(page, "", "_browser_counts")
+    moves = jlab.kernel_value(page, "", "_browser_anim['moves']")
+    frames = kernel["frames"]
+    frame_ms = sorted(1000 * (b - a) for a, b in frames)
+    seconds = (times[-1] - times[0]) / 1000.0 if len(times) > 1 else 0.0
+    return {
+        "state_changes": moves,
+        "kernel_frames": len(frames),
+        "kernel_frame_ms_median": round(frame_ms[len(frame_ms) // 2], 1) if frames else 0.0,
+        "browser_updates": len(times),
+        "updates_per_second": round(len(times) / seconds, 1) if seconds else 0.0,
+        "browser_shows_kernel_frame": shown,
+        "difference": problem,
+    }

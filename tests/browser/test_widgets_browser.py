@@ -139,3 +139,20 @@ def test_drag_updates_per_second(probe, source, screenshots):
     assert numbers["browser_shows_kernel_frame"], (
         f"after the drag the browser does not show the kernel's last frame: "
         f"{numbers['difference']}")
+
+
+def test_frames_per_second_the_page_takes(probe, screenshots):
+    """The page's share of a drag, measured alone: the kernel moves a point
+    of CurveEditor every 5 ms for 2 s (no mouse events), frames go out as
+    fast as the page answers them. The paints per second are reported (what
+    the page can show at most, whatever the mouse does); the browser must
+    end showing the kernel's last frame."""
+    output = jlab.cell(probe, PROBE_WIDGETS["editor"]).locator(".jp-Cell-outputWrapper")
+    figure = jlab.figures(output).first
+    numbers = live.count_kernel_frames(probe, figure, name="editor", duration=2.0)
+    MEASUREMENTS["CurveEditor 2 s of kernel-driven frames"] = json.dumps(numbers)
+    (screenshots / "frames_without_mouse.json").write_text(json.dumps(numbers, indent=1))
+    assert numbers["browser_updates"] >= 3, f"the page showed no frames: {numbers}"
+    assert numbers["browser_shows_kernel_frame"], (
+        f"afterwards the browser does not show the kernel's last frame: "
+        f"{numbers['difference']}")
