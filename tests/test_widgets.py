@@ -348,12 +348,32 @@ def test_display_bundle_carries_a_png_of_the_current_state(editor):
     assert "application/vnd.jupyter.widget-view+json" in bundle
     png = base64.b64decode(bundle["image/png"])
     image = Image.open(io.BytesIO(png))
-    assert image.size == (640, 440)
+    assert image.size == (640, 369)  # the default points: see the next test
     # without ipympl the panel shows the figure as an image widget
     view = editor.widget.children[-1]
     assert isinstance(view, ipywidgets.Image) and view.value == png
     editor.move_point(0, (1.0, 2.0))  # displayed: each update refreshes the image
     assert view.value != png
+
+
+def test_curve_editor_figure_height_follows_its_points():
+    """Equal aspect: the figure is as high as the points need (with room to
+    drag up and down), between 280 and 440 px; no wide empty bands."""
+    flat = np.array([[0.0, 0.0], [2.0, 1.6], [4.5, 0.8], [5.5, 2.4], [8.0, 2.0]])  # lesson 01
+    tall = np.array([[0.0, 0.0], [1.0, 5.0], [0.0, 10.0]])
+    sizes = {}
+    for name, points in (("flat", flat), ("default", None), ("tall", tall)):
+        live = widgets.CurveEditor(points=points)
+        sizes[name] = live.figure.canvas.get_width_height()
+        (x0, x1), (y0, y1) = live.ax.get_xlim(), live.ax.get_ylim()
+        points = live.points
+        # the axes show the points with at most their own height of room above and below
+        assert y1 - y0 <= 3 * np.ptp(points[:, 1]) or sizes[name][1] == 280
+        assert x0 < points[:, 0].min() and points[:, 0].max() < x1
+        assert y0 < points[:, 1].min() and points[:, 1].max() < y1
+        live.close()
+    assert sizes["flat"] == (640, 280) and sizes["tall"] == (640, 440)
+    assert 280 < sizes["default"][1] < 440
 
 
 def test_blit_gives_the_same_pixels_as_a_full_draw(editor):

@@ -794,6 +794,17 @@ class Slider(widgets.FloatSlider):
         super().send_state(key)
 
 
+def dropdown(
+    description: str, options: Any, value: Any, width: str = "290px", **kwargs: Any
+) -> widgets.Dropdown:
+    """A dropdown with the house defaults: the label as wide as its text
+    (never cut off) and the rest of ``width`` for the choice."""
+    return widgets.Dropdown(
+        options=options, value=value, description=description,
+        style={"description_width": "initial"}, layout=widgets.Layout(width=width), **kwargs,
+    )
+
+
 def slider(
     description: str, value: float, low: float, high: float, step: float = 0.01, **kwargs: Any
 ) -> Slider:

@@ -13,7 +13,7 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, fixed_limits, nice_step, slider
+from ._base import LiveFigure, dropdown, fixed_limits, nice_step, slider
 from .curve_editor import CURVE_KINDS, make_curve
 
 __all__ = ["ArcLengthExplorer"]
@@ -143,9 +143,8 @@ class ArcLengthExplorer(LiveFigure):
         self._bind("method", widgets.ToggleButtons(options=["quadrature", "chord"],
                                                    value=method, description="pieces by",
                                                    style={"button_width": "100px"}))
-        self._bind("kind", widgets.Dropdown(
-            options=[(label, key) for key, label in CURVE_KINDS.items()], value=kind,
-            description="curve", layout=widgets.Layout(width="290px")))
+        self._bind("kind", dropdown("curve", [(label, key) for key, label in CURVE_KINDS.items()],
+                                    kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
                      "fraction": float(fraction)})
 

@@ -12,7 +12,7 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from ._base import LiveFigure, fixed_limits, slider
+from ._base import LiveFigure, dropdown, fixed_limits, slider
 
 __all__ = ["BlendingExplorer", "BASES"]
 
@@ -129,8 +129,7 @@ class BlendingExplorer(LiveFigure):
                       self.handles, self.point, *self.labels)
 
         options = [(label, key) for key, (label, _, _) in self.bases.items()]
-        self._bind("basis", widgets.Dropdown(options=options, value=basis, description="basis",
-                                             layout=widgets.Layout(width="240px")))
+        self._bind("basis", dropdown("basis", options, basis, width="240px"))
         self._bind("t", slider("t", t, 0.0, 1.0, 0.01))
         self._start({"basis": basis, "t": t, "points": points})
 

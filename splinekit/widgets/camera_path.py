@@ -10,7 +10,7 @@ import numpy as np
 
 from .._validation import as_choice, as_points, as_real
 from ..keyframes import INTERPOLATIONS, KeyframeAnimation
-from ._base import LiveFigure, nice_step, slider
+from ._base import LiveFigure, dropdown, nice_step, slider
 
 __all__ = ["CameraPath", "METHODS"]
 
@@ -151,11 +151,8 @@ class CameraPath(LiveFigure):
         self._bind("method", widgets.ToggleButtons(
             options=[(label, key) for key, label in METHODS.items()], value=method,
             style={"button_width": "170px"}), full=True)
-        self._bind("interpolation", widgets.Dropdown(options=list(INTERPOLATIONS),
-                                                     value=interpolation,
-                                                     description="interpolation",
-                                                     layout=widgets.Layout(width="290px")),
-                   full=True)
+        self._bind("interpolation", dropdown("interpolation", list(INTERPOLATIONS), interpolation,
+                                             width="260px"), full=True)
         self._animation_cache: dict[str, Any] = {interpolation: animation}
         self._start({"time": float(time), "method": method, "interpolation": interpolation})
 

@@ -18,7 +18,7 @@ from ..hermite import CatmullRom, KochanekBartels
 from ..natural import NaturalSpline
 from ..polynomial import PiecewiseCubic, PolynomialCurve
 from ..segments import PiecewisePolynomial
-from ._base import LiveFigure, fixed_limits, slider
+from ._base import LiveFigure, dropdown, fixed_limits, slider
 
 __all__ = ["CurveEditor", "CURVE_KINDS", "make_curve", "continuity_order"]
 
@@ -42,6 +42,24 @@ CURVE_KINDS = {
 
 #: Step of the x / y sliders.
 COORDINATE_STEP = 0.01
+
+#: Figure width and the range of its height (inches at 100 dpi), and the
+#: margins around the axes (left, bottom, right, top; inches).
+FIGURE_WIDTH, MIN_HEIGHT, MAX_HEIGHT = 6.4, 2.8, 4.4
+_MARGINS = (0.384, 0.264, 0.256, 0.176)
+
+
+def _figure_height(points: np.ndarray, margin: float = 0.12, room: float = 0.25) -> float:
+    """A figure height (inches) for ``points`` at equal aspect: the axes hold
+    their width with ``margin`` on each side and their height with ``room``
+    on each side (to drag a point up or down), within MIN_HEIGHT and
+    MAX_HEIGHT; flat keys get a flat figure instead of empty bands."""
+    low, high = points.min(axis=0), points.max(axis=0)
+    span = np.maximum(high - low, 1e-9)
+    width = FIGURE_WIDTH - _MARGINS[0] - _MARGINS[2]
+    scale = span[0] * (1 + 2 * margin) / width  # data units per inch
+    height = span[1] * (1 + 2 * room) / scale + _MARGINS[1] + _MARGINS[3]
+    return round(float(np.clip(height, MIN_HEIGHT, MAX_HEIGHT)), 2)  # whole pixels
 
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
@@ -169,12 +187,16 @@ class CurveEditor(LiveFigure):
             raise ValueError(
                 f"overlays must be among {', '.join(self.OVERLAYS)}; got {sorted(unknown)}"
             )
-        super().__init__(figsize=(6.4, 4.4), canvas=canvas)
+        height = _figure_height(points)
+        super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas)
         curve = make_curve(kind, points, tension, continuity, bias)
         start, end = curve.domain
         t = (start + end) / 2 if t is None else as_real(t, "t")
 
-        ax = self.figure.add_axes((0.06, 0.06, 0.9, 0.9))
+        bottom, top = _MARGINS[1] / height, _MARGINS[3] / height
+        ax = self.figure.add_axes((_MARGINS[0] / FIGURE_WIDTH, bottom,
+                                   1 - (_MARGINS[0] + _MARGINS[2]) / FIGURE_WIDTH,
+                                   1 - bottom - top))
         self.ax = ax
         ax.set_aspect("equal", adjustable="box")
         fixed_limits(ax, points, margin=0.12)
@@ -198,8 +220,7 @@ class CurveEditor(LiveFigure):
                       self.skeleton, self.tangent, self.marker)
 
         options = [(label, key) for key, label in CURVE_KINDS.items()]
-        self._bind("kind", widgets.Dropdown(options=options, value=kind, description="curve",
-                                            layout=widgets.Layout(width="260px")), full=False)
+        self._bind("kind", dropdown("curve", options, kind), full=False)
         self._bind("tension", slider("T", tension, -1, 1, 0.05))
         self._bind("continuity", slider("C", continuity, -1, 1, 0.05))
         self._bind("bias", slider("B", bias, -1, 1, 0.05))

@@ -13,7 +13,7 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, fixed_limits, slider
+from ._base import LiveFigure, dropdown, fixed_limits, slider
 from .curve_editor import CURVE_KINDS, make_curve
 
 __all__ = ["SamplingComparison", "MOTIONS"]
@@ -122,13 +122,9 @@ class SamplingComparison(LiveFigure):
                                           layout=widgets.Layout(width="260px")))
         self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
         options = [(label, key) for key, (label, _) in self.motions.items()]
-        self._bind("motion", widgets.Dropdown(options=options, value=motion,
-                                              description="motion",
-                                              layout=widgets.Layout(width="290px")))
-        self._bind("kind", widgets.Dropdown(
-            options=[(label, key) for key, label in CURVE_KINDS.items()], value=kind,
-            description="curve", disabled=curve is not None,
-            layout=widgets.Layout(width="290px")))
+        self._bind("motion", dropdown("motion", options, motion))
+        self._bind("kind", dropdown("curve", [(label, key) for key, label in CURVE_KINDS.items()],
+                                    kind, disabled=curve is not None))
         self._start({"points": points, "kind": kind, "n": n, "time": float(time),
                      "motion": motion})
 
