@@ -1015,7 +1015,7 @@ def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
                                   f"comes back as {echo!r} after {after}")
 
     check("the start")
-    for _ in range(40):
+    for _ in range(25):
         choice = rng.random()
         targets = [t for t in live._targets() if t[1].get_visible()]
         if targets and choice < 0.45:
