@@ -11,14 +11,13 @@ What is measured, per update, in this process (no browser):
 - **ipympl**: the same on ``ipympl.backend_nbagg.Canvas`` created in the
   kernel. Its ``syncing_data_url`` is set to False, as an attached frontend
   does with its ``initialized`` message, so no extra full PNG is made per
-  frame. Ours: handler (its ``draw_idle`` sends the frontend a "draw"
-  event), then the frontend's "draw" request is delivered the way ipympl
-  delivers it (``canvas.handle_event({"type": "draw"})``): blit on the
-  saved background, ``refresh_all`` computes the diff image against the
-  last frame, encodes it as PNG and hands it to ``send_binary`` (into the
-  comm; without a kernel the comm is a no-op). The naive peer: clear +
-  replot + ``canvas.draw()``, which does the same diff + PNG. Left out: the
-  websocket round trip and the browser's decode and paint.
+  frame. Ours: the handler, which renders (blit on the saved background)
+  and pushes the frame as a whole PNG image through ``send_binary`` (into
+  the comm; without a kernel the comm is a no-op), then the frontend's
+  acknowledgement is delivered the way ipympl delivers it
+  (``canvas.handle_event({"type": "draw"})``). The naive peer: clear +
+  replot + ``canvas.draw()``, which makes ipympl's own diff + PNG. Left
+  out: the websocket round trip and the browser's decode and paint.
 
 Both use a 100-dpi figure (device pixel ratio 1); on a HiDPI screen ipympl
 doubles the dpi and the pixel work grows about fourfold.
