@@ -118,6 +118,19 @@ def _frames_from_axes(
 
 
 # -- frames ----------------------------------------------------------------
+def _point_pair(a: Any, b: Any, a_name: str, b_name: str) -> tuple[np.ndarray, np.ndarray, int]:
+    """Two (arrays of) points of one dimension, 2 or 3, on the last axis."""
+    a = as_finite_array(a, a_name)
+    b = as_finite_array(b, b_name)
+    dim = a.shape[-1] if a.ndim else 0
+    if dim not in (2, 3) or b.shape[-1:] != (dim,):
+        raise ValueError(
+            f"{a_name} and {b_name} must be points of dimension 2 or 3 (last axis), got shapes "
+            f"{a.shape} and {b.shape}"
+        )
+    return a, b, dim
+
+
 def frame_from_points(
     origin: Any, x_point: Any, z_point: Any = None, *, times: Any = None
 ) -> np.ndarray:
@@ -147,14 +160,7 @@ def frame_from_points(
     ValueError
         If a point meets the origin or the axes are parallel.
     """
-    origin = as_finite_array(origin, "origin")
-    x_point = as_finite_array(x_point, "x_point")
-    dim = origin.shape[-1] if origin.ndim else 0
-    if dim not in (2, 3) or x_point.shape[-1:] != (dim,):
-        raise ValueError(
-            "origin and x_point must be points of dimension 2 or 3 (last axis), got shapes "
-            f"{origin.shape} and {x_point.shape}"
-        )
+    origin, x_point, dim = _point_pair(origin, x_point, "origin", "x_point")
     if dim == 3 and z_point is None:
         raise ValueError("z_point is required in 3-D: the frame needs a point on the z axis")
     if dim == 2 and z_point is not None:
@@ -231,14 +237,7 @@ def look_at_frame(position: Any, target: Any, up: Any = None, *, times: Any = No
     ValueError
         If the camera sits on its target or looks along ``up``.
     """
-    position = as_finite_array(position, "position")
-    target = as_finite_array(target, "target")
-    dim = position.shape[-1] if position.ndim else 0
-    if dim not in (2, 3) or target.shape[-1:] != (dim,):
-        raise ValueError(
-            "position and target must be points of dimension 2 or 3 (last axis), got shapes "
-            f"{position.shape} and {target.shape}"
-        )
+    position, target, dim = _point_pair(position, target, "position", "target")
     if dim == 2 and up is not None:
         raise ValueError("up must be omitted in 2-D: the 2-D camera frame is (x, y)")
     position, target = np.broadcast_arrays(position, target)
