@@ -24,7 +24,8 @@ which reads back to the identical double: a saved and loaded animation has
 bit-for-bit the same keys. Motion kinds: ``{"kind": "named", "name":
 "linear" | "smoothstep" | "sine"}``, ``{"kind": "constant_acceleration",
 "t1": ..., "t2": ...}`` and ``{"kind": "MotionCurve", "times": [...],
-"distances": [...]}``; a motion given as a plain Python function cannot be
+"distances": [...]}`` (with ``"start_speed"`` and ``"end_speed"`` when the
+curve prescribes them); a motion given as a plain Python function cannot be
 saved (``ValueError``).
 """
 
@@ -53,6 +54,8 @@ __all__ = [
 FORMAT = "splinekit-keys"
 VERSION = 1
 NAMED_MOTIONS = ("linear", "smoothstep", "sine")
+#: Optional fields of a MotionCurve motion.
+END_SPEEDS = ("start_speed", "end_speed")
 FIELDS = (
     "format", "version", "times", "positions", "orientations", "look_at", "up",
     "interpolation", "tension", "continuity", "bias", "motion",
@@ -76,8 +79,12 @@ def _motion_to_dict(motion: Any) -> dict[str, Any] | None:
     if isinstance(motion, motion_module.ConstantAcceleration):
         return {"kind": "constant_acceleration", "t1": motion.t1, "t2": motion.t2}
     if isinstance(motion, motion_module.MotionCurve):
-        return {"kind": "MotionCurve", "times": motion.times.tolist(),
+        data = {"kind": "MotionCurve", "times": motion.times.tolist(),
                 "distances": motion.distances.tolist()}
+        for name in END_SPEEDS:  # written only when prescribed
+            if getattr(motion, name) is not None:
+                data[name] = getattr(motion, name)
+        return data
     raise ValueError(
         f"cannot save the motion {motion!r}: only splinekit.motion.linear, smoothstep, "
         "sine, constant_acceleration(t1, t2) and MotionCurve(times, distances) can be "
@@ -124,10 +131,13 @@ def _motion_from_dict(data: Any, where: str) -> Any:
         raise _fail(
             where, f"motion kind must be one of {', '.join(map(repr, expected))}, got {kind!r}"
         )
-    if set(data) != expected[kind]:
+    optional = set(END_SPEEDS) if kind == "MotionCurve" else set()
+    if not expected[kind] <= set(data) <= expected[kind] | optional:
         raise _fail(
             where, f"motion of kind {kind!r} needs exactly the fields "
-            f"{sorted(expected[kind])}, got {sorted(data)}"
+            f"{sorted(expected[kind])}"
+            + (f" and optionally {sorted(optional)}" if optional else "")
+            + f", got {sorted(data)}"
         )
     if kind == "named":
         if data["name"] not in NAMED_MOTIONS:
@@ -138,7 +148,8 @@ def _motion_from_dict(data: Any, where: str) -> Any:
         return getattr(motion_module, data["name"])
     if kind == "constant_acceleration":
         return motion_module.constant_acceleration(data["t1"], data["t2"])
-    return motion_module.MotionCurve(data["times"], data["distances"])
+    speeds = {name: data[name] for name in END_SPEEDS if name in data}
+    return motion_module.MotionCurve(data["times"], data["distances"], **speeds)
 
 
 def _check_numbers(value: Any, name: str, where: str) -> None:

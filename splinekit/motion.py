@@ -207,6 +207,21 @@ class MotionCurve(Motion):
     every piece monotone: the curve passes through the keys, is C1 and never
     overshoots (``d`` stays between the neighbouring keys' distances).
 
+    End speeds: ``start_speed`` and ``end_speed`` prescribe ``d'(0)`` and
+    ``d'(1)``; ``start_speed=0, end_speed=0`` is ease in / ease out (the
+    object starts from rest and comes to rest). A prescribed end tangent is
+    kept as given, never scaled: on its interval the limiting uses the box
+    ``alpha <= 3, beta <= 3`` instead of the circle (every cubic Hermite
+    piece in the box is monotone, whatever the other tangent), so only the
+    free neighbour tangent is cut, to ``3 delta``. An end speed may
+    therefore be at most ``3 delta``, three times the average speed of the
+    end interval; a faster one raises ``ValueError`` naming that limit,
+    rather than being changed silently. (Past ``alpha = 3`` a monotone piece
+    exists only up to ``alpha = 4`` and only for a narrow range of the other
+    tangent, which the keys would then no longer choose.) Speed 0 is always
+    possible; with no inner keys, ``start_speed=0, end_speed=0`` is
+    :data:`smoothstep`.
+
     Parameters
     ----------
     times : array_like, shape (n,)
@@ -216,11 +231,30 @@ class MotionCurve(Motion):
         ``(1, 1)`` are added when missing (so ``MotionCurve([0.5], [0.2])``
         has three keys); a key at time 0 must have distance 0 and one at
         time 1 distance 1.
+    start_speed, end_speed : float or None, default None
+        The speed ``d'(0)``, ``d'(1)``: a finite number ``>= 0``. ``None``
+        leaves the end speed to the Fritsch-Carlson estimate (the secant of
+        the end interval, limited as above).
+
+    Raises
+    ------
+    ValueError
+        For bad keys, a NaN, infinite or negative end speed, or an end speed
+        no monotone curve through these keys can have.
+    TypeError
+        For an end speed that is not a real number.
     """
 
     name = "MotionCurve"
 
-    def __init__(self, times: Any, distances: Any):
+    def __init__(
+        self,
+        times: Any,
+        distances: Any,
+        *,
+        start_speed: float | None = None,
+        end_speed: float | None = None,
+    ):
         times = as_finite_array(times, "times")
         distances = as_finite_array(distances, "distances")
         if times.ndim != 1 or distances.ndim != 1:
@@ -261,9 +295,13 @@ class MotionCurve(Motion):
             times, distances = np.r_[0.0, times], np.r_[0.0, distances]
         if times[-1] < 1.0:
             times, distances = np.r_[times, 1.0], np.r_[distances, 1.0]
+        self._start_speed = _as_end_speed(start_speed, "start_speed")
+        self._end_speed = _as_end_speed(end_speed, "end_speed")
         self._times = times
         self._distances = distances
-        self._tangents = fritsch_carlson_tangents(times, distances)
+        self._tangents = fritsch_carlson_tangents(
+            times, distances, start=self._start_speed, end=self._end_speed
+        )
         for array in (self._times, self._distances, self._tangents):
             array.setflags(write=False)
 
@@ -281,6 +319,16 @@ class MotionCurve(Motion):
     def tangents(self) -> np.ndarray:
         """The speed ``d'(t_k)`` at each key (the Hermite tangents)."""
         return self._tangents
+
+    @property
+    def start_speed(self) -> float | None:
+        """The prescribed ``d'(0)``, or None when it follows from the keys."""
+        return self._start_speed
+
+    @property
+    def end_speed(self) -> float | None:
+        """The prescribed ``d'(1)``, or None when it follows from the keys."""
+        return self._end_speed
 
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
         times, values, slopes = self._times, self._distances, self._tangents
@@ -312,28 +360,88 @@ class MotionCurve(Motion):
     def __repr__(self) -> str:
         pairs = zip(self._times, self._distances, strict=True)
         keys = ", ".join(f"({t:g}, {d:g})" for t, d in pairs)
-        return f"MotionCurve(keys {keys})"
+        speeds = "".join(
+            f", {name}={value:g}"
+            for name, value in (("start_speed", self._start_speed),
+                                ("end_speed", self._end_speed))
+            if value is not None
+        )
+        return f"MotionCurve(keys {keys}{speeds})"
 
 
-def fritsch_carlson_tangents(times: np.ndarray, distances: np.ndarray) -> np.ndarray:
+def _as_end_speed(value: Any, name: str) -> float | None:
+    """None (free) or a finite speed ``>= 0``."""
+    if value is None:
+        return None
+    speed = as_real(value, name)
+    if speed < 0:
+        raise ValueError(
+            f"{name} must be >= 0 (a motion curve never goes back; 0 is ease in / ease "
+            f"out), got {speed:g}"
+        )
+    return speed
+
+
+def _end_speed_limit(speed: float, delta: float, name: str, interval: str) -> None:
+    # alpha = speed / delta <= 3, written without dividing (delta may be 0)
+    if speed <= 3.0 * delta:
+        return
+    if delta > 0:
+        allowed = (f"rises at the average speed {delta:.6g}, and an end speed may be at "
+                   f"most 3 times that, {3.0 * delta:.6g}, for the piece to stay monotone")
+    else:
+        allowed = "holds still, so its end speed can only be 0"
+    raise ValueError(
+        f"{name} {speed:g} is too fast for these keys: the curve on {interval} "
+        f"{allowed}; give a smaller {name} or move the key"
+    )
+
+
+def fritsch_carlson_tangents(
+    times: np.ndarray,
+    distances: np.ndarray,
+    start: float | None = None,
+    end: float | None = None,
+) -> np.ndarray:
     """Tangents that make the cubic Hermite interpolant of monotone data monotone.
 
     Fritsch and Carlson (1980): three-point estimates, zero next to a flat
     interval, then ``(alpha, beta)`` pulled into the circle of radius 3.
+    ``start`` and ``end`` (or None) prescribe the tangents at the first and
+    the last key; they are kept as given and only their free neighbour is
+    cut, to ``3 delta`` (see :class:`MotionCurve`). ``ValueError`` when a
+    prescribed tangent exceeds ``3 delta`` of its interval.
     """
     h = np.diff(times)
     delta = np.diff(distances) / h
+    last = delta.size - 1
     tangents = np.empty_like(distances)
     tangents[0], tangents[-1] = delta[0], delta[-1]
     if delta.size > 1:
         inner = (h[1:] * delta[:-1] + h[:-1] * delta[1:]) / (h[:-1] + h[1:])
         flat = (delta[:-1] == 0) | (delta[1:] == 0)
         tangents[1:-1] = np.where(flat, 0.0, inner)
+
+    def interval(k: int) -> str:
+        return (f"the interval from key ({times[k]:g}, {distances[k]:g}) to key "
+                f"({times[k + 1]:g}, {distances[k + 1]:g})")
+
+    if start is not None:
+        _end_speed_limit(start, delta[0], "start_speed", interval(0))
+        tangents[0] = start
+    if end is not None:
+        _end_speed_limit(end, delta[last], "end_speed", interval(last))
+        tangents[-1] = end
     # a loop over the keys: each interval may scale down its right tangent,
     # which the next interval then starts from
     for k in range(delta.size):
         if delta[k] == 0:
             tangents[k] = tangents[k + 1] = 0.0
+            continue
+        if (k == 0 and start is not None) or (k == last and end is not None):
+            # a prescribed end tangent stays (it is <= 3 delta_k, checked above);
+            # the box alpha, beta <= 3 keeps the piece monotone: cut the free one
+            np.minimum(tangents[k : k + 2], 3 * delta[k], out=tangents[k : k + 2])
             continue
         # alpha^2 + beta^2 > 9 with alpha = m_k / delta_k, beta = m_{k+1} / delta_k,
         # written without dividing by delta_k (a tiny secant would overflow)

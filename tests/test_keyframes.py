@@ -351,6 +351,10 @@ def example_animations():
     yield sk.KeyframeAnimation(TIMES, POSITIONS_2D, interpolation="b-spline",
                                motion=motions.smoothstep)
     yield sk.KeyframeAnimation(TIMES, POSITIONS_2D, interpolation="linear", motion=motions.sine)
+    yield sk.KeyframeAnimation(
+        TIMES, POSITIONS_2D,
+        motion=motions.MotionCurve([0.3, 0.7], [0.12, 0.88], start_speed=0.0, end_speed=0.1),
+    )
 
 
 def assert_same(a, b):
@@ -389,6 +393,10 @@ def test_motion_objects_survive_the_round_trip():
             continue
         s = np.linspace(0, 1, 17)
         np.testing.assert_array_equal(anim.motion(s), again.motion(s))
+        np.testing.assert_array_equal(anim.motion(s, 1), again.motion(s, 1))
+        if isinstance(anim.motion, motions.MotionCurve):
+            assert (again.motion.start_speed, again.motion.end_speed) == (
+                anim.motion.start_speed, anim.motion.end_speed)
 
 
 @settings(max_examples=30, deadline=None)
@@ -447,6 +455,10 @@ MALFORMED = [
     (edited(motion={"kind": "named"}), "exactly the fields"),
     (edited(motion=[1, 2]), "motion must be null"),
     (edited(motion={"kind": "MotionCurve", "times": [0.5], "distances": [2.0]}), r"\[0, 1\]"),
+    (edited(motion={"kind": "MotionCurve", "times": [0.5], "distances": [0.5],
+                    "start_speed": -1}), "start_speed must be >= 0"),
+    (edited(motion={"kind": "MotionCurve", "times": [0.5], "distances": [0.5],
+                    "speed": 0}), "exactly the fields"),
     (edited(tension="high"), "numbers only"),
 ]
 

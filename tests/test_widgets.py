@@ -720,11 +720,39 @@ def test_motion_editor_drag_a_key(motion_editor):
     drag(motion_editor.figure, ax, motion_editor.keys[0], [(0.2, 0.3)])
     keys = motion_editor.keys
     np.testing.assert_allclose(keys[0], (0.2, 0.3), atol=0.01)
-    expected = sk.MotionCurve(keys[:, 0], keys[:, 1])
+    # eased at the ends by default
+    expected = sk.MotionCurve(keys[:, 0], keys[:, 1], start_speed=0, end_speed=0)
     grid = motion_editor.motion_curve.samples
     np.testing.assert_allclose(motion_editor.motion_curve.line.get_ydata(), expected(grid))
     np.testing.assert_allclose(motion_editor.speed_line.get_ydata(), expected(grid, 1))
     np.testing.assert_allclose(motion_editor.motion_curve.keys.get_xdata()[1], keys[0, 0])
+
+
+def test_motion_editor_starts_with_a_real_ease_in_ease_out(motion_editor):
+    motion = motion_editor.motion
+    assert motion(0.0, derivative=1) == pytest.approx(0.0, abs=1e-12)
+    assert motion(1.0, derivative=1) == pytest.approx(0.0, abs=1e-12)
+    speed = motion_editor.speed_line.get_ydata()
+    top = int(np.argmax(speed))
+    assert 0 < top < speed.size - 1
+    assert np.all(np.diff(speed[: top + 1]) >= 0)  # rises to one maximum ...
+    assert np.all(np.diff(speed[top:]) <= 0)  # ... and falls, no dip near the ends
+    assert motion_editor.controls["ease_ends"].value is True
+
+
+def test_motion_editor_ease_checkbox(motion_editor):
+    keys = motion_editor.keys
+    motion_editor.controls["ease_ends"].value = False
+    plain = sk.MotionCurve(keys[:, 0], keys[:, 1])
+    grid = motion_editor.motion_curve.samples
+    np.testing.assert_allclose(motion_editor.speed_line.get_ydata(), plain(grid, 1))
+    assert motion_editor.motion(0.0, derivative=1) == pytest.approx(plain(0.0, 1))
+    assert motion_editor.message == ""
+    motion_editor.controls["ease_ends"].value = True
+    assert motion_editor.motion(0.0, derivative=1) == 0.0
+    off = widgets.MotionCurveEditor(ease_ends=False)
+    np.testing.assert_allclose(off.motion(grid), plain(grid))
+    off.close()
 
 
 def test_motion_editor_keeps_monotone(motion_editor):
@@ -773,9 +801,12 @@ def test_motion_editor_fuzz():
         elif choice == 3:
             live.controls["time"].value = float(rng.uniform(0, 1))
         else:
-            live.controls["keep_monotone"].value = bool(rng.integers(2))
+            name = ("keep_monotone", "ease_ends")[rng.integers(2)]
+            live.controls[name].value = bool(rng.integers(2))
         grid = np.linspace(0, 1, 201)
         assert np.all(np.diff(live.motion(grid)) >= -1e-12)  # always a monotone curve
+        if live.controls["ease_ends"].value:
+            assert live.motion(np.array([0.0, 1.0]), derivative=1) == pytest.approx(0, abs=1e-12)
     assert_drawable(live)
     live.close()
 

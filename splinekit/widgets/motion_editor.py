@@ -18,8 +18,9 @@ from ._base import LiveFigure, fixed_limits, slider
 
 __all__ = ["MotionCurveEditor"]
 
-#: Inner keys (time, distance) of an ease-in / ease-out; (0, 0) and (1, 1)
-#: are always keys.
+#: Inner keys (time, distance) of the classic two-key ease in / ease out;
+#: (0, 0) and (1, 1) are always keys, and with ``ease_ends`` the speed is 0
+#: there: it rises to one maximum between the keys and falls again.
 DEFAULT_KEYS = np.array([[0.3, 0.12], [0.7, 0.88]])
 DEFAULT_PATH = np.array([[0.0, 0.0], [2.0, 2.5], [5.0, 3.0], [8.0, 1.0], [10.0, 2.5]])
 
@@ -41,6 +42,10 @@ class MotionCurveEditor(LiveFigure):
     (or puts two keys on top of each other) is refused with a message and
     the curve keeps its last good shape.
 
+    With ``ease in/out at the ends`` on (the default) the curve starts and
+    ends at speed 0, ``d'(0) = d'(1) = 0``: ``MotionCurve(...,
+    start_speed=0, end_speed=0)``. Off, the end speeds follow from the keys.
+
     Parameters
     ----------
     keys : array_like, shape (k, 2), optional
@@ -49,6 +54,8 @@ class MotionCurveEditor(LiveFigure):
         The path the dot travels (default a Catmull-Rom curve).
     time : float, default 0.35
     keep_monotone : bool, default True
+    ease_ends : bool, default True
+        Speed 0 at ``t = 0`` and ``t = 1`` (ease in / ease out).
     ticks : int, default 15
         Equal time steps marked on the path.
     canvas : None, "agg" or "ipympl"
@@ -62,6 +69,7 @@ class MotionCurveEditor(LiveFigure):
         keep_monotone: bool = True,
         ticks: int = 15,
         canvas: str | None = None,
+        ease_ends: bool = True,
     ):
         keys = as_points(DEFAULT_KEYS if keys is None else keys, "keys", min_count=1, dims=(2,))
         if isinstance(path, Curve):
@@ -70,7 +78,8 @@ class MotionCurveEditor(LiveFigure):
             self.path = path
         else:
             self.path = CatmullRom(DEFAULT_PATH if path is None else path)
-        MotionCurve(keys[:, 0], keys[:, 1])  # bad keys raise here, with the reason
+        ease_ends = bool(ease_ends)
+        self._motion_of(keys, ease_ends)  # bad keys raise here, with the reason
         self._speed = ConstantSpeed(self.path)  # the path never changes: one table
         self._ticks = int(ticks)
         super().__init__(figsize=(9.0, 2.9), canvas=canvas)
@@ -97,7 +106,7 @@ class MotionCurveEditor(LiveFigure):
         right.set_yticks([])
         plot.curve(right, self.path, color="0.3", linewidth=1.2)
 
-        first = MotionCurve(keys[:, 0], keys[:, 1])
+        first = self._motion_of(keys, ease_ends)
         self.motion_curve = plot.motion_curve(left, first, self._all_keys(keys))
         (self.cursor,) = left.plot([], [], marker="o", markersize=7, color="tab:red", zorder=5)
         (self.speed_line,) = middle.plot([], [], color="tab:green", linewidth=1.8)
@@ -113,7 +122,11 @@ class MotionCurveEditor(LiveFigure):
         self._bind("keep_monotone", widgets.Checkbox(value=bool(keep_monotone),
                                                      description="keep monotone",
                                                      indent=False))
-        self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone)})
+        self._bind("ease_ends", widgets.Checkbox(value=ease_ends,
+                                                 description="ease in/out at the ends",
+                                                 indent=False))
+        self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone),
+                     "ease_ends": ease_ends})
 
     # -- public ---------------------------------------------------------------------
     @property
@@ -160,6 +173,12 @@ class MotionCurveEditor(LiveFigure):
         return held, bool(np.any(np.abs(held - xy) > 1e-12))
 
     @staticmethod
+    def _motion_of(keys: np.ndarray, ease_ends: bool) -> MotionCurve:
+        """The curve through the inner keys; speed 0 at both ends when easing."""
+        speed = 0.0 if ease_ends else None
+        return MotionCurve(keys[:, 0], keys[:, 1], start_speed=speed, end_speed=speed)
+
+    @staticmethod
     def _all_keys(keys: np.ndarray) -> np.ndarray:
         return np.vstack([[0.0, 0.0], keys, [1.0, 1.0]])
 
@@ -173,7 +192,7 @@ class MotionCurveEditor(LiveFigure):
                 f"keys must not sit on top of each other: key {i + 1} is within {MIN_GAP:g} "
                 f"in time of key {i} (times must increase)"
             )
-        motion = MotionCurve(times, keys[:, 1])  # refuses a non-monotone curve
+        motion = self._motion_of(keys, bool(state["ease_ends"]))  # refuses a non-monotone curve
         time = as_real(state["time"], "time")
         if not 0 <= time <= 1:
             raise ValueError(f"time must lie in [0, 1], got {time:g}")
