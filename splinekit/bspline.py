@@ -16,11 +16,14 @@ __all__ = ["BSpline", "bspline_basis"]
 def bspline_basis(i: int, t: Any, derivative: int = 0) -> np.ndarray:
     """The basis function ``B_i(t)`` of control point ``p_i``.
 
-    ``p_i`` acts on exactly four segments, as ``b_0`` on ``[i, i+1]``, ``b_1``
-    on ``[i-1, i]``, ``b_2`` on ``[i-2, i-1]`` and ``b_3`` on ``[i-3, i-2]``
-    (segment ``j`` runs over ``[j, j+1]``). Glued together these pieces
-    form ``B_i``; it is zero elsewhere, and every ``B_i`` is the same
-    function shifted by ``i``. A uniform B-spline is ``sum_i B_i(t) p_i``.
+    ``B_i`` has four pieces: ``b_0`` on ``[i, i+1]``, ``b_1`` on ``[i-1, i]``,
+    ``b_2`` on ``[i-2, i-1]`` and ``b_3`` on ``[i-3, i-2]`` (segment ``j``
+    runs over ``[j, j+1]``). Glued together these pieces form ``B_i``; it is
+    zero elsewhere, and every ``B_i`` is the same function shifted by ``i``.
+    A uniform B-spline is ``sum_i B_i(t) p_i``. On a curve with finitely
+    many segments only the pieces over existing segments count, so the
+    points near the ends act on fewer than four segments (see
+    :meth:`BSpline.segments_influenced`).
 
     Parameters
     ----------
@@ -86,9 +89,40 @@ class BSpline(PiecewisePolynomial):
         self._control_points = control
 
     def _control(self, points: np.ndarray) -> np.ndarray:
+        return points[self._sources(len(points))]
+
+    def _sources(self, count: int) -> np.ndarray:
+        """For each control point the index of the given point it is a copy of."""
+        index = np.arange(count)
         if self._repeat_ends:
-            return np.vstack([points[:1], points[:1], points, points[-1:], points[-1:]])
-        return np.array(points)
+            return np.r_[0, 0, index, count - 1, count - 1]
+        return index
+
+    def segments_influenced(self) -> list[list[int]]:
+        """For each given point ``p_i``, the segments that change when it moves.
+
+        Segment ``j`` is ``sum_k b_k(t') c_{j+k}`` over the control points
+        ``c_j .. c_{j+3}`` (:attr:`control_points`), so ``p_i`` influences
+        the segments whose group holds a copy of it. The slides: a point
+        ``p_i`` with ``3 <= i <= n - 3`` (of ``p_0 .. p_n``) influences
+        exactly four consecutive segments, ``i - 3 .. i`` (as ``b_3 .. b_0``).
+        Near the ends some of those segments do not exist: ``p_0``
+        influences one segment, ``p_1`` two, ``p_2`` three, and the same
+        mirrored at the end (for a short curve, with fewer than 7 points,
+        even the middle points reach fewer than four). With
+        ``repeat_ends=True`` each end point stands three times at the start
+        of the control points, so ``p_0`` influences segments 0, 1, 2,
+        ``p_1 .. p_{n-1}`` four each, and ``p_n`` the last three.
+
+        Returns
+        -------
+        list of lists of int
+            Entry ``i`` lists the segment indices (increasing) for ``p_i``.
+        """
+        sources = self._sources(len(self.points))
+        groups = np.lib.stride_tricks.sliding_window_view(sources, 4)  # (segments, 4)
+        return [np.flatnonzero(np.any(groups == i, axis=1)).tolist()
+                for i in range(len(self.points))]
 
     @property
     def repeat_ends(self) -> bool:

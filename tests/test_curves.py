@@ -408,6 +408,44 @@ def test_bspline_tripled_ends():
     assert np.ptp(np.diff(line(np.linspace(*line.domain, 9)), axis=1)) < 1e-14
 
 
+def segments_changed_by_moving(points, i, repeat_ends):
+    """Numerical evidence: the segments whose samples move when p_i moves."""
+    before = sk.BSpline(points, repeat_ends=repeat_ends)
+    moved = points.copy()
+    moved[i] += (0.7, -1.3)
+    after = sk.BSpline(moved, repeat_ends=repeat_ends)
+    local = np.linspace(0.0, 1.0, 41)[1:-1]  # inside each segment
+    changed = []
+    for j in range(before.segments):
+        shift = np.abs(after(j + local) - before(j + local)).max()
+        if shift > 1e-12:
+            changed.append(j)
+    return changed
+
+
+@pytest.mark.parametrize(
+    "count, repeat_ends",
+    [(n, False) for n in (4, 5, 6, 7, 8, 10, 13)] + [(n, True) for n in (2, 3, 4, 5, 7, 10)],
+)
+def test_bspline_segments_influenced_match_moving_a_point(count, repeat_ends):
+    points = RNG.normal(size=(count, 2))
+    curve = sk.BSpline(points, repeat_ends=repeat_ends)
+    influenced = curve.segments_influenced()
+    assert len(influenced) == count
+    for i in range(count):
+        assert influenced[i] == segments_changed_by_moving(points, i, repeat_ends), i
+
+
+def test_bspline_segments_influenced_the_slides_counts():
+    # p_0 .. p_n with n = 9: one, two, three, then four for 3 <= i <= n - 3, mirrored
+    plain = sk.BSpline(RNG.normal(size=(10, 2))).segments_influenced()
+    assert [len(s) for s in plain] == [1, 2, 3, 4, 4, 4, 4, 3, 2, 1]
+    assert plain[5] == [2, 3, 4, 5]  # i - 3 .. i
+    tripled = sk.BSpline(RNG.normal(size=(10, 2)), repeat_ends=True).segments_influenced()
+    assert [len(s) for s in tripled] == [3] + [4] * 8 + [3]
+    assert tripled[0] == [0, 1, 2] and tripled[-1] == [8, 9, 10]
+
+
 def test_kochanek_bartels_zero_is_catmull_rom():
     points = RNG.normal(size=(8, 2))
     t = RNG.uniform(0, 7, 500)
