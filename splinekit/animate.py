@@ -4,7 +4,8 @@
 - :func:`animate_camera`: a 3-D camera path with view cones, frames and the
   look-at path;
 - :func:`to_html` / :func:`show`: the JavaScript player of
-  ``FuncAnimation.to_jshtml`` (it plays in a static HTML page too);
+  ``FuncAnimation.to_jshtml`` (it plays in a static HTML page too, and
+  offline: its icons are inline);
 - :func:`save_gif`: a GIF through Pillow (``PillowWriter``);
 - :func:`hopping_ball`: a Luxo-style hopping ball keyed in 2-D, a demo of
   weight by timing.
@@ -26,6 +27,7 @@ from matplotlib.figure import Figure
 
 from ._validation import as_count, as_finite_array, as_real
 from .keyframes import KeyframeAnimation
+from .player import self_contained
 from .rotation import rotation_2d
 
 __all__ = [
@@ -271,14 +273,18 @@ def animate_camera(
 
 def to_html(animation: FuncAnimation, *, embed_limit_mb: float = 40.0) -> str:
     """The JavaScript player HTML of ``animation`` (``to_jshtml``): frames
-    embedded as PNG, so it plays in a static HTML export of the notebook too."""
+    embedded as PNG, so it plays in a static HTML export of the notebook too.
+
+    Self-contained: the button icons are inline SVG instead of a font from
+    the internet (:func:`splinekit.player.self_contained`), so the player
+    works offline; its HTML holds no outside address."""
     if not isinstance(animation, FuncAnimation):
         raise TypeError(f"animation must be a FuncAnimation, got {type(animation).__name__}")
     import matplotlib
 
     limit = as_real(embed_limit_mb, "embed_limit_mb")
     with matplotlib.rc_context({"animation.embed_limit": limit}):
-        return animation.to_jshtml()
+        return self_contained(animation.to_jshtml())
 
 
 def show(animation: FuncAnimation, **options: Any) -> Any:

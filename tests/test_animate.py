@@ -4,6 +4,7 @@ Small on purpose: a few frames, small figures, the Agg backend.
 """
 
 import gc
+import re
 
 import matplotlib
 
@@ -15,7 +16,7 @@ from matplotlib.animation import FuncAnimation  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
-from splinekit import animate  # noqa: E402
+from splinekit import animate, player  # noqa: E402
 
 # several tests build an animation only to inspect its artists, never rendering it
 pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
@@ -84,10 +85,40 @@ def test_animate_camera_view_cone_follows_the_frame(camera):
     np.testing.assert_allclose((corners - p) @ frame[:, 2], 1.0, atol=1e-12)
 
 
+def assert_self_contained(html):
+    """No outside address anywhere in the player: it plays offline."""
+    assert "http" not in html.lower()
+    assert "//cdn" not in html and "<link" not in html.lower()
+    assert player.external_addresses(html) == []
+    assert "fa fa-" not in html  # no icon font left
+    assert html.count("<svg") == 9  # one icon per button
+    buttons = re.findall(r"<button[^>]*>(.*?)</button>", html, flags=re.S)
+    assert len(buttons) == 9 and all("<svg" in b and "<polygon" in b for b in buttons)
+
+
+def test_player_icons_cover_every_button_of_the_player(walker):
+    raw = animate.animate_2d(walker, frames=2, figsize=(2, 1.5)).to_jshtml()
+    assert "https://" in raw  # what matplotlib writes: icons from a CDN
+    names = set(re.findall(r'class="fa fa-([a-z-]+)', raw))
+    assert names and names <= set(player.ICONS)
+    html = player.self_contained(raw)
+    assert_self_contained(html)
+    # the same buttons, titles and calls as before
+    assert re.findall(r'<button [^>]*>', html) == re.findall(r'<button [^>]*>', raw)
+    # play backwards is play mirrored
+    backwards = re.search(r'title="Play backwards".*?<polygon points="([^"]+)"', html, re.S)
+    assert backwards[1] == "12,2 3,8 12,14"
+    with pytest.raises(TypeError, match="html must be a str"):
+        player.self_contained(b"<div></div>")
+    assert player.external_addresses('<a href="https://example.org/x">') == [
+        "https://example.org/x"]
+
+
 def test_html_player_and_gif(walker, camera, tmp_path):
     movie = animate.animate_2d(walker, frames=3, figsize=(2, 1.5))
     html = animate.to_html(movie)
     assert "<script" in html and html.count("data:image/png;base64") >= 3
+    assert_self_contained(html)
     path = animate.save_gif(animate.animate_camera(camera, frames=3, figsize=(2, 2)),
                             tmp_path / "camera.gif", fps=5, dpi=40)
     with Image.open(path) as gif:
