@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson00 as check
@@ -60,3 +61,22 @@ def test_placeholder_asks_for_an_answer():
     for judge in (check.exercise_1, check.exercise_2):
         result = judge(...)
         assert not result.ok and "replace the ..." in result.message
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+T = 0.25
+BSPLINE_WEIGHTS = np.array([(1 - T) ** 3, 4 - 6 * T**2 + 3 * T**3, 1 + 3 * T + 3 * T**2 - 3 * T**3,
+                            T**3]) / 6
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [(check.exercise_1, BSPLINE_WEIGHTS @ check.POINTS, [1.0, 2.0], True)],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_exercise_2_is_not_a_number_to_round():
+    assert check.exercise_2.precision is None and check.exercise_2((50, 3)).ok

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 from splinekit.exercises import lesson01 as check
 
@@ -102,3 +103,24 @@ def test_garbage_gives_a_hint(judge, garbage):
 def test_placeholder_asks_for_an_answer(judge):
     result = judge(...)
     assert not result.ok and "replace the ..." in result.message
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [2.0, 3.0], [2.0, 2.0], False),
+        (check.exercise_2, right_frame(), right_frame().T, True),
+        (check.exercise_3, np.array([-1.0, 0.0, 3.0]) / np.sqrt(10.0), [-1.0, 0.0, 3.0], True),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_two_decimal_view_direction_is_right_but_too_rounded():
+    result = check.exercise_3([-0.32, 0.0, 0.95])
+    assert result.message == "≈ Exercise 3: right, but give 3 decimals."
+    assert check.exercise_3([-0.316, 0.0, 0.949]).ok

@@ -3,6 +3,7 @@ garbage never raises."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson02 as check
@@ -80,3 +81,32 @@ def test_garbage_gets_a_hint_not_an_exception(name, garbage):
 def test_placeholder_asks_to_replace_it(name):
     result = getattr(check, name)(...)
     assert not result.ok and "replace the ..." in result.message
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+def lagrange_3(t):
+    nodes = np.linspace(0.0, 1.0, 7)
+    others = np.delete(nodes, 3)
+    return np.prod((t - others) / (nodes[3] - others))
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [[1, 1, 1, 1], [0, 1 / 4, 1 / 2, 1], [0, 1 / 16, 1 / 4, 1],
+                            [0, 1 / 64, 1 / 8, 1]], np.eye(4), True),
+        (check.exercise_2, [2.0, 45 / 16], [2.0, 2.5], True),
+        (check.exercise_3, [0.0, lagrange_3(0.05)], [0.0, 0.0], True),
+        (check.exercise_4, 0.128, 0.008, True),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_precisions_stated():
+    assert str(check.exercise_1.precision) == "3 decimals"
+    assert str(check.exercise_4.precision) == "2 significant digits"
+    assert check.exercise_4(0.1).message == "≈ Exercise 4: right, but give 2 significant digits."

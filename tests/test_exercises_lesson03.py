@@ -3,6 +3,7 @@ garbage never raises."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson03 as check
@@ -68,3 +69,26 @@ def test_garbage_gets_a_hint_not_an_exception(name, garbage):
 def test_placeholder_asks_to_replace_it(name):
     result = getattr(check, name)(...)
     assert not result.ok and "replace the ..." in result.message
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+# y(t) = b_1(t) = 9t - 45/2 t^2 + 27/2 t^3 has its minimum where b_1'(t) = 0
+T_LOW = (45 + np.sqrt(45**2 - 4 * 40.5 * 9)) / 81
+B1_LOW = 9 * T_LOW - 22.5 * T_LOW**2 + 13.5 * T_LOW**3
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_3, [-1 / 16, 9 / 16, 9 / 16, -1 / 16], [0.25, 0.25, 0.25, 0.25], True),
+        (check.exercise_4, B1_LOW, 0.0, True),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_index_exercises_have_no_precision():
+    assert check.exercise_1.precision is None and check.exercise_2.precision is None
+    assert B1_LOW == pytest.approx(-0.3155651546691, abs=1e-9)

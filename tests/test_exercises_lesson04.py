@@ -3,6 +3,7 @@ mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson04 as check
@@ -64,3 +65,19 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [[3.0, 9.0], [3.0, -9.0]], [[1.0, 3.0], [1.0, -3.0]], False),
+        (check.exercise_2, np.array([8, 12, 6, 1]) / 27, [0.25, 0.25, 0.25, 0.25], True),
+        (check.exercise_3, [2.0, 3.0], [2.0, 2.0], False),
+        (check.exercise_4, [5.0, 1.0], [3.0, 3.0], False),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)

@@ -3,6 +3,7 @@ typical mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson05 as check
@@ -51,7 +52,12 @@ def test_exercise_3_four_segments_measured():
     assert check.exercise_3(changed).ok
     assert check.exercise_3(np.array(changed)).ok
     assert "j <= 5" in check.exercise_3([5, 6, 7, 8]).message
-    assert "exactly four" in check.exercise_3([3, 4, 5]).message
+    assert "missing" in check.exercise_3([3, 4, 5]).message
+    # the hints point to the method and never state the answer
+    for wrong in ([5, 6, 7, 8], [3, 4, 5], [3, 4, 5, 7], [0], [2, 3, 4, 5, 6]):
+        message = check.exercise_3(wrong).message
+        assert "Hint" in message and "exactly four" not in message
+        assert "segment 2" not in message and "2, 3, 4, 5" not in message
     assert "0 .. 6" in check.exercise_3([3, 4, 5, 7]).message
     assert not check.exercise_3([1.5]).ok
 
@@ -71,3 +77,22 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [[3.0, 4.0], [3.0, 0.0]], [[3.0, 6.0], [6.0, 0.0]], False),
+        (check.exercise_2, [3.0, 0.25], [3.0, 3.25], True),
+        (check.exercise_4, [0.0, 7.0], [0.0, 3.0], False),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_segment_exercise_has_no_precision():
+    assert check.exercise_3.precision is None

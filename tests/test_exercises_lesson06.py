@@ -4,6 +4,7 @@ an exception."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson06 as check
@@ -68,3 +69,21 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [2.5, 0.0], [5.0, 0.0], True),
+        (check.exercise_2, [2.25, 0.5], [1.25, 0.0], True),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_segment_and_name_exercises_have_no_precision():
+    assert check.exercise_3.precision is None and check.exercise_4.precision is None

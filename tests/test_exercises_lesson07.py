@@ -6,6 +6,7 @@ import pathlib
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.arclength import arc_length_errors
@@ -78,3 +79,28 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+# exercise 2 from the printed table: s = 18.53 at (segment 1, u = 0.25), 22.05 at u = 0.375
+U_AT_20 = 0.25 + 0.125 * (20 - 18.53) / (22.05 - 18.53)
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, [1.25, np.sqrt(0.5)], [2.5, 0.5], True),
+        (check.exercise_2, [1.0, U_AT_20], [1.0, 0.375], True),
+        (check.exercise_3, 80.0, 800.0, False),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_exercise_2_table_values_as_printed():
+    table = check.lesson_table()
+    assert np.round(table.s[10:12], 2).tolist() == [18.53, 22.05]
+    assert table.segment[10] == table.segment[11] == 1
+    assert table.u[10:12].tolist() == [0.25, 0.375]

@@ -3,6 +3,7 @@ mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson08 as check
@@ -61,3 +62,26 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, (1 + np.array([-1, 1]) * np.sqrt(1 / 3)) / 2, [0.25, 0.75], True),
+        (check.exercise_2, [2 / 1.4, (2 / 1.4) * 0.01 / 0.4], [1 / 1.4, 0.0357], True),
+        (check.exercise_3, 12 * (3 * 0.4**2 - 2 * 0.4**3), 4.8, True),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_two_decimal_times_are_right_but_too_rounded():
+    assert check.exercise_1((0.21, 0.79)).message == "≈ Exercise 1: right, but give 3 decimals."
+    assert check.exercise_1((0.79, 0.21)).message == "≈ Exercise 1: right, but give 3 decimals."
+    assert check.exercise_1((0.211, 0.789)).ok
+    assert check.exercise_2((1.43, 0.04)).message.startswith("≈")
+    assert check.exercise_2((1.429, 0.036)).ok

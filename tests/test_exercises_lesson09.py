@@ -3,6 +3,7 @@ typical mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
+from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson09 as check
@@ -75,3 +76,30 @@ def test_garbage_gets_a_hint(answer):
         result = f(answer)
         assert not result.ok
         assert result.message.startswith("✗")
+
+
+# --- the precision rule: exact, rounded, rounded too far, wrong ----------------
+
+Z = np.array([0.0, 1.0, 2.0]) / np.sqrt(5.0)
+X = np.array([1.0, 0.8, -0.4]) / np.sqrt(1.8)  # a - (a . z) z, normalized
+FRAME = np.column_stack([X, np.cross(Z, X), Z])
+
+
+@pytest.mark.parametrize(
+    "exercise, exact, wrong, rounds",
+    [
+        (check.exercise_1, FRAME, FRAME.T, True),
+        (check.exercise_2, 0.5, 1.0, False),
+        (check.exercise_3, -25.0, 65.0, False),
+    ],
+)
+def test_precision_rule(exercise, exact, wrong, rounds):
+    assert_precision_rule(exercise, exact, wrong, rounds=rounds)
+
+
+def test_two_decimal_frame_is_right_but_too_rounded():
+    # this answer once got "z comes first"
+    result = check.exercise_1(np.round(FRAME, 2))
+    assert result.message == "≈ Exercise 1: right, but give 3 decimals."
+    assert check.exercise_1(np.round(FRAME, 3)).ok
+    assert str(check.exercise_3.precision) == "1 decimal"

@@ -3,6 +3,18 @@
 A check never raises into the notebook: it prints a clear ✓ when the answer
 is right, and a hint otherwise (including when the answer cannot even be
 evaluated, e.g. it has the wrong shape or raises).
+
+One rule for numbers (:class:`Precision`): every numeric exercise declares
+the precision it wants, ``k`` decimals (or ``k`` significant digits), and
+its check
+
+- accepts an answer within one unit of the ``k``-th decimal of the exact
+  value: the exact value rounded (or cut) to ``k`` decimals passes, and so
+  does any more precise answer;
+- answers "right, but give k decimals" when the answer is the exact value
+  correctly rounded to fewer decimals (keeping at least its first
+  significant digit), never a hint about the method;
+- gives the exercise's hints for every other answer.
 """
 
 from __future__ import annotations
@@ -13,7 +25,108 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Result", "report", "close", "exercise", "as_array", "as_numbers", "as_integers"]
+__all__ = [
+    "Precision",
+    "Result",
+    "report",
+    "close",
+    "exercise",
+    "as_array",
+    "as_numbers",
+    "as_integers",
+]
+
+#: Relative slack on the bounds below: answers computed in floating point
+#: land a few ulps beside the decimal they mean.
+_SLACK = 1e-9
+
+
+@dataclass(frozen=True)
+class Precision:
+    """The precision a numeric exercise asks for: ``decimals`` or ``digits``.
+
+    ``Precision(decimals=3)`` wants three decimals; ``Precision(digits=2)``
+    two significant digits (counted on the largest entry of the exact
+    answer, so ``0.128`` has its ``k`` at 2 decimals). ``str()`` gives the
+    phrase for the lesson text, e.g. ``"3 decimals"``.
+    """
+
+    decimals: int | None = None
+    digits: int | None = None
+
+    def __post_init__(self) -> None:
+        if (self.decimals is None) == (self.digits is None):
+            raise ValueError("give exactly one of decimals and digits")
+        if self.digits is not None and self.digits < 1:
+            raise ValueError(f"digits must be at least 1, got {self.digits}")
+
+    def __str__(self) -> str:
+        if self.digits is not None:
+            return f"{self.digits} significant digit{'s' if self.digits != 1 else ''}"
+        return f"{self.decimals} decimal{'s' if self.decimals != 1 else ''}"
+
+    @property
+    def sentence(self) -> str:
+        """The sentence a lesson puts under the exercise."""
+        return f"Give your answer to {self} (more are fine)."
+
+    def places(self, expected: Any) -> int:
+        """The decimal place ``k`` that must be right, for this exact answer."""
+        if self.decimals is not None:
+            return self.decimals
+        largest = float(np.max(np.abs(np.asarray(expected, dtype=float)), initial=0.0))
+        if largest == 0.0:
+            return self.digits - 1
+        return self.digits - 1 - int(np.floor(np.log10(largest)))
+
+    def grade(self, answer: Any, expected: Any) -> str:
+        """``"ok"``, ``"rounded"`` (right, but to fewer decimals) or ``"wrong"``,
+        entry by entry: all ok is ok; ok or rounded is rounded."""
+        try:
+            a = np.asarray(answer, dtype=float)
+            x = np.asarray(expected, dtype=float)
+        except (TypeError, ValueError):
+            return "wrong"
+        if a.shape != x.shape or not np.all(np.isfinite(a)):
+            return "wrong"
+        k = self.places(x)
+        ok = np.abs(a - x) <= 10.0**-k * (1 + _SLACK)
+        if np.all(ok):
+            return "ok"
+        # with decimals asked, fewer decimals means down to a whole number; with
+        # significant digits, fewer digits may end before the decimal point
+        whole = self.digits is None
+        rounded = [_rounded(ai, xi, k, whole) for ai, xi in zip(a[~ok].ravel(), x[~ok].ravel(),
+                                                                 strict=True)]
+        return "rounded" if all(rounded) else "wrong"
+
+    def matches(self, answer: Any, expected: Any) -> bool:
+        """``answer`` is ``expected`` at this precision, or it rounded further:
+        what a check uses to recognize a typical mistake however it is rounded."""
+        return self.grade(answer, expected) != "wrong"
+
+
+def _decimals_of(value: float, start: int, stop: int) -> int | None:
+    """The fewest decimals ``j`` in ``start .. stop - 1`` that write ``value``
+    (``round(value, j) == value``), or None."""
+    for j in range(start, stop):
+        if abs(value - round(value, j)) <= _SLACK * 10.0**-j:
+            return j
+    return None
+
+
+def _rounded(answer: float, exact: float, k: int, whole: bool) -> bool:
+    """``answer`` is ``exact`` correctly rounded to ``j < k`` decimals, with
+    at least the first significant digit of ``exact`` kept (and ``j >= 0``
+    when ``whole``: then a whole number is the coarsest rounding)."""
+    if exact == 0.0:
+        return False
+    first = -int(np.floor(np.log10(abs(exact))))  # decimal place of the first digit
+    lowest = max(first, 0) if whole else first
+    j = _decimals_of(answer, lowest - 1, k)
+    if j is None or j < lowest:  # more decimals than that, or all digits lost
+        return False
+    return abs(answer - exact) <= 0.5 * 10.0**-j * (1 + _SLACK)
 
 
 @dataclass(frozen=True)
@@ -30,7 +143,7 @@ class Result:
         return self.message
 
     def _repr_html_(self) -> str:
-        colour = "#1a7f37" if self.ok else "#9a6700"
+        colour = "#1a7f37" if self.ok else "#9a6700"  # green ✓; amber ✗ and ≈
         return f'<span style="color:{colour};font-weight:600">{self.message}</span>'
 
 
@@ -51,29 +164,70 @@ def close(answer: Any, expected: Any, *, atol: float = 1e-9, rtol: float = 1e-9)
     return a.shape == b.shape and bool(np.allclose(a, b, atol=atol, rtol=rtol))
 
 
-def exercise(name: str) -> Callable[[Callable[..., tuple[bool, str]]], Callable[..., Result]]:
-    """Decorate a checker ``f(answer, ...) -> (ok, hint)`` into a safe self-check.
+def exercise(
+    name: str,
+    *,
+    precision: Precision | None = None,
+    expected: Any = None,
+    shape: tuple[int, ...] | None = None,
+    reshape: bool = False,
+    align: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
+) -> Callable[[Callable[..., Any]], Callable[..., Result]]:
+    """Decorate a checker into a safe self-check.
+
+    Without ``precision`` the checker is ``f(answer) -> (ok, hint)``. With
+    it the exercise is numeric: ``expected`` (the exact answer, or a
+    function returning it) is compared under the :class:`Precision` rule,
+    the answer read as an array of ``shape`` (any nesting if ``reshape``)
+    and, if given, ``align(answer, expected)`` first (e.g. put two times in
+    order, or an angle into the turn nearest the expected one). Only an
+    answer that is neither right nor right-but-rounded reaches the checker,
+    ``f(answer) -> hint``.
 
     Exceptions raised while judging the answer become a hint naming the
-    problem, so a student never sees a stack trace.
+    problem, so a student never sees a stack trace. The check carries
+    ``name``, ``precision`` (or None), ``decimals`` and ``digits``.
     """
+    if precision is not None and (expected is None or shape is None):
+        raise ValueError("a numeric exercise needs expected and shape")
 
-    def wrap(judge: Callable[..., tuple[bool, str]]) -> Callable[..., Result]:
+    def exact() -> np.ndarray:
+        return np.asarray(expected() if callable(expected) else expected, dtype=float)
+
+    def wrap(judge: Callable[..., Any]) -> Callable[..., Result]:
         def check(*args: Any, **kwargs: Any) -> Result:
             if args and args[0] is Ellipsis:
                 return Result(False, f"… {name}: replace the ... with your answer, then run again.")
             try:
-                ok, hint = judge(*args, **kwargs)
+                if precision is None:
+                    ok, hint = judge(*args, **kwargs)
+                    return report(bool(ok), name, hint)
+                answer = args[0] if args else kwargs.get("answer")
+                array = as_array(answer, shape, reshape=reshape)
+                if array is not None:
+                    target = exact()
+                    if align is not None:
+                        array = align(array, target)
+                    grade = precision.grade(array, target)
+                    if grade == "ok":
+                        return report(True, name, "")
+                    if grade == "rounded":
+                        return Result(False, f"≈ {name}: right, but give {precision}.")
+                hint = judge(*args, **kwargs)
             except Exception as error:  # the point: never a traceback for a student
                 return Result(
                     False,
                     f"✗ {name}: your answer could not be checked "
                     f"({type(error).__name__}: {error}). Check its type and shape.",
                 )
-            return report(bool(ok), name, hint)
+            return report(False, name, hint)
 
         check.__name__ = judge.__name__
         check.__doc__ = judge.__doc__
+        check.name = name
+        check.precision = precision
+        check.decimals = None if precision is None else precision.decimals
+        check.digits = None if precision is None else precision.digits
         return check
 
     return wrap

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_B, M_I, M_S, power_basis
-from ._core import close, exercise
+from ._core import Precision, exercise
 
 __all__ = ["POINTS", "T", "exercise_1", "exercise_2"]
 
@@ -20,6 +20,8 @@ __all__ = ["POINTS", "T", "exercise_1", "exercise_2"]
 POINTS = np.array([[0.0, 0.0], [1.0, 3.0], [4.0, 3.0], [6.0, 0.0]])
 #: The parameter of exercise 1.
 T = 0.25
+#: The precision of exercise 1.
+DECIMALS = Precision(decimals=3)
 
 
 def _shape_of(answer: Any) -> tuple[int, ...] | None:
@@ -29,30 +31,31 @@ def _shape_of(answer: Any) -> tuple[int, ...] | None:
         return None
 
 
-@exercise("Exercise 1")
-def exercise_1(answer: Any) -> tuple[bool, str]:
+def _point() -> np.ndarray:
+    """The reference answer of exercise 1."""
+    return power_basis(T) @ M_S.T @ POINTS
+
+
+@exercise("Exercise 1", precision=DECIMALS, expected=_point, shape=(2,))
+def exercise_1(answer: Any) -> str:
     """``answer``: the point r(1/4) of the B-spline segment ``M_S`` on POINTS, shape (2,)."""
     u = power_basis(T)
-    expected = u @ M_S.T @ POINTS
-    if close(answer, expected):
-        return True, ""
     shape = _shape_of(answer)
     if shape != (2,):
-        return False, (
+        return (
             f"expected one 2-D point, an array of shape (2,), got shape {shape}. "
             "u(t) @ M.T @ points gives exactly that for a scalar t."
         )
+    close = DECIMALS.matches
     if close(answer, u @ M_S @ POINTS):
-        return False, (
-            "in code the matrix enters transposed: u(t) @ M.T @ points, not u @ M @ points."
-        )
+        return "in code the matrix enters transposed: u(t) @ M.T @ points, not u @ M @ points."
     if close(answer, u @ M_S.T @ POINTS[::-1]):
-        return False, "the points are in reverse order; p0 is the first row."
+        return "the points are in reverse order; p0 is the first row."
     if close(answer, u @ M_B.T @ POINTS) or close(answer, u @ M_I.T @ POINTS):
-        return False, "use the B-spline matrix sk.M_S for this segment."
+        return "use the B-spline matrix sk.M_S for this segment."
     if close(answer, power_basis(0.5) @ M_S.T @ POINTS) or close(answer, M_S.T @ POINTS):
-        return False, f"evaluate at t = {T}: u = sk.power_basis({T})."
-    return False, "compute u = sk.power_basis(0.25), then u @ sk.M_S.T @ points."
+        return f"evaluate at t = {T}: u = sk.power_basis({T})."
+    return "compute u = sk.power_basis(0.25), then u @ sk.M_S.T @ points."
 
 
 @exercise("Exercise 2")

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from ._core import close, exercise
+from ._core import Precision, exercise
 
 __all__ = [
     "TIMES",
@@ -23,7 +23,12 @@ __all__ = [
     "exercise_1",
     "exercise_2",
     "exercise_3",
+    "DECIMALS",
 ]
+
+#: The precision of every exercise of this lesson.
+DECIMALS = Precision(decimals=3)
+close = DECIMALS.matches
 
 # Exercise 1: three keys at non-uniform times, linear in-betweening at T.
 TIMES = np.array([0.0, 1.0, 3.0])
@@ -60,27 +65,25 @@ def _tween(t: float) -> np.ndarray:
     return (1 - s) * POSITIONS[i] + s * POSITIONS[i + 1]
 
 
-@exercise("Exercise 1")
-def exercise_1(answer: Any) -> tuple[bool, str]:
+@exercise("Exercise 1", precision=DECIMALS, expected=lambda: _tween(T), shape=(2,))
+def exercise_1(answer: Any) -> str:
     """``answer``: the linearly interpolated position at ``T = 2.5``, shape (2,)."""
-    if close(answer, _tween(T)):
-        return True, ""
     shape = _shape(answer)
     if shape != (2,):
-        return False, f"expected one 2-D position, an array of shape (2,), got shape {shape}."
+        return f"expected one 2-D position, an array of shape (2,), got shape {shape}."
     if close(answer, POSITIONS[2]) or close(answer, POSITIONS[1]):
-        return False, (
+        return (
             "t = 2.5 lies between two keys, so the position lies between their positions; "
             "times are seconds, not key numbers."
         )
     if close(answer, (POSITIONS[1] + POSITIONS[2]) / 2):
-        return False, (
+        return (
             "that is the midpoint of the two keys; t = 2.5 is 3/4 of the way from "
             "t_1 = 1 to t_2 = 3."
         )
     if close(answer, 0.75 * POSITIONS[1] + 0.25 * POSITIONS[2]):
-        return False, "the weights are swapped: (1 - s) p_1 + s p_2 with s = (t - t_1)/(t_2 - t_1)."
-    return False, (
+        return "the weights are swapped: (1 - s) p_1 + s p_2 with s = (t - t_1)/(t_2 - t_1)."
+    return (
         "find the keys around t, s = (t - t_i)/(t_{i+1} - t_i), then (1 - s) p_i + s p_{i+1}."
     )
 
@@ -98,36 +101,34 @@ def _frame() -> np.ndarray:
     return np.column_stack([x, y, z])
 
 
-@exercise("Exercise 2")
-def exercise_2(answer: Any) -> tuple[bool, str]:
+@exercise("Exercise 2", precision=DECIMALS, expected=_frame, shape=(3, 3))
+def exercise_2(answer: Any) -> str:
     """``answer``: the 3x3 frame rebuilt from P, A, B, columns x, y, z."""
     expected = _frame()
-    if close(answer, expected, atol=1e-6, rtol=0):
-        return True, ""
     shape = _shape(answer)
     if shape != (3, 3):
-        return False, (
+        return (
             f"expected a 3x3 matrix with the axes x, y, z as columns, got shape {shape}; "
             "np.column_stack([x, y, z]) builds it."
         )
     M = np.asarray(answer, dtype=float)
-    if close(M.T, expected, atol=1e-6, rtol=0):
-        return False, "the axes go into the columns, not the rows: np.column_stack([x, y, z])."
+    if close(M.T, expected):
+        return "the axes go into the columns, not the rows: np.column_stack([x, y, z])."
     x, y, z = M.T
-    if not close(z, expected[:, 2], atol=1e-6, rtol=0):
-        if close(z, B - P, atol=1e-6, rtol=0):
-            return False, "z = b - p is not a unit vector yet: divide it by its length."
-        return False, "the z axis is the direction from p to b, scaled to length 1."
-    if close(x, _unit(A - P), atol=1e-6, rtol=0):
-        return False, (
+    if not close(z, expected[:, 2]):
+        if close(z, B - P):
+            return "z = b - p is not a unit vector yet: divide it by its length."
+        return "the z axis is the direction from p to b, scaled to length 1."
+    if close(x, _unit(A - P)):
+        return (
             "a - p is not perpendicular to z: subtract its z part, (w·z) z with w = a - p, "
             "then normalize."
         )
-    if not close(x, expected[:, 0], atol=1e-6, rtol=0):
-        return False, "x: take w = a - p, remove its z part, w - (w·z) z, and normalize it."
-    if close(y, -expected[:, 1], atol=1e-6, rtol=0):
-        return False, "that frame is left-handed; y = z × x makes x × y = z (right-handed)."
-    return False, "y is the cross product z × x (np.cross(z, x))."
+    if not close(x, expected[:, 0]):
+        return "x: take w = a - p, remove its z part, w - (w·z) z, and normalize it."
+    if close(y, -expected[:, 1]):
+        return "that frame is left-handed; y = z × x makes x × y = z (right-handed)."
+    return "y is the cross product z × x (np.cross(z, x))."
 
 
 def _view_direction() -> np.ndarray:
@@ -137,29 +138,27 @@ def _view_direction() -> np.ndarray:
     return _unit(look - camera)
 
 
-@exercise("Exercise 3")
-def exercise_3(answer: Any) -> tuple[bool, str]:
+@exercise("Exercise 3", precision=DECIMALS, expected=_view_direction, shape=(3,))
+def exercise_3(answer: Any) -> str:
     """``answer``: the camera's unit view direction z at t = 0.5, shape (3,)."""
     expected = _view_direction()
-    if close(answer, expected, atol=1e-6, rtol=0):
-        return True, ""
     shape = _shape(answer)
     if shape != (3,):
-        return False, f"expected one 3-D unit vector, an array of shape (3,), got shape {shape}."
+        return f"expected one 3-D unit vector, an array of shape (3,), got shape {shape}."
     v = np.asarray(answer, dtype=float)
     z0 = _unit(LOOK_AT[0] - CAMERA[0])
     z1 = _unit(LOOK_AT[1] - CAMERA[1])
-    if close(v, _unit(z0 + z1), atol=1e-6, rtol=0) or close(v, (z0 + z1) / 2, atol=1e-6, rtol=0):
-        return False, (
+    if close(v, _unit(z0 + z1)) or close(v, (z0 + z1) / 2):
+        return (
             "that interpolates the key directions z_0, z_1 alone, which the lecture forbids; "
             "interpolate the camera path and the look-at path, then point from one to the other."
         )
     norm = np.linalg.norm(v)
-    if norm > 0 and close(v / norm, expected, atol=1e-6, rtol=0):
-        return False, "right direction, but z must be a unit vector: divide by its length."
-    if norm > 0 and close(v / norm, -expected, atol=1e-6, rtol=0):
-        return False, "z points from the camera to the look-at point, not back."
-    return False, (
+    if norm > 0 and close(v / norm, expected):
+        return "right direction, but z must be a unit vector: divide by its length."
+    if norm > 0 and close(v / norm, -expected):
+        return "z points from the camera to the look-at point, not back."
+    return (
         "interpolate the camera position and the look-at point at t = 0.5 (linearly), "
         "then z = (look-at - camera) / |look-at - camera|."
     )

@@ -14,9 +14,16 @@ import numpy as np
 
 from ..basis import M_I, power_basis
 from ..polynomial import PolynomialCurve
-from ._core import as_array, close, exercise
+from ._core import Precision, as_array, exercise
 
-__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "EXERCISE_3_POINTS"]
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "EXERCISE_3_POINTS",
+           "DECIMALS", "DIGITS"]
+
+#: The precision of exercises 1 to 3.
+DECIMALS = Precision(decimals=3)
+#: Exercise 4 is an estimate: two significant digits.
+DIGITS = Precision(digits=2)
+close = DECIMALS.matches
 
 #: Parameters of exercise 1.
 EXERCISE_1_TIMES = (0.0, 0.25, 0.5, 1.0)
@@ -31,95 +38,99 @@ EXERCISE_3_POINTS = np.array(
 EXERCISE_3_T = 0.05
 
 
-
-
 def _number(answer: Any) -> float | None:
     array = as_array(answer, ())
     return None if array is None else float(array)
 
 
-@exercise("Exercise 1")
-def exercise_1(A: Any) -> tuple[bool, str]:
+def _conditions() -> np.ndarray:
+    """Exercise 1: ``A`` with column k the vector u(t_k)."""
+    return power_basis(np.array(EXERCISE_1_TIMES)).T
+
+
+@exercise("Exercise 1", precision=DECIMALS, expected=_conditions, shape=(4, 4))
+def exercise_1(A: Any) -> str:
     """The matrix ``A`` of the conditions ``C · A = P`` for ``t_k = 0, 1/4, 1/2, 1``."""
-    expected = power_basis(np.array(EXERCISE_1_TIMES)).T  # column k is u(t_k)
+    expected = _conditions()
     array = as_array(A, (4, 4))
     if array is None:
-        return False, (
-            "A is a 4x4 array of numbers: one column u(t_k) = (1, t_k, t_k², t_k³) per t_k."
-        )
-    if close(array, expected):
-        return True, ""
+        return "A is a 4x4 array of numbers: one column u(t_k) = (1, t_k, t_k², t_k³) per t_k."
     if close(array, expected.T):
-        return False, "you wrote u(t_k) as row k. In C · A = P, column k of A is u(t_k)."
+        return "you wrote u(t_k) as row k. In C · A = P, column k of A is u(t_k)."
     if close(array, np.linalg.inv(expected)):
-        return False, "that is A^-1 (the basis matrix M). The exercise asks for A itself."
+        return "that is A^-1 (the basis matrix M). The exercise asks for A itself."
     uniform = power_basis(np.array([0.0, 1 / 3, 2 / 3, 1.0])).T
     if close(array, uniform) or close(array, uniform.T):
-        return False, "that is A for the uniform t_k = 0, 1/3, 2/3, 1; use t_k = 0, 1/4, 1/2, 1."
-    return False, "row j of A holds the j-th powers t_k^j (j = 0..3), column k belongs to t_k."
+        return "that is A for the uniform t_k = 0, 1/3, 2/3, 1; use t_k = 0, 1/4, 1/2, 1."
+    return "row j of A holds the j-th powers t_k^j (j = 0..3), column k belongs to t_k."
 
 
-@exercise("Exercise 2")
-def exercise_2(point: Any) -> tuple[bool, str]:
+def _midpoint() -> np.ndarray:
+    """Exercise 2: r(1/2) of the uniform cubic through the four points."""
+    return power_basis(0.5) @ M_I.T @ EXERCISE_2_POINTS
+
+
+@exercise("Exercise 2", precision=DECIMALS, expected=_midpoint, shape=(2,))
+def exercise_2(point: Any) -> str:
     """The point at ``t = 1/2`` of the uniform cubic through the exercise's four points."""
     P = EXERCISE_2_POINTS
     u = power_basis(0.5)
-    expected = u @ M_I.T @ P
     array = as_array(point, (2,))
     if array is None:
-        return False, (
-            "the answer is one 2-D point: an array of shape (2,), e.g. u @ M_I.T @ points."
-        )
-    if close(array, expected):
-        return True, ""
+        return "the answer is one 2-D point: an array of shape (2,), e.g. u @ M_I.T @ points."
     if close(array, u @ M_I @ P):
-        return False, (
-            "transposed: with points as rows, the slides' P · M_I · u(t) is u(t) @ M_I.T @ points."
+        return (
+            "transposed: with points as rows, the slides' P · M_I · u(t) is "
+            "u(t) @ M_I.T @ points."
         )
     if close(array, (P[1] + P[2]) / 2):
-        return False, (
+        return (
             "that is the midpoint of p1 and p2; the cubic bends, it does not run straight "
             "between them. Evaluate u(1/2) @ M_I.T @ points."
         )
-    return False, "build u = (1, t, t², t³) at t = 1/2 and compute u @ M_I.T @ points."
+    return "build u = (1, t, t², t³) at t = 1/2 and compute u @ M_I.T @ points."
 
 
-@exercise("Exercise 3")
-def exercise_3(change: Any) -> tuple[bool, str]:
-    """How far the polynomial through the seven points moves at ``t = 0.05`` when
-    ``p3`` moves up by 1 (a vector: new point minus old point)."""
+def _far_change() -> np.ndarray:
+    """Exercise 3: how far the curve point at t = 0.05 moves when p3 moves up by 1."""
     before = PolynomialCurve(EXERCISE_3_POINTS)
     moved = EXERCISE_3_POINTS.copy()
     moved[3, 1] += 1.0
-    expected = PolynomialCurve(moved)(EXERCISE_3_T) - before(EXERCISE_3_T)
+    return PolynomialCurve(moved)(EXERCISE_3_T) - before(EXERCISE_3_T)
+
+
+@exercise("Exercise 3", precision=DECIMALS, expected=_far_change, shape=(2,))
+def exercise_3(change: Any) -> str:
+    """How far the polynomial through the seven points moves at ``t = 0.05`` when
+    ``p3`` moves up by 1 (a vector: new point minus old point)."""
     array = as_array(change, (2,))
     if array is None:
-        return False, "the change is a 2-D vector, shape (2,): new curve point minus old one."
-    if close(array, expected, atol=1e-7, rtol=1e-6):
-        return True, ""
-    if close(array, np.zeros(2), atol=1e-7):
-        return False, (
+        return "the change is a 2-D vector, shape (2,): new curve point minus old one."
+    if close(array, np.zeros(2)):
+        return (
             "t = 0.05 is far from p3, but one polynomial has no local control. Build both "
             "curves with sk.PolynomialCurve and subtract their points at t = 0.05."
         )
-    if close(array, -expected, atol=1e-7, rtol=1e-6):
-        return False, "right size, wrong sign: take the moved curve minus the original curve."
-    return False, "evaluate sk.PolynomialCurve(moved)(0.05) - sk.PolynomialCurve(points)(0.05)."
+    if close(array, -_far_change()):
+        return "right size, wrong sign: take the moved curve minus the original curve."
+    return "evaluate sk.PolynomialCurve(moved)(0.05) - sk.PolynomialCurve(points)(0.05)."
 
 
-@exercise("Exercise 4")
-def exercise_4(seconds: Any) -> tuple[bool, str]:
+#: Exercise 4: 2 ms at size 100, asked at size 400 (the O(m^3) rule).
+SOLVE_SECONDS, SOLVE_GROWTH = 0.002, 4
+
+
+@exercise("Exercise 4", precision=DIGITS, expected=SOLVE_SECONDS * SOLVE_GROWTH**3, shape=())
+def exercise_4(seconds: Any) -> str:
     """The time of a 400x400 solve if a 100x100 solve takes 2 ms (the O(m^3) rule)."""
     value = _number(seconds)
     if value is None:
-        return False, "the answer is one number of seconds, e.g. 0.5."
-    expected = 0.002 * 4**3
-    if abs(value - expected) <= 0.15 * expected:
-        return True, ""
-    if abs(value - expected * 1000) <= 0.15 * expected * 1000:
-        return False, "that looks like milliseconds; give the answer in seconds."
-    if abs(value - 0.002 * 4) <= 1e-6 or abs(value - 0.002 * 4**2) <= 1e-6:
-        return False, (
-            "the cost grows faster than that: four times the size costs 4³ times the work."
-        )
-    return False, "the work grows like m³: four times the size means 4³ = 64 times the time."
+        return "the answer is one number of seconds, e.g. 0.5."
+    expected = SOLVE_SECONDS * SOLVE_GROWTH**3
+    if DIGITS.matches(value / 1000, expected):
+        return "that looks like milliseconds; give the answer in seconds."
+    if DIGITS.matches(value, SOLVE_SECONDS * SOLVE_GROWTH) or DIGITS.matches(
+        value, SOLVE_SECONDS * SOLVE_GROWTH**2
+    ):
+        return "the cost grows faster than that: four times the size costs 4³ times the work."
+    return "the work grows like m³: four times the size means 4³ = 64 times the time."

@@ -14,13 +14,13 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_I, blending
-from ._core import as_array, as_integers, close, exercise
+from ._core import Precision, as_array, as_integers, exercise
 
-__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "DECIMALS"]
 
-
-
-
+#: The precision of exercises 3 and 4 (1 and 2 ask for whole indices).
+DECIMALS = Precision(decimals=3)
+close = DECIMALS.matches
 
 
 @exercise("Exercise 1")
@@ -59,45 +59,37 @@ def exercise_2(segments: Any) -> tuple[bool, str]:
     return False, "list the groups p_{3i} .. p_{3i+3} that contain p6."
 
 
-@exercise("Exercise 3")
-def exercise_3(weights: Any) -> tuple[bool, str]:
+@exercise("Exercise 3", precision=DECIMALS, expected=lambda: blending(M_I, 0.5), shape=(4,))
+def exercise_3(weights: Any) -> str:
     """The blending weights ``b(1/2) = M_I · u(1/2)``."""
-    expected = blending(M_I, 0.5)
     array = as_array(weights, (4,))
     if array is None:
-        return False, "the answer is four weights b_0 .. b_3, an array of shape (4,)."
-    if close(array, expected):
-        return True, ""
+        return "the answer is four weights b_0 .. b_3, an array of shape (4,)."
     u = np.array([1.0, 0.5, 0.25, 0.125])
     if close(array, M_I.T @ u):
-        return False, "transposed: b(t) = M_I · u(t), i.e. M_I @ u (rows of M_I belong to the p_i)."
-    if abs(array.sum() - 1.0) > 1e-9:
-        return False, "the weights of an interpolating cubic sum to 1; compute M_I @ u(1/2)."
+        return "transposed: b(t) = M_I · u(t), i.e. M_I @ u (rows of M_I belong to the p_i)."
+    if abs(array.sum() - 1.0) > 10.0**-DECIMALS.decimals * 4:
+        return "the weights of an interpolating cubic sum to 1; compute M_I @ u(1/2)."
     if np.all(array >= 0):
-        return False, "two of the weights are negative; compute M_I @ u(1/2)."
-    return False, "compute u = (1, t, t², t³) at t = 1/2 and then M_I @ u."
+        return "two of the weights are negative; compute M_I @ u(1/2)."
+    return "compute u = (1, t, t², t³) at t = 1/2 and then M_I @ u."
 
 
-@exercise("Exercise 4")
-def exercise_4(lowest: Any) -> tuple[bool, str]:
-    """Lowest y of the cubic through (0, 0), (1, 1), (2, 0), (3, 0) on t in [0, 1]."""
-    if isinstance(lowest, (str, bytes)) or lowest is None:
-        return False, "the answer is one number, the smallest y of the curve."
-    try:
-        value = float(np.asarray(lowest, dtype=float))
-    except (TypeError, ValueError):
-        return False, "the answer is one number, the smallest y of the curve."
-    if not np.isfinite(value):
-        return False, "the answer is one finite number."
+def _lowest() -> float:
+    """Exercise 4: the lowest y, sampled finely (y(t) = b_1(t), only p1 has y != 0)."""
     t = np.linspace(0.0, 1.0, 200001)
-    expected = float(blending(M_I, t)[:, 1].min())  # y(t) = b_1(t): only p1 has y != 0
-    if abs(value - expected) <= 5e-4:
-        return True, ""
+    return float(blending(M_I, t)[:, 1].min())
+
+
+@exercise("Exercise 4", precision=DECIMALS, expected=_lowest, shape=(), reshape=True)
+def exercise_4(lowest: Any) -> str:
+    """Lowest y of the cubic through (0, 0), (1, 1), (2, 0), (3, 0) on t in [0, 1]."""
+    value = as_array(lowest, (), reshape=True)
+    if value is None:
+        return "the answer is one finite number, the smallest y of the curve."
     if value >= 0:
-        return False, (
+        return (
             "the curve dips below the x axis. Its y is 1 · b_1(t): find the minimum of "
             "b_1 on [0, 1]."
         )
-    return False, (
-        "y(t) = b_1(t); sample it finely on [0, 1] (e.g. 10001 values) and take the minimum."
-    )
+    return "y(t) = b_1(t); sample it finely on [0, 1] (e.g. 10001 values) and take the minimum."

@@ -13,9 +13,13 @@ from typing import Any
 import numpy as np
 
 from ..bspline import BSpline
-from ._core import as_array, as_integers, close, exercise
+from ._core import Precision, as_array, as_integers, exercise
 
-__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "DECIMALS"]
+
+#: The precision of exercises 1, 2 and 4 (3 asks for whole segment numbers).
+DECIMALS = Precision(decimals=3)
+close = DECIMALS.matches
 
 #: Exercise 1: the three points p_{i+1}, p_{i+2}, p_{i+3} around the joint of r_i and r_{i+1}.
 JOINT_POINTS = np.array([[0.0, 0.0], [3.0, 6.0], [6.0, 0.0]])
@@ -27,21 +31,19 @@ LOCAL_COUNT, LOCAL_MOVED = 10, 5
 ENDS_COUNT = 6
 
 
+def _joint() -> np.ndarray:
+    a, b, c = JOINT_POINTS
+    return np.array([(a + 4 * b + c) / 6, (c - a) / 2])
 
 
-
-
-@exercise("Exercise 1")
-def exercise_1(joint: Any) -> tuple[bool, str]:
+@exercise("Exercise 1", precision=DECIMALS, expected=_joint, shape=(2, 2))
+def exercise_1(joint: Any) -> str:
     """Joint point ``r_i(1)`` and tangent ``r_i'(1)`` from ``p_{i+1}, p_{i+2}, p_{i+3}``."""
     a, b, c = JOINT_POINTS
-    point = (a + 4 * b + c) / 6
-    tangent = (c - a) / 2
+    point, tangent = _joint()
     array = as_array(joint, (2, 2))
     if array is None:
-        return False, "give a 2x2 array: the first row the point r_i(1), the second r_i'(1)."
-    if close(array, [point, tangent]):
-        return True, ""
+        return "give a 2x2 array: the first row the point r_i(1), the second r_i'(1)."
     hints = []
     if close(array[0], point):
         pass
@@ -62,26 +64,28 @@ def exercise_1(joint: Any) -> tuple[bool, str]:
         hints.append("the tangent points from p_{i+1} towards p_{i+3}")
     else:
         hints.append("r_i'(1) = (p_{i+3} - p_{i+1}) / 2")
-    return False, "; ".join(hints) + "."
+    return "; ".join(hints) + "."
 
 
-@exercise("Exercise 2")
-def exercise_2(segment_and_local: Any) -> tuple[bool, str]:
+def _floor_rule() -> np.ndarray:
+    i = np.floor(FLOOR_T)
+    return np.array([i, FLOOR_T - i])
+
+
+@exercise("Exercise 2", precision=DECIMALS, expected=_floor_rule, shape=(2,))
+def exercise_2(segment_and_local: Any) -> str:
     """Segment ``i`` and local ``t'`` of ``t = 3.25`` on a plain 9-point B-spline."""
     array = as_array(segment_and_local, (2,))
     if array is None:
-        return False, "give two numbers (i, t_local), e.g. (0, 0.5)."
-    i = int(np.floor(FLOOR_T))
-    local = FLOOR_T - i
-    if close(array, [i, local]):
-        return True, ""
+        return "give two numbers (i, t_local), e.g. (0, 0.5)."
+    i, _ = _floor_rule()
     if close(array[1], FLOOR_T):
-        return False, "t' is the local parameter in [0, 1]: subtract the start i of the segment."
+        return "t' is the local parameter in [0, 1]: subtract the start i of the segment."
     if array[0] != np.round(array[0]):
-        return False, "the segment number i is an integer: i = floor(t)."
-    if not close(array[0], i):
-        return False, "segment i runs over [i, i + 1] on a plain uniform B-spline: i = floor(t)."
-    return False, "t' = t - i."
+        return "the segment number i is an integer: i = floor(t)."
+    if array[0] != i:
+        return "segment i runs over [i, i + 1] on a plain uniform B-spline: i = floor(t)."
+    return "t' = t - i."
 
 
 @exercise("Exercise 3")
@@ -91,38 +95,40 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
     if values is None:
         return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
     chosen = set(values)
+    points = np.zeros((LOCAL_COUNT, 2))
+    expected = set(BSpline(points).segments_influenced()[LOCAL_MOVED])
     last = LOCAL_COUNT - 4  # segments 0 .. n - 3 for n + 1 points
-    expected = set(range(max(LOCAL_MOVED - 3, 0), min(LOCAL_MOVED, last) + 1))
     if chosen == expected:
         return True, ""
     if chosen == set(range(LOCAL_MOVED, LOCAL_MOVED + 4)):
         return False, (
-            "segment j uses p_j .. p_{j+3}, so p_5 enters the segments j with j <= 5 <= j + 3 "
-            "(it is b_0 of segment 5, b_3 of segment 2)."
+            "segment j uses the points p_j .. p_{j+3}, so it does not start at the moved "
+            "point: p_5 is in segment j when j <= 5 <= j + 3."
         )
     if any(v < 0 or v > last for v in chosen):
-        return False, f"{LOCAL_COUNT} points give segments 0 .. {last} only."
-    if len(chosen) != 4:
-        return False, "a control point of a cubic B-spline acts on exactly four segments."
+        return False, f"{LOCAL_COUNT} points give the segments 0 .. {last} only."
+    if chosen < expected:
+        return False, (
+            "some are missing: check every segment j, whose points are p_j .. p_{j+3}."
+        )
     return False, "which segments j have p_5 among their points p_j .. p_{j+3}?"
 
 
-@exercise("Exercise 4")
-def exercise_4(domain: Any) -> tuple[bool, str]:
+@exercise("Exercise 4", precision=DECIMALS,
+          expected=lambda: BSpline(np.zeros((ENDS_COUNT, 2)), repeat_ends=True).domain,
+          shape=(2,))
+def exercise_4(domain: Any) -> str:
     """The parameter domain of ``BSpline`` on 6 points with ``repeat_ends=True``."""
     array = as_array(domain, (2,))
     if array is None:
-        return False, "give the domain as two numbers (start, end), e.g. (0, 1)."
+        return "give the domain as two numbers (start, end), e.g. (0, 1)."
     points = np.column_stack([np.arange(ENDS_COUNT), np.zeros(ENDS_COUNT)])
-    expected = BSpline(points, repeat_ends=True).domain
     plain = BSpline(points).domain
-    if close(array, expected):
-        return True, ""
     if close(array, plain):
-        return False, "that is the plain B-spline; the tripled ends add two points at each end."
+        return "that is the plain B-spline; the tripled ends add two points at each end."
     if close(array, [0, ENDS_COUNT - 1]):
-        return False, (
+        return (
             "that is the slides' loose t in [0, n]; the library counts segments: "
-            "with n + 1 points and tripled ends there are n + 2 of them."
+            "count the control points after tripling the ends."
         )
-    return False, "count the control points after tripling the ends; each segment has length 1."
+    return "count the control points after tripling the ends; each segment has length 1."

@@ -14,9 +14,13 @@ from typing import Any
 
 import numpy as np
 
-from ._core import as_array, as_integers, close, exercise
+from ._core import Precision, as_array, as_integers, exercise
 
-__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4"]
+__all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "DECIMALS"]
+
+#: The precision of exercises 1 and 2 (3 and 4 ask for segment numbers and names).
+DECIMALS = Precision(decimals=3)
+close = DECIMALS.matches
 
 #: The keys of exercises 1 and 2 (rows p0 .. p4).
 KEYS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [6.0, 2.0], [7.0, 0.0]])
@@ -36,52 +40,46 @@ _NAMES = {
 }
 
 
+def _catmull_rom_tangent() -> np.ndarray:
+    p1, _, p3 = KEYS[1:4]
+    return (p3 - p1) / 2
 
 
-
-
-@exercise("Exercise 1")
-def exercise_1(tangent: Any) -> tuple[bool, str]:
+@exercise("Exercise 1", precision=DECIMALS, expected=_catmull_rom_tangent, shape=(2,))
+def exercise_1(tangent: Any) -> str:
     """The Catmull-Rom tangent at the key ``p2`` of ``KEYS``."""
     p1, p2, p3 = KEYS[1:4]
-    expected = (p3 - p1) / 2
     array = as_array(tangent, (2,))
     if array is None:
-        return False, "the answer is one tangent vector (x, y), an array of shape (2,)."
-    if close(array, expected):
-        return True, ""
+        return "the answer is one tangent vector (x, y), an array of shape (2,)."
     if close(array, p3 - p1):
-        return False, "p1 and p3 are two parameter steps apart: divide their difference by 2."
+        return "p1 and p3 are two parameter steps apart: divide their difference by 2."
     if close(array, p1 - p3) or close(array, (p1 - p3) / 2):
-        return False, "the tangent points along the motion, from p1 towards p3."
+        return "the tangent points along the motion, from p1 towards p3."
     if close(array, p3 - p2) or close(array, p2 - p1):
-        return False, "Catmull-Rom uses both neighbours: the chord from p1 to p3, halved."
-    return False, "m_2 = (p3 - p1) / 2."
+        return "Catmull-Rom uses both neighbours: the chord from p1 to p3, halved."
+    return "m_2 = (p3 - p1) / 2."
 
 
-@exercise("Exercise 2")
-def exercise_2(tangent: Any) -> tuple[bool, str]:
-    """The Kochanek-Bartels outgoing tangent at ``p2`` with bias 0.5 (T = C = 0)."""
+def _biased_tangent(bias: float = BIAS) -> np.ndarray:
     p1, p2, p3 = KEYS[1:4]
-    before, after = p2 - p1, p3 - p2
-    expected = (1 + BIAS) / 2 * before + (1 - BIAS) / 2 * after
+    return (1 + bias) / 2 * (p2 - p1) + (1 - bias) / 2 * (p3 - p2)
+
+
+@exercise("Exercise 2", precision=DECIMALS, expected=_biased_tangent, shape=(2,))
+def exercise_2(tangent: Any) -> str:
+    """The Kochanek-Bartels outgoing tangent at ``p2`` with bias 0.5 (T = C = 0)."""
     array = as_array(tangent, (2,))
     if array is None:
-        return False, "the answer is one tangent vector (x, y), an array of shape (2,)."
-    if close(array, expected):
-        return True, ""
-    if close(array, (before + after) / 2):
-        return False, (
-            "that is Catmull-Rom (bias 0); with B = 0.5 the two chords are not weighted equally."
-        )
-    if close(array, (1 - BIAS) / 2 * before + (1 + BIAS) / 2 * after):
-        return False, (
+        return "the answer is one tangent vector (x, y), an array of shape (2,)."
+    if close(array, _biased_tangent(0.0)):
+        return "that is Catmull-Rom (bias 0); with B = 0.5 the two chords are not weighted equally."
+    if close(array, _biased_tangent(-BIAS)):
+        return (
             "weights swapped: B > 0 leans the tangent towards the chord before the key, "
             "(1 + B)/2 (p2 - p1)."
         )
-    return False, (
-        "with T = C = 0 the outgoing tangent is (1 + B)/2 (p2 - p1) + (1 - B)/2 (p3 - p2)."
-    )
+    return "with T = C = 0 the outgoing tangent is (1 + B)/2 (p2 - p1) + (1 - B)/2 (p3 - p2)."
 
 
 @exercise("Exercise 3")

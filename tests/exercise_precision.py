@@ -1,0 +1,69 @@
+"""The precision rule of the numeric self-checks, asserted for one exercise.
+
+Used by every tests/test_exercises_lessonNN.py: for each numeric exercise it
+gives the exact answer (computed in the test, not taken from the check) and a
+typical wrong answer, and :func:`assert_precision_rule` checks
+
+- the exact answer passes, and so does it rounded to the stated precision;
+- rounded one decimal (or digit) too far, it gets "right, but give k
+  decimals" and no method hint (where rounding further changes the answer
+  at all; answers that are whole numbers cannot be rounded too far);
+- the wrong answer gets a hint, and so does the same mistake rounded.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from splinekit.exercises import Precision
+
+
+def too_rounded(exact: np.ndarray, places: int, whole: bool) -> np.ndarray | None:
+    """The exact answer rounded to the most decimals below ``places`` that
+    change it, keeping the first significant digit of every entry (and at
+    least a whole number when ``whole``); None when rounding further changes
+    nothing (whole-number answers)."""
+    nonzero = np.abs(exact[exact != 0])
+    if nonzero.size == 0:
+        return None
+    first = int(np.max(-np.floor(np.log10(nonzero))))  # the last entry's first digit
+    if whole:
+        first = max(first, 0)
+    for j in range(places - 1, first - 1, -1):
+        rounded = np.round(exact, j)
+        if np.any(np.abs(rounded - exact) > 10.0**-places):
+            return rounded
+    return None
+
+
+def assert_precision_rule(check, exact, wrong, *, rounds: bool = True) -> None:
+    """The rule for one exercise; ``rounds=False`` for a whole-number answer."""
+    exact = np.asarray(exact, dtype=float)
+    precision = check.precision
+    assert isinstance(precision, Precision)
+    assert (check.decimals, check.digits) == (precision.decimals, precision.digits)
+    places = precision.places(exact)
+
+    assert check(exact).ok, check(exact).message
+    assert check(exact.tolist()).ok
+    for k in (places, places + 1, places + 3):
+        result = check(np.round(exact, k))
+        assert result.ok, (k, result.message)
+
+    far = too_rounded(exact, places, whole=precision.digits is None)
+    if rounds:
+        assert far is not None, "this answer cannot be rounded too far: pass rounds=False"
+        result = check(far)
+        assert not result.ok
+        assert result.message == f"≈ {check.name}: right, but give {precision}.", result.message
+        assert "Hint" not in result.message
+    else:
+        assert far is None, f"{far} is a rounded answer: test it"
+        assert np.all(exact == np.round(exact, max(places - 1, 0)))
+
+    result = check(wrong)
+    assert not result.ok and result.message.startswith("✗"), result.message
+    assert "Hint:" in result.message and "right, but" not in result.message
+    wrong = np.asarray(wrong, dtype=float)
+    rounded_wrong = check(np.round(wrong, places - 1 if places > 0 else places))
+    assert not rounded_wrong.ok and "Hint:" in rounded_wrong.message
