@@ -1,0 +1,81 @@
+"""Build the course website and its JupyterLite copy.
+
+``python -m docs [BUILD_DIR]`` (default ``docs/_build``) writes
+
+* ``BUILD_DIR/html``: the site. It opens from ``file://`` (``index.html``)
+  and deploys unchanged to any static host; nothing in it is fetched from
+  the internet (MathJax is served with it).
+* ``BUILD_DIR/html/lite``: JupyterLite, the lessons with a kernel that runs
+  in the browser (needs a web server and Pyodide's CDN to run).
+
+The lessons are taken as they are in the checkout, executed; nothing is
+run again. ``BUILD_DIR/source`` is the staged Sphinx source.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import shutil
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+LESSONS = ROOT / "lessons"
+#: pages written by hand, copied into the staged source
+PAGES = ("index.md",)
+
+
+def stage(source: pathlib.Path) -> None:
+    """The Sphinx source: this folder's pages, the lessons as they are in
+    the checkout (notebooks, glossary, media) and the generated API page."""
+    from docs.api_page import api_page
+
+    shutil.rmtree(source, ignore_errors=True)
+    source.mkdir(parents=True)
+    for page in PAGES:
+        shutil.copy2(DOCS / page, source / page)
+    shutil.copytree(LESSONS, source / "lessons",
+                    ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+    (source / "api.rst").write_text(api_page(), encoding="utf-8")
+
+
+def build_html(source: pathlib.Path, html: pathlib.Path, doctrees: pathlib.Path) -> int:
+    from sphinx.cmd.build import build_main
+
+    shutil.rmtree(doctrees, ignore_errors=True)
+    return build_main(["-b", "html", "-q", "-c", str(DOCS), "-d", str(doctrees),
+                       str(source), str(html)])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m docs", description=__doc__.split("\n\n")[0])
+    parser.add_argument("build_dir", nargs="?", type=pathlib.Path, default=DOCS / "_build",
+                        help="where to build (default: docs/_build); the site is BUILD_DIR/html")
+    args = parser.parse_args(argv)
+    build_dir = args.build_dir.resolve()
+    html = build_dir / "html"
+    shutil.rmtree(html, ignore_errors=True)
+
+    from docs.lite import build_lite
+
+    start = time.perf_counter()
+    stage(build_dir / "source")
+    status = build_html(build_dir / "source", html, build_dir / "doctrees")
+    if status:
+        return status
+    site_seconds = time.perf_counter() - start
+
+    start = time.perf_counter()
+    lite = build_lite(html / "lite", build_dir)
+    lite_seconds = time.perf_counter() - start
+
+    print(f"site: {html / 'index.html'} ({site_seconds:.1f} s)")
+    print(f"lite: {html / 'lite'} ({lite_seconds:.1f} s): {len(lite['lessons'])} lessons, "
+          f"wheels {', '.join(lite['wheels'])}; extensions {', '.join(lite['extensions'])}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

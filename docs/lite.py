@@ -1,0 +1,287 @@
+"""The JupyterLite copy of the lessons: JupyterLab and Python in the browser.
+
+What the kernel in the browser (Pyodide) needs beyond Pyodide's own
+packages comes from the ``lessons`` extra of pyproject.toml, so the lite
+site follows it when the widget packages change:
+
+* the *kernel packages* are the extra's requirements except the notebook
+  application itself (JupyterLite replaces JupyterLab);
+* their browser halves, the JupyterLab extensions that those packages or
+  their dependencies ship, are federated into the site;
+* the pure-Python wheels of the kernel packages and of the distributions
+  that ship those extensions are bundled with the site (in the versions
+  installed here, so both halves match), beside the splinekit wheel built
+  from the checkout. numpy, matplotlib, Pillow, IPython and the rest come
+  from Pyodide's CDN at run time.
+
+The lite copies of the lessons get one extra first code cell that installs
+those packages into the browser's Python (``%pip`` is piplite there); the
+lessons themselves stay as they are.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from importlib import metadata
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
+
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+LESSONS = ROOT / "lessons"
+EXTRA = "lessons"
+#: the notebook application of the extra; JupyterLite is its stand-in
+APP = "jupyterlab"
+#: the JupyterLite kernel (its own extension is federated too)
+KERNEL_DISTRIBUTION = "jupyterlite-pyodide-kernel"
+#: the tag marking the install cell in the lite copies
+INSTALL_TAG = "lite-install"
+LABEXTENSIONS = ("share", "jupyter", "labextensions")
+
+
+def _project() -> dict:
+    return tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+
+
+def kernel_requirements() -> list[Requirement]:
+    """The ``lessons`` extra's requirements, the notebook application left out."""
+    project = _project()
+    own = canonicalize_name(project["name"])
+    requirements = [Requirement(text) for text in project["optional-dependencies"][EXTRA]]
+    return [
+        r for r in requirements
+        if canonicalize_name(r.name) not in (own, canonicalize_name(APP))
+    ]
+
+
+def _requires(name: str) -> list[str]:
+    """Names of what an installed distribution requires (markers evaluated)."""
+    try:
+        texts = metadata.requires(name) or []
+    except metadata.PackageNotFoundError:
+        return []
+    names = []
+    for text in texts:
+        requirement = Requirement(text)
+        if requirement.marker is None or requirement.marker.evaluate({"extra": ""}):
+            names.append(canonicalize_name(requirement.name))
+    return names
+
+
+def closure(names: list[str]) -> set[str]:
+    """Installed distributions ``names`` pull in, themselves included."""
+    seen: set[str] = set()
+    todo = [canonicalize_name(n) for n in names]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        todo.extend(_requires(name))
+    return seen
+
+
+def labextensions(distribution: str) -> list[pathlib.Path]:
+    """The prebuilt JupyterLab extensions an installed distribution ships."""
+    try:
+        files = metadata.distribution(distribution).files or []
+    except metadata.PackageNotFoundError:
+        return []
+    found = []
+    for file in files:
+        parts = pathlib.PurePath(file).parts
+        for start in range(len(parts) - len(LABEXTENSIONS)):
+            if parts[start:start + len(LABEXTENSIONS)] == LABEXTENSIONS:
+                rest = parts[start + len(LABEXTENSIONS):]
+                depth = 2 if rest and rest[0].startswith("@") else 1
+                if len(rest) == depth + 1 and rest[-1] == "package.json":
+                    found.append(pathlib.Path(file.locate()).parent)
+    return sorted(set(found))
+
+
+def widget_distributions() -> list[str]:
+    """Distributions that ship a JupyterLab extension the lessons' kernel
+    packages need: in the kernel packages' dependencies, not in JupyterLab's."""
+    kernel = closure([r.name for r in kernel_requirements()])
+    app = closure([APP])
+    return sorted(name for name in kernel - app if labextensions(name))
+
+
+def federated_extensions() -> list[pathlib.Path]:
+    """Extension folders to federate: the Pyodide kernel's and the widgets'."""
+    folders = labextensions(KERNEL_DISTRIBUTION)
+    for name in widget_distributions():
+        folders += labextensions(name)
+    return folders
+
+
+def _is_pure(distribution: str) -> bool:
+    wheel = metadata.distribution(distribution).read_text("WHEEL") or ""
+    return "Root-Is-Purelib: true" in wheel and bool(re.search(r"Tag: py3-none-any", wheel))
+
+
+def bundled_distributions() -> dict[str, str]:
+    """Name -> installed version of the pure-Python wheels to bundle."""
+    names = {canonicalize_name(r.name) for r in kernel_requirements()}
+    names |= set(widget_distributions())
+    found = {}
+    for name in sorted(names):
+        try:
+            version = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            continue
+        if _is_pure(name):
+            found[name] = version
+    return found
+
+
+def install_line(wheel_version: str) -> str:
+    """The ``%pip`` line of the lite copies."""
+    bundled = bundled_distributions()
+    packages = [f"splinekit=={wheel_version}"]
+    for requirement in kernel_requirements():
+        name = canonicalize_name(requirement.name)
+        if name in bundled:
+            packages.append(f"{name}=={bundled[name]}")
+        else:
+            packages.append(f'"{requirement}"' if requirement.specifier else requirement.name)
+    return "%pip install -q " + " ".join(packages)
+
+
+def install_cell(wheel_version: str) -> dict:
+    return {
+        "cell_type": "code",
+        "execution_count": None,
+        "id": "lite-install",
+        "metadata": {"tags": [INSTALL_TAG]},
+        "outputs": [],
+        "source": [
+            "# In the browser (JupyterLite) only: install splinekit and the widget\n",
+            "# packages into this browser's Python. They come with this site; numpy\n",
+            "# and matplotlib come with Pyodide. A normal JupyterLab has them already.\n",
+            install_line(wheel_version),
+        ],
+    }
+
+
+def lite_copy(notebook: dict, wheel_version: str) -> dict:
+    """The lesson with the install cell before its first code cell."""
+    notebook = copy.deepcopy(notebook)
+    cells = notebook["cells"]
+    first_code = next((i for i, c in enumerate(cells) if c["cell_type"] == "code"), len(cells))
+    cells.insert(first_code, install_cell(wheel_version))
+    notebook["nbformat_minor"] = max(notebook.get("nbformat_minor", 0), 5)  # cell ids
+    return notebook
+
+
+def build_wheel(target: pathlib.Path) -> pathlib.Path:
+    """The splinekit wheel, built from a clean copy of the checkout (no
+    stale build/ folder can leak old modules into it)."""
+    target.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="splinekit-wheel-") as tmp:
+        source = pathlib.Path(tmp) / "src"
+        source.mkdir()
+        for name in ("pyproject.toml", "README.md", "LICENSE"):
+            if (ROOT / name).exists():
+                shutil.copy2(ROOT / name, source / name)
+        shutil.copytree(ROOT / "splinekit", source / "splinekit",
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        subprocess.run(
+            [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
+             "--disable-pip-version-check", "-q", "-w", str(target), str(source)],
+            check=True,
+        )
+    wheels = sorted(target.glob("splinekit-*.whl"))
+    if len(wheels) != 1:
+        raise RuntimeError(f"expected one splinekit wheel in {target}, found {wheels}")
+    return wheels[0]
+
+
+def fetch_wheels(wanted: dict[str, str], target: pathlib.Path, cache: pathlib.Path) -> None:
+    """Copy the wheels ``name -> version`` into ``target``, downloading those
+    not yet in ``cache`` (pip's ordinary client and index)."""
+    cache.mkdir(parents=True, exist_ok=True)
+    target.mkdir(parents=True, exist_ok=True)
+
+    def cached(name: str, version: str) -> list[pathlib.Path]:
+        stem = re.sub(r"[-_.]+", "_", name)
+        return [w for w in cache.glob("*.whl")
+                if re.sub(r"[-_.]+", "_", w.name.split("-")[0]).lower() == stem
+                and w.name.split("-")[1] == version]
+
+    missing = [f"{n}=={v}" for n, v in wanted.items() if not cached(n, v)]
+    if missing:
+        subprocess.run(
+            [sys.executable, "-m", "pip", "download", "--no-deps", "--only-binary=:all:",
+             "--disable-pip-version-check", "-q", "-d", str(cache), *missing],
+            check=True,
+        )
+    for name, version in wanted.items():
+        found = cached(name, version)
+        if not found:
+            raise RuntimeError(f"no wheel of {name}=={version} could be had")
+        shutil.copy2(found[0], target / found[0].name)
+
+
+def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
+    """Build the lite site into ``output``; ``work`` holds its sources and
+    the wheel cache. Returns what went in."""
+    lite_dir = work / "lite-src"
+    shutil.rmtree(lite_dir, ignore_errors=True)
+    contents = lite_dir / "contents"
+    pypi = lite_dir / "pypi"  # jupyterlite indexes the wheels it finds here
+    contents.mkdir(parents=True)
+    wheel = build_wheel(pypi)
+    version = wheel.name.split("-")[1]
+    bundled = bundled_distributions()
+    fetch_wheels(bundled, pypi, work / "wheel-cache")
+
+    lessons = []
+    for source in sorted(LESSONS.iterdir()):
+        if source.name.startswith("."):
+            continue
+        if source.suffix == ".ipynb":
+            notebook = json.loads(source.read_text(encoding="utf-8"))
+            text = json.dumps(lite_copy(notebook, version), ensure_ascii=False, indent=1)
+            (contents / source.name).write_text(text + "\n", encoding="utf-8")
+            lessons.append(source.name)
+        elif source.is_dir():
+            shutil.copytree(source, contents / source.name,
+                            ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+        else:
+            shutil.copy2(source, contents / source.name)
+
+    extensions = federated_extensions()
+    config = {
+        "LiteBuildConfig": {
+            "apps": ["lab"],
+            "contents": ["contents"],
+            "ignore_sys_prefix": ["federated_extensions"],
+            "federated_extensions": [str(p) for p in extensions],
+            "no_sourcemaps": True,
+            "output_dir": str(output),
+        }
+    }
+    (lite_dir / "jupyter_lite_config.json").write_text(json.dumps(config, indent=1))
+    shutil.rmtree(output, ignore_errors=True)
+    subprocess.run(
+        [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir)],
+        check=True, cwd=lite_dir,
+    )
+    return {
+        "lessons": lessons,
+        "wheels": sorted(p.name for p in pypi.glob("*.whl")),
+        "extensions": [json.loads((p / "package.json").read_text())["name"] for p in extensions],
+    }
