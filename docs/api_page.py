@@ -78,22 +78,36 @@ def _data_entry(module_name: str, name: str, value: object) -> list[str]:
     return lines + [""]
 
 
-def _entry(package: ModuleType, module_name: str, name: str, value: object,
-           documented: set[int]) -> list[str]:
-    if inspect.ismodule(value):
-        # a submodule in __all__ (sk.motion): its own members, except those
-        # already documented under their splinekit.<name>
-        skip = [member for member in getattr(value, "__all__", [])
-                if id(getattr(value, member, None)) in documented]
-        lines = [f".. automodule:: {value.__name__}", "   :members:"]
-        if skip:
-            lines.append("   :exclude-members: " + ", ".join(skip))
-        return lines + [""]
+def _entry(name: str, value: object, module_name: str) -> list[str]:
     if inspect.isclass(value):
         return [f".. autoclass:: {name}", "   :members:", "   :special-members: __call__", ""]
     if callable(value):
         return [f".. autofunction:: {name}", ""]
     return _data_entry(module_name, name, value)
+
+
+def _one_line(package: ModuleType, module_name: str, name: str, value: object) -> str:
+    """The summary line of a public name: its docstring's first sentence
+    (for constants, the ``#:`` comment above them)."""
+    if inspect.ismodule(value):
+        text = _summary(value)
+    elif inspect.isclass(value) or callable(value):
+        text = " ".join((inspect.getdoc(value) or "").split("\n\n", 1)[0].split())
+    else:
+        text = " ".join(_attribute_comment(module_name, name))
+    return text
+
+
+def _summary_table(package: ModuleType, groups: dict[str, list[str]]) -> list[str]:
+    lines = [".. list-table::", "   :widths: 30 70", ""]
+    for module_name in sorted(groups, key=_order):
+        for name in groups[module_name]:
+            value = getattr(package, name)
+            role = "mod" if inspect.ismodule(value) else "obj"
+            target = value.__name__ if inspect.ismodule(value) else name
+            lines += [f"   * - :py:{role}:`{name} <{target}>`",
+                      f"     - {_one_line(package, module_name, name, value)}"]
+    return lines + [""]
 
 
 def api_page(package_name: str = "splinekit") -> str:
@@ -106,9 +120,6 @@ def api_page(package_name: str = "splinekit") -> str:
     for name in names:
         value = getattr(package, name)
         groups.setdefault(_defining_module(package, name, value), []).append(name)
-    documented = {id(getattr(package, name)) for name in names
-                  if not inspect.ismodule(getattr(package, name))}
-
     title = "API reference"
     out = [title, "=" * len(title), ""]
     out += textwrap.dedent(f"""\
@@ -119,20 +130,29 @@ def api_page(package_name: str = "splinekit") -> str:
 
         .. currentmodule:: {package_name}
 
-        .. autosummary::
-           :nosignatures:
-
         """).splitlines()
-    out += [f"   {name}" for name in names] + [""]
+    out += _summary_table(package, groups)
     for module_name in sorted(groups, key=_order):
         module = importlib.import_module(module_name)
         heading = f"``{module_name}``"
-        out += [heading, "-" * len(heading), "", _summary(module), ""]
+        out += [heading, "-" * len(heading), ""]
+        names_here = groups[module_name]
+        if any(getattr(package, n) is module for n in names_here):
+            # a submodule in __all__ (sk.motion): its docstring and members,
+            # those documented under their splinekit.<name> left out
+            skip = [n for n in names_here if getattr(package, n) is not module]
+            out += [f".. automodule:: {module_name}", "   :members:"]
+            if skip:
+                out.append("   :exclude-members: " + ", ".join(skip))
+            out.append("")
+        else:
+            out += [_summary(module), ""]
         out += [f".. currentmodule:: {package_name}", ""]
-        for name in groups[module_name]:
-            out += _entry(package, module_name, name, getattr(package, name), documented)
+        for name in names_here:
+            value = getattr(package, name)
+            if value is not module:
+                out += _entry(name, value, module_name)
     for extra in EXTRA_MODULES:
-        module = importlib.import_module(extra)
         heading = f"``{extra}``"
         out += [heading, "-" * len(heading), ""]
         out += [f".. automodule:: {extra}", "   :members:", ""]

@@ -9,13 +9,16 @@
   in the browser (needs a web server and Pyodide's CDN to run).
 
 The lessons are taken as they are in the checkout, executed; nothing is
-run again. ``BUILD_DIR/source`` is the staged Sphinx source.
+run again. ``BUILD_DIR/source`` is the staged Sphinx source,
+``BUILD_DIR/sphinx-warnings.txt`` what Sphinx had to say about it.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import pathlib
+import re
 import shutil
 import sys
 import time
@@ -25,6 +28,32 @@ DOCS = ROOT / "docs"
 LESSONS = ROOT / "lessons"
 #: pages written by hand, copied into the staged source
 PAGES = ("index.md",)
+
+
+#: a stylesheet fetched from the internet, as matplotlib's animation player
+#: asks for Font Awesome; the theme serves Font Awesome with the site
+_REMOTE_STYLESHEET = re.compile(
+    r"<link\b[^>]*\brel=[\"']?stylesheet[^>]*\bhref=[\"']?(?:https?:)?//[^>]*>\s*",
+    re.IGNORECASE,
+)
+
+
+def drop_remote_stylesheets(notebook: dict) -> int:
+    """Remove stylesheets from the internet out of the HTML outputs (the
+    site must load nothing from outside); return how many went."""
+    dropped = 0
+    for cell in notebook.get("cells", []):
+        for output in cell.get("outputs", []):
+            data = output.get("data", {})
+            if "text/html" not in data:
+                continue
+            html = data["text/html"]
+            text = "".join(html) if isinstance(html, list) else html
+            cleaned, count = _REMOTE_STYLESHEET.subn("", text)
+            if count:
+                data["text/html"] = cleaned.splitlines(keepends=True)
+                dropped += count
+    return dropped
 
 
 def stage(source: pathlib.Path) -> None:
@@ -38,15 +67,22 @@ def stage(source: pathlib.Path) -> None:
         shutil.copy2(DOCS / page, source / page)
     shutil.copytree(LESSONS, source / "lessons",
                     ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+    for notebook_path in sorted((source / "lessons").glob("*.ipynb")):
+        notebook = json.loads(notebook_path.read_text(encoding="utf-8"))
+        if drop_remote_stylesheets(notebook):
+            notebook_path.write_text(json.dumps(notebook, ensure_ascii=False, indent=1) + "\n",
+                                     encoding="utf-8")
     (source / "api.rst").write_text(api_page(), encoding="utf-8")
 
 
-def build_html(source: pathlib.Path, html: pathlib.Path, doctrees: pathlib.Path) -> int:
+def build_html(source: pathlib.Path, html: pathlib.Path, doctrees: pathlib.Path,
+               warnings: pathlib.Path) -> int:
+    """Sphinx, quiet but for its warnings (also written to ``warnings``)."""
     from sphinx.cmd.build import build_main
 
     shutil.rmtree(doctrees, ignore_errors=True)
     return build_main(["-b", "html", "-q", "-c", str(DOCS), "-d", str(doctrees),
-                       str(source), str(html)])
+                       "-w", str(warnings), str(source), str(html)])
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -62,7 +98,8 @@ def main(argv: list[str] | None = None) -> int:
 
     start = time.perf_counter()
     stage(build_dir / "source")
-    status = build_html(build_dir / "source", html, build_dir / "doctrees")
+    status = build_html(build_dir / "source", html, build_dir / "doctrees",
+                        build_dir / "sphinx-warnings.txt")
     if status:
         return status
     site_seconds = time.perf_counter() - start

@@ -18,7 +18,8 @@ from docs.launch import binder_base, repository_url  # noqa: E402
 
 project = "splinekit"
 html_title = "splinekit: keyframe animation"
-copyright = "splinekit authors, MIT licence"
+author = "the splinekit authors"
+copyright = "the splinekit authors, MIT licence"
 version = release = splinekit.__version__
 language = "en"
 
@@ -28,8 +29,10 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
+    "sphinx.ext.githubpages",  # .nojekyll: GitHub Pages serves _static/ as it is
     "docs.launch",
     "docs.local_mathjax",
+    "docs.phone_tables",
 ]
 
 exclude_patterns = ["_build", "**.ipynb_checkpoints"]

@@ -48,6 +48,10 @@ APP = "jupyterlab"
 KERNEL_DISTRIBUTION = "jupyterlite-pyodide-kernel"
 #: the tag marking the install cell in the lite copies
 INSTALL_TAG = "lite-install"
+#: the kernel the lite copies name (JupyterLite's Pyodide kernel)
+KERNELSPEC = {"name": "python", "display_name": "Python (Pyodide)", "language": "python"}
+#: the lite site's name in its page titles
+APP_NAME = "splinekit lessons"
 LABEXTENSIONS = ("share", "jupyter", "labextensions")
 
 
@@ -177,12 +181,16 @@ def install_cell(wheel_version: str) -> dict:
 
 
 def lite_copy(notebook: dict, wheel_version: str) -> dict:
-    """The lesson with the install cell before its first code cell."""
+    """The lesson with the install cell before its first code cell, naming
+    the Pyodide kernel (so opening it changes nothing)."""
     notebook = copy.deepcopy(notebook)
     cells = notebook["cells"]
     first_code = next((i for i, c in enumerate(cells) if c["cell_type"] == "code"), len(cells))
-    cells.insert(first_code, install_cell(wheel_version))
-    notebook["nbformat_minor"] = max(notebook.get("nbformat_minor", 0), 5)  # cell ids
+    cell = install_cell(wheel_version)
+    if (notebook.get("nbformat"), notebook.get("nbformat_minor", 0)) < (4, 5):
+        del cell["id"]  # cell ids arrived with nbformat 4.5
+    cells.insert(first_code, cell)
+    notebook.setdefault("metadata", {})["kernelspec"] = dict(KERNELSPEC)
     return notebook
 
 
@@ -275,6 +283,8 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
         }
     }
     (lite_dir / "jupyter_lite_config.json").write_text(json.dumps(config, indent=1))
+    settings = {"jupyter-lite-schema-version": 0, "jupyter-config-data": {"appName": APP_NAME}}
+    (lite_dir / "jupyter-lite.json").write_text(json.dumps(settings, indent=1))
     shutil.rmtree(output, ignore_errors=True)
     subprocess.run(
         [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir)],
