@@ -58,6 +58,9 @@ autodoc_class_signature = "separated"
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
 napoleon_use_rtype = False
+# parameter types are shapes and prose ("array_like, shape (n + 1, dim)"):
+# shown as written, not turned into links to whatever is called "dim"
+napoleon_use_param = False
 
 html_theme = "sphinx_book_theme"
 html_theme_options = {
@@ -75,6 +78,3 @@ html_show_sourcelink = False
 launch_binder_base = binder_base()
 # one SVG font cache per page instead of one per formula
 mathjax3_config = {"svg": {"fontCache": "global"}}
-# the types in numpy-style parameter lists are shapes and prose ("(n, dim)
-# array"), not names to link: no warnings for the words that match attributes
-suppress_warnings = ["ref.python"]

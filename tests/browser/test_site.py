@@ -486,3 +486,17 @@ def test_lite_lesson_opens_and_asks_the_internet_only_for_pyodide(site, site_bro
     hosts = {urllib.parse.urlsplit(url).hostname for url in outside}
     assert hosts <= {PYODIDE_CDN}, f"the lite site asked the internet for {sorted(outside)}"
     assert all("/pyodide/" in url for url in outside), outside
+
+
+def test_readme_names_the_site_command_and_what_the_lite_site_needs():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Course website", 1)[1].split("\n## ", 1)[0]
+    command = re.search(r"```bash\n(.+)\n```", section).group(1)
+    assert command == (
+        'python3 -m venv .venv && .venv/bin/pip install -e ".[site]" '
+        "&& .venv/bin/python -m docs"
+    )
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    assert "splinekit[site]" in project["optional-dependencies"]["test"]
+    assert ("The lite site is built and checked here, and runs in the browser only "
+            "where Pyodide's CDN is reachable.") in section
