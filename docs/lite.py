@@ -8,11 +8,13 @@ site follows it when the widget packages change:
   application itself (JupyterLite replaces JupyterLab);
 * their browser halves, the JupyterLab extensions that those packages or
   their dependencies ship, are federated into the site;
-* the pure-Python wheels of the kernel packages and of the distributions
-  that ship those extensions are bundled with the site (in the versions
-  installed here, so both halves match), beside the splinekit wheel built
-  from the checkout. numpy, matplotlib, Pillow, IPython and the rest come
-  from Pyodide's CDN at run time.
+* what the kernel packages need that Pyodide does not bring (comm,
+  ipywidgets and its JupyterLab half, ipympl, ...) is bundled with the site
+  as pure-Python wheels, in the versions installed here so that the Python
+  and the JavaScript halves of each widget package match, beside the
+  splinekit wheel built from the checkout. Pyodide brings IPython and the
+  scientific stack (numpy, matplotlib, Pillow, ...) from its CDN at run
+  time.
 
 The lite copies of the lessons get one extra first code cell that installs
 those packages into the browser's Python (``%pip`` is piplite there); the
@@ -46,6 +48,8 @@ EXTRA = "lessons"
 APP = "jupyterlab"
 #: the JupyterLite kernel (its own extension is federated too)
 KERNEL_DISTRIBUTION = "jupyterlite-pyodide-kernel"
+#: the Python the Pyodide kernel runs on (Pyodide ships it)
+PYODIDE_KERNEL_PYTHON = "ipython"
 #: the tag marking the install cell in the lite copies
 INSTALL_TAG = "lite-install"
 #: the kernel the lite copies name (JupyterLite's Pyodide kernel)
@@ -131,23 +135,35 @@ def federated_extensions() -> list[pathlib.Path]:
     return folders
 
 
-def _is_pure(distribution: str) -> bool:
-    wheel = metadata.distribution(distribution).read_text("WHEEL") or ""
-    return "Root-Is-Purelib: true" in wheel and bool(re.search(r"Tag: py3-none-any", wheel))
+def provided_by_pyodide() -> set[str]:
+    """What Pyodide brings itself: IPython (its kernel runs on it) and the
+    scientific stack, i.e. the project's own dependencies with theirs."""
+    project = _project()
+    return closure([PYODIDE_KERNEL_PYTHON] + [Requirement(d).name for d in project["dependencies"]])
+
+
+def provided_by_the_kernel() -> set[str]:
+    """What the Pyodide kernel's extension serves itself (its piplite index:
+    ipykernel and widgetsnbextension stand-ins, piplite, the kernel)."""
+    names: set[str] = set()
+    for folder in labextensions(KERNEL_DISTRIBUTION):
+        for index in folder.glob("static/pypi/all.json"):
+            names |= {canonicalize_name(n) for n in json.loads(index.read_text(encoding="utf-8"))}
+    return names
 
 
 def bundled_distributions() -> dict[str, str]:
-    """Name -> installed version of the pure-Python wheels to bundle."""
-    names = {canonicalize_name(r.name) for r in kernel_requirements()}
-    names |= set(widget_distributions())
+    """Name -> installed version of every distribution the kernel packages
+    need in the browser that neither Pyodide nor its kernel brings (comm,
+    ipywidgets and its JupyterLab half, ipympl, ...): served with the site."""
+    needed = closure([r.name for r in kernel_requirements()])
+    needed -= provided_by_pyodide() | provided_by_the_kernel()
     found = {}
-    for name in sorted(names):
+    for name in sorted(needed):
         try:
-            version = metadata.version(name)
+            found[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             continue
-        if _is_pure(name):
-            found[name] = version
     return found
 
 
@@ -218,8 +234,9 @@ def build_wheel(target: pathlib.Path) -> pathlib.Path:
 
 
 def fetch_wheels(wanted: dict[str, str], target: pathlib.Path, cache: pathlib.Path) -> None:
-    """Copy the wheels ``name -> version`` into ``target``, downloading those
-    not yet in ``cache`` (pip's ordinary client and index)."""
+    """Copy the pure-Python wheels ``name -> version`` into ``target``,
+    downloading those not yet in ``cache`` (pip's ordinary client and index;
+    ``py3-none-any`` wheels, which run in Pyodide)."""
     cache.mkdir(parents=True, exist_ok=True)
     target.mkdir(parents=True, exist_ok=True)
 
@@ -233,13 +250,14 @@ def fetch_wheels(wanted: dict[str, str], target: pathlib.Path, cache: pathlib.Pa
     if missing:
         subprocess.run(
             [sys.executable, "-m", "pip", "download", "--no-deps", "--only-binary=:all:",
+             "--platform", "any", "--implementation", "py", "--abi", "none",
              "--disable-pip-version-check", "-q", "-d", str(cache), *missing],
             check=True,
         )
     for name, version in wanted.items():
         found = cached(name, version)
         if not found:
-            raise RuntimeError(f"no wheel of {name}=={version} could be had")
+            raise RuntimeError(f"no pure-Python wheel of {name}=={version} could be had")
         shutil.copy2(found[0], target / found[0].name)
 
 

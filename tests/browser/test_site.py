@@ -91,7 +91,12 @@ def site(tmp_path_factory) -> Site:
 
 
 @pytest.fixture(scope="session")
-def site_browser():
+def site_browser(request):
+    # Playwright's sync API runs one instance per thread: when the JupyterLab
+    # browser tests run in this session too, share their Chromium
+    if any("browser" in item.fixturenames for item in request.session.items):
+        yield request.getfixturevalue("browser")
+        return
     if not pathlib.Path(CHROMIUM).exists():
         _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
     try:
