@@ -304,10 +304,14 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
     settings = {"jupyter-lite-schema-version": 0, "jupyter-config-data": {"appName": APP_NAME}}
     (lite_dir / "jupyter-lite.json").write_text(json.dumps(settings, indent=1))
     shutil.rmtree(output, ignore_errors=True)
-    subprocess.run(
+    result = subprocess.run(
         [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir)],
-        check=True, cwd=lite_dir,
+        cwd=lite_dir, capture_output=True, text=True,
     )
+    (work / "lite-build.log").write_text(result.stdout + result.stderr, encoding="utf-8")
+    if result.returncode:
+        sys.stderr.write(result.stdout[-4000:] + result.stderr[-4000:])
+        raise RuntimeError(f"jupyter lite build failed (log: {work / 'lite-build.log'})")
     return {
         "lessons": lessons,
         "wheels": sorted(p.name for p in pypi.glob("*.whl")),
