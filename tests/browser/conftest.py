@@ -13,6 +13,7 @@ they fail instead, so CI cannot pass without really running them.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import pathlib
@@ -186,8 +187,9 @@ def lab(tmp_path_factory):
         log.close()
 
 
-@pytest.fixture(scope="session")
-def browser(lab):
+@contextlib.contextmanager
+def launched_chromium():
+    """Headless Debian Chromium under Playwright's sync API (one per thread)."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
@@ -198,6 +200,12 @@ def browser(lab):
             yield chromium
         finally:
             chromium.close()
+
+
+@pytest.fixture(scope="session")
+def browser(lab):
+    with launched_chromium() as chromium:
+        yield chromium
 
 
 @pytest.fixture

@@ -33,7 +33,14 @@ from importlib import metadata
 
 import pytest
 
-from .conftest import CHROMIUM, CHROMIUM_FLAGS, LESSONS, MEASUREMENTS, SCREENSHOTS, _missing_browser
+from .conftest import (
+    CHROMIUM,
+    LESSONS,
+    MEASUREMENTS,
+    SCREENSHOTS,
+    _missing_browser,
+    launched_chromium,
+)
 
 try:
     import tomllib
@@ -100,17 +107,11 @@ def site_browser(request):
     if not pathlib.Path(CHROMIUM).exists():
         _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
     try:
-        from playwright.sync_api import sync_playwright
+        import playwright  # noqa: F401
     except ImportError:
         _missing_browser("playwright (Python) is not installed")
-    with sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(
-            executable_path=CHROMIUM, headless=True, args=CHROMIUM_FLAGS
-        )
-        try:
-            yield chromium
-        finally:
-            chromium.close()
+    with launched_chromium() as chromium:
+        yield chromium
 
 
 @pytest.fixture(scope="session")
