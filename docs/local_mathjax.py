@@ -4,8 +4,9 @@ The pages typeset their formulas with a copy of MathJax 3 that sits in the
 site itself (``_static/mathjax``), so a classroom without internet still
 sees the maths. The copy comes from the PyPI package
 ``django-static-mathjax`` (MathJax 3.2.2 as a plain data wheel, no
-dependencies; its ``es5/`` folder is the one the ``mathjax`` npm package
-ships): pip is what every machine that builds the site has.
+dependencies; its ``es5/`` folder holds the same components as the
+``mathjax`` npm package's): pip is what every machine that builds the site
+has, npm need not be.
 
 The SVG output is used: it needs no web fonts, and browsers refuse web
 fonts to pages opened from ``file://``, so the site reads the same opened
