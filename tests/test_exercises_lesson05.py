@@ -50,8 +50,12 @@ def test_exercise_3_four_segments_measured():
     ]
     assert check.exercise_3(changed).ok
     assert check.exercise_3(np.array(changed)).ok
-    assert "j <= 5" in check.exercise_3([5, 6, 7, 8]).message
-    assert "exactly four" in check.exercise_3([3, 4, 5]).message
+    assert "include p_5" in check.exercise_3([5, 6, 7, 8]).message
+    assert "include p_5" in check.exercise_3([3, 4, 5]).message
+    for wrong in ([5, 6, 7, 8], [3, 4, 5], [2, 3, 4], [0, 1]):
+        hint = check.exercise_3(wrong).message
+        assert "segment 2" not in hint and "2, 3" not in hint  # a hint, not the answer
+        assert "exactly four" not in hint  # not true near the ends
     assert "0 .. 6" in check.exercise_3([3, 4, 5, 7]).message
     assert not check.exercise_3([1.5]).ok
 

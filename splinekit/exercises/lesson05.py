@@ -97,14 +97,15 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
         return True, ""
     if chosen == set(range(LOCAL_MOVED, LOCAL_MOVED + 4)):
         return False, (
-            "segment j uses p_j .. p_{j+3}, so p_5 enters the segments j with j <= 5 <= j + 3 "
-            "(it is b_0 of segment 5, b_3 of segment 2)."
+            "segment j uses the points p_j .. p_{j+3}, starting at p_j: look for the segments "
+            "j whose four points include p_5, not for the segments that start at p_5 or after it."
         )
     if any(v < 0 or v > last for v in chosen):
         return False, f"{LOCAL_COUNT} points give segments 0 .. {last} only."
-    if len(chosen) != 4:
-        return False, "a control point of a cubic B-spline acts on exactly four segments."
-    return False, "which segments j have p_5 among their points p_j .. p_{j+3}?"
+    return False, (
+        "segment j uses p_j .. p_{j+3}: go through the segments 0 .. "
+        f"{last} and keep those whose four points include p_5."
+    )
 
 
 @exercise("Exercise 4")
