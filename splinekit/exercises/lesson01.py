@@ -92,7 +92,7 @@ def _frame() -> np.ndarray:
     """The frame of exercise 2 (the reference answer): columns x, y, z.
 
     The library's order (``rotation.frame_from_points``): z first, then the
-    part of ``a - p`` perpendicular to z, then ``y = z × x``.
+    part of ``a - o`` perpendicular to z, then ``y = z × x``.
     """
     z = _unit(B - P)
     w = A - P
@@ -117,15 +117,15 @@ def exercise_2(answer: Any) -> str:
     x, y, z = M.T
     if not close(z, expected[:, 2]):
         if close(z, B - P):
-            return "z = b - p is not a unit vector yet: divide it by its length."
-        return "the z axis is the direction from p to b, scaled to length 1."
+            return "z = c - o is not a unit vector yet: divide it by its length."
+        return "the z axis is the direction from o to c, scaled to length 1."
     if close(x, _unit(A - P)):
         return (
-            "a - p is not perpendicular to z: subtract its z part, (w·z) z with w = a - p, "
+            "a - o is not perpendicular to z: subtract its z part, (w·z) z with w = a - o, "
             "then normalize."
         )
     if not close(x, expected[:, 0]):
-        return "x: take w = a - p, remove its z part, w - (w·z) z, and normalize it."
+        return "x: take w = a - o, remove its z part, w - (w·z) z, and normalize it."
     if close(y, -expected[:, 1]):
         return "that frame is left-handed; y = z × x makes x × y = z (right-handed)."
     return "y is the cross product z × x (np.cross(z, x))."
