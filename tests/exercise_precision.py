@@ -5,7 +5,8 @@ gives the exact answer (computed in the test, not taken from the check) and a
 typical wrong answer, and :func:`assert_precision_rule` checks
 
 - the exact answer passes, and so does it rounded to the stated precision;
-- rounded one decimal (or digit) too far, it gets "right, but give k
+- rounded one decimal (or digit) too far, or further as long as the
+  largest entry keeps its first digit, it gets "right, but give k
   decimals" and no method hint (where rounding further changes the answer
   at all; answers that are whole numbers cannot be rounded too far);
 - the wrong answer gets a hint, and so does the same mistake rounded.
@@ -57,6 +58,19 @@ def assert_precision_rule(check, exact, wrong, *, rounds: bool = True) -> None:
         assert not result.ok
         assert result.message == f"≈ {check.name}: right, but give {precision}.", result.message
         assert "Hint" not in result.message
+        # every coarser rounding that keeps the largest entry's first digit
+        # (small entries may become 0.0 on the way) is "right, but" too
+        largest = float(np.max(np.abs(exact)))
+        first = int(-np.floor(np.log10(largest)))
+        if precision.digits is None:
+            first = max(first, 0)
+        for j in range(first, places - 1):
+            coarse = np.round(exact, j)
+            if np.all(np.abs(coarse - exact) <= 10.0**-places):
+                continue
+            result = check(coarse)
+            assert result.message == f"≈ {check.name}: right, but give {precision}.", (
+                j, result.message)
     else:
         assert far is None, f"{far} is a rounded answer: test it"
         assert np.all(exact == np.round(exact, max(places - 1, 0)))

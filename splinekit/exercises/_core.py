@@ -96,8 +96,12 @@ class Precision:
         # with decimals asked, fewer decimals means down to a whole number; with
         # significant digits, fewer digits may end before the decimal point
         whole = self.digits is None
-        rounded = [_rounded(ai, xi, k, whole) for ai, xi in zip(a[~ok].ravel(), x[~ok].ravel(),
-                                                                 strict=True)]
+        # an array is rounded as a whole: an entry far smaller than the largest
+        # may round to zero (0.026 to one decimal is 0.0) as long as the
+        # largest entry keeps its first digit
+        scale = float(np.max(np.abs(x)))
+        rounded = [_rounded(ai, xi, k, whole, scale)
+                   for ai, xi in zip(a[~ok].ravel(), x[~ok].ravel(), strict=True)]
         return "rounded" if all(rounded) else "wrong"
 
     def matches(self, answer: Any, expected: Any) -> bool:
@@ -106,27 +110,22 @@ class Precision:
         return self.grade(answer, expected) != "wrong"
 
 
-def _decimals_of(value: float, start: int, stop: int) -> int | None:
-    """The fewest decimals ``j`` in ``start .. stop - 1`` that write ``value``
-    (``round(value, j) == value``), or None."""
-    for j in range(start, stop):
-        if abs(value - round(value, j)) <= _SLACK * 10.0**-j:
-            return j
-    return None
-
-
-def _rounded(answer: float, exact: float, k: int, whole: bool) -> bool:
+def _rounded(answer: float, exact: float, k: int, whole: bool, scale: float) -> bool:
     """``answer`` is ``exact`` correctly rounded to ``j < k`` decimals, with
-    at least the first significant digit of ``exact`` kept (and ``j >= 0``
-    when ``whole``: then a whole number is the coarsest rounding)."""
-    if exact == 0.0:
+    at least the first significant digit of ``scale`` (the largest entry of
+    the exact answer) kept, and ``j >= 0`` when ``whole``: then a whole
+    number is the coarsest rounding."""
+    if scale == 0.0:
         return False
-    first = -int(np.floor(np.log10(abs(exact))))  # decimal place of the first digit
+    first = -int(np.floor(np.log10(scale)))  # decimal place of the first digit
     lowest = max(first, 0) if whole else first
-    j = _decimals_of(answer, lowest - 1, k)
-    if j is None or j < lowest:  # more decimals than that, or all digits lost
-        return False
-    return abs(answer - exact) <= 0.5 * 10.0**-j * (1 + _SLACK)
+    # some j in lowest .. k-1 writes the answer and rounds the exact value to it
+    # (0.0 is written at every j: the rounding of a small entry to zero)
+    return any(
+        abs(answer - round(answer, j)) <= _SLACK * 10.0**-j
+        and abs(answer - exact) <= 0.5 * 10.0**-j * (1 + _SLACK)
+        for j in range(lowest, k)
+    )
 
 
 @dataclass(frozen=True)
