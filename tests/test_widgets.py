@@ -16,13 +16,8 @@ from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
-from splinekit.widgets._base import shown_value  # noqa: E402
+from splinekit.widgets.controls import shown_value  # noqa: E402
 from splinekit.widgets.curve_editor import make_curve  # noqa: E402
-
-# ipympl's Toolbar passes its canvas on to traitlets, which warns; not ours to fix
-pytestmark = pytest.mark.filterwarnings(
-    "ignore:Passing unrecognized arguments:DeprecationWarning"
-)
 
 # -- driving a figure like a mouse does ---------------------------------------
 
@@ -349,11 +344,13 @@ def test_display_bundle_carries_a_png_of_the_current_state(editor):
     png = base64.b64decode(bundle["image/png"])
     image = Image.open(io.BytesIO(png))
     assert image.size == (640, 369)  # the default points: see the next test
-    # without ipympl the panel shows the figure as an image widget
+    assert png == editor.to_png()  # the whole figure, moving artists included
+    # the live figure in the page is splinekit's own widget, no second picture
     view = editor.widget.children[-1]
-    assert isinstance(view, ipywidgets.Image) and view.value == png
-    editor.move_point(0, (1.0, 2.0))  # displayed: each update refreshes the image
-    assert view.value != png
+    assert view is editor.page and isinstance(view, widgets.live.PageCanvas)
+    assert not any(isinstance(child, ipywidgets.Image) for child in editor.widget.children)
+    editor.move_point(0, (1.0, 2.0))  # the next bundle shows the new state
+    assert base64.b64decode(editor._repr_mimebundle_()["image/png"]) != png
 
 
 def test_curve_editor_figure_height_follows_its_points():
@@ -376,146 +373,183 @@ def test_curve_editor_figure_height_follows_its_points():
     assert 280 < sizes["default"][1] < 440
 
 
-def test_blit_gives_the_same_pixels_as_a_full_draw(editor):
-    editor.move_point(3, (6.0, 4.0))  # Agg: blitted now
-    blitted = np.asarray(editor.figure.canvas.buffer_rgba()).copy()
-    editor._refresh(full=True)
-    np.testing.assert_array_equal(np.asarray(editor.figure.canvas.buffer_rgba()), blitted)
+def test_background_and_page_layers_make_the_whole_picture(editor):
+    """The background holds every static artist and none of the moving ones:
+    it is exactly the full picture with the page's layers left out."""
+    editor.move_point(3, (6.0, 4.0))
+    layers = [layer.artist for layer in editor._layers.values()]
+    background = _frame_pixels(editor.painter.render(1.0).png)
+    shown = [artist.get_visible() for artist in layers]
+    for artist in layers:
+        artist.set_visible(False)
+    try:
+        without = _frame_pixels(editor.to_png())
+    finally:
+        for artist, visible in zip(layers, shown, strict=True):
+            artist.set_visible(visible)
+    np.testing.assert_array_equal(background, without)
+    assert not np.array_equal(_frame_pixels(editor.to_png()), without)  # they do draw
 
 
 def _frame_pixels(png):
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
 
 
-@pytest.fixture
-def paced(monkeypatch):
-    """A CurveEditor on ipympl with its messages to the page recorded."""
-    live = widgets.CurveEditor(canvas="ipympl")
-    canvas = live.figure.canvas
-    frames, events = [], []
-    monkeypatch.setattr(canvas, "send_binary", frames.append)
-    monkeypatch.setattr(canvas, "send_event", lambda kind, **kw: events.append(kind))
-    yield live, canvas, frames, events
+class FakePage:
+    """A page attached to a widget: its messages go in through the widget's
+    comm handler, what the kernel sends is recorded."""
+
+    def __init__(self, live, dpr=1.0):
+        self.live, self.canvas = live, live.page
+        self.sent, self.images = [], []
+        self.canvas.send = lambda content, buffers=None: self.sent.append(content)
+        self.canvas.observe(lambda change: self.images.append(change["new"]),
+                            names="image_meta")
+        self.seq = 0
+        self.say({"type": "view", "dpr": dpr, "fit": 1.0})
+
+    def say(self, content):
+        if content["type"] not in ("view", "image-ack"):
+            self.seq += 1
+            content = {**content, "seq": self.seq}
+        self.canvas._receive(self.canvas, content, [])
+        return content.get("seq")
+
+    def ack_image(self):
+        self.say({"type": "image-ack", "version": self.images[-1]["version"]})
+
+    @property
+    def acks(self):
+        return [m["seq"] for m in self.sent if m.get("type") == "ack"]
+
+
+def test_nothing_goes_to_the_page_before_it_says_hello(editor):
+    canvas = editor.page
+    editor.move_point(3, (6.0, 4.0))
+    assert canvas.image == b"" and not canvas.attached and "layers" not in canvas.scene
+    page = FakePage(editor, dpr=2.0)
+    assert len(page.images) == 1 and canvas.attached
+    meta = canvas.image_meta
+    assert (meta["width"], meta["height"]) == (1280, 738)  # device pixel ratio 2
+    assert Image.open(io.BytesIO(canvas.image)).size == (1280, 738)
+    assert meta["pixels_per_point"] == pytest.approx(200 / 72)
+    assert {layer["id"] for layer in canvas.scene["layers"]} >= {"curve", "polygon", "hull"}
+    np.testing.assert_array_equal(canvas.frame["points"]["points"], editor.points)
+    assert canvas.weights_index["layers"]["curve"][2] == len(editor.points)
+
+
+def test_a_drag_in_the_page_costs_the_kernel_no_picture(editor):
+    """While the page drags a point of a linear curve, the background stays;
+    the kernel answers every message, and the release's answer carries the
+    kernel's points, which the page then shows."""
+    page = FakePage(editor)
+    page.ack_image()
+    pictures = len(page.images)
+    page.say({"type": "press", "target": "points", "index": 3})
+    for k in range(5):
+        page.say({"type": "move", "target": "points", "index": 3, "xy": [6.0 + 0.1 * k, 4.0]})
+    seq = page.say({"type": "release", "target": "points", "index": 3, "xy": [6.5, 4.2]})
+    assert len(page.images) == pictures  # view, size and statics unchanged: no new picture
+    assert page.acks == list(range(1, seq + 1))
+    frame = editor.page.frame
+    assert frame["seq"] == seq
+    assert frame["points"]["points"][3] == [6.5, 4.2]
+    np.testing.assert_array_equal(editor.points[3], (6.5, 4.2))
+    assert frame["selected"]["points"] == 3
+
+
+def test_pictures_are_paced_by_the_page():
+    """A widget the kernel draws alone: each update is a whole frame; at most
+    FramePacer.IN_FLIGHT are unanswered, changes meanwhile go as one frame
+    (the newest state) when an answer comes."""
+    live = widgets.BlendingExplorer()
+    page = FakePage(live)
+    pacer = live.page.pacer
+    assert len(page.images) == 1 and page.images[-1]["frame"]
+    for k in range(5):
+        live.set_t(0.1 + 0.1 * k)
+    assert len(page.images) == pacer.IN_FLIGHT and pacer.stale
+    page.ack_image()
+    assert len(page.images) == pacer.IN_FLIGHT + 1 and not pacer.stale
+    newest = _frame_pixels(live.page.image)
+    for _ in range(3):
+        page.ack_image()
+    assert len(page.images) == pacer.IN_FLIGHT + 1  # nothing new to send
+    # ... and that last frame is the last state: the same pixels as the
+    # background drawn afresh with the moving artists on top (no blitting)
+    live.painter._saved = None
+    fresh = live.painter.render(1.0, live._kernel_animated)
+    np.testing.assert_array_equal(newest, _frame_pixels(fresh.png))
     live.close()
 
 
-def test_ipympl_sends_nothing_before_the_page_has_set_up_the_figure(paced):
-    live, canvas, frames, events = paced
-    live.move_point(3, (6.0, 4.0))
-    assert frames == [] and live._dirty  # ipympl would also put each frame into _data_url
-    canvas.syncing_data_url = False  # what the page's "initialized" message does
-    canvas.handle_event({"type": "refresh"})  # then the page asks for the figure
-    assert len(frames) == 1 and events.count("draw") == 1 and not live._dirty
-    np.testing.assert_array_equal(_frame_pixels(frames[0]), np.asarray(canvas.buffer_rgba()))
-
-
-def test_ipympl_frames_are_paced_by_the_page(paced):
-    live, canvas, frames, events = paced
-    canvas.syncing_data_url = False
-    canvas.handle_event({"type": "refresh"})
-    draws = []
-    canvas.mpl_connect("draw_event", lambda event: draws.append(event))
-    assert len(frames) == 1
-    canvas.handle_event({"type": "draw"})  # the page has taken it
-    # moves go out at once, each a frame followed by a "draw" event the
-    # page answers when it has taken the frame; at most FRAMES_IN_FLIGHT
-    # frames are unanswered, further moves wait
-    for k in range(5):
-        live.move_point(3, (6.0 + 0.2 * k, 4.0))
-    assert len(frames) == 1 + live.FRAMES_IN_FLIGHT
-    assert events.count("draw") == len(frames) and live._dirty
-    assert draws == []  # blitted on the saved background, no full draw
-    canvas.handle_event({"type": "draw"})  # an answer: the newest state, one frame
-    assert len(frames) == 2 + live.FRAMES_IN_FLIGHT and not live._dirty
-    for _ in range(3):
-        canvas.handle_event({"type": "draw"})
-    assert len(frames) == 2 + live.FRAMES_IN_FLIGHT  # nothing new to send
-    # every frame is a whole image (the page drops an image a newer one
-    # replaces before it has loaded: a dropped difference would leave a ghost)
-    last = _frame_pixels(frames[-1])
-    np.testing.assert_array_equal(last, np.asarray(canvas.buffer_rgba()))
-    assert (last[..., 3] == 255).all()
-    # ... and it shows the last state: the same pixels as a full draw of it
-    live._background = None
-    live._refresh()
-    assert len(draws) == 1
-    np.testing.assert_array_equal(_frame_pixels(frames[-1]), last)
-    # a changed view (zoom, pan, 3-D rotation) makes the saved background stale
-    canvas.handle_event({"type": "draw"})
-    live.ax.set_xlim(0, 5)
-    live.move_point(3, (3.0, 4.0))
-    assert len(draws) == 2
-
-
-def test_ipympl_frames_to_a_page_that_went_away_are_not_waited_for(paced):
-    live, canvas, frames, events = paced
-    canvas.syncing_data_url = False
-    canvas.handle_event({"type": "refresh"})
+def test_pictures_to_a_page_that_went_away_are_not_waited_for():
+    live = widgets.BlendingExplorer()
+    page = FakePage(live)
     for k in range(4):
-        live.move_point(3, (6.0 + 0.2 * k, 4.0))
-    sent = len(frames)
-    assert live._dirty  # waits for answers
-    canvas.handle_event({"type": "refresh"})  # a reloaded page asks for the figure
-    assert len(frames) == sent + 1 and not live._dirty
+        live.set_t(0.1 + 0.1 * k)
+    sent = len(page.images)
+    assert live.page.pacer.stale  # waits for answers
+    page.say({"type": "view", "dpr": 1.0, "fit": 1.0})  # a reloaded page says hello
+    assert len(page.images) == sent + 1
     for k in range(4):
-        live.move_point(3, (5.0 + 0.2 * k, 3.0))
-    sent = len(frames)
-    live._sent_at -= live.FRAME_TIMEOUT + 1  # no answer for that long
-    live.move_point(3, (4.0, 4.0))
-    assert len(frames) == sent + 1
+        live.set_t(0.5 + 0.1 * k)
+    sent = len(page.images)
+    live.page.pacer.sent_at -= live.page.pacer.TIMEOUT + 1  # no answer for that long
+    live.set_t(0.95)
+    assert len(page.images) == sent + 1
+    live.close()
 
 
-def test_ipympl_a_failing_frame_is_a_message_not_a_loop(paced, monkeypatch):
-    live, canvas, frames, events = paced
-    canvas.syncing_data_url = False
-    canvas.handle_event({"type": "refresh"})
-    canvas.handle_event({"type": "draw"})
+def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch):
+    live = widgets.BlendingExplorer()
+    page = FakePage(live)
+    page.ack_image()
 
-    def broken(full):
+    def broken(scale, animated=None):
         raise RuntimeError("renderer gone")
 
-    monkeypatch.setattr(live, "_render", broken)
-    live.move_point(3, (6.0, 4.0))
+    monkeypatch.setattr(live.painter, "render", broken)
+    live.set_t(0.6)
     assert "renderer gone" in live.message
-    sent = len(frames)
-    for _ in range(5):  # the page's answers do not start the failing frame again
-        canvas.handle_event({"type": "draw"})
-    assert len(frames) == sent and not live._dirty
+    sent = len(page.images)
+    for _ in range(5):  # the page's answers do not start the failing picture again
+        page.say({"type": "image-ack", "version": 0})
+    assert len(page.images) == sent and not live.page.pacer.stale
+    live.close()
 
 
-def test_ipympl_controls_follow_a_drag_at_most_every_interval(paced):
-    live, canvas, frames, events = paced
-    ax, control = live.ax, live.controls["x"]
-    live.CONTROLS_INTERVAL = 60.0  # so that this test does not depend on its speed
-    start = live.points[3]
-    send(live.figure, "button_press_event", ax, start)  # picks point 3: x shows it
+def test_controls_follow_a_drag_at_most_every_interval(editor):
+    ax, control = editor.ax, editor.controls["x"]
+    editor._sync.INTERVAL = 60.0  # so that this test does not depend on its speed
+    start = editor.points[3]
+    send(editor.figure, "button_press_event", ax, start)  # picks point 3: x shows it
     picked = control.value
     assert picked == shown_value(control, start[0])
-    send(live.figure, "motion_notify_event", ax, start + (0.5, 0.0))  # within the interval
-    assert control.value == picked and live.points[3, 0] == pytest.approx(start[0] + 0.5, abs=PIXEL)
-    live._synced_at -= live.CONTROLS_INTERVAL  # the interval has passed
-    send(live.figure, "motion_notify_event", ax, start + (1.0, 0.0))
-    assert control.value == shown_value(control, live.points[3, 0])
-    send(live.figure, "motion_notify_event", ax, start + (1.5, 0.0))  # within the next one
-    assert control.value != shown_value(control, live.points[3, 0])
-    send(live.figure, "button_release_event", ax, start + (1.5, 0.0))  # release: final values
-    assert control.value == shown_value(control, live.points[3, 0])
+    send(editor.figure, "motion_notify_event", ax, start + (0.5, 0.0))  # within the interval
+    assert control.value == picked
+    assert editor.points[3, 0] == pytest.approx(start[0] + 0.5, abs=PIXEL)
+    editor._sync.synced_at -= editor._sync.INTERVAL  # the interval has passed
+    send(editor.figure, "motion_notify_event", ax, start + (1.0, 0.0))
+    assert control.value == shown_value(control, editor.points[3, 0])
+    send(editor.figure, "motion_notify_event", ax, start + (1.5, 0.0))  # within the next one
+    assert control.value != shown_value(control, editor.points[3, 0])
+    send(editor.figure, "button_release_event", ax, start + (1.5, 0.0))  # release: final values
+    assert control.value == shown_value(control, editor.points[3, 0])
 
 
-def test_ipympl_canvas_in_the_kernel():
-    from ipympl.backend_nbagg import Canvas
+def test_the_page_is_an_anywidget_with_one_es_module(editor):
+    import anywidget
 
-    live = widgets.CurveEditor(canvas="ipympl")
-    canvas = live.figure.canvas
-    assert isinstance(canvas, Canvas)
-    assert live.widget.children[-1] is canvas
-    bundle = live.widget._repr_mimebundle_()
+    canvas = editor.page
+    assert isinstance(canvas, anywidget.AnyWidget)
+    assert "export default" in canvas._esm and "import " not in canvas._esm  # no dependencies
+    assert editor.widget.children[-1] is canvas
+    bundle = editor.widget._repr_mimebundle_()
     assert bundle["image/png"]
-    canvas.draw()  # what the frontend asks for once it is there
-    start = live.points[5]
-    drag(live.figure, live.ax, start, [(8.0, 4.0)])
-    np.testing.assert_allclose(live.points[5], (8.0, 4.0), atol=PIXEL)
-    live.close()
+    start = editor.points[5]
+    drag(editor.figure, editor.ax, start, [(8.0, 4.0)])
+    np.testing.assert_allclose(editor.points[5], (8.0, 4.0), atol=PIXEL)
 
 
 # -- SamplingComparison ---------------------------------------------------------
@@ -862,26 +896,27 @@ def test_camera_path_fuzz():
     live.close()
 
 
-# -- every widget: no arguments, a display bundle with a PNG, ipympl too -------------
+# -- every widget: no arguments, a display bundle with a PNG, a page -----------------
 
 ALL_WIDGETS = [widgets.CurveEditor, widgets.BlendingExplorer, widgets.SamplingComparison,
                widgets.ArcLengthExplorer, widgets.MotionCurveEditor, widgets.CameraPath]
 
 
 @pytest.mark.parametrize("cls", ALL_WIDGETS, ids=lambda c: c.__name__)
-def test_every_widget_displays_a_static_image_on_ipympl(cls):
-    from ipympl.backend_nbagg import Canvas
-
-    live = cls(canvas="ipympl")
-    assert isinstance(live.figure.canvas, Canvas)
-    assert live.widget.children[-1] is live.figure.canvas
+def test_every_widget_displays_a_static_image_and_a_page(cls):
+    live = cls()
+    assert live.widget.children[-1] is live.page
     bundle = live._repr_mimebundle_()
     assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == live.widget.model_id
     image = Image.open(io.BytesIO(base64.b64decode(bundle["image/png"])))
     assert image.size == tuple(round(v) for v in live.figure.bbox.size)
-    # the picture is not blank: the animated artists are in it
+    # the picture is not blank: the moving artists are in it
     pixels = np.asarray(image.convert("L"))
     assert (pixels < 128).mean() > 0.002
+    # a page gets a picture of the same size at its pixel ratio
+    FakePage(live, dpr=2.0)
+    meta = live.page.image_meta
+    assert (meta["width"], meta["height"]) == tuple(2 * v for v in image.size)
     live.close()
 
 
@@ -894,11 +929,13 @@ def test_a_failing_draw_becomes_a_message(editor, monkeypatch):
     assert "renderer gone" in editor.message
 
 
-def test_an_ipympl_widget_leaves_the_backend_alone():
+def test_widgets_leave_the_backend_alone_and_refuse_ipympl():
     backend = matplotlib.get_backend()
-    widgets.BlendingExplorer(canvas="ipympl").close()
+    widgets.BlendingExplorer().close()
     assert matplotlib.get_backend() == backend
     assert not isinstance(widgets.BlendingExplorer().figure.canvas, ipywidgets.DOMWidget)
+    with pytest.raises(ValueError, match="ipympl is not used"):
+        widgets.CurveEditor(canvas="ipympl")
 
 
 # -- slider values between the kernel and the browser --------------------------------

@@ -1,10 +1,10 @@
-"""Live figures for the lessons (ipywidgets + matplotlib, ipympl in JupyterLab).
+"""Live figures for the lessons (ipywidgets + anywidget + matplotlib).
 
 Each widget is a plain class: construct it with no arguments for the
 lecture's defaults, display ``.widget`` in a notebook, reach the matplotlib
 figure as ``.figure``. Event handlers are ordinary methods, so tests drive
-them without a browser. Use ``%matplotlib widget`` for mouse dragging; with
-any other backend the figure is shown as an image that the sliders update.
+them without a browser. Any matplotlib backend works (``inline`` or
+``widget``): matplotlib draws what stands still, the page draws what moves.
 
 - :class:`CurveEditor`: drag control points of every curve type.
 - :class:`BlendingExplorer`: blending functions of a basis matrix at ``t``.
@@ -12,13 +12,31 @@ any other backend the figure is shown as an image that the sliders update.
 - :class:`ArcLengthExplorer`: the arc-length table and one lookup, step by step.
 - :class:`MotionCurveEditor`: drag the keys of a distance-time curve.
 - :class:`CameraPath`: a keyframed camera, three ways to turn it.
+
+The modules of the live layer, one job each (how to build a widget on it:
+:mod:`splinekit.widgets.live`):
+
+- ``live``: :class:`LiveFigure`, state -> compute -> show, errors and the
+  last good state, the message line, the panel and its static picture,
+  what the page gets (scene, frame, ``W``);
+- ``layers``: the artists the page draws, their styles and vertices;
+- ``background``: the Agg picture at the page's resolution, with the data
+  -> pixel transforms; whole frames for kernel-drawn widgets;
+- ``page`` (+ ``page.js``): the anywidget and the pacing of pictures;
+- ``pointer``: pointer and keyboard input as plain methods in data
+  coordinates;
+- ``controls``: sliders and menus bound to the state;
+- ``figure``: the matplotlib figure, kept out of pyplot;
+- ``curve_kinds``: the curve types of the editor (linear or not, point
+  count rules).
 """
 
-from ._base import LiveFigure
 from .arclength_explorer import ArcLengthExplorer
 from .blending_explorer import BASES, BlendingExplorer
 from .camera_path import METHODS, CameraPath
-from .curve_editor import CURVE_KINDS, CurveEditor
+from .curve_editor import CurveEditor
+from .curve_kinds import CURVE_KINDS, CurveKind
+from .live import LiveFigure
 from .motion_editor import MotionCurveEditor
 from .sampling_comparison import MOTIONS, SamplingComparison
 
@@ -29,6 +47,7 @@ __all__ = [
     "CURVE_KINDS",
     "CameraPath",
     "CurveEditor",
+    "CurveKind",
     "LiveFigure",
     "METHODS",
     "MOTIONS",

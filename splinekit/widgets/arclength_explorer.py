@@ -13,8 +13,10 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, dropdown, fixed_limits, nice_step, slider
-from .curve_editor import CURVE_KINDS, make_curve
+from .controls import dropdown, nice_step, slider
+from .curve_kinds import CURVE_KINDS, make_curve
+from .figure import fixed_limits
+from .live import LiveFigure
 
 __all__ = ["ArcLengthExplorer"]
 
@@ -71,7 +73,8 @@ class ArcLengthExplorer(LiveFigure):
         Distance to look up, default 40% of the length.
     method : {"quadrature", "chord"}
         How the table measures each piece.
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

@@ -12,7 +12,9 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from ._base import LiveFigure, dropdown, fixed_limits, slider
+from .controls import dropdown, slider
+from .figure import fixed_limits
+from .live import LiveFigure
 
 __all__ = ["BlendingExplorer", "BASES"]
 
@@ -67,7 +69,8 @@ class BlendingExplorer(LiveFigure):
     t : float, default 0.35
     bases : dict, optional
         More bases: ``{"name": 4x4 matrix}``, geometry read as four points.
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

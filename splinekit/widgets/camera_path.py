@@ -10,7 +10,8 @@ import numpy as np
 
 from .._validation import as_choice, as_points, as_real
 from ..keyframes import INTERPOLATIONS, KeyframeAnimation
-from ._base import LiveFigure, dropdown, nice_step, slider
+from .controls import dropdown, nice_step, slider
+from .live import LiveFigure
 
 __all__ = ["CameraPath", "METHODS"]
 
@@ -74,7 +75,8 @@ class CameraPath(LiveFigure):
         A key of :data:`METHODS`.
     time : float, optional
         Default: between the second and the third key.
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

@@ -1,5 +1,12 @@
 """CurveEditor: drag control points and watch every curve type of the lecture
-follow, with its control polygon, convex hull, joints and continuity."""
+follow, with its control polygon, convex hull, joints and continuity.
+
+Drawn by the page (see :mod:`.live`): the curve, the control polygon and
+points, the selected ring, the joints, the de Casteljau skeleton at ``t``,
+the marked point and its tangent are all linear in the control points, so
+the page draws them as ``W @ P`` on every pointer move; the convex hull
+comes from the kernel; axes and the continuity readout are the background.
+"""
 
 from __future__ import annotations
 
@@ -11,34 +18,21 @@ import numpy as np
 
 from .. import plot
 from .._validation import as_index, as_points, as_real, as_xy
-from ..bezier import Bezier, BezierSpline
-from ..bspline import BSpline
+from ..bezier import Bezier
 from ..continuity import continuity
-from ..hermite import CatmullRom, KochanekBartels
-from ..natural import NaturalSpline
-from ..polynomial import PiecewiseCubic, PolynomialCurve
 from ..segments import PiecewisePolynomial
-from ._base import LiveFigure, dropdown, fixed_limits, slider
+from ..weights import linear_weights
+from .controls import dropdown, slider
+from .curve_kinds import CURVE_KINDS, KINDS, MAX_POINTS, CurveKind, make_curve
+from .figure import fixed_limits
+from .live import LiveFigure
 
-__all__ = ["CurveEditor", "CURVE_KINDS", "make_curve", "continuity_order"]
+__all__ = ["CurveEditor", "CURVE_KINDS", "CurveKind", "make_curve", "continuity_order"]
 
 #: Seven points (3k + 1 with k = 2, so every curve type accepts them).
 DEFAULT_POINTS = np.array(
     [[0.5, 1.0], [2.0, 4.5], [4.0, 5.0], [5.0, 2.5], [6.5, 0.8], [8.5, 2.0], [9.5, 5.0]]
 )
-
-#: Curve types: key -> label shown in the dropdown.
-CURVE_KINDS = {
-    "polynomial": "polynomial (one, degree n-1)",
-    "piecewise-cubic": "piecewise cubic (M_I)",
-    "bezier": "Bézier (one, degree n-1)",
-    "bezier-spline": "Bézier spline (M_B)",
-    "b-spline": "B-spline (M_S)",
-    "b-spline-tripled": "B-spline, tripled ends",
-    "natural": "natural spline",
-    "catmull-rom": "Catmull-Rom (M_CR)",
-    "kochanek-bartels": "Kochanek-Bartels (TCB)",
-}
 
 #: Step of the x / y sliders.
 COORDINATE_STEP = 0.01
@@ -70,29 +64,21 @@ def _grid_range(limits: tuple[float, float], step: float = COORDINATE_STEP) -> t
     return math.floor(low / step) * step, math.ceil(high / step) * step
 
 
-def make_curve(
-    kind: str, points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0
-):
-    """The curve of type ``kind`` (a key of :data:`CURVE_KINDS`) on ``points``."""
-    if kind == "polynomial":
-        return PolynomialCurve(points)
-    if kind == "piecewise-cubic":
-        return PiecewiseCubic(points)
-    if kind == "bezier":
-        return Bezier(points)
-    if kind == "bezier-spline":
-        return BezierSpline(points)
-    if kind == "b-spline":
-        return BSpline(points)
-    if kind == "b-spline-tripled":
-        return BSpline(points, repeat_ends=True)
-    if kind == "natural":
-        return NaturalSpline(points)
-    if kind == "catmull-rom":
-        return CatmullRom(points)
-    if kind == "kochanek-bartels":
-        return KochanekBartels(points, tension, continuity, bias)
-    raise ValueError(f"kind must be one of {', '.join(CURVE_KINDS)}; got {kind!r}")
+def _insertion(points: np.ndarray, xy: np.ndarray) -> int:
+    """Where a new point ``xy`` goes: into the nearest edge of the control
+    polygon, or before the first / after the last point when it lies
+    beyond that end of its nearest edge."""
+    a, b = points[:-1], points[1:]
+    edge = b - a
+    length2 = np.einsum("ij,ij->i", edge, edge)
+    along = np.einsum("ij,ij->i", xy - a, edge) / np.where(length2 > 0, length2, 1.0)
+    closest = a + np.clip(along, 0.0, 1.0)[:, None] * edge
+    nearest = int(np.argmin(np.linalg.norm(closest - xy, axis=1)))
+    if nearest == 0 and along[0] < 0:
+        return 0
+    if nearest == len(edge) - 1 and along[-1] > 1:
+        return len(points)
+    return nearest + 1
 
 
 def continuity_order(curve: Any, highest: int = 2) -> np.ndarray:
@@ -133,19 +119,23 @@ class CurveEditor(LiveFigure):
     """Drag the control points of any curve type of the lecture.
 
     Controls -> input -> algorithm -> output: choose the curve type (and
-    T, C, B for Kochanek-Bartels), drag a point with the mouse (or pick it
-    with the ``point`` slider and move it with ``x`` / ``y`` where no mouse
-    events arrive), and the curve, its control polygon, convex hull, joints
-    and the continuity readout (``sk.continuity``) follow. The ``t`` slider
-    marks the curve point ``r(t)`` with its tangent ``r'(t) / 3``, and for
-    Bézier curves de Casteljau's construction at that ``t``.
+    T, C, B for Kochanek-Bartels), drag a point with the mouse, a finger or
+    a pen (or select it with Tab or the ``point`` slider and move it with
+    the arrow keys or ``x`` / ``y``), and the curve, its control polygon,
+    convex hull, joints and the continuity readout (``sk.continuity``)
+    follow. A double-click on empty canvas adds a point (into the nearest
+    edge of the polygon; for the 3k+1 types it splits the nearest piece in
+    two, same curve, three new points), a double-click on a point removes it
+    (keys: Insert or ``+``, Delete or ``-``). The ``t`` slider marks the
+    curve point ``r(t)`` with its tangent ``r'(t) / 3``, and for Bézier
+    curves de Casteljau's construction at that ``t``.
 
     Parameters
     ----------
     points : array_like, shape (n, 2), optional
         Control points; default seven points (3k + 1, so every type fits).
     kind : str, default "catmull-rom"
-        A key of :data:`CURVE_KINDS`.
+        A key of :data:`CURVE_KINDS` (or of ``kinds``).
     tension, continuity, bias : float, default 0
         Kochanek-Bartels parameters, each in [-1, 1].
     t : float, optional
@@ -153,8 +143,10 @@ class CurveEditor(LiveFigure):
     overlays : iterable of str, optional
         Among "polygon", "hull", "joints", "readout", "construction";
         default all but "hull".
-    canvas : None, "agg" or "ipympl"
-        Canvas to draw on; default: follow the matplotlib backend.
+    kinds : dict of CurveKind, optional
+        More curve types for the dropdown, ``{key: CurveKind(...)}``.
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
 
     Attributes
     ----------
@@ -175,12 +167,18 @@ class CurveEditor(LiveFigure):
         bias: float = 0.0,
         t: float | None = None,
         overlays: Any = ("polygon", "joints", "readout", "construction"),
+        kinds: dict[str, CurveKind] | None = None,
         canvas: str | None = None,
     ):
+        self.kinds = dict(KINDS)
+        for key, extra in (kinds or {}).items():
+            if not isinstance(extra, CurveKind):
+                raise TypeError(f"kinds[{key!r}] must be a CurveKind, got {type(extra).__name__}")
+            self.kinds[str(key)] = extra
         points = as_points(DEFAULT_POINTS if points is None else points, "points",
                            min_count=2, dims=(2,))
-        if kind not in CURVE_KINDS:
-            raise ValueError(f"kind must be one of {', '.join(CURVE_KINDS)}; got {kind!r}")
+        if kind not in self.kinds:
+            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
         shown = set(overlays)
         unknown = shown - set(self.OVERLAYS)
         if unknown:
@@ -189,7 +187,7 @@ class CurveEditor(LiveFigure):
             )
         height = _figure_height(points)
         super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas)
-        curve = make_curve(kind, points, tension, continuity, bias)
+        curve = self._build(kind, points, (tension, continuity, bias))
         start, end = curve.domain
         t = (start + end) / 2 if t is None else as_real(t, "t")
 
@@ -210,16 +208,15 @@ class CurveEditor(LiveFigure):
         (self.selected,) = ax.plot([], [], linestyle="none", marker="o", markersize=13,
                                    markerfacecolor="none", markeredgecolor="tab:red",
                                    markeredgewidth=1.5, zorder=5)
-        self.skeleton = plot.de_casteljau(ax, points[: max(len(points), 2)], 0.5)
+        self.skeleton = None
+        self._skeleton_for(len(points))
         self.tangent = plot.tangents(ax, curve, [t], zorder=6)
         (self.marker,) = ax.plot([], [], linestyle="none", marker="o", markersize=7,
                                  color="tab:red", zorder=6)
-        self.text = plot.readout(ax, 0.02, 0.98, "")
-        # the readout changes rarely (type, T/C/B): part of the background
-        self._animate(self.hull, self.polygon, self.curve, self.joints, self.selected,
-                      self.skeleton, self.tangent, self.marker)
+        self.text = plot.readout(ax, 0.02, 0.98, "")  # changes rarely: the background
+        self._declare_layers()
 
-        options = [(label, key) for key, label in CURVE_KINDS.items()]
+        options = [(extra.label, key) for key, extra in self.kinds.items()]
         self._bind("kind", dropdown("curve", options, kind), full=False)
         self._bind("tension", slider("T", tension, -1, 1, 0.05))
         self._bind("continuity", slider("C", continuity, -1, 1, 0.05))
@@ -246,6 +243,83 @@ class CurveEditor(LiveFigure):
             "selected": 0, "overlays": frozenset(shown),
         })
 
+    # -- what the page draws --------------------------------------------------------
+    def _skeleton_for(self, count: int) -> None:
+        """De Casteljau's skeleton with room for ``count`` points (made again,
+        with more levels, when points are added)."""
+        if self.skeleton is not None:
+            if len(self.skeleton.levels) + 2 >= count:
+                return
+            for artist in self.skeleton.artists:
+                artist.remove()
+            self._drop_layers("skeleton")
+        dummy = np.column_stack([np.arange(float(max(count, 2))), np.zeros(max(count, 2))])
+        self.skeleton = plot.de_casteljau(self.ax, dummy, 0.5)
+        for artist in self.skeleton.artists:
+            artist.set_visible(False)
+        if "curve" in self._layers:  # after the first time: declare its layers again
+            self._skeleton_layers()
+
+    def _declare_layers(self) -> None:
+        """Every moving artist, drawn by the page: linear in the points (as
+        ``W @ P``, ``W`` from the same constructions ``_show`` draws), the
+        selected ring, and the hull from the kernel."""
+        curve_key = lambda f: (f["kind"], f["tcb"])  # noqa: E731
+        at_t = lambda f: (f["kind"], f["tcb"], f["t"])  # noqa: E731
+        scale = self.tangent.scale
+        self._page_layer("hull", self.hull.patch)
+        self._page_layer("polygon", self.polygon.line,
+                         weights=lambda f: linear_weights(lambda P: P, len(f["points"])))
+        self._page_layer("curve", self.curve.line, key=curve_key,
+                         weights=lambda f: self._weights(f, lambda P, c: c(f["samples"])))
+        self._page_layer("joints", self.joints, key=curve_key,
+                         weights=lambda f: self._weights(f, lambda P, c: c(f["knots"][1:-1])))
+        self._page_layer("selected", self.selected, selected=True)
+        self._page_layer("tangent", self.tangent.segments, key=at_t, weights=lambda f:
+                         self._weights(f, lambda P, c: np.vstack(_tangent(c, f["t"], scale))))
+        self._page_layer("tangent-tip", self.tangent.tips, key=at_t, weights=lambda f:
+                         self._weights(f, lambda P, c: _tangent(c, f["t"], scale)[1]))
+        self._page_layer("marker", self.marker, key=at_t,
+                         weights=lambda f: self._weights(f, lambda P, c: c(f["t"])[None]))
+        self._skeleton_layers()
+
+    def _skeleton_layers(self) -> None:
+        def level(k: int):
+            def weights(f):
+                if f["skeleton"] is None:
+                    return None
+                piece = f["piece"]
+
+                def construction(P):
+                    group = P if piece is None else P[3 * piece : 3 * piece + 4]
+                    stages = Bezier(group).de_casteljau(f["local"])[1:]
+                    if k is None:
+                        return stages[-1]
+                    return stages[k] if k < len(stages) - 1 else np.empty((0, P.shape[1]))
+
+                return linear_weights(construction, len(f["points"]))
+            return weights
+
+        key = lambda f: (f["kind"], f["t"], f["piece"])  # noqa: E731
+        for k, line in enumerate(self.skeleton.levels):
+            self._page_layer(f"skeleton-{k}", line, key=key, weights=level(k))
+        self._page_layer("skeleton-point", self.skeleton.point, key=key, weights=level(None))
+
+    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0)):
+        if kind not in self.kinds:
+            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
+        return self.kinds[kind].build(points, *tcb)
+
+    def _weights(self, frame: dict, construction: Any) -> np.ndarray | None:
+        """``W`` of a construction on the frame's curve type (None when that
+        type is not linear in its points: the page then gets the kernel's data)."""
+        kind = self.kinds[frame["kind"]]
+        if not kind.linear:
+            return None
+        tcb = frame["tcb"]
+        return linear_weights(lambda P: construction(P, kind.build(P, *tcb)),
+                              len(frame["points"]))
+
     # -- public actions ---------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
         """Move control point ``index`` to ``xy``; like a drag.
@@ -265,9 +339,98 @@ class CurveEditor(LiveFigure):
         self._keep_in_view(xy)
         return True
 
+    def add_point(self, xy: Any, after: int | None = None) -> bool:
+        """Add a control point, as a double-click at ``xy`` does (or the
+        Insert key after point ``after``).
+
+        Most types: the point ``xy`` goes into the nearest edge of the control
+        polygon (before the first or after the last point when it lies beyond
+        that end), or right after ``after``. The 3k+1 types (Bézier spline,
+        piecewise cubic) take three points at a time: the piece nearest to
+        ``xy`` (or the one after point ``after``) is split in two where the
+        curve passes nearest, and the curve stays the same. Refused (with a
+        message) beyond :data:`MAX_POINTS` points.
+        """
+        try:
+            xy = as_xy(xy)
+            points = self._state["points"]
+            kind = self.kinds[self._state["kind"]]
+            if len(points) + kind.step > MAX_POINTS:
+                raise ValueError(f"at most {MAX_POINTS} points here; remove one first")
+            if kind.step == 1:
+                index = (_insertion(points, xy) if after is None
+                         else as_index(after, "after", len(points)) + 1)
+                new = np.insert(points, index, xy, axis=0)
+            elif kind.split is not None:
+                piece, u = self._piece_near(xy, after)
+                new = kind.split(points, piece, u)
+                index = 3 * piece + 3
+            else:
+                raise ValueError(f"{kind.label} takes {kind.counts()}: points cannot be added")
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        return self._apply(points=new, selected=index, t=self._same_fraction(len(new)))
+
+    def remove_point(self, index: int) -> bool:
+        """Remove control point ``index``, as a double-click on it does (or
+        the Delete key).
+
+        The 3k+1 types remove a whole piece: a joint (every third point) with
+        its two handles (the end joint with the two before or after it); a
+        handle alone is refused. Refused too below the type's fewest points
+        (4 for a B-spline or one cubic piece, 2 otherwise).
+        """
+        try:
+            points = self._state["points"]
+            index = as_index(index, "index", len(points))
+            kind = self.kinds[self._state["kind"]]
+            if len(points) - kind.step < kind.minimum:
+                raise ValueError(f"{kind.label} needs {kind.counts()}: this point cannot go")
+            if kind.step == 1:
+                gone = [index]
+            elif index % 3:
+                raise ValueError(
+                    f"{kind.label} takes {kind.counts()}: remove a joint (points 0, 3, 6, ...) "
+                    "and its two handles go with it"
+                )
+            elif index == 0:
+                gone = [0, 1, 2]
+            elif index == len(points) - 1:
+                gone = [index - 2, index - 1, index]
+            else:
+                gone = [index - 1, index, index + 1]
+            new = np.delete(points, gone, axis=0)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        selected = min(gone[0], len(new) - 1)
+        return self._apply(points=new, selected=selected, t=self._same_fraction(len(new)))
+
+    def _piece_near(self, xy: np.ndarray, after: int | None) -> tuple[int, float]:
+        curve = self._frame["curve"]
+        if after is not None:
+            return min(as_index(after, "after", len(self._state["points"])) // 3,
+                       curve.segments - 1), 0.5
+        samples = self._frame["samples"]
+        nearest = int(np.argmin(np.linalg.norm(curve(samples) - xy, axis=1)))
+        piece, local = curve.locate(samples[nearest])
+        return int(piece), float(np.clip(local, 0.1, 0.9))
+
+    def _same_fraction(self, count: int) -> float:
+        """``t`` at the same fraction of the domain for ``count`` points."""
+        start, end = self._frame["domain"]
+        fraction = (self._state["t"] - start) / (end - start)
+        try:
+            dummy = np.column_stack([np.arange(float(count)), np.zeros(count)])
+            new_start, new_end = self._build(self._state["kind"], dummy).domain
+        except Exception:  # the update itself says why
+            return self._state["t"]
+        return new_start + fraction * (new_end - new_start)
+
     def _keep_in_view(self, xy: np.ndarray) -> None:
         """A point moved (programmatically) outside the fixed limits: widen
-        them once, a full redraw."""
+        them once, a new background."""
         (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
         if x0 <= xy[0] <= x1 and y0 <= xy[1] <= y1:
             return
@@ -301,29 +464,34 @@ class CurveEditor(LiveFigure):
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
         kind = state["kind"]
         points = state["points"]
-        curve = make_curve(kind, points, state["tension"], state["continuity"], state["bias"])
+        tcb = (state["tension"], state["continuity"], state["bias"])
+        curve = self._build(kind, points, tcb)
         start, end = curve.domain
         t = float(np.clip(state["t"], start, end))
+        knots = np.asarray(curve.knots, dtype=float)
         frame: dict[str, Any] = {
-            "curve": curve, "t": t, "domain": (start, end), "points": points,
+            "curve": curve, "kind": kind, "tcb": tcb, "t": t, "domain": (start, end),
+            "points": points, "knots": knots,
+            "samples": plot.curve_samples(curve, self.curve.per_segment),
             "selected": min(state["selected"], len(points) - 1), "shown": state["overlays"],
             "point": curve(t),
         }
-        knots = np.asarray(curve.knots)
         frame["joints"] = curve(knots[1:-1]) if len(knots) > 2 else np.empty((0, 2))
         # while dragging, the continuity class keeps its last value (computed on release)
         last = self._frame
         frame["readout"] = last["readout"] if preview and last else _readout(curve)
-        frame["skeleton"] = None
+        frame["skeleton"] = frame["piece"] = frame["local"] = None
         if kind == "bezier":
             frame["skeleton"], frame["local"] = points, t
         elif kind == "bezier-spline":
             piece = min(int(t), curve.segments - 1)
             frame["skeleton"], frame["local"] = points[3 * piece : 3 * piece + 4], t - piece
+            frame["piece"] = piece
         return frame
 
     def _show(self, frame: dict[str, Any]) -> None:
         points, shown, curve = frame["points"], frame["shown"], frame["curve"]
+        self._skeleton_for(len(points))
         self.curve.update(curve)
         self.polygon.update(points)
         self.hull.update(points)
@@ -350,7 +518,7 @@ class CurveEditor(LiveFigure):
             old_start, old_end = self._frame["domain"]
             fraction = (self._state["t"] - old_start) / (old_end - old_start)
             try:
-                start, end = make_curve(kind, self._state["points"]).domain
+                start, end = self._build(kind, self._state["points"]).domain
                 changes["t"] = start + fraction * (end - start)
             except Exception:  # the update itself reports why this kind does not fit
                 pass
@@ -364,7 +532,7 @@ class CurveEditor(LiveFigure):
         for name in ("tension", "continuity", "bias"):
             self.controls[name].disabled = not kb
         points = state["points"]
-        self.controls["selected"].max = len(points) - 1
+        self._put(self.controls["selected"], frame["selected"], max=len(points) - 1)
         index = frame["selected"]
         self._put(self.controls["x"], float(points[index, 0]))
         self._put(self.controls["y"], float(points[index, 1]))
@@ -375,9 +543,15 @@ class CurveEditor(LiveFigure):
         xy[axis] = value
         self.move_point(index, xy)
 
-    # -- dragging ----------------------------------------------------------------
+    # -- input ----------------------------------------------------------------------
     def _targets(self):
         return [("points", self.ax, self._state["points"])]
+
+    def _selected(self, name: str) -> int | None:
+        return self._frame["selected"] if self._frame is not None else None
+
+    def _key_step(self) -> tuple[float, float]:
+        return (10 * COORDINATE_STEP, 10 * COORDINATE_STEP)
 
     def _picked(self, name: str, index: int) -> None:
         self._apply(selected=index)
@@ -385,9 +559,22 @@ class CurveEditor(LiveFigure):
     def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
         return self.move_point(index, xy, preview=preview)
 
+    def _add_point(self, name: str, xy: np.ndarray, after: int | None) -> bool:
+        return self.add_point(xy, after)
+
+    def _remove_point(self, name: str, index: int) -> bool:
+        return self.remove_point(index)
+
     def _controls_box(self) -> widgets.Widget:
         c = self.controls
         left = widgets.VBox([c["kind"], c["tension"], c["continuity"], c["bias"]])
         middle = widgets.VBox([c["t"], c["selected"], c["x"], c["y"]])
         return widgets.HBox([left, middle, c["overlays"]],
                             layout=widgets.Layout(flex_flow="row wrap"))
+
+
+def _tangent(curve: Any, t: float, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """Start ``r(t)`` and end ``r(t) + scale r'(t)`` of the tangent drawn at
+    ``t`` (rows), as :class:`splinekit.plot.TangentArtists` draws it."""
+    start = curve(np.array([t]))
+    return start, start + scale * curve(np.array([t]), derivative=1)

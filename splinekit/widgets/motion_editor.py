@@ -14,7 +14,9 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, fixed_limits, slider
+from .controls import slider
+from .figure import fixed_limits
+from .live import LiveFigure
 
 __all__ = ["MotionCurveEditor"]
 
@@ -51,7 +53,8 @@ class MotionCurveEditor(LiveFigure):
     keep_monotone : bool, default True
     ticks : int, default 15
         Equal time steps marked on the path.
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

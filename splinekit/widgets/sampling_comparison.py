@@ -13,8 +13,10 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, dropdown, fixed_limits, slider
-from .curve_editor import CURVE_KINDS, make_curve
+from .controls import dropdown, slider
+from .curve_kinds import CURVE_KINDS, make_curve
+from .figure import fixed_limits
+from .live import LiveFigure
 
 __all__ = ["SamplingComparison", "MOTIONS"]
 
@@ -60,7 +62,8 @@ class SamplingComparison(LiveFigure):
     motion : str or callable, default "smoothstep"
         A key of :data:`MOTIONS`, or any motion curve (shown as "custom").
     time : float, default 0.3
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

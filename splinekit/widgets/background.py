@@ -1,0 +1,136 @@
+"""The picture matplotlib draws: the background, at the page's resolution.
+
+Matplotlib's blitting, split across the wire: Agg draws everything that
+stands still (axes, ticks, labels, text, static artists) once per view, at
+the page's device pixel ratio, and the page draws the moving artists over it
+(:mod:`.layers`). With the picture go, per axes, the data -> device pixel
+transform (an affine map, ``[a, b, c, d, e, f]`` as the canvas'
+``setTransform`` takes it, origin top left) and the clip box, and the
+points -> pixels factor, so the page draws exactly where Agg would.
+
+Widgets that do not draw in the page yet (their moving artists are
+*kernel-animated*) get whole frames instead: the background once per view,
+then per update the moving artists drawn on top of a copy of it (as
+matplotlib's own blitting does) and sent as one picture.
+
+A background depends on :meth:`Picture.key`: the scale, the figure size,
+every axes' view (limits; for 3-D axes also the viewing angles) and a
+counter of changes to static artists (:meth:`Painter.static_changed`).
+"""
+
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .figure import DPI
+
+__all__ = ["Painter", "Picture", "png_bytes"]
+
+
+def png_bytes(pixels: np.ndarray) -> bytes:
+    """RGBA pixels ``(h, w, 4)`` as PNG (fast compression: the pictures are
+    mostly flat colour)."""
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(pixels)).save(buffer, format="png", compress_level=1)
+    return buffer.getvalue()
+
+
+@dataclass
+class Picture:
+    """One rendered picture and how to draw over it."""
+
+    png: bytes
+    width: int
+    height: int
+    scale: float
+    axes: list[dict]
+    key: tuple
+    frame: bool  # a whole frame (kernel-animated artists drawn in), not a background
+
+    def meta(self, version: int) -> dict:
+        return {
+            "version": version, "width": self.width, "height": self.height,
+            "scale": self.scale, "pixels_per_point": self.scale * DPI / 72.0,
+            "axes": self.axes, "frame": self.frame,
+        }
+
+
+class Painter:
+    """Renders a figure's background (and whole frames) with Agg."""
+
+    def __init__(self, figure: Any):
+        self.figure = figure
+        self.static_version = 0
+        self._saved: tuple[tuple, Any] | None = None  # (key, BufferRegion) of the background
+
+    def static_changed(self) -> None:
+        """A static artist changed (a readout's text): the background is stale."""
+        self.static_version += 1
+
+    def key(self, scale: float) -> tuple:
+        views = []
+        for ax in self.figure.axes:
+            views.append(tuple(float(v) for v in ax.viewLim.bounds))
+            views.append(ax.get_visible())
+            if ax.name == "3d":
+                views.append((ax.elev, ax.azim, ax.roll, *ax.get_w_lims()))
+        size = tuple(float(v) for v in self.figure.get_size_inches())
+        return (round(float(scale), 6), size, tuple(views), self.static_version)
+
+    def render(self, scale: float, animated: list | None = None) -> Picture:
+        """The background at ``scale`` device pixels per CSS pixel; with
+        ``animated`` artists, a whole frame with them drawn on top."""
+        figure = self.figure
+        canvas = figure.canvas
+        key = self.key(scale)
+        dpi = figure.dpi
+        try:
+            figure.dpi = DPI * scale
+            if self._saved is not None and self._saved[0] == key and animated:
+                renderer = canvas.get_renderer()
+                canvas.restore_region(self._saved[1])
+            else:
+                canvas.draw()  # animated artists are left out of a draw
+                renderer = canvas.get_renderer()
+                self._saved = (key, canvas.copy_from_bbox(figure.bbox)) if animated else None
+            for artist in sorted(animated or (), key=lambda a: a.get_zorder()):
+                axes = artist.axes
+                if artist.get_visible() and (axes is None or axes.get_visible()):
+                    artist.draw(renderer)
+            pixels = np.asarray(renderer.buffer_rgba())
+            height, width = pixels.shape[:2]
+            axes = [self._axes_geometry(ax, height) for ax in figure.axes]
+            png = png_bytes(pixels)
+        finally:
+            figure.dpi = dpi
+        return Picture(png, width, height, float(scale), axes, key, bool(animated))
+
+    @staticmethod
+    def _axes_geometry(ax: Any, height: int) -> dict:
+        """The data -> canvas pixel map of ``ax`` at the current dpi (None for
+        axes that are not an affine map, e.g. 3-D), and its clip box."""
+        x0, y0, x1, y1 = (float(v) for v in ax.bbox.extents)
+        clip = [x0, height - y1, x1 - x0, y1 - y0]
+        transform = None
+        if ax.name == "rectilinear" and ax.get_xscale() == "linear" \
+                and ax.get_yscale() == "linear":
+            m = ax.transData.get_affine().get_matrix()
+            transform = [float(m[0, 0]), float(-m[1, 0]), float(m[0, 1]), float(-m[1, 1]),
+                         float(m[0, 2]), float(height - m[1, 2])]
+        return {"transform": transform, "clip": clip,
+                "limits": [*map(float, ax.get_xlim()), *map(float, ax.get_ylim())]
+                if ax.name == "rectilinear" else None}
+
+    def full_png(self) -> bytes:
+        """Everything drawn (moving artists included), at the figure's 100
+        dpi: the static picture of the widget."""
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=self.figure.dpi,
+                            metadata={"Software": None})
+        return buffer.getvalue()

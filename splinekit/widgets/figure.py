@@ -1,0 +1,63 @@
+"""The matplotlib figure of a live figure: made once, kept out of pyplot.
+
+The figure is made under ``plt.ioff()`` on an Agg canvas and never enters
+pyplot's list of figures, so it is shown exactly once (where the widget is
+displayed), whatever the notebook's backend (``inline``, ``widget``), and a
+later ``plt.show()`` or ``plt.close("all")`` leaves it alone. It is 100 dpi:
+one figure pixel is one CSS pixel of the page at its natural size.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+
+__all__ = ["DPI", "fixed_limits", "new_figure", "short_message"]
+
+#: Figure resolution: one figure pixel per CSS pixel.
+DPI = 100.0
+
+
+def new_figure(figsize: tuple[float, float]) -> Figure:
+    """A figure for a widget (``figsize`` in inches at 100 dpi), on an Agg
+    canvas, outside pyplot's figure list."""
+    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    with plt.ioff():
+        figure = Figure(figsize=figsize, dpi=DPI)
+        FigureCanvasAgg(figure)
+    return figure
+
+
+def fixed_limits(ax: Any, points: np.ndarray, margin: float = 0.15, equal: bool = True) -> None:
+    """Set limits around ``points`` with a relative ``margin`` once, and keep
+    them (no autoscaling on later updates). With ``equal`` the limits have
+    the proportions of the axes box, so an equal aspect fills the box."""
+    points = np.asarray(points, dtype=float)
+    low, high = points.min(axis=0), points.max(axis=0)
+    span = np.maximum(high - low, 1e-9) * (1.0 + 2.0 * margin)
+    if equal:
+        figure = ax.get_figure()
+        box = ax.get_position(original=True)
+        ratio = (box.width * figure.get_figwidth()) / (box.height * figure.get_figheight())
+        if span[0] / span[1] < ratio:
+            span[0] = span[1] * ratio
+        else:
+            span[1] = span[0] / ratio
+        ax.set_aspect("equal", adjustable="box")
+    center = (low + high) / 2
+    ax.set_xlim(center[0] - span[0] / 2, center[0] + span[0] / 2)
+    ax.set_ylim(center[1] - span[1] / 2, center[1] + span[1] / 2)
+    ax.set_autoscale_on(False)
+
+
+def short_message(error: BaseException) -> str:
+    """One line a student can read: the message, with the kind of error only
+    when it is not a plain ``ValueError``."""
+    text = str(error).strip().splitlines()[0] if str(error).strip() else ""
+    if not isinstance(error, ValueError) or not text:
+        text = f"{type(error).__name__}: {text}" if text else type(error).__name__
+    return text if len(text) <= 240 else text[:237] + "..."

@@ -1,0 +1,246 @@
+"""What the page draws over the background: layers made from matplotlib artists.
+
+A *layer* is one matplotlib artist (a ``Line2D``, a ``LineCollection`` or a
+``Polygon`` patch) that the page draws on its canvas over the background
+picture, in the artist's own style. Its vertices (data coordinates) come from
+one of three *sources*:
+
+- ``"weights"``: linear in a draggable point set ``P`` (a target): the page
+  computes the vertices as ``W @ P`` on every pointer move, with ``W`` from
+  the library (:func:`splinekit.weights.linear_weights`), sent once per
+  change of what ``W`` depends on;
+- ``"selected"``: the selected point of a target (``P[i]``), e.g. a ring;
+- ``"data"``: computed by the kernel, sent after each update (a convex
+  hull, anything not linear in the points).
+
+Rows of NaN in the vertices break a line (``LineCollection`` segments are
+sent that way). :func:`style_of` reads the style as the page needs it
+(colours as RGBA, widths and dashes in points, the marker as a path in
+points), :func:`vertices_of` the artist's current data; the page's picture
+at rest is compared with these as data (see tests/browser).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from matplotlib import colors as mcolors
+from matplotlib.collections import LineCollection
+from matplotlib.lines import Line2D
+from matplotlib.patches import Polygon
+
+__all__ = ["PageLayer", "style_of", "vertices_of"]
+
+log = logging.getLogger("splinekit.widgets")
+
+_CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
+_JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
+_NO_STYLE = ("none", "None", " ", "")
+
+
+@dataclass(eq=False)
+class PageLayer:
+    """One artist the page draws.
+
+    Parameters
+    ----------
+    id : str
+        Unique within the widget.
+    artist : Line2D, LineCollection or Polygon
+    target : str
+        Name of the draggable point set ``P`` the vertices depend on.
+    weights : callable, optional
+        ``weights(frame) -> W`` of shape ``(m, len(P))``, or None when this
+        frame's vertices are not linear in ``P`` (then they are sent as data).
+        Leave out for a layer the kernel always computes.
+    key : callable, optional
+        ``key(frame)``: what ``W`` depends on besides ``P``; ``W`` is computed
+        again only when it changes.
+    selected : bool
+        The layer shows ``P[selected]`` of its target.
+    """
+
+    id: str
+    artist: Any
+    target: str = "points"
+    weights: Callable[[Any], np.ndarray | None] | None = None
+    key: Callable[[Any], Hashable] | None = None
+    selected: bool = False
+    _key: Any = field(default=None, repr=False)
+    _matrix: np.ndarray | None = field(default=None, repr=False)
+    _checked: Any = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.artist, (Line2D, LineCollection, Polygon)):
+            raise TypeError(
+                "a page layer draws a Line2D, a LineCollection or a Polygon, got "
+                f"{type(self.artist).__name__}"
+            )
+        self.artist.set_animated(True)  # left out of the background
+
+    @property
+    def axes(self) -> Any:
+        return self.artist.axes
+
+    def matrix(self, frame: Any, points: np.ndarray) -> np.ndarray | None:
+        """``W`` for ``frame`` (None: not linear now), checked once per new
+        ``W`` against the artist's data: a ``W`` that does not reproduce what
+        the kernel drew is never used (the layer is then sent as data)."""
+        if self.weights is None or self.selected:
+            return None
+        key = (len(points), self.key(frame) if self.key is not None else None)
+        if self._matrix is None or key != self._key:
+            self._key = key
+            self._matrix = self.weights(frame)
+            self._checked = None
+        matrix = self._matrix
+        if matrix is None:
+            return None
+        if self._checked is None:
+            self._checked = _reproduces(matrix, points, vertices_of(self.artist))
+            if not self._checked:
+                log.warning("layer %r: W @ P differs from the artist's data; sent as data",
+                            self.id)
+        return matrix if self._checked else None
+
+    def source(self, frame: Any, points: np.ndarray | None) -> str:
+        if self.selected:
+            return "selected"
+        if points is not None and self.matrix(frame, points) is not None:
+            return "weights"
+        return "data"
+
+
+def _reproduces(matrix: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> bool:
+    if matrix.shape != (len(drawn), len(points)):
+        return False
+    with np.errstate(invalid="ignore"):
+        got = matrix @ points
+    gaps = np.isnan(drawn)
+    if not np.array_equal(gaps, np.isnan(got)):
+        return False
+    scale = max(1.0, float(np.max(np.abs(np.where(gaps, 0.0, drawn)), initial=0.0)))
+    return bool(np.all(np.abs(np.where(gaps, 0.0, got - drawn)) <= 1e-9 * scale))
+
+
+# -- vertices ---------------------------------------------------------------------
+def vertices_of(artist: Any) -> np.ndarray:
+    """The artist's vertices in data coordinates, shape ``(m, 2)``; segments
+    of a ``LineCollection`` are separated by a row of NaN."""
+    if isinstance(artist, Line2D):
+        x, y = artist.get_data()
+        x = np.asarray(x, dtype=float).reshape(-1)
+        y = np.asarray(y, dtype=float).reshape(-1)
+        return np.column_stack([x, y]) if x.size else np.empty((0, 2))
+    if isinstance(artist, LineCollection):
+        rows: list[np.ndarray] = []
+        for k, segment in enumerate(artist.get_segments()):
+            if k:
+                rows.append(np.full((1, 2), np.nan))
+            rows.append(np.asarray(segment, dtype=float).reshape(-1, 2))
+        return np.vstack(rows) if rows else np.empty((0, 2))
+    if isinstance(artist, Polygon):
+        return np.asarray(artist.get_xy(), dtype=float).reshape(-1, 2)
+    raise TypeError(f"no vertices for {type(artist).__name__}")  # pragma: no cover
+
+
+def drawn(artist: Any) -> bool:
+    """Whether matplotlib would draw the artist now."""
+    axes = artist.axes
+    return bool(artist.get_visible() and (axes is None or axes.get_visible()))
+
+
+# -- styles -------------------------------------------------------------------------
+def _rgba(color: Any, alpha: float | None = None) -> list[float] | None:
+    if color is None or (isinstance(color, str) and color in _NO_STYLE):
+        return None
+    rgba = mcolors.to_rgba(color, alpha)
+    return None if rgba[3] == 0 else [float(v) for v in rgba]
+
+
+def _dashes(pattern: Any) -> tuple[float, list[float] | None]:
+    offset, sequence = pattern if pattern is not None else (0.0, None)
+    if not sequence:
+        return float(offset or 0.0), None
+    return float(offset or 0.0), [float(v) for v in sequence]
+
+
+def _marker_style(line: Line2D) -> dict | None:
+    marker = line._marker
+    if not line.get_marker() or line.get_marker() in _NO_STYLE or line.get_markersize() <= 0:
+        return None
+    path = marker.get_path()
+    transform = marker.get_transform()
+    size = float(line.get_markersize())
+    if marker.get_marker() != ",":
+        transform = transform.frozen().scale(size)
+    vertices = transform.transform(path.vertices)
+    codes = path.codes if path.codes is not None else [1] + [2] * (len(vertices) - 1)
+    alpha = line.get_alpha()
+    edge = _rgba(line.get_markeredgecolor(), alpha)
+    face = _rgba(line._get_markerfacecolor(), alpha) if marker.is_filled() else None
+    if (isinstance(line._markeredgecolor, str) and line._markeredgecolor == "auto"
+            and face is not None and edge is not None):
+        edge[3] = face[3]  # matplotlib: an "auto" edge takes the face's alpha
+    return {
+        "path": [[int(c), float(x), float(y)] for c, (x, y) in zip(codes, vertices,
+                                                                      strict=True)],
+        "face": face,
+        "edge": edge,
+        "edge_width": float(line.get_markeredgewidth()),
+        "join": _JOINS.get(str(marker.get_joinstyle()), "miter"),
+        "cap": _CAPS.get(str(marker.get_capstyle()), "butt"),
+    }
+
+
+def style_of(artist: Any) -> dict:
+    """How the page draws ``artist``: type, colours (RGBA, alpha applied),
+    widths and dashes in points, cap and join, marker path in points (y up),
+    zorder and whether it is clipped to its axes."""
+    common = {"zorder": float(artist.get_zorder()), "clip": bool(artist.get_clip_on())}
+    if isinstance(artist, Line2D):
+        dashed = artist.get_linestyle() not in ("-", "solid")
+        offset, dashes = _dashes(artist._dash_pattern)
+        has_line = artist.get_linestyle() not in _NO_STYLE and artist.get_linewidth() > 0
+        return {
+            "type": "line", **common,
+            "color": _rgba(artist.get_color(), artist.get_alpha()) if has_line else None,
+            "width": float(artist.get_linewidth()),
+            "dashes": dashes, "dash_offset": offset,
+            "cap": _CAPS.get(str(artist.get_dash_capstyle() if dashed
+                                 else artist.get_solid_capstyle()), "butt"),
+            "join": _JOINS.get(str(artist.get_dash_joinstyle() if dashed
+                                   else artist.get_solid_joinstyle()), "round"),
+            "marker": _marker_style(artist),
+        }
+    if isinstance(artist, LineCollection):
+        colors = artist.get_colors()
+        widths = artist.get_linewidths()
+        styles = artist.get_linestyles()
+        offset, dashes = _dashes(styles[0] if len(styles) else None)
+        return {
+            "type": "line", **common,
+            "color": _rgba(colors[0]) if len(colors) else None,
+            "width": float(widths[0]) if len(widths) else 1.0,
+            "dashes": dashes, "dash_offset": offset,
+            "cap": _CAPS.get(str(artist.get_capstyle() or "butt"), "butt"),
+            "join": _JOINS.get(str(artist.get_joinstyle() or "round"), "round"),
+            "marker": None,
+        }
+    if isinstance(artist, Polygon):
+        offset, dashes = _dashes(getattr(artist, "_dash_pattern", None))
+        return {
+            "type": "polygon", **common,
+            "face": _rgba(artist.get_facecolor()) if artist.get_fill() else None,
+            "color": _rgba(artist.get_edgecolor()),
+            "width": float(artist.get_linewidth()),
+            "dashes": dashes, "dash_offset": offset,
+            "cap": _CAPS.get(str(artist.get_capstyle()), "butt"),
+            "join": _JOINS.get(str(artist.get_joinstyle()), "miter"),
+            "marker": None,
+        }
+    raise TypeError(f"no page style for {type(artist).__name__}")  # pragma: no cover

@@ -1,0 +1,531 @@
+"""LiveFigure: the state -> compute -> show cycle every widget of the lessons shares.
+
+How a live figure works
+-----------------------
+- **State -> compute -> show.** The inputs of a figure are one dict, its
+  *state*. :meth:`LiveFigure._apply` makes a new state, ``_compute(state,
+  preview)`` turns it into a *frame* (pure: it may raise), ``_show(frame)``
+  moves the matplotlib artists (``set_data``; nothing is re-created). An
+  error anywhere becomes the widget's message and the figure keeps its last
+  good state; a handler never raises.
+- **Matplotlib draws what stands still** (:mod:`.background`): axes, ticks,
+  text and static artists, with Agg, at the page's device pixel ratio, sent
+  as one PNG per view (the page tells its ratio and width; a new picture
+  only when the view, the size or a static artist changes).
+- **The page draws what moves** (:mod:`.layers`, ``page.js``): each moving
+  artist is a *page layer* drawn on a canvas over the picture in the
+  artist's style. A layer linear in a draggable point set ``P`` is drawn as
+  ``W @ P`` on every pointer move, with ``W`` from the library
+  (:func:`splinekit.weights.linear_weights`); the kernel is not asked
+  during the drag. Layers that are not linear (a convex hull) come from the
+  kernel after each update, asynchronously.
+- **Pacing** (:mod:`.page`): the page sends at most two messages
+  unanswered, merges moves (the newest wins), and while a drag moves only
+  ``W @ P`` layers it tells the kernel at most every
+  :attr:`LiveFigure.DRAG_REPORT_MS` (the controls follow) or only on
+  release. On release the kernel confirms: the page then shows exactly the
+  kernel's state (its points, its ``W``, its data).
+- **Input** (:mod:`.pointer`): mouse, touch and pen drag a point;
+  Tab selects, the arrow keys move it (Shift: ten steps); a double-click
+  adds or removes a point. All of it arrives as plain methods in data
+  coordinates (``live.pointer.press / move / release / nudge / add /
+  remove``), which tests call without a browser.
+- **Controls** (:mod:`.controls`): sliders and menus bound to state
+  entries; values put into a slider are ones the browser keeps.
+- **Static picture**: the display bundle of ``.widget`` carries an
+  ``image/png`` of the whole figure (:meth:`LiveFigure.to_png`), what a
+  notebook shows where no widget frontend runs (GitHub, nbviewer, nbval).
+
+How to port a widget onto the layer
+-----------------------------------
+Subclass :class:`LiveFigure` and, in ``__init__``:
+
+1. ``super().__init__(figsize)``; make axes and artists on ``self.figure``
+   (fixed limits: :func:`.figure.fixed_limits`). Every artist is static
+   (part of the background) unless declared otherwise:
+
+   - ``self._page_layer(id, artist, weights=..., key=..., target=...)``:
+     drawn by the page. ``weights(frame)`` returns ``W`` of shape
+     ``(vertices, len(P))`` such that the artist's data after ``_show`` is
+     ``W @ P`` for the target's points ``P``; build it with
+     :func:`splinekit.weights.linear_weights` on the *same* construction
+     ``_show`` uses (e.g. ``lambda P: make_curve(kind, P)(samples)``), and
+     return None for a frame that is not linear. ``key(frame)``: what ``W``
+     depends on besides ``P`` (``W`` is recomputed only when it changes).
+     Each new ``W`` is checked once against the artist's data; a ``W`` that
+     does not reproduce it is never used.
+   - ``self._page_layer(id, artist)`` (no ``weights``): drawn by the page
+     from vertices the kernel sends after each update (not linear: a hull).
+   - ``self._page_layer(id, artist, selected=True)``: ``P[selected]``.
+   - ``self._animate(*artists)``: moving, but drawn by the kernel (whole
+     frames, about ten times slower): the way for artists the page cannot
+     draw yet (scatter sizes, text, 3-D lines).
+
+   Page layers are ``Line2D``, ``LineCollection`` (one style) and
+   ``Polygon``; a layer's vertices must be data coordinates of a 2-D
+   rectilinear axes with linear scales.
+2. Build controls and bind them: ``self._bind(name, control, key=...,
+   to_state=..., from_state=...)``; ``self._listen(control, handler)`` for
+   a control that is no plain copy of a state entry, and ``self._put`` in
+   ``_sync_extra()`` to show state in it.
+3. Implement ``_compute(state, preview) -> frame`` and ``_show(frame)``;
+   call ``self._start(initial_state)`` last.
+4. Input: ``_targets()`` lists the draggable point sets ``(name, axes,
+   points)``; ``_drag_to(name, index, xy, preview)`` moves one (usually
+   ``self._move_state_point``); ``_picked(name, index)`` and
+   ``_selected(name)`` for a selection; ``_add_point(name, xy, after)`` and
+   ``_remove_point(name, index)`` where points can be added or removed.
+   The page moves the points of a target itself when a page layer uses
+   them (``local``); otherwise it sends each move to the kernel.
+5. Tests: drive the widget through its controls (``live.controls[name].value
+   = v``), its actions (``move_point``, ...), ``live.pointer`` (data
+   coordinates), or matplotlib mouse events on ``live.figure.canvas``; read
+   ``live.state``, ``live.message``, the artists, and :meth:`page_state`
+   (what the page gets: scene, frame, ``W``).
+
+See ``curve_editor.py`` for a widget drawn by the page, ``camera_path.py``
+for one the kernel still draws alone.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import logging
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+try:
+    import ipywidgets as widgets
+except ImportError as error:  # pragma: no cover - the lessons extra installs it
+    raise ImportError(
+        "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
+    ) from error
+
+from .background import Painter
+from .controls import ControlSync, nice_step
+from .figure import new_figure, short_message
+from .layers import PageLayer, drawn, style_of, vertices_of
+from .page import PageCanvas, pack_weights
+from .pointer import PICK_RADIUS, PointerInput
+
+__all__ = ["LiveFigure"]
+
+log = logging.getLogger("splinekit.widgets")
+
+
+def _check_canvas(canvas: Any) -> None:
+    if canvas not in (None, "agg"):
+        raise ValueError(
+            "canvas must be None or 'agg' (the figure is drawn with Agg and shown in the page "
+            f"by splinekit's own widget; ipympl is not used), got {canvas!r}"
+        )
+
+
+def _plain(vertices: np.ndarray) -> list:
+    """Vertices as JSON lists, NaN (a break) as None."""
+    return [[None if not np.isfinite(v) else float(v) for v in row] for row in vertices]
+
+
+class _Panel(widgets.VBox):
+    """The displayed box: controls, message, live figure. Its display bundle
+    also carries a PNG of the figure, the picture shown without a widget
+    frontend (and nothing else: one picture per live figure)."""
+
+    def __init__(self, children: Iterable, owner: LiveFigure, **kwargs: Any):
+        super().__init__(children=list(children), **kwargs)
+        self._owner = owner
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
+        data = super()._repr_mimebundle_(**kwargs)
+        if isinstance(data, tuple):  # (data, metadata)
+            data = data[0]
+        data["image/png"] = base64.b64encode(self._owner.to_png()).decode("ascii")
+        return data
+
+
+class LiveFigure:
+    """Base class of the widgets: one figure, its controls, its state, its page.
+
+    See the module's documentation for how a widget is built on it.
+    """
+
+    #: While dragging, the controls (sliders, readouts) follow at most this
+    #: often (seconds); the release shows the final values.
+    CONTROLS_INTERVAL = 0.1
+    #: While the page drags a point and only ``W @ P`` layers move, it tells
+    #: the kernel at most this often (milliseconds; the controls follow);
+    #: None: only on release. Each message costs the page about 14 ms.
+    DRAG_REPORT_MS: float | None = 100.0
+
+    def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
+        _check_canvas(canvas)
+        self.figure = new_figure(figsize)
+        self.last_error: BaseException | None = None
+        self._state: dict[str, Any] = {}
+        self._frame: Any = None
+        self._sync = ControlSync(lambda: self._state, self._apply, self._fail,
+                                 lambda: self._sync_extra())
+        self._sync.INTERVAL = self.CONTROLS_INTERVAL
+        self.controls: dict[str, widgets.Widget] = self._sync.controls
+        self.painter = Painter(self.figure)
+        self.pointer = PointerInput(self)
+        self._layers: dict[str, PageLayer] = {}
+        self._kernel_animated: list = []
+        self._page: PageCanvas | None = None
+        self._panel: _Panel | None = None
+        self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
+        self._message_text = ""
+        self._stale_background = False
+        self._page_seq = 0
+        self._offered_key: tuple | None = None
+        self._sent_weights: tuple | None = None
+        self._picture_failed = False
+
+    # -- what a notebook uses --------------------------------------------------------
+    @property
+    def widget(self) -> widgets.VBox:
+        """The box to display: controls, message line, live figure."""
+        if self._panel is None:
+            self._panel = _Panel([self._controls_box(), self._message, self.page], owner=self)
+        return self._panel
+
+    @property
+    def page(self) -> PageCanvas:
+        """The live figure in the page (an anywidget)."""
+        if self._page is None:
+            width, height = (float(v) for v in self.figure.bbox.size)
+            self._page = PageCanvas(self._page_message, self._refresh,
+                                    layout=widgets.Layout(width=f"{width:.0f}px"))
+            self._page.scene = {"width": width, "height": height}
+        return self._page
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    @property
+    def message(self) -> str:
+        """The text of the message line (empty when the last update worked)."""
+        return self._message_text
+
+    @property
+    def state(self) -> dict[str, Any]:
+        """A copy of the current inputs of the figure."""
+        return {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self._state.items()}
+
+    @property
+    def _syncing(self) -> bool:
+        """Whether the widget is putting values into its controls right now."""
+        return self._sync.syncing
+
+    def to_png(self) -> bytes:
+        """The current figure as PNG bytes (everything drawn, full quality)."""
+        return self.painter.full_png()
+
+    def close(self) -> None:
+        """Close the controls and the widgets of the page (frees their comms)."""
+        self._sync.close()
+        self._message.close()
+        if self._panel is not None:
+            self._panel.close()
+        if self._page is not None:
+            self._page.close()
+        self.pointer.disconnect()
+
+    # -- subclass hooks ------------------------------------------------------------------
+    def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
+        raise NotImplementedError
+
+    def _show(self, frame: Any) -> None:  # pragma: no cover
+        raise NotImplementedError
+
+    def _controls_box(self) -> widgets.Widget:
+        return widgets.HBox(
+            list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap")
+        )
+
+    def _after(self, state: dict[str, Any], frame: Any) -> None:
+        """Called after a successful update, e.g. to adjust control ranges."""
+
+    def _targets(self) -> list[tuple[str, Any, np.ndarray]]:
+        """Draggable point sets: ``(name, axes, points (n, 2))``."""
+        return []
+
+    def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
+        """Move point ``index`` of the set ``name`` to ``xy``."""
+        return False
+
+    def _picked(self, name: str, index: int) -> None:
+        """A press picked point ``index`` of the set ``name``."""
+
+    def _selected(self, name: str) -> int | None:
+        """The selected point of the set ``name`` (None: no selection)."""
+        return None
+
+    def _key_step(self) -> tuple[float, float]:
+        """How far an arrow key moves a point: a round step near 1/100 of the
+        first target's axes."""
+        targets = self._targets()
+        if not targets:
+            return (0.01, 0.01)
+        ax = targets[0][1]
+        span = min(abs(np.diff(ax.get_xlim())[0]), abs(np.diff(ax.get_ylim())[0]))
+        step = nice_step(span / 100)
+        return (step, step)
+
+    def _sync_extra(self) -> None:
+        """Controls that are not a plain copy of one state entry."""
+
+    # -- declaring what moves ------------------------------------------------------------
+    def _page_layer(self, id: str, artist: Any, weights: Any = None, key: Any = None,
+                    target: str = "points", selected: bool = False) -> PageLayer:
+        """Register ``artist`` as drawn by the page (see the module's documentation)."""
+        if id in self._layers:
+            raise ValueError(f"a page layer {id!r} exists already")
+        layer = PageLayer(id, artist, target=target, weights=weights, key=key,
+                          selected=selected)
+        self._layers[id] = layer
+        return layer
+
+    def _drop_layers(self, prefix: str) -> None:
+        """Forget the page layers whose id starts with ``prefix`` (their
+        artists were removed)."""
+        for id in [i for i in self._layers if i.startswith(prefix)]:
+            del self._layers[id]
+
+    def _animate(self, *artists: Any) -> None:
+        """Register artists that move but are drawn by the kernel: each update
+        is then a whole frame (background plus these), sent as a picture."""
+        for artist in artists:
+            for one in getattr(artist, "artists", (artist,)):
+                one.set_animated(True)
+                self._kernel_animated.append(one)
+
+    # -- state and updates -----------------------------------------------------------------
+    def _start(self, state: dict[str, Any]) -> None:
+        """First frame: must succeed (bad constructor arguments raise here)."""
+        frame = self._compute(state, False)
+        self._show(frame)
+        self._state, self._frame = dict(state), frame
+        self._after(self._state, frame)
+        self._sync.sync()
+        self._refresh(full=True)
+
+    def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
+        """Change the state; redraw, or show why not and keep the last good state.
+
+        Returns True when the change was made.
+        """
+        state = {**self._state, **changes}
+        try:
+            frame = self._compute(state, preview)
+            self._show(frame)
+            self._after(state, frame)
+        except Exception as error:  # a callback must never throw into the void
+            self._fail(error)
+            return False
+        self._state, self._frame = state, frame
+        self.last_error = None
+        self._set_message("")
+        try:
+            if not preview or self._sync.due():
+                self._sync.sync()
+            self._refresh(full=full)
+        except Exception as error:  # drawing failed: say so, keep the (valid) state
+            self._fail(error)
+            return False
+        return True
+
+    def _move_state_point(
+        self, index: Any, xy: Any, preview: bool = False, count: int | None = None
+    ) -> bool:
+        """Replace ``points[index]`` of the state by ``xy``, like a drag.
+
+        Bad arguments (an index outside ``0..count-1``, where ``count``
+        defaults to the number of points, or ``xy`` not two finite numbers)
+        are shown as the widget's message; the figure keeps its last good state.
+        """
+        from .._validation import as_index, as_xy
+
+        points = self._state["points"]
+        try:
+            index = as_index(index, "index", len(points) if count is None else count)
+            xy = as_xy(xy)
+        except (TypeError, ValueError) as error:
+            self._fail(error)
+            return False
+        moved = points.copy()
+        moved[index] = xy
+        return self._apply(preview=preview, points=moved)
+
+    def _fail(self, error: BaseException) -> None:
+        log.debug("update refused", exc_info=error)
+        self.last_error = error
+        self._set_message(short_message(error), error=True)
+        if self._frame is not None:
+            try:  # put back the artists of the last good state
+                self._show(self._frame)
+                self._after(self._state, self._frame)
+            except Exception as again:  # pragma: no cover - the last frame was drawn before
+                log.debug("could not restore the last frame", exc_info=again)
+        self._sync.sync()
+        try:
+            self._refresh()
+        except Exception as again:  # pragma: no cover
+            log.debug("could not redraw", exc_info=again)
+
+    def _set_static(self, artist: Any, text: str | None = None, visible: bool | None = None):
+        """Change an artist of the background (a readout that rarely changes:
+        drawing text costs more than all lines); the next picture is new."""
+        if text is not None and artist.get_text() != text:
+            artist.set_text(text)
+            self._stale_background = True
+        if visible is not None and artist.get_visible() != visible:
+            artist.set_visible(visible)
+            self._stale_background = True
+
+    def _set_message(self, text: str, error: bool = False) -> None:
+        """Show ``text`` in the message line (red for an error); "" clears it."""
+        if text == self._message_text:
+            return
+        self._message_text = text
+        color = "#b00020" if error else "#555"
+        self._message.value = (
+            f"<span style='color:{color}'>{html.escape(text)}</span>" if text else ""
+        )
+
+    # -- controls (see .controls) ------------------------------------------------------------
+    def _bind(self, name: str, control: widgets.Widget, key: str | None = None,
+              full: bool = False, to_state: Any = lambda v: v,
+              from_state: Any = lambda v: v) -> widgets.Widget:
+        """Register ``control`` under ``name``; its value drives ``state[key]``."""
+        return self._sync.bind(name, control, key, full, to_state, from_state)
+
+    def _listen(self, control: widgets.Widget, handler: Any) -> None:
+        """Call ``handler(value)`` when the student changes ``control``."""
+        self._sync.listen(control, handler)
+
+    def _put(self, control: widgets.Widget, value: Any, **options: Any) -> None:
+        """Make ``control`` show ``value``, with new ``min``/``max``/``step``."""
+        self._sync.put(control, value, **options)
+
+    def _sync_controls(self) -> None:
+        """Make the controls show the state."""
+        self._sync.sync()
+
+    # -- to the page ----------------------------------------------------------------------
+    def _refresh(self, full: bool = False) -> None:
+        """Show the current state in the page (if one is attached)."""
+        if full or self._stale_background:
+            self.painter.static_changed()
+            self._stale_background = False
+        self._render(full)
+
+    def _render(self, full: bool) -> None:
+        page = self._page
+        if page is None or not page.attached:
+            return
+        scene, frame, matrices = self.page_state()
+        weights_key = tuple((k, m.shape, m.tobytes()) for k, m in matrices.items())
+        with page.hold_sync():
+            page.scene = scene
+            page.frame = frame
+            if weights_key != self._sent_weights:
+                data, index = pack_weights(matrices)
+                page.weights = data
+                page.weights_index = {"layers": index}
+                self._sent_weights = weights_key
+        key = self.painter.key(page.scale)
+        if self._picture_failed:
+            return
+        if self._kernel_animated or key != self._offered_key:
+            self._offered_key = key
+            page.offer_picture(self._picture)
+
+    def _picture(self, scale: float):
+        try:
+            picture = self.painter.render(scale, self._kernel_animated)
+        except Exception as error:  # a message, and no new try until the next update
+            self._offered_key = None
+            self._picture_failed = True
+            try:
+                self._fail(error)
+            finally:
+                self._picture_failed = False
+            return None
+        self._offered_key = picture.key
+        return picture
+
+    def page_state(self) -> tuple[dict, dict, dict[str, np.ndarray]]:
+        """What the page gets for the current state: ``(scene, frame, W)``.
+
+        ``scene``: layers (id, axes, target, source, style), targets, drag
+        pacing; ``frame``: points, selection, visibility, kernel-computed
+        vertices; ``W``: the matrix of every layer drawn as ``W @ P``.
+        """
+        axes = list(self.figure.axes)
+        targets = {}
+        for name, ax, points in self._targets():
+            targets.setdefault(name, (ax, np.asarray(points, dtype=float)))
+        local = {layer.target for layer in self._layers.values()}
+        layers, visible, data, matrices = [], {}, {}, {}
+        for layer in self._layers.values():
+            points = targets.get(layer.target, (None, None))[1]
+            source = layer.source(self._frame, points)
+            shown = drawn(layer.artist)
+            visible[layer.id] = shown
+            if source == "weights":
+                matrices[layer.id] = layer.matrix(self._frame, points)
+            elif source == "data" and shown:
+                data[layer.id] = _plain(vertices_of(layer.artist))
+            layers.append({"id": layer.id, "axes": axes.index(layer.axes),
+                           "target": layer.target, "source": source,
+                           "style": style_of(layer.artist)})
+        kernel_moves = any(layer["source"] == "data" and visible[layer["id"]]
+                           for layer in layers)
+        width, height = (float(v) for v in self.figure.bbox.size)
+        scene = {
+            "width": width, "height": height, "pick_radius": PICK_RADIUS,
+            "layers": layers,
+            "targets": [{"name": name, "axes": axes.index(ax), "local": name in local,
+                         "addable": hasattr(self, "_add_point")}
+                        for name, ax, _ in self._targets()],
+            "move_interval_ms": 0 if kernel_moves else self.DRAG_REPORT_MS,
+            "key_step": [float(v) for v in self._key_step()],
+            "forward_mouse": any(ax.name == "3d" for ax in axes),
+        }
+        selected = {name: self._selected(name) for name in targets}
+        frame = {
+            "seq": self._page_seq,
+            "points": {name: points.tolist() for name, (_, points) in targets.items()},
+            "selected": {name: int(i) for name, i in selected.items() if i is not None},
+            "visible": visible, "data": data,
+        }
+        return scene, frame, matrices
+
+    def _page_message(self, content: dict) -> None:
+        """A message of the page: input (see :mod:`.pointer`)."""
+        if isinstance(content.get("seq"), int):
+            self._page_seq = content["seq"]
+        kind = content.get("type")
+        target, index = content.get("target"), content.get("index")
+        pointer = self.pointer
+        if kind == "press":
+            pointer.press(target, index)
+        elif kind == "move":
+            pointer.move(target, index, content.get("xy"))
+        elif kind == "release":
+            pointer.release(target, index, content.get("xy"))
+        elif kind == "add":
+            pointer.add(target, content.get("xy"), content.get("after"))
+        elif kind == "remove":
+            pointer.remove(target, index)
+        elif kind == "mouse":
+            pointer.forward(content.get("event"), content.get("x"), content.get("y"),
+                            content.get("button"))
+        else:
+            return
+        if kind in ("press", "mouse"):
+            self._refresh()  # a selection, a turned 3-D view: show it

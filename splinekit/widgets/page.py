@@ -1,0 +1,216 @@
+"""The page's end of a live figure: one anywidget, and the pacing of what it sends.
+
+:class:`PageCanvas` is the widget the notebook shows under the controls. Its
+front end is one small ES module shipped beside this file (``page.js``, no
+build step, no dependencies), loaded by anywidget. What goes across:
+
+kernel -> page (synced traits, so a page opened later gets the current state)
+    ``image`` + ``image_meta``: the PNG matplotlib rendered (background, or a
+    whole frame) and how to draw over it (see :mod:`.background`);
+    ``scene``: the layers the page draws, their styles, the draggable point
+    sets (targets), how often the kernel wants to hear about a drag;
+    ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
+    float64, one buffer; ``frame``: the points, selection, visibility and
+    the kernel-computed vertices of the current state, and the number of the
+    last page message it answers.
+
+page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
+    ``view`` (device pixel ratio and fit, once and on change),
+    ``image-ack``; ``press`` / ``move`` / ``release`` of a point,
+    ``add`` / ``remove``, ``mouse`` (a press away from the points, passed to
+    matplotlib, e.g. to turn a 3-D view).
+
+Every message from the page costs the page about 14 ms (the kernel answers
+each with busy and idle), so the page sends at most two unanswered and
+merges consecutive moves (the newest wins). Pictures go the other way paced
+the same way by :class:`FramePacer`: at most two not yet shown, the newest
+state rendered when the page takes the next.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import pathlib
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+try:
+    import anywidget
+    import traitlets
+except ImportError as error:  # pragma: no cover - a dependency of splinekit
+    raise ImportError("splinekit.widgets needs anywidget: pip install anywidget") from error
+
+from .background import Picture
+
+__all__ = ["FramePacer", "PageCanvas", "pack_weights"]
+
+log = logging.getLogger("splinekit.widgets")
+
+_HERE = pathlib.Path(__file__).resolve().parent
+
+_CSS = """
+.splinekit-live { position: relative; display: block; line-height: 0; user-select: none; }
+.splinekit-live canvas { display: block; }
+.splinekit-live-overlay { position: absolute; left: 0; top: 0; touch-action: none;
+                          outline: none; cursor: default; }
+.splinekit-live-overlay:focus-visible { outline: 2px solid #1a73e8; outline-offset: 1px; }
+"""
+
+
+class FramePacer:
+    """Pictures to the page, at most :attr:`IN_FLIGHT` not yet acknowledged.
+
+    :meth:`offer` marks the picture stale; it is rendered (by the callable
+    given, at send time, so the newest state goes) as soon as fewer than
+    ``IN_FLIGHT`` pictures are on their way. Each acknowledgement of the page
+    lets the next one go. Unanswered for :attr:`TIMEOUT` seconds (no page, a
+    page that went away), the pictures in flight count as lost.
+    """
+
+    IN_FLIGHT = 2
+    TIMEOUT = 2.0
+
+    def __init__(self, send: Callable[[], bool]):
+        self._send = send
+        self.in_flight = 0
+        self.stale = False
+        self.sent_at = -math.inf
+        self._sending = False
+
+    def offer(self) -> None:
+        self.stale = True
+        self.pump()
+
+    def acknowledged(self) -> None:
+        self.in_flight = max(0, self.in_flight - 1)
+        self.pump()
+
+    def reset(self) -> None:
+        """A (new) page: nothing is on its way to it."""
+        self.in_flight = 0
+
+    def pump(self) -> None:
+        if not self.stale or self._sending:
+            return
+        if self.in_flight >= self.IN_FLIGHT:
+            if time.monotonic() - self.sent_at < self.TIMEOUT:
+                return
+            self.in_flight = 0
+        self.stale = False
+        self._sending = True
+        try:
+            if self._send():
+                self.in_flight += 1
+                self.sent_at = time.monotonic()
+        finally:
+            self._sending = False
+
+
+def pack_weights(matrices: dict[str, np.ndarray]) -> tuple[bytes, dict]:
+    """Matrices as one little-endian float64 buffer and an index
+    ``{id: [offset, rows, cols]}`` (offsets in numbers, not bytes)."""
+    index, parts, offset = {}, [], 0
+    for key, matrix in matrices.items():
+        matrix = np.ascontiguousarray(matrix, dtype="<f8")
+        rows, cols = matrix.shape
+        index[key] = [offset, rows, cols]
+        parts.append(matrix.reshape(-1))
+        offset += rows * cols
+    data = np.concatenate(parts).tobytes() if parts else b""
+    return data, index
+
+
+class PageCanvas(anywidget.AnyWidget):
+    """The live figure in the page: background picture and moving layers.
+
+    Parameters
+    ----------
+    handler : callable
+        Called with each message of the page (a dict) that is not about
+        pictures; the answer (``ack``) follows when it returns.
+    on_view : callable
+        Called when a page tells its device pixel ratio (and on change).
+    """
+
+    _esm = (_HERE / "page.js").read_text(encoding="utf-8")
+    _css = _CSS
+
+    image = traitlets.Bytes(b"").tag(sync=True)
+    image_meta = traitlets.Dict().tag(sync=True)
+    scene = traitlets.Dict().tag(sync=True)
+    frame = traitlets.Dict().tag(sync=True)
+    weights = traitlets.Bytes(b"").tag(sync=True)
+    weights_index = traitlets.Dict().tag(sync=True)
+
+    def __init__(self, handler: Callable[[dict], Any], on_view: Callable[[], Any],
+                 **kwargs: Any):
+        super().__init__(**kwargs)
+        self._handler = handler
+        self._on_view = on_view
+        self.attached = False
+        self.dpr = 1.0
+        self.fit = 1.0
+        self.image_version = 0
+        self.pacer = FramePacer(self._send_picture)
+        self._render: Callable[[float], Picture | None] | None = None
+        self.on_msg(self._receive)
+
+    @property
+    def scale(self) -> float:
+        """Device pixels per CSS pixel of the figure at its natural size,
+        in steps of 1/8 (a resize by a few pixels renders nothing new)."""
+        return max(0.25, round(8 * self.dpr * self.fit) / 8)
+
+    # -- pictures ----------------------------------------------------------------
+    def offer_picture(self, render: Callable[[float], Picture | None]) -> None:
+        """A new picture is due; ``render(scale)`` makes it when it can go."""
+        self._render = render
+        self.pacer.offer()
+
+    def _send_picture(self) -> bool:
+        if self._render is None:
+            return False
+        picture = self._render(self.scale)
+        if picture is None:
+            return False
+        self.image_version += 1
+        meta = picture.meta(self.image_version)
+        meta["fit"] = self.fit
+        with self.hold_sync():
+            self.image = picture.png
+            self.image_meta = meta
+        return True
+
+    # -- messages from the page -------------------------------------------------------
+    def _receive(self, _widget: Any, content: Any, buffers: Any = None) -> None:
+        if not isinstance(content, dict):
+            return
+        kind = content.get("type")
+        try:
+            if kind == "image-ack":
+                self.pacer.acknowledged()
+            elif kind == "view":
+                self._view(content)
+            else:
+                self._handler(content)
+        except Exception:  # a message must never take the comm down
+            log.exception("page message %r failed", kind)
+        finally:
+            if "seq" in content:
+                self.send({"type": "ack", "seq": content["seq"]})
+
+    def _view(self, content: dict) -> None:
+        dpr = float(content.get("dpr") or 1.0)
+        fit = float(content.get("fit") or 1.0)
+        if not (math.isfinite(dpr) and dpr > 0):
+            dpr = 1.0
+        if not (math.isfinite(fit) and 0 < fit <= 1):
+            fit = 1.0
+        self.attached = True
+        self.dpr, self.fit = dpr, fit
+        self.pacer.reset()  # a new or reloaded view: nothing on its way to it
+        self._on_view()
