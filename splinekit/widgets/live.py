@@ -183,6 +183,7 @@ class LiveFigure:
         self._offered_key: tuple | None = None
         self._sent_weights: tuple | None = None
         self._picture_failed = False
+        self._weights_version = 0
 
     # -- what a notebook uses --------------------------------------------------------
     @property
@@ -434,8 +435,9 @@ class LiveFigure:
             page.frame = frame
             if weights_key != self._sent_weights:
                 data, index = pack_weights(matrices)
+                self._weights_version += 1
                 page.weights = data
-                page.weights_index = {"layers": index}
+                page.weights_index = {"layers": index, "version": self._weights_version}
                 self._sent_weights = weights_key
         key = self.painter.key(page.scale)
         if self._picture_failed:

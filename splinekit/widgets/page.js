@@ -548,6 +548,7 @@ function render({ model, el }) {
   const onFrame = () => { takeFrame(); draw(); };
   model.on("msg:custom", onCustom);
   model.on("change:scene", onScene);
+  model.on("change:weights", onWeights);
   model.on("change:weights_index", onWeights);
   model.on("change:frame", onFrame);
   model.on("change:image", takeImage);
@@ -599,6 +600,7 @@ function render({ model, el }) {
     for (const [node, type, handler] of listeners) node.removeEventListener(type, handler);
     model.off("msg:custom", onCustom);
     model.off("change:scene", onScene);
+    model.off("change:weights", onWeights);
     model.off("change:weights_index", onWeights);
     model.off("change:frame", onFrame);
     model.off("change:image", takeImage);

@@ -254,9 +254,21 @@ def screenshot_notebook(page, stem: pathlib.Path, max_parts: int = 40) -> list[p
 
 
 # -- figures -----------------------------------------------------------------------
+#: A live figure of splinekit (its page layer) or a plain ipympl figure.
+FIGURES = ".splinekit-live, .jupyter-matplotlib-figure"
+
+
 def figures(scope):
-    """The ipympl figures in ``scope`` (page or locator), in document order."""
-    return scope.locator(".jupyter-matplotlib-figure")
+    """The live figures in ``scope`` (page or locator), in document order:
+    splinekit's own (``.splinekit-live``: a picture canvas and the canvas of
+    what moves over it) and ipympl figures (plain matplotlib figures of a
+    lesson under ``%matplotlib widget``)."""
+    return scope.locator(FIGURES)
+
+
+def is_live(figure) -> bool:
+    """Whether ``figure`` is a splinekit live figure (not an ipympl one)."""
+    return figure.evaluate("(e) => e.classList.contains('splinekit-live')")
 
 
 def event_canvas(figure):
@@ -264,21 +276,27 @@ def event_canvas(figure):
     return figure.locator("canvas").last
 
 
+_FINGERPRINT = """(c) => {
+    if (!c.width || !c.height) return 'empty';
+    const d = new Uint32Array(
+        c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
+    let h = 0;
+    for (let i = 0; i < d.length; i++) { h = (h + Math.imul(d[i], i + 1)) >>> 0; }
+    return c.width + 'x' + c.height + ':' + h;
+}"""
+
+
 def canvas_pixels(page, figure) -> str:
-    """A fingerprint of what the figure's image canvas shows (every pixel):
-    ``WxH:h`` with ``h = sum_i (i + 1) * pixel_i mod 2**32``, the pixels read as
-    little-endian uint32 RGBA (the same as :func:`buffer_fingerprint` in the
-    kernel, see live.PROBE)."""
-    return figure.locator("canvas").first.evaluate(
-        """(c) => {
-            if (!c.width || !c.height) return 'empty';
-            const d = new Uint32Array(
-                c.getContext('2d').getImageData(0, 0, c.width, c.height).data.buffer);
-            let h = 0;
-            for (let i = 0; i < d.length; i++) { h = (h + Math.imul(d[i], i + 1)) >>> 0; }
-            return c.width + 'x' + c.height + ':' + h;
-        }"""
-    )
+    """A fingerprint of what the figure shows (every pixel): ``WxH:h`` with
+    ``h = sum_i (i + 1) * pixel_i mod 2**32``, the pixels read as
+    little-endian uint32 RGBA (the same as the kernel's, see live.PROBE), of
+    the picture canvas; for a splinekit live figure that of the canvas of
+    what moves follows, after a ``|``."""
+    canvases = figure.locator("canvas")
+    shown = canvases.first.evaluate(_FINGERPRINT)
+    if is_live(figure):
+        shown += "|" + canvases.last.evaluate(_FINGERPRINT)
+    return shown
 
 
 def canvas_colors(figure) -> dict:

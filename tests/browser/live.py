@@ -3,10 +3,13 @@
 Each ``check_*`` does one thing a student does with the mouse or keyboard
 in the widget's output area and asserts that
 
-(a) the picture on the ipympl canvas changed, and that afterwards the
-    browser shows *exactly* the kernel's last frame (same pixels as the
-    kernel's canvas buffer: no frame lost on the way, no ghost of an earlier
-    one left on the canvas), and
+(a) the picture changed, and that afterwards the browser shows *exactly*
+    the kernel's state (:func:`kernel_picture`): the picture canvas holds
+    the kernel's last picture pixel for pixel (no picture lost on the way,
+    no ghost of an earlier one), and what the page drew over it equals the
+    kernel's artists *as data*: the same points, the same selection, every
+    layer visible where the kernel's artist is, with the kernel's vertices
+    to 1e-9 (:func:`live_difference`); and
 (b) the widget reports the change: its state in the kernel and, where it
     has them, the readouts of its controls in the page.
 
@@ -101,6 +104,37 @@ def _browser_watch(obj):
 
 def _browser_state(obj):
     return {"state": _browser_plain(obj.state), "message": obj.message}
+
+_browser_fingerprints = {}
+
+def _browser_live(obj):
+    """What the kernel holds for the page: its last picture (version and
+    pixel fingerprint, as jlab.canvas_pixels), whether one is still due, the
+    points and selection, and every page layer's visibility and vertices."""
+    import io
+    import numpy as np
+    from PIL import Image
+    from splinekit.widgets.layers import drawn, vertices_of
+    page = obj.page
+    version = page.image_version
+    if (id(obj), version) not in _browser_fingerprints:
+        pixels = np.asarray(Image.open(io.BytesIO(page.image)).convert("RGBA"))
+        height, width = pixels.shape[:2]
+        words = np.ascontiguousarray(pixels).view("<u4").ravel().astype(np.uint64)
+        weights = np.arange(1, words.size + 1, dtype=np.uint64)
+        h = int((words * weights).sum(dtype=np.uint64) % np.uint64(2**32))
+        _browser_fingerprints[(id(obj), version)] = f"{width}x{height}:{h}"
+    scene, frame, _ = obj.page_state()
+    layers = {}
+    for layer in obj._layers.values():
+        vertices = vertices_of(layer.artist)
+        layers[layer.id] = {
+            "visible": bool(drawn(layer.artist)),
+            "vertices": [[None if not np.isfinite(v) else float(v) for v in row]
+                         for row in vertices]}
+    return {"image_version": version, "image": _browser_fingerprints[(id(obj), version)],
+            "due": bool(page.pacer.stale or page.pacer.in_flight),
+            "points": frame["points"], "selected": frame["selected"], "layers": layers}
 '''
 
 #: Preferred controls per widget class: the slider whose change always shows
@@ -127,16 +161,81 @@ def _to_css(geo: dict, box: dict, xy) -> tuple[float, float]:
 
 def _figure(output):
     figures = jlab.figures(output)
-    assert figures.count() >= 1, "no ipympl figure in the widget's output"
+    assert figures.count() >= 1, "no live figure in the widget's output"
     return figures.first
 
 
 
+def page_snapshot(figure) -> dict:
+    """What a splinekit live figure shows, as data (page.js: ``snapshot()``)."""
+    return figure.evaluate("(root) => root.__splinekit.snapshot()")
+
+
+def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
+    """How what a splinekit live figure shows differs from the kernel's state
+    ("" when it does not): the picture (version and every pixel), the
+    points and selection (exactly), each layer's visibility and, where
+    visible, its vertices (to ``tolerance`` times the size of the values)."""
+    kernel = jlab.kernel_value(page, "", f"_browser_live({name})")
+    shown = page_snapshot(figure)
+    problems = []
+    if shown["dragging"] or shown["unsent"] or shown["in_flight"]:
+        problems.append(f"page not at rest (dragging {shown['dragging']}, "
+                        f"{shown['unsent']} unsent, {shown['in_flight']} unanswered)")
+    if kernel["due"]:
+        problems.append("a picture is still on its way")
+    if shown["image_version"] != kernel["image_version"]:
+        problems.append(f"picture {shown['image_version']} shown, the kernel's is "
+                        f"{kernel['image_version']}")
+    else:
+        pixels = figure.locator("canvas").first.evaluate(jlab._FINGERPRINT)
+        if pixels != kernel["image"]:
+            problems.append(f"picture pixels {pixels} differ from the kernel's {kernel['image']}")
+    if shown["points"] != kernel["points"]:
+        problems.append(f"points {shown['points']} != kernel {kernel['points']}")
+    if shown["selected"] != kernel["selected"]:
+        problems.append(f"selected {shown['selected']} != kernel {kernel['selected']}")
+    drawn = {layer["id"]: layer for layer in shown["layers"]}
+    for key, want in kernel["layers"].items():
+        got = drawn.get(key)
+        if got is None:
+            problems.append(f"layer {key} missing in the page")
+            continue
+        if got["visible"] != want["visible"]:
+            problems.append(f"layer {key} visible {got['visible']}, kernel {want['visible']}")
+        if not want["visible"]:
+            continue
+        a, b = got["vertices"], want["vertices"]
+        if a is None or len(a) != len(b):
+            problems.append(f"layer {key}: {None if a is None else len(a)} vertices drawn, "
+                            f"kernel {len(b)}")
+            continue
+        worst = 0.0
+        for p, q in zip(a, b, strict=True):
+            for u, v in zip(p, q, strict=True):
+                if (u is None) != (v is None):
+                    worst = math.inf
+                elif u is not None:
+                    worst = max(worst, abs(u - v) / max(1.0, abs(v)))
+        if worst > tolerance:
+            problems.append(f"layer {key}: vertices differ by {worst:.3g}")
+    return "; ".join(problems)
+
+
 def kernel_picture(page, figure, name: str, timeout: float = 10) -> tuple[bool, str]:
-    """Wait until the browser's canvas shows exactly the kernel's last frame
-    (and no frame is pending). Returns (shown, the kernel frame's fingerprint);
-    shown is False if the browser does not show it within ``timeout`` s."""
+    """Wait until the browser shows exactly the kernel's state: for a
+    splinekit live figure see :func:`live_difference`, for an ipympl figure
+    the canvas holds the kernel's last frame (and no frame is pending).
+    Returns (shown, a fingerprint of the picture); shown is False if the
+    browser does not show it within ``timeout`` s."""
     deadline = time.monotonic() + timeout
+    if jlab.is_live(figure):
+        while True:
+            if not live_difference(page, figure, name):
+                return True, jlab.canvas_pixels(page, figure)
+            if time.monotonic() > deadline:
+                return False, jlab.canvas_pixels(page, figure)
+            time.sleep(0.1)
     while True:
         kernel = jlab.kernel_value(page, "", f"_browser_shown({name})")
         if not kernel["draw_pending"] and jlab.canvas_pixels(page, figure) == kernel["fingerprint"]:
@@ -157,6 +256,13 @@ def difference(page, figure, name: str, label: str) -> str:
     import numpy as np
     from PIL import Image
 
+    if jlab.is_live(figure):
+        text = live_difference(page, figure, name) or "no difference any more"
+        if DIFFERENCES is not None:
+            path = DIFFERENCES / f"difference_{label}.png"
+            figure.screenshot(path=str(path))
+            text += f" (the figure now: {path.name})"
+        return text
     url = figure.locator("canvas").first.evaluate("(c) => c.toDataURL('image/png')")
     shown = np.asarray(
         Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGBA"))
@@ -311,205 +417,3 @@ def check_dropdown(page, output, name: str) -> dict:
         return {"from": current, "to": label, "refused": refused, "same_picture": same}
     raise AssertionError(f"{name}: no other entry changed the picture; refused: {refused}, "
                          f"same picture: {same}")
-
-
-_COUNTERS = """
-import time as _browser_time
-_browser_counts = {"motion": [], "frames": []}
-_browser_canvas = %s.figure.canvas
-if not hasattr(_browser_canvas, "_browser_blit"):
-    _browser_canvas._browser_blit = _browser_canvas.blit
-    _browser_canvas._browser_draw = _browser_canvas.draw
-    def _browser_count_blit(*args, **kwargs):
-        start = _browser_time.perf_counter()
-        try:
-            return _browser_canvas._browser_blit(*args, **kwargs)
-        finally:
-            _browser_counts["frames"].append((start, _browser_time.perf_counter()))
-    def _browser_count_draw(*args, **kwargs):
-        start = _browser_time.perf_counter()
-        try:
-            return _browser_canvas._browser_draw(*args, **kwargs)
-        finally:
-            _browser_counts["frames"].append((start, _browser_time.perf_counter()))
-    _browser_canvas.blit = _browser_count_blit
-    _browser_canvas.draw = _browser_count_draw
-    _browser_canvas.mpl_connect(
-        "motion_notify_event",
-        lambda event: _browser_counts["motion"].append(_browser_time.perf_counter()))
-"""
-
-_PAINTS = """(c) => {
-    const ctx = c.getContext('2d');
-    if (!ctx.__updates) {
-        const paint = ctx.drawImage;
-        ctx.__updates = [];
-        ctx.drawImage = function (...args) {
-            ctx.__updates.push(performance.now());
-            return paint.apply(this, args);
-        };
-    }
-    ctx.__updates.length = 0;
-}"""
-
-#: A drag made of DOM events in the page: press, one move per animation
-#: frame along a circle, release; as a mouse that reports at the display rate.
-_EVENT_DRAG = """async (top, [x, y, radius, duration]) => {
-    const box = top.getBoundingClientRect();
-    const fire = (type, dx, dy, buttons) => top.dispatchEvent(new MouseEvent(type, {
-        clientX: box.left + x + dx, clientY: box.top + y + dy, button: 0, buttons,
-        bubbles: true, cancelable: true, view: window}));
-    fire('mousemove', 0, 0, 0);
-    await new Promise(r => setTimeout(r, 100));
-    const down = performance.now();
-    fire('mousedown', 0, 0, 1);
-    let moves = 0;
-    while (performance.now() - down < duration * 1000) {
-        await new Promise(r => requestAnimationFrame(r));
-        const angle = 2 * Math.PI * (performance.now() - down) / (duration * 1000);
-        fire('mousemove', radius * Math.sin(angle), -radius * (1 - Math.cos(angle)), 1);
-        moves++;
-    }
-    fire('mousemove', 0, 0, 1);
-    await new Promise(r => setTimeout(r, 50));  // ipympl's throttle lets the last move out
-    fire('mouseup', 0, 0, 0);
-    return [down, performance.now(), moves];
-}"""
-
-
-def count_updates(page, figure, name: str = "editor", duration: float = 2.0,
-                  radius: float = 40.0, source: str = "mouse") -> dict:
-    """Drag the middle control point of ``name`` around a circle of
-    ``radius`` CSS pixels for ``duration`` seconds, release it where it was
-    pressed, and count what arrives.
-
-    ``source`` "mouse": Playwright's mouse (real input events, as fast as
-    Playwright delivers them); "events": mouse events dispatched in the page
-    once per animation frame.
-
-    - browser: paints of the figure's image canvas (``drawImage`` of its 2-D
-      context: ipympl's view paints each decoded frame with one);
-    - kernel: motion events received, frames sent (``canvas.blit`` and full
-      draws) and the time each frame took;
-    - afterwards: where the point ended (it must be back where it was
-      pressed) and whether the browser shows the kernel's last frame.
-    """
-    image_canvas = figure.locator("canvas").first
-    jlab.kernel_value(page, _COUNTERS % name, "1")
-    settle(page, figure, name, "the previous action", strict=False)
-    geo = geometry(page, name)
-    target = geo["targets"][0]
-    index = len(target["pixels"]) // 2
-    canvas = jlab.event_canvas(figure)
-    canvas.scroll_into_view_if_needed()
-    box = canvas.bounding_box()
-    cx, cy = _to_css(geo, box, target["pixels"][index])
-    image_canvas.evaluate(_PAINTS)
-    jlab.kernel_value(page, "", f"_browser_watch({name})")
-    jlab.kernel_value(page, "_browser_counts['motion'].clear(); "
-                      "_browser_counts['frames'].clear()", "1")
-    if source == "events":
-        down, up, moves = canvas.evaluate(_EVENT_DRAG, [cx, cy, radius, duration])
-    else:
-        x0, y0 = box["x"] + cx, box["y"] + cy
-        page.mouse.move(x0, y0)
-        down = page.evaluate("() => performance.now()")
-        page.mouse.down()
-        start, moves = time.monotonic(), 0
-        while (elapsed := time.monotonic() - start) < duration:
-            angle = 2 * math.pi * elapsed / duration
-            page.mouse.move(x0 + radius * math.sin(angle), y0 - radius * (1 - math.cos(angle)))
-            moves += 1
-        page.mouse.move(x0, y0)
-        page.wait_for_timeout(50)
-        page.mouse.up()
-        up = page.evaluate("() => performance.now()")
-    shown, _ = kernel_picture(page, figure, name, timeout=15)
-    problem = "" if shown else difference(page, figure, name, f"{name}_{source}_drag")
-    times = image_canvas.evaluate("(c) => c.getContext('2d').__updates.slice()")
-    kernel = jlab.kernel_value(page, "", "_browser_counts")
-    foreign = jlab.kernel_value(page, "", f"{name}._browser_foreign")
-    final = geometry(page, name)["targets"][0]["pixels"][index]
-    start_px = target["pixels"][index]
-    scale = box["width"] / geo["width"]
-    miss = max(abs(final[0] - start_px[0]), abs(final[1] - start_px[1])) * scale
-    seconds = (up - down) / 1000.0
-    during = [t for t in times if down <= t <= up]
-    after = [t for t in times if t > up]
-    motion, frames = kernel["motion"], kernel["frames"]
-    frame_ms = sorted(1000 * (b - a) for a, b in frames)
-    # between two frames the kernel waits for the page to ask for the next one
-    waits = sorted(1000 * (frames[i + 1][0] - frames[i][1]) for i in range(len(frames) - 1))
-    return {
-        "source": source,
-        "seconds": round(seconds, 3),
-        "moves_sent": moves,
-        "browser_updates": len(during),
-        "updates_per_second": round(len(during) / seconds, 1),
-        "updates_after_release": len(after),
-        "last_update_after_release_ms": round(max(after) - up, 1) if after else 0.0,
-        "kernel_motion_events": len(motion),
-        "kernel_frames": len(frames),
-        "kernel_frame_ms_median": round(frame_ms[len(frame_ms) // 2], 1) if frames else 0.0,
-        "kernel_gap_between_frames_ms_median": round(waits[len(waits) // 2], 1) if waits else 0.0,
-        "release_miss_px": round(miss, 2),
-        "foreign_control_changes": len(foreign),
-        "browser_shows_kernel_frame": shown,
-        "difference": problem,
-    }
-
-
-_ANIMATE = """
-import asyncio as _browser_asyncio, numpy as _browser_np, time as _browser_t
-_browser_anim = {"moves": 0, "stop": _browser_t.perf_counter() + %(seconds)r}
-_browser_anim_start = %(name)s.state["points"][%(index)d].copy()
-def _browser_tick():
-    if _browser_t.perf_counter() > _browser_anim["stop"]:
-        return
-    _browser_anim["moves"] += 1
-    angle = _browser_anim["moves"] / 10
-    %(name)s.move_point(%(index)d, _browser_anim_start
-                        + %(radius)r * _browser_np.array([_browser_np.sin(angle),
-                                                          1 - _browser_np.cos(angle)]),
-                        preview=True)
-    _browser_asyncio.get_running_loop().call_later(0.005, _browser_tick)
-_browser_asyncio.get_running_loop().call_later(0, _browser_tick)
-"""
-
-
-def count_kernel_frames(page, figure, name: str = "editor", duration: float = 2.0,
-                        radius: float = 0.5) -> dict:
-    """The page's side alone: the kernel moves the middle control point of
-    ``name`` every 5 ms for ``duration`` seconds (a timer in the kernel's
-    event loop, no mouse), so frames go out as fast as the page answers
-    them; count the paints in the page, the frames sent, and check that the
-    page ends showing the kernel's last frame."""
-    image_canvas = figure.locator("canvas").first
-    jlab.kernel_value(page, _COUNTERS % name, "1")
-    settle(page, figure, name, "the previous action", strict=False)
-    index = len(geometry(page, name)["targets"][0]["points"]) // 2
-    image_canvas.evaluate(_PAINTS)
-    jlab.kernel_value(page, "_browser_counts['motion'].clear(); "
-                      "_browser_counts['frames'].clear()", "1")
-    start = page.evaluate("() => performance.now()")
-    jlab.kernel_value(page, _ANIMATE % {"name": name, "index": index, "seconds": duration,
-                                        "radius": radius}, "1")
-    page.wait_for_timeout(int(1000 * duration) + 300)
-    shown, _ = kernel_picture(page, figure, name, timeout=15)
-    problem = "" if shown else difference(page, figure, name, f"{name}_kernel_frames")
-    times = [t for t in image_canvas.evaluate("(c) => c.getContext('2d').__updates.slice()")
-             if t >= start]
-    kernel = jlab.kernel_value(page, "", "_browser_counts")
-    moves = jlab.kernel_value(page, "", "_browser_anim['moves']")
-    frames = kernel["frames"]
-    frame_ms = sorted(1000 * (b - a) for a, b in frames)
-    seconds = (times[-1] - times[0]) / 1000.0 if len(times) > 1 else 0.0
-    return {
-        "state_changes": moves,
-        "kernel_frames": len(frames),
-        "kernel_frame_ms_median": round(frame_ms[len(frame_ms) // 2], 1) if frames else 0.0,
-        "browser_updates": len(times),
-        "updates_per_second": round(len(times) / seconds, 1) if seconds else 0.0,
-        "browser_shows_kernel_frame": shown,
-        "difference": problem,
-    }

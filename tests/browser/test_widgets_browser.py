@@ -7,7 +7,8 @@ Two sources of widgets:
   see ``Lessons`` in conftest), and
 - a small notebook written at test time that shows the default
   ``CurveEditor()`` and ``BlendingExplorer()``: the same checks independent
-  of the lessons, and the measured drag (canvas updates per second).
+  of the lessons, and the updates a second the page takes from the kernel
+  (the measured drags: test_live_layer.py).
 
 Each check asserts that the picture changed *and* that the widget reports
 the change (its state in the kernel; the x/y readouts of the CurveEditor in
@@ -21,7 +22,7 @@ import pathlib
 
 import pytest
 
-from . import jlab, live
+from . import jlab, live, rates
 from .conftest import LESSONS, MEASUREMENTS, new_page
 
 DISPLAYS = [
@@ -116,43 +117,50 @@ def test_default_widget(probe, name, action):
     assert not jlab.widget_messages(output)
 
 
-@pytest.mark.parametrize("source", ["mouse", "events"])
-def test_drag_updates_per_second(probe, source, screenshots):
-    """Canvas updates the browser shows during a 2 s drag on CurveEditor
-    (target: 30 per second), with Playwright's mouse and with mouse events
-    dispatched in the page once per animation frame. The number is
-    reported; the floor (3 updates during the drag) only catches a drag
-    that does not update the picture while it moves. Then: the point must end where the
-    mouse released it, and the browser must show the kernel's last frame."""
-    output = jlab.cell(probe, PROBE_WIDGETS["editor"]).locator(".jp-Cell-outputWrapper")
-    figure = jlab.figures(output).first
-    numbers = live.count_updates(probe, figure, name="editor", duration=2.0, source=source)
-    MEASUREMENTS[f"CurveEditor 2 s drag ({source})"] = json.dumps(numbers)
-    (screenshots / f"drag_rate_{source}.json").write_text(json.dumps(numbers, indent=1))
-    _screenshot(output, screenshots / f"widget_default_editor_after_{source}_drag.png")
-    assert numbers["browser_updates"] >= 3, f"the picture did not follow the drag: {numbers}"
-    assert numbers["release_miss_px"] < 2.5, (
-        f"the point ended {numbers['release_miss_px']} px from where the mouse released it")
-    assert numbers["foreign_control_changes"] == 0, (
-        f"{numbers['foreign_control_changes']} control values came back from the page "
-        "during the drag (the widget did not set them)")
-    assert numbers["browser_shows_kernel_frame"], (
-        f"after the drag the browser does not show the kernel's last frame: "
-        f"{numbers['difference']}")
+_KERNEL_MOVES = """
+import asyncio as _browser_asyncio, numpy as _browser_np, time as _browser_t
+_browser_anim = {"moves": 0, "stop": _browser_t.perf_counter() + %(seconds)r}
+_browser_anim_start = %(name)s.state["points"][%(index)d].copy()
+def _browser_tick():
+    if _browser_t.perf_counter() > _browser_anim["stop"]:
+        %(name)s.move_point(%(index)d, _browser_anim_start)
+        return
+    _browser_anim["moves"] += 1
+    angle = _browser_anim["moves"] / 10
+    %(name)s.move_point(%(index)d, _browser_anim_start
+                        + %(radius)r * _browser_np.array([_browser_np.sin(angle),
+                                                          1 - _browser_np.cos(angle)]),
+                        preview=True)
+    _browser_asyncio.get_running_loop().call_later(0.005, _browser_tick)
+_browser_asyncio.get_running_loop().call_later(0, _browser_tick)
+"""
 
 
-def test_frames_per_second_the_page_takes(probe, screenshots):
-    """The page's share of a drag, measured alone: the kernel moves a point
-    of CurveEditor every 5 ms for 2 s (no mouse events), frames go out as
-    fast as the page answers them. The paints per second are reported (what
-    the page can show at most, whatever the mouse does); the browser must
-    end showing the kernel's last frame."""
+def test_kernel_driven_updates_the_page_takes(probe, screenshots):
+    """The page's share of kernel-driven updates, measured alone: the kernel
+    moves a point of CurveEditor every 5 ms for 2 s (no mouse), each move a
+    new frame of points for the page, which redraws its layers. The visible
+    updates per second are reported; the page must end showing the
+    kernel's state."""
     output = jlab.cell(probe, PROBE_WIDGETS["editor"]).locator(".jp-Cell-outputWrapper")
     figure = jlab.figures(output).first
-    numbers = live.count_kernel_frames(probe, figure, name="editor", duration=2.0)
-    MEASUREMENTS["CurveEditor 2 s of kernel-driven frames"] = json.dumps(numbers)
+    live.settle(probe, figure, "editor", "the previous action", strict=False)
+    figure.evaluate(rates.HOOKS)
+    index = len(live.geometry(probe, "editor")["targets"][0]["points"]) // 2
+    started = figure.evaluate("(root) => root.__rate.start()")
+    jlab.kernel_value(probe, _KERNEL_MOVES % {"name": "editor", "index": index,
+                                              "seconds": 2.0, "radius": 0.5}, "1")
+    probe.wait_for_timeout(2300)
+    seen = figure.evaluate("(root) => root.__rate.stop()")
+    moves = jlab.kernel_value(probe, "", "_browser_anim['moves']")
+    shown, _ = live.kernel_picture(probe, figure, "editor", timeout=15)
+    frames = [t for t in seen["frames"] if t >= started]
+    seconds = (frames[-1] - frames[0]) / 1000.0 if len(frames) > 1 else 0.0
+    numbers = {"state_changes": moves, "browser_updates": len(frames),
+               "updates_per_second": round(len(frames) / seconds, 1) if seconds else 0.0,
+               "page_shows_kernel_state": shown,
+               "difference": "" if shown else live.live_difference(probe, figure, "editor")}
+    MEASUREMENTS["CurveEditor 2 s of kernel-driven updates"] = json.dumps(numbers)
     (screenshots / "frames_without_mouse.json").write_text(json.dumps(numbers, indent=1))
-    assert numbers["browser_updates"] >= 3, f"the page showed no frames: {numbers}"
-    assert numbers["browser_shows_kernel_frame"], (
-        f"afterwards the browser does not show the kernel's last frame: "
-        f"{numbers['difference']}")
+    assert numbers["browser_updates"] >= 3, f"the page showed no updates: {numbers}"
+    assert shown, f"afterwards the page does not show the kernel's state: {numbers['difference']}"
