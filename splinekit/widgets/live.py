@@ -20,11 +20,13 @@ How a live figure works
   during the drag. Layers that are not linear (a convex hull) come from the
   kernel after each update, asynchronously.
 - **Pacing** (:mod:`.page`): the page sends at most two messages
-  unanswered, merges moves (the newest wins), and while a drag moves only
-  ``W @ P`` layers it tells the kernel at most every
-  :attr:`LiveFigure.DRAG_REPORT_MS` (the controls follow) or only on
-  release. On release the kernel confirms: the page then shows exactly the
-  kernel's state (its points, its ``W``, its data).
+  unanswered and merges moves (the newest wins). While a drag moves only
+  ``W @ P`` layers the kernel hears nothing but the press and the release
+  (or a move every :attr:`LiveFigure.DRAG_REPORT_MS`, if set: the
+  controls then follow); while something the kernel computes is visible
+  (a hull, a curve that is not linear) every move goes, two at a time. On
+  release the kernel confirms: the page then shows exactly the kernel's
+  state (its points, its ``W``, its data).
 - **Input** (:mod:`.pointer`): mouse, touch and pen drag a point;
   Tab selects, the arrow keys move it (Shift: ten steps); a double-click
   adds or removes a point. All of it arrives as plain methods in data
@@ -157,8 +159,11 @@ class LiveFigure:
     CONTROLS_INTERVAL = 0.1
     #: While the page drags a point and only ``W @ P`` layers move, it tells
     #: the kernel at most this often (milliseconds; the controls follow);
-    #: None: only on release. Each message costs the page about 14 ms.
-    DRAG_REPORT_MS: float | None = 100.0
+    #: None: only on release (the default). Each message costs the page about
+    #: 14 ms of main-thread time: reporting ten times a second took a
+    #: 60 Hz drag from about 59 to about 47 visible updates a second at
+    #: device pixel ratio 2 (tests/browser/test_live_layer.py).
+    DRAG_REPORT_MS: float | None = None
 
     def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
         _check_canvas(canvas)
@@ -184,6 +189,7 @@ class LiveFigure:
         self._sent_weights: tuple | None = None
         self._picture_failed = False
         self._weights_version = 0
+        self._page_dragging: str | None = None
 
     # -- what a notebook uses --------------------------------------------------------
     @property
@@ -429,6 +435,21 @@ class LiveFigure:
         if page is None or not page.attached:
             return
         scene, frame, matrices = self.page_state()
+        local = {t["name"] for t in scene["targets"] if t["local"]}
+        # a drag the page draws itself, with nothing from the kernel moving:
+        # no frame for it until the release (each one costs the page time)
+        quiet = self._page_dragging in local and scene["move_interval_ms"] != 0
+        if not quiet:
+            self._publish(page, scene, frame, matrices)
+        key = self.painter.key(page.scale)
+        if self._picture_failed:
+            return
+        if self._kernel_animated or key != self._offered_key:
+            self._offered_key = key
+            page.offer_picture(self._picture)
+
+    def _publish(self, page: PageCanvas, scene: dict, frame: dict, matrices: dict) -> None:
+        """Scene, frame and (when changed) ``W`` to the page, in one message."""
         weights_key = tuple((k, m.shape, m.tobytes()) for k, m in matrices.items())
         with page.hold_sync():
             page.scene = scene
@@ -439,12 +460,6 @@ class LiveFigure:
                 page.weights = data
                 page.weights_index = {"layers": index, "version": self._weights_version}
                 self._sent_weights = weights_key
-        key = self.painter.key(page.scale)
-        if self._picture_failed:
-            return
-        if self._kernel_animated or key != self._offered_key:
-            self._offered_key = key
-            page.offer_picture(self._picture)
 
     def _picture(self, scale: float):
         try:
@@ -517,7 +532,11 @@ class LiveFigure:
         if kind == "press":
             pointer.press(target, index)
         elif kind == "move":
-            pointer.move(target, index, content.get("xy"))
+            self._page_dragging = target
+            try:
+                pointer.move(target, index, content.get("xy"))
+            finally:
+                self._page_dragging = None
         elif kind == "release":
             pointer.release(target, index, content.get("xy"))
         elif kind == "add":

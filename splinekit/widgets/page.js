@@ -92,7 +92,7 @@ function render({ model, el }) {
   let focusTarget = null;
   const out = { queue: [], inFlight: 0, sentAt: 0, seq: 0, lastMove: 0, timer: null,
                 pointSeq: 0 };
-  const stats = { draws: 0, lastDraw: 0, sent: 0, acks: 0, images: 0 };
+  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0 };
 
   function sizeCanvases(width, height, cssWidth, cssHeight) {
     for (const canvas of [base, over]) {
@@ -200,11 +200,20 @@ function render({ model, el }) {
     return data[layer.id] || [];
   }
 
+  let drawQueued = false;
+  function requestDraw() {
+    // changes from the kernel: drawn once in the next frame, however many came
+    if (drawQueued) return;
+    drawQueued = true;
+    requestAnimationFrame(() => { drawQueued = false; draw(); });
+  }
+
   function draw() {
+    const began = performance.now();
     octx.setTransform(1, 0, 0, 1, 0, 0);
     octx.clearRect(0, 0, over.width, over.height);
     stats.draws += 1;
-    stats.lastDraw = performance.now();
+    stats.lastDraw = began;
     if (!meta || meta.frame) return;
     const ppp = meta.pixels_per_point;
     for (const layer of layers) {
@@ -242,6 +251,7 @@ function render({ model, el }) {
       if (style.marker) drawMarkers(layer, style.marker, px, ppp);
       octx.restore();
     }
+    stats.draw_ms += performance.now() - began;
   }
 
   function drawMarkers(layer, marker, px, ppp) {
@@ -543,9 +553,9 @@ function render({ model, el }) {
       pump();
     }
   }
-  const onScene = () => { takeScene(); draw(); };
-  const onWeights = () => { takeWeights(); draw(); };
-  const onFrame = () => { takeFrame(); draw(); };
+  const onScene = () => { takeScene(); requestDraw(); };
+  const onWeights = () => { takeWeights(); requestDraw(); };
+  const onFrame = () => { takeFrame(); requestDraw(); };
   model.on("msg:custom", onCustom);
   model.on("change:scene", onScene);
   model.on("change:weights", onWeights);
