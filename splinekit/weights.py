@@ -103,7 +103,10 @@ def is_linear(
     points."""
     points = np.asarray(points, dtype=float)
     if weights is None:
-        weights = linear_weights(construction, len(points))
+        try:
+            weights = linear_weights(construction, len(points))
+        except ValueError:  # not even defined on unit points (e.g. they must differ)
+            return False
     expected = np.atleast_2d(np.asarray(construction(points), dtype=float))
     if weights.shape[0] != expected.shape[0] or weights.shape[1] != len(points):
         return False

@@ -11,6 +11,7 @@ import io  # noqa: E402
 import ipywidgets  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from fakepage import FakePage  # noqa: E402
 from matplotlib.backend_bases import MouseEvent  # noqa: E402
 from PIL import Image  # noqa: E402
 
@@ -393,34 +394,6 @@ def test_background_and_page_layers_make_the_whole_picture(editor):
 
 def _frame_pixels(png):
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
-
-
-class FakePage:
-    """A page attached to a widget: its messages go in through the widget's
-    comm handler, what the kernel sends is recorded."""
-
-    def __init__(self, live, dpr=1.0):
-        self.live, self.canvas = live, live.page
-        self.sent, self.images = [], []
-        self.canvas.send = lambda content, buffers=None: self.sent.append(content)
-        self.canvas.observe(lambda change: self.images.append(change["new"]),
-                            names="image_meta")
-        self.seq = 0
-        self.say({"type": "view", "dpr": dpr, "fit": 1.0})
-
-    def say(self, content):
-        if content["type"] not in ("view", "image-ack"):
-            self.seq += 1
-            content = {**content, "seq": self.seq}
-        self.canvas._receive(self.canvas, content, [])
-        return content.get("seq")
-
-    def ack_image(self):
-        self.say({"type": "image-ack", "version": self.images[-1]["version"]})
-
-    @property
-    def acks(self):
-        return [m["seq"] for m in self.sent if m.get("type") == "ack"]
 
 
 def test_nothing_goes_to_the_page_before_it_says_hello(editor):

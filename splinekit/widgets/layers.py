@@ -95,7 +95,11 @@ class PageLayer:
         key = (len(points), self.key(frame) if self.key is not None else None)
         if self._matrix is None or key != self._key:
             self._key = key
-            self._matrix = self.weights(frame)
+            try:
+                self._matrix = self.weights(frame)
+            except (ValueError, ArithmeticError) as error:  # e.g. points that must differ
+                log.warning("layer %r: no W (%s); sent as data", self.id, error)
+                self._matrix = None
             self._checked = None
         matrix = self._matrix
         if matrix is None:

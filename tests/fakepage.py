@@ -1,0 +1,32 @@
+"""A page attached to a live figure, without a browser: what a test needs
+to talk to a widget as page.js does (see splinekit/widgets/page.py)."""
+
+
+class FakePage:
+    """A page attached to a widget: its messages go in through the widget's
+    comm handler, what the kernel sends is recorded."""
+
+    def __init__(self, live, dpr=1.0):
+        self.live, self.canvas = live, live.page
+        self.sent, self.images = [], []
+        self.canvas.send = lambda content, buffers=None: self.sent.append(content)
+        self.canvas.observe(lambda change: self.images.append(change["new"]),
+                            names="image_meta")
+        self.seq = 0
+        self.say({"type": "view", "dpr": dpr, "fit": 1.0})
+
+    def say(self, content):
+        """Send ``content`` as the page does (numbered, unless it is about
+        the view or a picture); returns its number."""
+        if content["type"] not in ("view", "image-ack"):
+            self.seq += 1
+            content = {**content, "seq": self.seq}
+        self.canvas._receive(self.canvas, content, [])
+        return content.get("seq")
+
+    def ack_image(self):
+        self.say({"type": "image-ack", "version": self.images[-1]["version"]})
+
+    @property
+    def acks(self):
+        return [m["seq"] for m in self.sent if m.get("type") == "ack"]
