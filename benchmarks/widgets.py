@@ -107,11 +107,12 @@ def _editor_cases(dpr: float) -> list[Case]:
     scene, _, matrices = live.page_state()
     points = live.points
     cycle = _moves(points[3], offsets)
+    products = list(matrices.values())
 
-    def page_product(points=points, matrices=list(matrices.values()), cycle=cycle):
+    def page_product(points=points, products=products, cycle=cycle):
         points = points.copy()
         points[3] = next(cycle)
-        return [w @ points for w in matrices]
+        return [w @ points for w in products]
 
     old = IpymplFrames(widgets.CurveEditor(), dpr)
     old_cycle = _moves(points[3], offsets)
