@@ -81,6 +81,7 @@ function render({ model, el }) {
   let frameSeq = 0;
   const points = {}; // target -> [[x, y], ...]
   const selected = {}; // target -> index
+  let kernelSelects = new Set(); // the targets whose selection the kernel keeps
   let visible = {};
   let data = {};
   let weights = {}; // layer -> {rows, cols, values}
@@ -140,6 +141,7 @@ function render({ model, el }) {
     for (const [name, list] of Object.entries(frame.points || {})) {
       if (current || !(name in points)) points[name] = list.map((p) => p.slice());
     }
+    kernelSelects = new Set(Object.keys(frame.selected || {}));
     for (const [name, index] of Object.entries(frame.selected || {})) {
       if (current || !(name in selected)) selected[name] = index;
     }
@@ -147,10 +149,12 @@ function render({ model, el }) {
 
   // -- the picture ------------------------------------------------------------
   async function takeImage() {
+    // on a change of either trait: the same picture twice changes only its meta
     const view = model.get("image");
     const next = model.get("image_meta") || {};
     if (!view || !view.byteLength || next.version === undefined) return;
-    newestVersion = Math.max(newestVersion, next.version);
+    if (next.version <= newestVersion) return; // taken already
+    newestVersion = next.version;
     let bitmap;
     try {
       bitmap = await createImageBitmap(new Blob([view], { type: "image/png" }));
@@ -562,6 +566,7 @@ function render({ model, el }) {
   model.on("change:weights_index", onWeights);
   model.on("change:frame", onFrame);
   model.on("change:image", takeImage);
+  model.on("change:image_meta", takeImage);
 
   let resizeTimer = null;
   const resized = new ResizeObserver(() => {
@@ -594,7 +599,8 @@ function render({ model, el }) {
         unsent: out.queue.length,
         in_flight: out.inFlight,
         points: JSON.parse(JSON.stringify(points)),
-        selected: { ...selected },
+        selected: Object.fromEntries(Object.entries(selected)
+          .filter(([name]) => kernelSelects.has(name))),
         layers: layers.map((layer) => {
           const V = vertices(layer);
           return { id: layer.id, source: layer.source, visible: !!visible[layer.id],
@@ -614,6 +620,7 @@ function render({ model, el }) {
     model.off("change:weights_index", onWeights);
     model.off("change:frame", onFrame);
     model.off("change:image", takeImage);
+    model.off("change:image_meta", takeImage);
     resized.disconnect();
     if (ratio) ratio.removeEventListener("change", onRatio);
     clearTimeout(resizeTimer);
