@@ -204,8 +204,8 @@ class LiveFigure:
         """The live figure in the page (an anywidget)."""
         if self._page is None:
             width, height = (float(v) for v in self.figure.bbox.size)
-            self._page = PageCanvas(self._page_message, self._refresh,
-                                    layout=widgets.Layout(width=f"{width:.0f}px"))
+            self._page = PageCanvas(self._page_message, self._refresh, layout=widgets.Layout(
+                width=f"{width:.0f}px", max_width="100%"))
             self._page.scene = {"width": width, "height": height}
         return self._page
 

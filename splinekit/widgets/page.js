@@ -328,11 +328,15 @@ function render({ model, el }) {
     return scene.move_interval_ms === undefined ? 0 : scene.move_interval_ms;
   }
 
+  let lastView = "";
   function reportView() {
     const dpr = window.devicePixelRatio || 1;
     const natural = scene.width || 0;
     const room = el.parentElement ? el.parentElement.clientWidth : 0;
     const fit = natural && room && room < natural ? room / natural : 1;
+    const view = `${dpr} ${fit}`;
+    if (view === lastView) return; // a resize that changes nothing
+    lastView = view;
     send({ type: "view", dpr, fit }, false);
   }
 
@@ -423,15 +427,21 @@ function render({ model, el }) {
                pointerId: event.pointerId, moved: false };
       selected[hit.target] = hit.index;
       focusTarget = hit.target;
-      over.setPointerCapture(event.pointerId);
+      capture(event.pointerId);
       send({ type: "press", target: hit.target, index: hit.index });
       draw();
     } else if (scene.forward_mouse) {
       const [fx, fy] = figurePoint(x, y);
       drag = { mouse: true, pointerId: event.pointerId };
-      over.setPointerCapture(event.pointerId);
+      capture(event.pointerId);
       send({ type: "mouse", event: "press", x: fx, y: fy, button: 1 });
     }
+  }
+
+  function capture(pointerId) {
+    // the drag goes on when the pointer leaves the figure; an event made up
+    // by a script has no pointer to capture
+    try { over.setPointerCapture(pointerId); } catch (error) { /* not capturable */ }
   }
 
   function addTarget(x, y) {
@@ -560,13 +570,12 @@ function render({ model, el }) {
   const onScene = () => { takeScene(); requestDraw(); };
   const onWeights = () => { takeWeights(); requestDraw(); };
   const onFrame = () => { takeFrame(); requestDraw(); };
-  model.on("msg:custom", onCustom);
-  model.on("change:scene", onScene);
-  model.on("change:weights", onWeights);
-  model.on("change:weights_index", onWeights);
-  model.on("change:frame", onFrame);
-  model.on("change:image", takeImage);
-  model.on("change:image_meta", takeImage);
+  const events = [
+    ["msg:custom", onCustom], ["change:scene", onScene], ["change:weights", onWeights],
+    ["change:weights_index", onWeights], ["change:frame", onFrame],
+    ["change:image", takeImage], ["change:image_meta", takeImage],
+  ];
+  for (const [name, handler] of events) model.on(name, handler);
 
   let resizeTimer = null;
   const resized = new ResizeObserver(() => {
@@ -614,13 +623,7 @@ function render({ model, el }) {
 
   return () => {
     for (const [node, type, handler] of listeners) node.removeEventListener(type, handler);
-    model.off("msg:custom", onCustom);
-    model.off("change:scene", onScene);
-    model.off("change:weights", onWeights);
-    model.off("change:weights_index", onWeights);
-    model.off("change:frame", onFrame);
-    model.off("change:image", takeImage);
-    model.off("change:image_meta", takeImage);
+    for (const [name, handler] of events) model.off(name, handler);
     resized.disconnect();
     if (ratio) ratio.removeEventListener("change", onRatio);
     clearTimeout(resizeTimer);
