@@ -43,50 +43,93 @@ How to port a widget onto the layer
 Subclass :class:`LiveFigure` and, in ``__init__``:
 
 1. ``super().__init__(figsize)``; make axes and artists on ``self.figure``
-   (fixed limits: :func:`.figure.fixed_limits`). Every artist is static
-   (part of the background) unless declared otherwise:
+   (fixed limits: :func:`.figure.fixed_limits`; no autoscaling later).
+   Every artist is *static* (part of the background, re-rendered only when
+   a view, the size or a static artist changes: call ``_set_static(artist,
+   text=..., visible=...)`` or set ``self._stale_background = True``)
+   unless declared moving in one of three ways:
 
-   - ``self._page_layer(id, artist, weights=..., key=..., target=...)``:
-     drawn by the page. ``weights(frame)`` returns ``W`` of shape
-     ``(vertices, len(P))`` such that the artist's data after ``_show`` is
+   - **linear**, ``self._page_layer(id, artist, weights=w, key=k,
+     target="points")``: the page draws the artist as ``W @ P`` on every
+     pointer move. ``w(frame)`` returns ``W``, shape ``(vertices,
+     len(P))``, such that the artist's data after ``_show(frame)`` is
      ``W @ P`` for the target's points ``P``; build it with
      :func:`splinekit.weights.linear_weights` on the *same* construction
-     ``_show`` uses (e.g. ``lambda P: make_curve(kind, P)(samples)``), and
-     return None for a frame that is not linear. ``key(frame)``: what ``W``
-     depends on besides ``P`` (``W`` is recomputed only when it changes).
-     Each new ``W`` is checked once against the artist's data; a ``W`` that
-     does not reproduce it is never used.
-   - ``self._page_layer(id, artist)`` (no ``weights``): drawn by the page
-     from vertices the kernel sends after each update (not linear: a hull).
-   - ``self._page_layer(id, artist, selected=True)``: ``P[selected]``.
-   - ``self._animate(*artists)``: moving, but drawn by the kernel (whole
-     frames, about ten times slower): the way for artists the page cannot
-     draw yet (scatter sizes, text, 3-D lines).
+     ``_show`` uses, e.g. ``lambda f: linear_weights(lambda P:
+     make_curve(f["kind"], P)(f["samples"]), len(f["points"]))``; return
+     None for a frame that is not linear (the layer is then kernel-driven
+     for that frame). ``k(frame)``: what ``W`` depends on besides the point
+     count (``W`` is computed again only when it changes). Every new ``W``
+     is checked once against the artist's data; one that does not reproduce
+     it is never used (logged; the layer is then sent as data).
+   - **kernel-driven**, ``self._page_layer(id, artist)`` (no ``weights``):
+     drawn by the page from the vertices the kernel sends after each update
+     (a convex hull, arc-length samples, a motion curve). While such a layer
+     is visible, every move of a drag goes to the kernel, two at a time.
+     ``self._page_layer(id, artist, selected=True)`` draws ``P[selected]``
+     (a selection ring; the page moves it itself).
+   - **kernel frames**, ``self._animate(*artists)``: drawn by the kernel
+     into a whole frame per update (background + these, one PNG; about
+     10 ms a frame at 900x400 px, see benchmarks/widgets.py), page layers
+     over it. The temporary way for what the page cannot draw yet.
 
-   Page layers are ``Line2D``, ``LineCollection`` (one style) and
-   ``Polygon``; a layer's vertices must be data coordinates of a 2-D
-   rectilinear axes with linear scales.
+   The page draws ``Line2D`` (line, dashes, markers of any matplotlib
+   shape), ``LineCollection`` (one colour, width and dash for all its
+   segments; segments separated by NaN rows) and ``Polygon`` (face, edge),
+   in 2-D rectilinear axes with linear scales, in data coordinates (not
+   ``axvline``'s axes-fraction y, not offset transforms). Scatter sizes or
+   colours per point (``PathCollection``) and text are not page layers yet.
 2. Build controls and bind them: ``self._bind(name, control, key=...,
-   to_state=..., from_state=...)``; ``self._listen(control, handler)`` for
-   a control that is no plain copy of a state entry, and ``self._put`` in
-   ``_sync_extra()`` to show state in it.
-3. Implement ``_compute(state, preview) -> frame`` and ``_show(frame)``;
-   call ``self._start(initial_state)`` last.
+   to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` in
+   :mod:`.controls`); ``self._listen(control, handler)`` for a control that
+   is no plain copy of a state entry, and ``self._put(control, value,
+   min=..., max=...)`` in ``_sync_extra()`` to show the state in it.
+3. Implement ``_compute(state, preview) -> frame`` (pure; may raise: the
+   widget shows the message and keeps its last good state) and
+   ``_show(frame)``; call ``self._start(initial_state)`` last.
 4. Input: ``_targets()`` lists the draggable point sets ``(name, axes,
    points)``; ``_drag_to(name, index, xy, preview)`` moves one (usually
    ``self._move_state_point``); ``_picked(name, index)`` and
-   ``_selected(name)`` for a selection; ``_add_point(name, xy, after)`` and
-   ``_remove_point(name, index)`` where points can be added or removed.
-   The page moves the points of a target itself when a page layer uses
-   them (``local``); otherwise it sends each move to the kernel.
-5. Tests: drive the widget through its controls (``live.controls[name].value
-   = v``), its actions (``move_point``, ...), ``live.pointer`` (data
+   ``_selected(name)`` for a selection; ``_key_step()`` for the arrow keys;
+   ``_add_point(name, xy, after)`` and ``_remove_point(name, index)`` where
+   points can be added or removed (refuse by raising ``ValueError``: it
+   becomes the message). A target is moved by the page itself (``local``)
+   when a page layer draws it; otherwise every move goes to the kernel. A
+   press away from every point is passed to matplotlib on figures with 3-D
+   axes (turning the view gives a new background).
+5. Tests without a browser: drive the widget through its controls
+   (``live.controls[name].value = v``), its actions (``move_point``, ...),
+   ``live.pointer.press / move / release / nudge / add / remove`` (data
    coordinates), or matplotlib mouse events on ``live.figure.canvas``; read
    ``live.state``, ``live.message``, the artists, and :meth:`page_state`
-   (what the page gets: scene, frame, ``W``).
+   (``(scene, frame, W)``: what the page gets). ``tests/fakepage.py``
+   attaches a page that says hello and records what the kernel sends. In
+   the browser, ``tests/browser/live.py`` checks that the page shows the
+   kernel's state (``kernel_picture``: the picture pixel for pixel, the
+   layers as data) and ``tests/browser/rates.py`` measures a drag.
 
-See ``curve_editor.py`` for a widget drawn by the page, ``camera_path.py``
-for one the kernel still draws alone.
+``curve_editor.py`` is a widget drawn by the page (every kind; add and
+remove points); the other widgets are still drawn as kernel frames.
+
+Recommendations for the widgets still on kernel frames. SamplingComparison:
+curves, polygons and the uniform-parameter dots are linear (``W`` from
+``curve_weights``), the arc-length and motion-curve samples and their ticks
+are kernel-driven layers. ArcLengthExplorer: curve and polygon linear; the
+table graph, lookup marks and the found/exact points kernel-driven (the
+``visited`` scatter needs a page scatter, or stays a kernel frame).
+MotionCurveEditor: the keys are linear (identity ``W``); the motion curve
+(monotone, not linear in the keys), speed and path samples kernel-driven.
+CameraPath (3-D): keep it kernel-driven; nothing in it is linear in a
+point the page moves (the time slider drives it), and matplotlib's 3-D
+projection and depth order would have to be redone in the page. The next
+step is kernel-driven layers whose vertices the kernel projects
+(``mpl_toolkits.mplot3d.proj3d.proj_transform`` with ``ax.get_proj()``)
+into the 3-D axes' 2-D data frame (``ax.transData`` is affine there), which
+saves the PNG per time step; turning the view stays a new background.
+BlendingExplorer: segment, polygon, handles, spokes and the curve point are
+linear in its four points (the Hermite geometry is a linear map of them
+too); its weighted dots (scatter) and labels (text) need those page layer
+types first.
 """
 
 from __future__ import annotations
@@ -500,8 +543,10 @@ class LiveFigure:
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
                            "target": layer.target, "source": source,
                            "style": style_of(layer.artist)})
-        kernel_moves = any(layer["source"] == "data" and visible[layer["id"]]
-                           for layer in layers)
+        # the kernel must hear every move while it draws something that moves:
+        # a visible layer of its data, or artists it draws into whole frames
+        kernel_moves = bool(self._kernel_animated) or any(
+            layer["source"] == "data" and visible[layer["id"]] for layer in layers)
         width, height = (float(v) for v in self.figure.bbox.size)
         scene = {
             "width": width, "height": height, "pick_radius": PICK_RADIUS,

@@ -218,7 +218,7 @@ function render({ model, el }) {
     octx.clearRect(0, 0, over.width, over.height);
     stats.draws += 1;
     stats.lastDraw = began;
-    if (!meta || meta.frame) return;
+    if (!meta) return;
     const ppp = meta.pixels_per_point;
     for (const layer of layers) {
       if (!visible[layer.id]) continue;
