@@ -93,7 +93,7 @@ function render({ model, el }) {
   let focusTarget = null;
   const out = { queue: [], inFlight: 0, sentAt: 0, seq: 0, lastMove: 0, timer: null,
                 pointSeq: 0 };
-  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0 };
+  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, frames: 0 };
 
   function sizeCanvases(width, height, cssWidth, cssHeight) {
     for (const canvas of [base, over]) {
@@ -132,6 +132,7 @@ function render({ model, el }) {
 
   function takeFrame() {
     const frame = model.get("frame") || {};
+    stats.frames += 1;
     frameSeq = frame.seq || 0;
     visible = frame.visible || {};
     data = frame.data || {};

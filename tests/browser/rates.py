@@ -114,7 +114,8 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     page.mouse.down()
     sent_before = figure.evaluate("(root) => root.__splinekit.stats.sent")
     drawn_before = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
-                                   "root.__splinekit.stats.draw_ms]")
+                                   "root.__splinekit.stats.draw_ms, "
+                                   "root.__splinekit.stats.frames]")
     started = figure.evaluate("(root) => root.__rate.start()")
     count = int(duration * 60)
     path = [(x0 + radius * math.sin(2 * math.pi * (k + 1) / count),
@@ -122,9 +123,11 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     moves = mouse_moves(page, path)
     seen = figure.evaluate("(root) => root.__rate.stop()")
     sent = figure.evaluate("(root) => root.__splinekit.stats.sent") - sent_before
-    draws, draw_ms = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
-                                     "root.__splinekit.stats.draw_ms]")
+    draws, draw_ms, frames_in = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
+                                                "root.__splinekit.stats.draw_ms, "
+                                                "root.__splinekit.stats.frames]")
     draws, draw_ms = draws - drawn_before[0], draw_ms - drawn_before[1]
+    frames_in -= drawn_before[2]
     page.mouse.move(x0, y0)
     page.mouse.up()
     seconds = (seen["now"] - started) / 1000.0
@@ -141,4 +144,8 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
         "latency_ms_p90": round(latency[int(0.9 * (len(latency) - 1))], 2) if latency else None,
         "page_messages_during_drag": sent,
         "page_draw_ms_mean": round(draw_ms / draws, 2) if draws else None,
+        # states the kernel sent during the drag (the curve of a kind the
+        # page cannot compute comes with them)
+        "kernel_frames": frames_in,
+        "kernel_frames_per_second": round(frames_in / seconds, 1) if seconds else 0.0,
     }

@@ -34,10 +34,19 @@ KINDS = ["polynomial", "piecewise-cubic", "bezier", "bezier-spline", "b-spline",
 UPDATES_FLOOR = {1: 30.0, 2: 25.0}
 LATENCY_FLOOR_MS = 25.0
 
+#: Drags per curve kind (``SPLINEKIT_DRAG_ROUNDS=3`` for min/median/max of
+#: three); each is asserted on, the JSON keeps every round.
+ROUNDS = int(os.environ.get("SPLINEKIT_DRAG_ROUNDS", "1"))
+
 CELLS = [
-    "import numpy as np\nfrom splinekit.widgets import CurveEditor\n"
-    "from splinekit.widgets.curve_editor import DEFAULT_POINTS",
-    "editor = CurveEditor()\neditor.widget",
+    "import numpy as np\nimport splinekit as sk\n"
+    "from splinekit.widgets import CurveEditor, CurveKind\n"
+    "from splinekit.widgets.curve_editor import DEFAULT_POINTS\n"
+    "def chord_times(p):\n"
+    "    return np.concatenate([[0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])\n"
+    "CHORDAL = CurveKind('Catmull-Rom, chord-length keys',\n"
+    "                    lambda p, *_: sk.CatmullRom(p, times=chord_times(p)), linear=False)",
+    "editor = CurveEditor(kinds={'chordal': CHORDAL})\neditor.widget",
 ]
 RESET = ("editor.set_kind('catmull-rom'); "
          "editor._apply(points=DEFAULT_POINTS.copy(), selected=0)")
@@ -89,28 +98,35 @@ def _settled(page, figure, after: str) -> None:
     live.settle(page, figure, "editor", after, timeout=15)
 
 
+def _one_drag(page, figure) -> dict:
+    """Drag the middle point around a circle for 2 s and let it go where it
+    was pressed; the numbers, and whether the page then shows the kernel's state."""
+    index = len(live.geometry(page, "editor")["targets"][0]["points"]) // 2
+    start = _point_css(page, figure, index)
+    numbers = rates.drag_rate(page, figure, start)
+    shown, _ = live.kernel_picture(page, figure, "editor", timeout=15)
+    numbers["page_shows_kernel_state"] = shown
+    numbers["difference"] = "" if shown else live.live_difference(page, figure, "editor")
+    end = _point_css(page, figure, index)
+    numbers["release_miss_px"] = round(max(abs(end[0] - start[0]), abs(end[1] - start[1])), 2)
+    numbers["message"] = jlab.kernel_value(page, "", "editor.message")
+    return numbers
+
+
 def test_drag_every_curve_kind(editor_page, screenshots):
     dpr, page = editor_page
     figure = _figure(page)
     assert page.evaluate("() => window.devicePixelRatio") == dpr
-    results = {}
+    results, rounds = {}, {}
     for kind in KINDS:
         assert jlab.kernel_value(page, f"editor.set_kind({kind!r})", "editor.message") == ""
         _settled(page, figure, f"choosing {kind}")
-        index = len(live.geometry(page, "editor")["targets"][0]["points"]) // 2
-        start = _point_css(page, figure, index)
-        numbers = rates.drag_rate(page, figure, start)
-        shown, _ = live.kernel_picture(page, figure, "editor", timeout=15)
-        numbers["page_shows_kernel_state"] = shown
-        numbers["difference"] = "" if shown else live.live_difference(page, figure, "editor")
-        end = _point_css(page, figure, index)
-        numbers["release_miss_px"] = round(max(abs(end[0] - start[0]),
-                                               abs(end[1] - start[1])), 2)
-        numbers["message"] = jlab.kernel_value(page, "", "editor.message")
-        results[kind] = numbers
+        rounds[kind] = [_one_drag(page, figure) for _ in range(ROUNDS)]
+        results[kind] = min(rounds[kind], key=lambda r: r["updates_per_second"])
     figure.screenshot(path=str(screenshots / f"live_editor_dpr{dpr}.png"))
-    rates_seen = [r["updates_per_second"] for r in results.values()]
-    latencies = [r["latency_ms_median"] for r in results.values()]
+    every = [r for kind in KINDS for r in rounds[kind]]
+    rates_seen = [r["updates_per_second"] for r in every]
+    latencies = [r["latency_ms_median"] for r in every]
     summary = {
         "device_pixel_ratio": dpr,
         "load_average": [round(v, 2) for v in os.getloadavg()],
@@ -122,13 +138,19 @@ def test_drag_every_curve_kind(editor_page, screenshots):
         "targets": {"updates_per_second": 50 if dpr == 1 else 45, "latency_ms_median": 10},
         "floors": {"updates_per_second": UPDATES_FLOOR[dpr],
                    "latency_ms_median": LATENCY_FLOOR_MS},
-        "kinds": results,
+        "rounds_per_kind": ROUNDS,
+        "kinds": results,  # per kind: its slowest round
+        "kinds_min_median_max": {
+            kind: [min(r["updates_per_second"] for r in rounds[kind]),
+                   statistics.median(r["updates_per_second"] for r in rounds[kind]),
+                   max(r["updates_per_second"] for r in rounds[kind])] for kind in KINDS},
+        "every_round": rounds,
     }
     (screenshots / f"live_drag_dpr{dpr}.json").write_text(json.dumps(summary, indent=1))
     MEASUREMENTS[f"CurveEditor live layer, DPR {dpr}"] = json.dumps(
         {k: summary[k] for k in ("updates_per_second_min_median_max",
                                  "latency_ms_median_min_median_max", "load_average")})
-    for kind, numbers in results.items():
+    for kind, numbers in [(k, r) for k in KINDS for r in rounds[k]]:
         assert numbers["page_shows_kernel_state"], (
             f"{kind}: after the release the page does not show the kernel's state: "
             f"{numbers['difference']}")
@@ -139,6 +161,28 @@ def test_drag_every_curve_kind(editor_page, screenshots):
         assert numbers["latency_ms_median"] is not None
         assert numbers["latency_ms_median"] <= LATENCY_FLOOR_MS, (kind, numbers)
     assert not page.errors, page.errors
+
+
+def test_a_curve_not_linear_in_its_points_follows_the_kernel(editor_page, screenshots):
+    """Chord-length keys depend on the points: no W; every move goes to the
+    kernel (two at a time) and the page draws the curve the kernel sends
+    (its points and polygon it still moves itself). The curve's updates are
+    the kernel's frames: reported, not held to the targets; the page must
+    end showing the kernel's state."""
+    dpr, page = editor_page
+    figure = _figure(page)
+    assert jlab.kernel_value(page, "editor.set_kind('chordal')", "editor.message") == ""
+    _settled(page, figure, "choosing chord-length keys")
+    numbers = _one_drag(page, figure)
+    (screenshots / f"live_drag_kernel_curve_dpr{dpr}.json").write_text(
+        json.dumps(numbers, indent=1))
+    MEASUREMENTS[f"CurveEditor, curve from the kernel, DPR {dpr}"] = json.dumps(
+        {k: numbers[k] for k in ("kernel_frames_per_second", "updates_per_second",
+                                 "page_messages_during_drag")})
+    assert numbers["page_messages_during_drag"] > 10  # the moves went to the kernel
+    assert numbers["kernel_frames"] >= 3  # and the curve came back while dragging
+    assert numbers["page_shows_kernel_state"], numbers["difference"]
+    jlab.kernel_value(page, RESET, "1")
 
 
 def test_keyboard_selects_and_moves_a_point(editor_page):
