@@ -43,6 +43,7 @@ from .rotation import (
 from .sampling import sample
 from .segments import PiecewisePolynomial
 from .speed import ConstantSpeed
+from .weights import curve_weights, linear_weights
 
 __version__ = "0.1.0"
 
@@ -87,11 +88,13 @@ __all__ = [
     "blending",
     "bspline_basis",
     "continuity",
+    "curve_weights",
     "derive_matrix",
     "direction_path",
     "frame_from_points",
     "interpolation_matrix",
     "key_path",
+    "linear_weights",
     "load_keys",
     "look_at_frame",
     "matrix_from_quaternion",
