@@ -203,9 +203,22 @@ def launched_chromium():
 
 
 @pytest.fixture(scope="session")
-def browser(lab):
-    with launched_chromium() as chromium:
-        yield chromium
+def chromium():
+    """One Chromium for the whole session (Playwright's sync API allows one
+    instance per thread): the JupyterLab, player and site tests share it."""
+    if not pathlib.Path(CHROMIUM).exists():
+        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        _missing_browser("playwright (Python) is not installed")
+    with launched_chromium() as browser:
+        yield browser
+
+
+@pytest.fixture(scope="session")
+def browser(lab, chromium):
+    return chromium
 
 
 @pytest.fixture

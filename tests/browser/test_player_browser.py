@@ -4,8 +4,6 @@ icons and Play runs the frames."""
 
 from __future__ import annotations
 
-import pathlib
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -16,27 +14,7 @@ import pytest  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import animate  # noqa: E402
 
-from .conftest import CHROMIUM, CHROMIUM_FLAGS, _missing_browser  # noqa: E402
-
 pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
-
-
-@pytest.fixture(scope="module")
-def chromium():
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
-    with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(
-            executable_path=CHROMIUM, headless=True, args=CHROMIUM_FLAGS
-        )
-        try:
-            yield browser
-        finally:
-            browser.close()
 
 
 def test_player_plays_offline_with_visible_buttons(chromium, tmp_path, screenshots):

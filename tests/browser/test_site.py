@@ -34,12 +34,9 @@ from importlib import metadata
 import pytest
 
 from .conftest import (
-    CHROMIUM,
     LESSONS,
     MEASUREMENTS,
     SCREENSHOTS,
-    _missing_browser,
-    launched_chromium,
 )
 
 try:
@@ -98,20 +95,8 @@ def site(tmp_path_factory) -> Site:
 
 
 @pytest.fixture(scope="session")
-def site_browser(request):
-    # Playwright's sync API runs one instance per thread: when the JupyterLab
-    # browser tests run in this session too, share their Chromium
-    if any("browser" in item.fixturenames for item in request.session.items):
-        yield request.getfixturevalue("browser")
-        return
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        import playwright  # noqa: F401
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
-    with launched_chromium() as chromium:
-        yield chromium
+def site_browser(chromium):
+    return chromium
 
 
 @pytest.fixture(scope="session")
