@@ -3,9 +3,10 @@ new picture, with real (Playwright) pointer input.
 
 The page is watched, not the widget's own counters:
 
-- a hook on the 2-D context of the figure's overlay canvas (the canvas of
-  what moves) notes each redraw that puts pixels there (``stroke`` /
-  ``fill``, once per task);
+- hooks on the 2-D contexts of the figure's canvases note each redraw that
+  puts pixels there (``stroke`` / ``fill`` / ``fillText`` on the canvas of
+  what moves, ``drawImage`` of a new picture on the picture canvas; once
+  per task);
 - a ``requestAnimationFrame`` loop counts the frames in which such a redraw
   happened: *visible updates*;
 - a ``pointermove`` listener on the window (capture phase, so before the
@@ -31,10 +32,12 @@ from . import jlab
 HOOKS = """(root) => {
     if (root.__rate) return;
     const over = root.querySelector('.splinekit-live-overlay');
-    const ctx = over.getContext('2d');
+    const base = root.querySelector('.splinekit-live-base');
     const rate = root.__rate = {running: false, inputs: [], draws: [], frames: [],
                                 drawn: false, marked: false};
-    for (const name of ['stroke', 'fill']) {
+    const hooks = [[over.getContext('2d'), ['stroke', 'fill', 'fillText']],
+                   [base.getContext('2d'), ['drawImage']]];
+    for (const [ctx, names] of hooks) for (const name of names) {
         const original = ctx[name];
         ctx[name] = function (...args) {
             if (rate.running && !rate.marked) {
@@ -148,4 +151,52 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
         # page cannot compute comes with them)
         "kernel_frames": frames_in,
         "kernel_frames_per_second": round(frames_in / seconds, 1) if seconds else 0.0,
+    }
+
+
+def key_presses(page, target, keys, interval: float = 1 / 60) -> int:
+    """Press each key of ``keys`` on ``target`` (a locator, focused first),
+    one every ``interval`` seconds on a fixed schedule, without awaiting
+    each press (as a held key repeats); return how many were sent."""
+    target.focus()
+    impl, loop = page._impl_obj, page._loop
+    tasks = []
+    start = time.perf_counter()
+    for k, key in enumerate(keys):
+        tasks.append(loop.create_task(impl.keyboard.press(key, delay=None)))
+        wait = (start + (k + 1) * interval - time.perf_counter()) * 1000
+        if wait > 0.5:
+            page.wait_for_timeout(wait)
+    deadline = time.monotonic() + 10
+    while not all(task.done() for task in tasks) and time.monotonic() < deadline:
+        page.wait_for_timeout(20)
+    for task in tasks:
+        if task.done() and task.exception() is not None:
+            raise task.exception()
+    return len(tasks)
+
+
+def slider_rate(page, figure, handle, keys) -> dict:
+    """Press ``keys`` on a slider's handle at 60 Hz (a held arrow key) and
+    measure what the figure showed meanwhile: every update comes from the
+    kernel (the slider's value goes there, the new state comes back)."""
+    figure.evaluate(HOOKS)
+    handle.scroll_into_view_if_needed()
+    stats = "(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images]"
+    frames_before, images_before = figure.evaluate(stats)
+    started = figure.evaluate("(root) => root.__rate.start()")
+    presses = key_presses(page, handle, keys)
+    seen = figure.evaluate("(root) => root.__rate.stop()")
+    frames_in, images_in = figure.evaluate(stats)
+    seconds = (seen["now"] - started) / 1000.0
+    frames = len(seen["frames"])
+    return {
+        "seconds": round(seconds, 3),
+        "key_presses": presses,
+        "browser_updates": frames,
+        "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
+        "kernel_frames": frames_in - frames_before,
+        "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
+        if seconds else 0.0,
+        "pictures": images_in - images_before,
     }
