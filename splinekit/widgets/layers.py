@@ -1,9 +1,10 @@
 """What the page draws over the background: layers made from matplotlib artists.
 
-A *layer* is one matplotlib artist (a ``Line2D``, a ``LineCollection`` or a
-``Polygon`` patch) that the page draws on its canvas over the background
-picture, in the artist's own style. Its vertices (data coordinates) come from
-one of three *sources*:
+A *layer* is one matplotlib artist (a ``Line2D``, a ``LineCollection``, a
+``Polygon`` patch, a scatter's ``PathCollection`` or a ``Text``) that the
+page draws on its canvas over the background picture, in the artist's own
+style. Its vertices (data coordinates: a line's points, a scatter's offsets,
+a text's anchor) come from one of three *sources*:
 
 - ``"weights"``: linear in a draggable point set ``P`` (a target): the page
   computes the vertices as ``W @ P`` on every pointer move, with ``W`` from
@@ -14,7 +15,12 @@ one of three *sources*:
   hull, anything not linear in the points).
 
 Rows of NaN in the vertices break a line (``LineCollection`` segments are
-sent that way). :func:`style_of` reads the style as the page needs it
+sent that way). A scatter's sizes and colours per point and a text's string,
+font and colour are part of its style (sent again when they change); a
+text's offset in points from its anchor (``offset_copy``) too. A line may
+give a coordinate in axes fractions (``axvline``: x in data, y from 0 to 1
+of the axes); its vertices are then sent in data coordinates of the
+current view. :func:`style_of` reads the style as the page needs it
 (colours as RGBA, widths and dashes in points, the marker as a path in
 points), :func:`vertices_of` the artist's current data; the page's picture
 at rest is compared with these as data (see tests/browser).
@@ -29,9 +35,10 @@ from typing import Any
 
 import numpy as np
 from matplotlib import colors as mcolors
-from matplotlib.collections import LineCollection
+from matplotlib.collections import LineCollection, PathCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
+from matplotlib.text import Text
 
 __all__ = ["PageLayer", "style_of", "vertices_of"]
 
@@ -40,6 +47,9 @@ log = logging.getLogger("splinekit.widgets")
 _CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
 _JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
 _NO_STYLE = ("none", "None", " ", "")
+
+#: The artists the page draws.
+DRAWABLE = (Line2D, LineCollection, Polygon, PathCollection, Text)
 
 
 @dataclass(eq=False)
@@ -50,9 +60,11 @@ class PageLayer:
     ----------
     id : str
         Unique within the widget.
-    artist : Line2D, LineCollection or Polygon
-    target : str
-        Name of the draggable point set ``P`` the vertices depend on.
+    artist : Line2D, LineCollection, Polygon, PathCollection or Text
+    target : str or None
+        Name of the draggable point set ``P`` the vertices depend on; None
+        for a layer the kernel computes from other inputs only (a cursor at
+        a slider's value): a drag then need not reach the kernel for it.
     weights : callable, optional
         ``weights(frame) -> W`` of shape ``(m, len(P))``, or None when this
         frame's vertices are not linear in ``P`` (then they are sent as data).
@@ -66,7 +78,7 @@ class PageLayer:
 
     id: str
     artist: Any
-    target: str = "points"
+    target: str | None = "points"
     weights: Callable[[Any], np.ndarray | None] | None = None
     key: Callable[[Any], Hashable] | None = None
     selected: bool = False
@@ -75,11 +87,12 @@ class PageLayer:
     _checked: Any = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.artist, (Line2D, LineCollection, Polygon)):
+        if not isinstance(self.artist, DRAWABLE):
             raise TypeError(
-                "a page layer draws a Line2D, a LineCollection or a Polygon, got "
-                f"{type(self.artist).__name__}"
+                "a page layer draws a Line2D, a LineCollection, a Polygon, a scatter "
+                f"(PathCollection) or a Text, got {type(self.artist).__name__}"
             )
+        _check_placement(self.artist)
         self.artist.set_animated(True)  # left out of the background
 
     @property
@@ -139,7 +152,7 @@ def vertices_of(artist: Any) -> np.ndarray:
         x, y = artist.get_data()
         x = np.asarray(x, dtype=float).reshape(-1)
         y = np.asarray(y, dtype=float).reshape(-1)
-        return np.column_stack([x, y]) if x.size else np.empty((0, 2))
+        return _in_data(artist, np.column_stack([x, y]) if x.size else np.empty((0, 2)))
     if isinstance(artist, LineCollection):
         rows: list[np.ndarray] = []
         for k, segment in enumerate(artist.get_segments()):
@@ -149,6 +162,11 @@ def vertices_of(artist: Any) -> np.ndarray:
         return np.vstack(rows) if rows else np.empty((0, 2))
     if isinstance(artist, Polygon):
         return np.asarray(artist.get_xy(), dtype=float).reshape(-1, 2)
+    if isinstance(artist, PathCollection):
+        offsets = np.ma.asarray(artist.get_offsets(), dtype=float)
+        return np.ma.filled(offsets, np.nan).reshape(-1, 2)
+    if isinstance(artist, Text):
+        return np.asarray(artist.get_position(), dtype=float).reshape(1, 2)
     raise TypeError(f"no vertices for {type(artist).__name__}")  # pragma: no cover
 
 
@@ -247,4 +265,121 @@ def style_of(artist: Any) -> dict:
             "join": _JOINS.get(str(artist.get_joinstyle()), "miter"),
             "marker": None,
         }
+    if isinstance(artist, PathCollection):
+        return _scatter_style(artist, common)
+    if isinstance(artist, Text):
+        return _text_style(artist, common)
     raise TypeError(f"no page style for {type(artist).__name__}")  # pragma: no cover
+
+
+# -- scatters, texts and lines in axes fractions --------------------------------------
+def _check_placement(artist: Any) -> None:
+    """The page places vertices in data coordinates: a scatter's offsets
+    must be, a text may be shifted from its anchor by a fixed offset in
+    points, a line may give a coordinate in axes fractions."""
+    axes = artist.axes
+    if axes is None:  # not drawn (see drawn())
+        return
+    if isinstance(artist, PathCollection):
+        if artist.get_offset_transform() != axes.transData or \
+                not artist.get_transform().is_affine or \
+                np.any(artist.get_transform().get_matrix() != np.eye(3)):
+            raise TypeError("a page scatter has its offsets in data coordinates and its "
+                            "markers in points (as ax.scatter makes it)")
+        if len(artist.get_paths()) != 1:
+            raise TypeError("a page scatter draws one marker shape for all its points")
+    elif isinstance(artist, Text):
+        _text_offset(artist)  # raises for a text not anchored in data coordinates
+    elif isinstance(artist, Line2D):
+        _fractions(artist)
+
+
+def _fractions(line: Line2D) -> tuple[bool, bool]:
+    """Which coordinates of ``line`` are axes fractions (x, y)."""
+    axes = line.axes
+    transform = line.get_transform()
+    for fractions, frame in (((False, False), axes.transData),
+                             ((False, True), axes.get_xaxis_transform()),
+                             ((True, False), axes.get_yaxis_transform()),
+                             ((True, True), axes.transAxes)):
+        if transform == frame:
+            return fractions
+    raise TypeError("a page line has its vertices in data coordinates or axes fractions")
+
+
+def _in_data(line: Line2D, vertices: np.ndarray) -> np.ndarray:
+    """``vertices`` of ``line`` in data coordinates of the current view."""
+    if line.axes is None:
+        return vertices
+    fractions = _fractions(line)
+    if not any(fractions):
+        return vertices
+    vertices = vertices.copy()
+    limits = (line.axes.get_xlim(), line.axes.get_ylim())
+    for k in (0, 1):
+        if fractions[k]:
+            low, high = limits[k]
+            vertices[:, k] = low + vertices[:, k] * (high - low)
+    return vertices
+
+
+def _text_offset(text: Text) -> list[float]:
+    """How far (points, y up) ``text`` is drawn from its anchor in data
+    coordinates: zero for ``transData``, the shift of ``offset_copy``."""
+    axes = text.axes
+    probe = np.array([[0.0, 0.0], [1.0, 1.0]])
+    shift = text.get_transform().transform(probe) - axes.transData.transform(probe)
+    if not np.allclose(shift[0], shift[1], atol=1e-9):
+        raise TypeError("a page text is anchored in data coordinates (offset_copy of "
+                        "ax.transData at most)")
+    return [float(v) for v in shift[0] * 72.0 / text.figure.dpi]
+
+
+def _scatter_style(collection: PathCollection, common: dict) -> dict:
+    """One marker path (unit size: scaled by ``sqrt(size)`` points) and, per
+    point (repeated when shorter), sizes in points², face and edge colours,
+    edge widths in points."""
+    collection.update_scalarmappable()  # colours from a colormap, as a draw makes them
+    path = collection.get_paths()[0]
+    vertices = path.vertices
+    codes = path.codes if path.codes is not None else [1] + [2] * (len(vertices) - 1)
+    return {
+        "type": "scatter", **common,
+        "path": [[int(c), float(x), float(y)] for c, (x, y) in zip(codes, vertices,
+                                                                      strict=True)],
+        "sizes": [float(v) for v in collection.get_sizes()],
+        "faces": [_rgba(c) for c in collection.get_facecolors()],
+        "edges": [_rgba(c) for c in collection.get_edgecolors()],
+        "widths": [float(v) for v in collection.get_linewidths()],
+        "join": _JOINS.get(str(collection.get_joinstyle() or "round"), "round"),
+        "cap": _CAPS.get(str(collection.get_capstyle() or "butt"), "butt"),
+    }
+
+
+def _text_style(text: Text, common: dict) -> dict:
+    """String, font (the family matplotlib resolves, size in points, weight,
+    style), colour, alignment, rotation (degrees) and offset from the anchor
+    (points). Plain text: mathtext (``$...$``) is drawn as written."""
+    from matplotlib import font_manager
+
+    properties = text.get_fontproperties()
+    try:
+        family = font_manager.get_font(font_manager.findfont(properties)).family_name
+    except Exception:  # pragma: no cover - no font file: the browser's sans-serif
+        family = "sans-serif"
+    weight = properties.get_weight()
+    spacing = text.get_linespacing()
+    return {
+        "type": "text", **common,
+        "text": text.get_text(),
+        "family": family,
+        "size": float(properties.get_size_in_points()),
+        "weight": int(font_manager.weight_dict.get(weight, weight)),
+        "style": str(properties.get_style()),
+        "color": _rgba(text.get_color(), text.get_alpha()),
+        "ha": str(text.get_horizontalalignment()),
+        "va": str(text.get_verticalalignment()),
+        "rotation": float(text.get_rotation()),
+        "linespacing": float(spacing) if isinstance(spacing, (int, float)) else 1.2,
+        "offset": _text_offset(text),
+    }

@@ -68,17 +68,26 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
      is visible, every move of a drag goes to the kernel, two at a time.
      ``self._page_layer(id, artist, selected=True)`` draws ``P[selected]``
      (a selection ring; the page moves it itself).
+     ``self._page_layer(id, artist, target=None)``: kernel-driven, but
+     depending on no draggable point (a cursor at a slider's value): a
+     drag need not reach the kernel for it.
    - **kernel frames**, ``self._animate(*artists)``: drawn by the kernel
      into a whole frame per update (background + these, one PNG; about
      10 ms a frame at 900x400 px, see benchmarks/widgets.py), page layers
      over it. The temporary way for what the page cannot draw yet.
 
    The page draws ``Line2D`` (line, dashes, markers of any matplotlib
-   shape), ``LineCollection`` (one colour, width and dash for all its
-   segments; segments separated by NaN rows) and ``Polygon`` (face, edge),
-   in 2-D rectilinear axes with linear scales, in data coordinates (not
-   ``axvline``'s axes-fraction y, not offset transforms). Scatter sizes or
-   colours per point (``PathCollection``) and text are not page layers yet.
+   shape; vertices in data coordinates or, as ``axvline``'s y, in axes
+   fractions), ``LineCollection`` (one colour, width and dash for all its
+   segments; segments separated by NaN rows), ``Polygon`` (face, edge),
+   scatters (``PathCollection`` of ``ax.scatter``: one marker shape, sizes,
+   face and edge colours and widths per point; its vertices are the
+   offsets) and ``Text`` (plain text, the font matplotlib resolves, colour,
+   alignment, rotation; its one vertex is the anchor in data coordinates,
+   an ``offset_copy`` shift in points is kept), in 2-D rectilinear axes with
+   linear scales. Per-point sizes and colours and a text's string are
+   style: the kernel sends them with each update (``W @ P`` moves the
+   points, e.g. labels that follow their points).
 2. Build controls and bind them: ``self._bind(name, control, key=...,
    to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` in
    :mod:`.controls`); ``self._listen(control, handler)`` for a control that
@@ -330,7 +339,7 @@ class LiveFigure:
 
     # -- declaring what moves ------------------------------------------------------------
     def _page_layer(self, id: str, artist: Any, weights: Any = None, key: Any = None,
-                    target: str = "points", selected: bool = False) -> PageLayer:
+                    target: str | None = "points", selected: bool = False) -> PageLayer:
         """Register ``artist`` as drawn by the page (see the module's documentation)."""
         if id in self._layers:
             raise ValueError(f"a page layer {id!r} exists already")
@@ -546,7 +555,8 @@ class LiveFigure:
         # the kernel must hear every move while it draws something that moves:
         # a visible layer of its data, or artists it draws into whole frames
         kernel_moves = bool(self._kernel_animated) or any(
-            layer["source"] == "data" and visible[layer["id"]] for layer in layers)
+            layer["source"] == "data" and visible[layer["id"]] and layer["target"] is not None
+            for layer in layers)
         width, height = (float(v) for v in self.figure.bbox.size)
         scene = {
             "width": width, "height": height, "pick_radius": PICK_RADIUS,

@@ -46,6 +46,70 @@ function markerPath(marker, ppp) {
   return path;
 }
 
+// -- scatters and texts (layers of a PathCollection or a Text) ----------------------
+const unitPaths = new WeakMap(); // style -> Path2D of its marker at size 1 pt
+
+function perPoint(list, i) {
+  // matplotlib repeats a collection's shorter property lists
+  return list && list.length ? list[i % list.length] : null;
+}
+
+function drawScatter(ctx, style, px, ppp) {
+  // one marker path scaled by sqrt(size) points per point, face then edge
+  let unit = unitPaths.get(style);
+  if (!unit) { unit = markerPath(style, 1); unitPaths.set(style, unit); }
+  const base = ctx.getTransform();
+  ctx.setLineDash([]);
+  ctx.lineJoin = style.join;
+  ctx.lineCap = style.cap;
+  for (let i = 0; i < px.length; i++) {
+    const [x, y] = px[i];
+    const k = Math.sqrt(perPoint(style.sizes, i) || 0) * ppp;
+    if (!Number.isFinite(x) || !Number.isFinite(y) || !(k > 0)) continue;
+    ctx.setTransform(k, 0, 0, k, x, y);
+    const face = perPoint(style.faces, i);
+    const edge = perPoint(style.edges, i);
+    const width = perPoint(style.widths, i) || 0;
+    if (face) { ctx.fillStyle = rgba(face); ctx.fill(unit); }
+    if (edge && width > 0) {
+      ctx.lineWidth = width * ppp / k;
+      ctx.strokeStyle = rgba(edge);
+      ctx.stroke(unit);
+    }
+  }
+  ctx.setTransform(base);
+}
+
+const TEXT_ALIGN = { left: "left", center: "center", right: "right" };
+const TEXT_BASELINE = { baseline: "alphabetic", center_baseline: "middle", center: "middle",
+                        top: "top", bottom: "bottom" };
+
+function drawText(ctx, style, px, ppp) {
+  // at each vertex (the anchor), shifted by the offset in points (y up)
+  if (!style.text || !style.color) return;
+  const size = style.size * ppp;
+  ctx.font = `${style.style} ${style.weight} ${size}px "${style.family}", sans-serif`;
+  ctx.fillStyle = rgba(style.color);
+  ctx.textAlign = TEXT_ALIGN[style.ha] || "left";
+  ctx.textBaseline = TEXT_BASELINE[style.va] || "alphabetic";
+  const lines = String(style.text).split("\n");
+  const step = size * (style.linespacing || 1.2);
+  const spread = (lines.length - 1) * step;
+  const first = style.va === "top" ? 0 : style.va === "center" ||
+                style.va === "center_baseline" ? -spread / 2 : -spread;
+  const [dx, dy] = style.offset || [0, 0];
+  for (const [x, y] of px) {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+    ctx.save();
+    ctx.translate(x + dx * ppp, y - dy * ppp);
+    if (style.rotation) ctx.rotate(-style.rotation * Math.PI / 180);
+    lines.forEach((line, j) => ctx.fillText(line, 0, first + j * step));
+    ctx.restore();
+  }
+}
+
+const PAINTERS = { scatter: drawScatter, text: drawText };
+
 function floats(view) {
   if (!view || !view.byteLength) return new Float64Array(0);
   // copy: a buffer from the socket need not be 8-byte aligned
@@ -237,6 +301,8 @@ function render({ model, el }) {
         octx.rect(x0, y0, w, h);
         octx.clip();
       }
+      const paint = PAINTERS[style.type];
+      if (paint) { paint(octx, style, px, ppp); octx.restore(); continue; }
       octx.lineWidth = style.width * ppp;
       octx.lineCap = style.cap;
       octx.lineJoin = style.join;
