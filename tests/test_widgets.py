@@ -431,11 +431,39 @@ def test_a_drag_in_the_page_costs_the_kernel_no_picture(editor):
     assert frame["selected"]["points"] == 3
 
 
+class KernelFrames(widgets.live.LiveFigure):
+    """A widget the kernel draws alone: its moving line (a wave shifted by
+    the slider's ``t``) goes to the page in a whole frame per update."""
+
+    def __init__(self):
+        super().__init__(figsize=(4.0, 3.0))
+        ax = self.figure.add_axes((0.1, 0.1, 0.85, 0.85))
+        ax.set_xlim(0, 1)
+        ax.set_ylim(-1.2, 1.2)
+        (self.line,) = ax.plot([], [], linewidth=2)
+        self._animate(self.line)
+        self._bind("t", widgets.controls.slider("t", 0.3, 0.0, 1.0, 0.01))
+        self._start({"t": 0.3})
+
+    def set_t(self, t):
+        return self._apply(t=t)
+
+    def _compute(self, state, preview):
+        t = float(state["t"])
+        if not 0 <= t <= 1:
+            raise ValueError(f"t must lie in [0, 1], got {t:g}")
+        x = np.linspace(0.0, 1.0, 60)
+        return np.column_stack([x, np.sin(2 * np.pi * (x + t))])
+
+    def _show(self, frame):
+        self.line.set_data(frame[:, 0], frame[:, 1])
+
+
 def test_pictures_are_paced_by_the_page():
     """A widget the kernel draws alone: each update is a whole frame; at most
     FramePacer.IN_FLIGHT are unanswered, changes meanwhile go as one frame
     (the newest state) when an answer comes."""
-    live = widgets.BlendingExplorer()
+    live = KernelFrames()
     page = FakePage(live)
     pacer = live.page.pacer
     assert len(page.images) == 1 and page.images[-1]["frame"]
@@ -457,7 +485,7 @@ def test_pictures_are_paced_by_the_page():
 
 
 def test_pictures_to_a_page_that_went_away_are_not_waited_for():
-    live = widgets.BlendingExplorer()
+    live = KernelFrames()
     page = FakePage(live)
     for k in range(4):
         live.set_t(0.1 + 0.1 * k)
@@ -474,8 +502,13 @@ def test_pictures_to_a_page_that_went_away_are_not_waited_for():
     live.close()
 
 
-def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch):
-    live = widgets.BlendingExplorer()
+@pytest.mark.parametrize("make", [KernelFrames, widgets.BlendingExplorer],
+                         ids=["kernel frame", "new background"])
+def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch, make):
+    """A picture that cannot be drawn: a whole frame of a widget the kernel
+    draws, or the new background of a page-drawn one (BlendingExplorer's
+    blending functions of another basis)."""
+    live = make()
     page = FakePage(live)
     page.ack_image()
 
@@ -483,7 +516,10 @@ def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch):
         raise RuntimeError("renderer gone")
 
     monkeypatch.setattr(live.painter, "render", broken)
-    live.set_t(0.6)
+    if make is KernelFrames:
+        live.set_t(0.6)
+    else:
+        live.controls["basis"].value = "M_S"
     assert "renderer gone" in live.message
     sent = len(page.images)
     for _ in range(5):  # the page's answers do not start the failing picture again

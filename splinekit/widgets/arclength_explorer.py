@@ -1,5 +1,13 @@
 """ArcLengthExplorer: the lecture's arc-length table (Bogenlängentabelle)
-beside its curve, and one lookup ``s -> t`` step by step."""
+beside its curve, and one lookup ``s -> t`` step by step.
+
+Drawn by the page (see :mod:`.live`): the curve, its control polygon and the
+points of the table's rows (the rows' parameters depend on the curve type
+and the steps, not on the points) are ``W @ P``; what depends on the
+lengths comes from the kernel after each update: the ticks across the
+curve, the table graph, the lookup's marks (visited rows, bracket, level,
+the parameter found) and the found and exact points.
+"""
 
 from __future__ import annotations
 
@@ -13,8 +21,9 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
+from ..weights import curve_weights
 from .controls import dropdown, nice_step, slider
-from .curve_kinds import CURVE_KINDS, make_curve
+from .curve_kinds import CURVE_KINDS, KINDS, make_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -127,9 +136,7 @@ class ArcLengthExplorer(LiveFigure):
                                   color="tab:orange", zorder=5)
         (self.answer,) = right.plot([], [], linestyle="none", marker="o", markersize=8,
                                     color="tab:red", zorder=6)
-        self._animate(self.polygon, self.curve, self.rows, self.bracket, self.found,
-                      self.exact, self.graph, self.level, self.drop, self.visited, self.ends,
-                      self.answer)
+        self._declare_layers()
 
         # a box of fixed height (the table scrolls in it): a lookup that marks
         # other rows must not move the figure below it while a point is dragged
@@ -150,6 +157,32 @@ class ArcLengthExplorer(LiveFigure):
                                     kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
                      "fraction": float(fraction)})
+
+    def _declare_layers(self) -> None:
+        """Curve, polygon and the rows' points as ``W @ P``; the rest from the kernel."""
+        self._page_layer("polygon", self.polygon.line, weights=lambda f: self._weights(f, None))
+        self._page_layer("curve", self.curve.line, key=lambda f: f["kind"], weights=lambda f:
+                         self._weights(f, plot.curve_samples(f["curve"], self.curve.per_segment)))
+        self._page_layer("rows", self.rows.dots,
+                         key=lambda f: (f["kind"], f["table"].t.tobytes()),
+                         weights=lambda f: self._weights(f, f["table"].t))
+        from_kernel = {
+            "ticks": self.rows.ticks, "bracket": self.bracket, "found": self.found,
+            "exact": self.exact, "graph": self.graph.line, "level": self.level,
+            "drop": self.drop, "visited": self.visited, "ends": self.ends, "answer": self.answer,
+        }
+        for id, artist in from_kernel.items():
+            self._page_layer(id, artist)
+
+    @staticmethod
+    def _weights(frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
+        """``W`` of the curve at ``parameters`` (None: the points themselves)."""
+        count = len(frame["points"])
+        if not KINDS[frame["kind"]].linear:
+            return None
+        if parameters is None:
+            return np.eye(count)
+        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
 
     # -- public ---------------------------------------------------------------------
     def set_distance(self, s: float) -> bool:
@@ -201,7 +234,7 @@ class ArcLengthExplorer(LiveFigure):
         # the exact point needs its own solver: left out while dragging
         exact = curve(exact_solver.parameter(fraction)) if exact_solver else None
         return {
-            "curve": curve, "table": table, "lookup": lookup, "s": s,
+            "curve": curve, "kind": state["kind"], "table": table, "lookup": lookup, "s": s,
             "points": state["points"], "found": curve(lookup.t), "exact": exact,
             "rows": curve(table.t), "row_tangents": curve(table.t, derivative=1),
         }

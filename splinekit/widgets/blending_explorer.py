@@ -1,5 +1,15 @@
 """BlendingExplorer: the blending functions ``b(t) = M · u(t)`` of a basis
-matrix beside the segment they build, ``r(t) = sum_i b_i(t) g_i``."""
+matrix beside the segment they build, ``r(t) = sum_i b_i(t) g_i``.
+
+Drawn by the page (see :mod:`.live`): everything on the right is linear in
+the four points on screen (the Hermite geometry ``(p0, p1, 3 (h1 - p0),
+3 (p1 - h2))`` is a linear map of them too), so the segment, the polygon,
+the weighted dots, the spokes, the curve point and the labels move as
+``W @ P`` while a point is dragged; the dots' sizes and colours and the
+labels' names (which depend on ``t`` and the basis) come with each update
+of the kernel, as do the cursor and the dots on the blending functions.
+The blending functions themselves are the background (new with a basis).
+"""
 
 from __future__ import annotations
 
@@ -12,6 +22,7 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
+from ..weights import linear_weights
 from .controls import dropdown, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -33,6 +44,9 @@ DEFAULT_POINTS = np.array([[0.5, 0.5], [1.5, 3.0], [4.0, 3.2], [5.0, 0.8]])
 #: p1 - m1 / HANDLE (where a Bézier curve has its inner control points).
 HANDLE = 3.0
 
+#: Parameters at which the segment is drawn.
+SEGMENT_SAMPLES = np.linspace(0.0, 1.0, 101)
+
 
 def _geometry(key: str, handles: np.ndarray) -> np.ndarray:
     """The geometry rows ``g_i`` the matrix multiplies, from the four points
@@ -43,6 +57,25 @@ def _geometry(key: str, handles: np.ndarray) -> np.ndarray:
         return handles
     p0, h1, h2, p1 = handles
     return np.array([p0, p1, HANDLE * (h1 - p0), HANDLE * (p1 - h2)])
+
+
+def _segment(matrix: np.ndarray, key: str, handles: np.ndarray) -> np.ndarray:
+    """The segment ``r(t) = b(t) · G`` at :data:`SEGMENT_SAMPLES`."""
+    return blending(matrix, SEGMENT_SAMPLES) @ _geometry(key, handles)
+
+
+def _curve_point(matrix: np.ndarray, key: str, t: float, handles: np.ndarray) -> np.ndarray:
+    """``r(t) = sum_i b_i(t) g_i``, shape ``(dim,)``."""
+    return blending(matrix, t) @ _geometry(key, handles)
+
+
+def _polygon(key: str, handles: np.ndarray) -> np.ndarray:
+    """The polyline through the points on screen; for M_H two handles
+    ``p0 h1`` and ``h2 p1`` (a NaN row between them), not one polygon."""
+    if key != "M_H":
+        return handles
+    gap = np.full((1, handles.shape[1]), np.nan)
+    return np.vstack([handles[:2], gap, handles[2:]])
 
 
 def _rows_on_screen(key: str) -> list[int]:
@@ -128,13 +161,39 @@ class BlendingExplorer(LiveFigure):
                        for c in colors]
         # the weights change with every t: an HTML line is cheaper than figure text
         self.readout = widgets.HTML()
-        self._animate(self.blending, self.segment, self.polygon, *self.spokes, self.weights,
-                      self.handles, self.point, *self.labels)
+        self._shown_matrix: np.ndarray | None = None
+        self._declare_layers()
 
         options = [(label, key) for key, (label, _, _) in self.bases.items()]
         self._bind("basis", dropdown("basis", options, basis, width="240px"))
         self._bind("t", slider("t", t, 0.0, 1.0, 0.01))
         self._start({"basis": basis, "t": t, "points": points})
+
+    def _declare_layers(self) -> None:
+        """What the page draws: the right side as ``W @ P`` (``W`` from the
+        constructions ``_compute`` and ``_show`` use), the cursor and the
+        dots on the blending functions from the kernel (they follow ``t``,
+        not the points)."""
+        def weights(construction):
+            return lambda f: linear_weights(lambda P: construction(f, P), 4)
+
+        basis = lambda f: f["key"]  # noqa: E731
+        at_t = lambda f: (f["key"], f["t"])  # noqa: E731
+        point = lambda f, P: _curve_point(f["matrix"], f["key"], f["t"], P)  # noqa: E731
+        self._page_layer("cursor", self.blending.cursor, target=None)
+        self._page_layer("blending-dots", self.blending.dots, target=None)
+        self._page_layer("segment", self.segment, key=basis,
+                         weights=weights(lambda f, P: _segment(f["matrix"], f["key"], P)))
+        self._page_layer("polygon", self.polygon, key=basis,
+                         weights=weights(lambda f, P: _polygon(f["key"], P)))
+        for i, spoke in enumerate(self.spokes):
+            self._page_layer(f"spoke-{i}", spoke, key=at_t, weights=weights(
+                lambda f, P, i=i: np.vstack([point(f, P), P[i]])))
+        self._page_layer("weights", self.weights, weights=weights(lambda f, P: P))
+        self._page_layer("handles", self.handles, weights=weights(lambda f, P: P))
+        self._page_layer("point", self.point, key=at_t, weights=weights(point))
+        for i, label in enumerate(self.labels):
+            self._page_layer(f"label-{i}", label, weights=weights(lambda f, P, i=i: P[i]))
 
     # -- public actions -------------------------------------------------------
     def set_t(self, t: float) -> bool:
@@ -165,28 +224,24 @@ class BlendingExplorer(LiveFigure):
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
         handles = state["points"]
-        geometry = _geometry(key, handles)
-        grid = np.linspace(0.0, 1.0, 101)
-        weights = blending(matrix, t)
         return {
             "matrix": matrix, "t": t, "names": names, "handles": handles, "key": key,
-            "segment": blending(matrix, grid) @ geometry,
-            "weights": weights, "point": weights @ geometry,
+            "segment": _segment(matrix, key, handles),
+            "weights": blending(matrix, t), "point": _curve_point(matrix, key, t, handles),
         }
 
     def _show(self, frame: dict[str, Any]) -> None:
+        if self._shown_matrix is None or not np.array_equal(frame["matrix"], self._shown_matrix):
+            self._stale_background = True  # the blending functions are the background
+            self._shown_matrix = frame["matrix"]
         self.blending.update(frame["matrix"], frame["t"])
         handles, point = frame["handles"], frame["point"]
         rows = _rows_on_screen(frame["key"])
         weights = frame["weights"][rows]  # the weight of each point on screen
         colors = [plot.BLENDING_COLORS[r] for r in rows]
         self.segment.set_data(frame["segment"][:, 0], frame["segment"][:, 1])
-        if frame["key"] == "M_H":  # two tangent handles, not one polygon
-            x = [handles[0, 0], handles[1, 0], np.nan, handles[2, 0], handles[3, 0]]
-            y = [handles[0, 1], handles[1, 1], np.nan, handles[2, 1], handles[3, 1]]
-            self.polygon.set_data(x, y)
-        else:
-            self.polygon.set_data(handles[:, 0], handles[:, 1])
+        polygon = _polygon(frame["key"], handles)
+        self.polygon.set_data(polygon[:, 0], polygon[:, 1])
         self.handles.set_data(handles[:, 0], handles[:, 1])
         self.weights.set_offsets(handles)
         self.weights.set_sizes(30.0 + 600.0 * np.abs(weights))

@@ -1,5 +1,14 @@
 """SamplingComparison: one curve sampled three ways, side by side: uniform
-parameter steps, constant speed (arc length), and a motion curve."""
+parameter steps, constant speed (arc length), and a motion curve.
+
+Drawn by the page (see :mod:`.live`): the curves, the control polygons, the
+uniform-parameter samples and the dot at that ``time`` are linear in the
+control points (``W`` from :func:`splinekit.weights.curve_weights` at the
+same parameters), so the page moves them as ``W @ P`` on every pointer
+move; the arc-length and motion-curve samples, their dots and every tick
+across the curve (unit normals: not linear) come from the kernel after each
+update, two messages at a time.
+"""
 
 from __future__ import annotations
 
@@ -13,8 +22,9 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
+from ..weights import curve_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, make_curve
+from .curve_kinds import CURVE_KINDS, KINDS, make_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -115,7 +125,7 @@ class SamplingComparison(LiveFigure):
             (dot,) = ax.plot([], [], marker="o", markersize=10, color=colors[k],
                              markeredgecolor="black", zorder=6)
             self.dots.append(dot)
-        self._animate(*self.polygons, *self.curves, *self.ticks, *self.dots)
+        self._declare_layers()
         if curve is not None:
             for polygon in self.polygons:
                 polygon.set_visible(False)
@@ -130,6 +140,36 @@ class SamplingComparison(LiveFigure):
                                     kind, disabled=curve is not None))
         self._start({"points": points, "kind": kind, "n": n, "time": float(time),
                      "motion": motion})
+
+    def _declare_layers(self) -> None:
+        """Per panel: polygon, curve, and (left panel) the uniform samples and
+        their dot as ``W @ P``; the other samples, dots and all ticks from
+        the kernel."""
+        kind = lambda f: f["kind"]  # noqa: E731
+        for k in range(len(self.axes)):
+            self._page_layer(f"polygon-{k}", self.polygons[k].line,
+                             weights=lambda f: self._weights(f, None))
+            self._page_layer(f"curve-{k}", self.curves[k].line, key=kind,
+                             weights=lambda f, k=k: self._weights(
+                                 f, plot.curve_samples(f["curve"], self.curves[k].per_segment)))
+            self._page_layer(f"ticks-{k}", self.ticks[k].ticks)
+        self._page_layer("samples-0", self.ticks[0].dots, key=lambda f: (f["kind"], f["n"]),
+                         weights=lambda f: self._weights(f, f["parameters"][0][:-1]))
+        self._page_layer("dot-0", self.dots[0], key=lambda f: (f["kind"], f["time"]),
+                         weights=lambda f: self._weights(f, f["parameters"][0][-1:]))
+        for k in (1, 2):
+            self._page_layer(f"samples-{k}", self.ticks[k].dots)
+            self._page_layer(f"dot-{k}", self.dots[k])
+
+    def _weights(self, frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
+        """``W`` of the curve at ``parameters`` (None: the points
+        themselves), None for a given curve (its points do not move)."""
+        count = len(frame["points"])
+        if self._fixed_curve is not None or not KINDS[frame["kind"]].linear:
+            return None
+        if parameters is None:
+            return np.eye(count)
+        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
 
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -183,7 +223,8 @@ class SamplingComparison(LiveFigure):
         values = [curve(t) for t in parameters]
         derivatives = [curve(t[:-1], derivative=1) for t in parameters]
         return {
-            "curve": curve, "points": points,
+            "curve": curve, "points": points, "kind": kind, "n": n, "time": time,
+            "parameters": parameters,
             "samples": [v[:-1] for v in values], "derivatives": derivatives,
             "dots": np.array([v[-1] for v in values]), "motion": state["motion"],
         }
