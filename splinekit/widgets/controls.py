@@ -193,6 +193,19 @@ class ControlSync:
         self._sent.pop(id(control), None)
         return False
 
+    def from_page(self, name: str, value: Any) -> None:
+        """Control ``name`` moved to ``value`` in the page (the live figure
+        passes slider moves on, see :mod:`.page`): taken as the slider's own
+        message is, but without an answer to the page (the page's slider is
+        ahead of it already)."""
+        control = self.controls.get(name)
+        if control is None or "value" not in control.keys:
+            raise ValueError(f"no control {name!r} to move; controls: {', '.join(self.controls)}")
+        value = control.trait_metadata("value", "from_json", control._trait_from_json)(
+            value, control)
+        with control._lock_property(value=value), control.hold_trait_notifications():
+            control.set_trait("value", value)
+
     def due(self) -> bool:
         """Whether a drag's controls should follow now (at most every INTERVAL)."""
         return time.monotonic() - self.synced_at >= self.INTERVAL

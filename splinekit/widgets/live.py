@@ -153,6 +153,7 @@ import numpy as np
 
 try:
     import ipywidgets as widgets
+    import traitlets
 except ImportError as error:  # pragma: no cover - the lessons extra installs it
     raise ImportError(
         "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
@@ -259,6 +260,10 @@ class LiveFigure:
             self._page = PageCanvas(self._page_message, self._refresh, layout=widgets.Layout(
                 width=f"{width:.0f}px", max_width="100%"))
             self._page.scene = {"width": width, "height": height}
+            self._page.controls = {
+                name: control.model_id for name, control in self.controls.items()
+                if isinstance(control, (widgets.FloatSlider, widgets.IntSlider))
+                and control.continuous_update}
         return self._page
 
     def _repr_mimebundle_(self, **kwargs: Any) -> dict:
@@ -601,6 +606,11 @@ class LiveFigure:
         elif kind == "mouse":
             pointer.forward(content.get("event"), content.get("x"), content.get("y"),
                             content.get("button"))
+        elif kind == "control":
+            try:
+                self._sync.from_page(content.get("name"), content.get("value"))
+            except (TypeError, ValueError, traitlets.TraitError) as error:
+                self._fail(error)
         else:
             return
         if kind in ("press", "mouse"):

@@ -358,6 +358,10 @@ function render({ model, el }) {
     } else if (message.type === "mouse" && message.event === "move" && last &&
                last.type === "mouse" && last.event === "move") {
       out.queue[out.queue.length - 1] = message;
+    } else if (message.type === "control" && out.queue.some((m) => m.type === "control" &&
+                                                                   m.name === message.name)) {
+      const i = out.queue.findIndex((m) => m.type === "control" && m.name === message.name);
+      out.queue[i] = message; // the newest value, where the first unsent one was
     } else {
       out.queue.push(message);
     }
@@ -618,6 +622,31 @@ function render({ model, el }) {
     }
   }
 
+  // -- the widget's sliders ------------------------------------------------------------
+  // An ipywidgets slider sends its next change only after the kernel has
+  // answered the last one; the page hears the slider's model itself and
+  // passes its changes on, two at a time (where the frontend lets a widget
+  // find another one's model).
+  const watched = [];
+  async function watchControls() {
+    const manager = model.widget_manager;
+    if (!manager || typeof manager.get_model !== "function") return;
+    for (const [name, id] of Object.entries(model.get("controls") || {})) {
+      let other;
+      try { other = await manager.get_model(id); } catch (error) { continue; }
+      if (!other || typeof other.on !== "function") continue;
+      const handler = () => {
+        // a value the kernel set is no move (ipywidgets applies kernel state
+        // under _state_lock)
+        const lock = other._state_lock;
+        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+        send({ type: "control", name, value: other.get("value") });
+      };
+      other.on("change:value", handler);
+      watched.push([other, handler]);
+    }
+  }
+
   // -- wiring ------------------------------------------------------------------------
   const listeners = [
     [over, "pointerdown", onDown], [over, "pointermove", onMove],
@@ -663,6 +692,7 @@ function render({ model, el }) {
   takeFrame();
   takeImage();
   reportView();
+  watchControls();
 
   // for tests and for the curious: what the page shows, as data
   root.__splinekit = {
@@ -691,6 +721,7 @@ function render({ model, el }) {
   return () => {
     for (const [node, type, handler] of listeners) node.removeEventListener(type, handler);
     for (const [name, handler] of events) model.off(name, handler);
+    for (const [other, handler] of watched) other.off("change:value", handler);
     resized.disconnect();
     if (ratio) ratio.removeEventListener("change", onRatio);
     clearTimeout(resizeTimer);

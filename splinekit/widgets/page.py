@@ -12,13 +12,18 @@ kernel -> page (synced traits, so a page opened later gets the current state)
     ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
     float64, one buffer; ``frame``: the points, selection, visibility and
     the kernel-computed vertices of the current state, and the number of the
-    last page message it answers.
+    last page message it answers; ``controls``: the widget's sliders (name ->
+    model id), which the page hears itself (see below).
 
 page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
     ``view`` (device pixel ratio and fit, once and on change),
     ``image-ack``; ``press`` / ``move`` / ``release`` of a point,
     ``add`` / ``remove``, ``mouse`` (a press away from the points, passed to
-    matplotlib, e.g. to turn a 3-D view).
+    matplotlib, e.g. to turn a 3-D view); ``control``: a slider of the
+    widget moved to ``value``. An ipywidgets slider sends its own changes
+    one at a time (the next only after the kernel's answer), which caps a
+    slider that the kernel answers with a new picture at about 20 changes a
+    second here; the page also passes them on, paced as the moves are.
 
 Every message from the page costs the page about 14 ms (the kernel answers
 each with busy and idle), so the page sends at most two unanswered and
@@ -145,6 +150,7 @@ class PageCanvas(anywidget.AnyWidget):
     frame = traitlets.Dict().tag(sync=True)
     weights = traitlets.Bytes(b"").tag(sync=True)
     weights_index = traitlets.Dict().tag(sync=True)
+    controls = traitlets.Dict().tag(sync=True)
 
     def __init__(self, handler: Callable[[dict], Any], on_view: Callable[[], Any],
                  **kwargs: Any):

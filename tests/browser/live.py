@@ -9,7 +9,8 @@ in the widget's output area and asserts that
     no ghost of an earlier one), and what the page drew over it equals the
     kernel's artists *as data*: the same points, the same selection, every
     layer visible where the kernel's artist is, with the kernel's vertices
-    to 1e-9 (:func:`live_difference`); and
+    to 1e-9, every style as the kernel's artist has it
+    (:func:`live_difference`); and
 (b) the widget reports the change: its state in the kernel and, where it
     has them, the readouts of its controls in the page.
 
@@ -110,11 +111,11 @@ _browser_fingerprints = {}
 def _browser_live(obj):
     """What the kernel holds for the page: its last picture (version and
     pixel fingerprint, as jlab.canvas_pixels), whether one is still due, the
-    points and selection, and every page layer's visibility and vertices."""
+    points and selection, and every page layer's visibility, style and vertices."""
     import io
     import numpy as np
     from PIL import Image
-    from splinekit.widgets.layers import drawn, vertices_of
+    from splinekit.widgets.layers import drawn, style_of, vertices_of
     page = obj.page
     version = page.image_version
     if (id(obj), version) not in _browser_fingerprints:
@@ -129,7 +130,7 @@ def _browser_live(obj):
     for layer in obj._layers.values():
         vertices = vertices_of(layer.artist)
         layers[layer.id] = {
-            "visible": bool(drawn(layer.artist)),
+            "visible": bool(drawn(layer.artist)), "style": style_of(layer.artist),
             "vertices": [[None if not np.isfinite(v) else float(v) for v in row]
                          for row in vertices]}
     return {"image_version": version, "image": _browser_fingerprints[(id(obj), version)],
@@ -175,7 +176,9 @@ def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
     """How what a splinekit live figure shows differs from the kernel's state
     ("" when it does not): the picture (version and every pixel), the
     points and selection (exactly), each layer's visibility and, where
-    visible, its vertices (to ``tolerance`` times the size of the values)."""
+    visible, its style (exactly: colours, widths, a scatter's sizes and
+    colours per point, a text's string and font) and its vertices (to
+    ``tolerance`` times the size of the values)."""
     kernel = jlab.kernel_value(page, "", f"_browser_live({name})")
     shown = page_snapshot(figure)
     problems = []
@@ -205,6 +208,10 @@ def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
             problems.append(f"layer {key} visible {got['visible']}, kernel {want['visible']}")
         if not want["visible"]:
             continue
+        if got["style"] != want["style"]:
+            changed = sorted(k for k in want["style"]
+                             if got["style"].get(k) != want["style"][k])
+            problems.append(f"layer {key}: style differs in {changed}")
         a, b = got["vertices"], want["vertices"]
         if a is None or len(a) != len(b):
             problems.append(f"layer {key}: {None if a is None else len(a)} vertices drawn, "

@@ -1,0 +1,151 @@
+"""BlendingExplorer, SamplingComparison and ArcLengthExplorer in the browser.
+
+Each widget, in JupyterLab and headless Chromium: a drag of one of its
+points and a slider moved with the keyboard, after which the page must show
+exactly the kernel's state (``live.settle``: the picture pixel for pixel,
+the points, the selection, every layer's visibility, vertices and style).
+Then the measurements, written to ``screenshots/live_ports.json`` (field
+``updates_per_second``):
+
+- a 2-second drag at 60 Hz of each widget's points (``rates.drag_rate``):
+  what is linear in the points (curves, polygons, weighted dots, labels)
+  the page draws itself on every move; what the kernel computes
+  (arc-length samples, the table, the lookup) comes back two messages at a
+  time;
+- the kernel-driven updates: SamplingComparison's ``samples n`` and
+  ArcLengthExplorer's ``distance s`` sliders held at 60 Hz for 2 s (arrow
+  key presses); every update is computed by the kernel and drawn by the
+  page. Target: >= 25 visible updates a second; the floors asserted are
+  well below, so that a loaded machine does not fail the run.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+
+import pytest
+
+from . import jlab, live, rates
+from .conftest import MEASUREMENTS
+
+CELLS = [
+    "from splinekit.widgets import ArcLengthExplorer, BlendingExplorer, SamplingComparison",
+    "explorer = BlendingExplorer()\nexplorer.widget",
+    "comparison = SamplingComparison()\ncomparison.widget",
+    "arclength = ArcLengthExplorer()\narclength.widget",
+]
+#: name -> (cell, the slider moved by check_slider)
+WIDGETS = {"explorer": (1, "t"), "comparison": (2, "time"), "arclength": (3, "distance s")}
+
+#: Kernel-driven sliders held at 60 Hz: name -> (slider, code run before, keys).
+HELD = {
+    "comparison": ("samples n", "comparison.controls['n'].value = 2",
+                   ["ArrowRight"] * 58 + ["ArrowLeft"] * 58),
+    "arclength": ("distance s", "arclength.set_distance(0.2 * arclength.table.length)",
+                  ["ArrowRight"] * 60 + ["ArrowLeft"] * 60),
+}
+#: Target and floor (asserted on the median of the rounds), visible updates a second.
+SLIDER_TARGET, SLIDER_FLOOR = 25.0, 10.0
+ROUNDS = int(os.environ.get("SPLINEKIT_SLIDER_ROUNDS", "3"))
+#: A drag: the page draws W @ P on every move (the curve, polygon, dots).
+DRAG_FLOOR = 25.0
+
+RESULTS: dict[str, dict] = {}
+
+
+@pytest.fixture(scope="module")
+def ports(browser, lab, screenshots):
+    jlab.write_notebook(lab.root / "live_ports.ipynb", CELLS)
+    context = browser.new_context(viewport={"width": 1280, "height": 1000})
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    page.errors = []
+    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    live.DIFFERENCES = screenshots
+    try:
+        jlab.open_notebook(page, lab, "live_ports.ipynb")
+        jlab.run_all(page)
+        errors = jlab.cell_errors(page)
+        assert not errors, errors
+        live.install_probe(page)
+        yield page
+    finally:
+        live.DIFFERENCES = None
+        if RESULTS:
+            RESULTS["load_average"] = [round(v, 2) for v in os.getloadavg()]
+            (screenshots / "live_ports.json").write_text(json.dumps(RESULTS, indent=1))
+        jlab.shutdown_kernel(page)
+        context.close()
+
+
+def _output(page, name):
+    return jlab.cell(page, WIDGETS[name][0]).locator(".jp-Cell-outputWrapper")
+
+
+@pytest.mark.parametrize("name", list(WIDGETS))
+def test_drag_and_slider_end_showing_the_kernels_state(ports, name, screenshots):
+    output = _output(ports, name)
+    dragged = live.check_drag(ports, output, name)
+    slid = live.check_slider(ports, output, name, WIDGETS[name][1])
+    jlab.figures(output).first.screenshot(path=str(screenshots / f"live_port_{name}.png"))
+    MEASUREMENTS[f"live port {name}: drag, slider"] = json.dumps([dragged, slid],
+                                                                 ensure_ascii=False)
+    assert not jlab.widget_messages(output)
+    assert not ports.errors, ports.errors
+
+
+@pytest.mark.parametrize("name", list(WIDGETS))
+def test_a_two_second_drag(ports, name):
+    output = _output(ports, name)
+    figure = jlab.figures(output).first
+    live.settle(ports, figure, name, "the previous action", strict=False)
+    geo = live.geometry(ports, name)
+    target = geo["targets"][0]
+    index = 1
+    canvas = jlab.event_canvas(figure)
+    canvas.scroll_into_view_if_needed()
+    start = live._to_css(geo, canvas.bounding_box(), target["pixels"][index])
+    numbers = rates.drag_rate(ports, figure, start, radius=25.0)
+    live.settle(ports, figure, name, "a two-second drag", timeout=15)
+    numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+    RESULTS[f"{name} drag"] = numbers
+    MEASUREMENTS[f"live port {name}: 2 s drag"] = json.dumps(
+        {k: numbers[k] for k in ("updates_per_second", "latency_ms_median",
+                                 "kernel_frames_per_second", "page_messages_during_drag")})
+    assert numbers["message"] == ""
+    assert numbers["updates_per_second"] >= DRAG_FLOOR, numbers
+    if name == "explorer":  # all of it linear in the points: the kernel hears nothing
+        assert numbers["page_messages_during_drag"] <= 1, numbers
+    else:  # the kernel's layers came back while dragging
+        assert numbers["kernel_frames"] >= 5, numbers
+
+
+@pytest.mark.parametrize("name", list(HELD))
+def test_a_kernel_driven_slider_held_at_sixty_hertz(ports, name):
+    output = _output(ports, name)
+    figure = jlab.figures(output).first
+    label, setup, keys = HELD[name]
+    control = jlab.slider(output, label)
+    handle = control.locator(".noUi-handle").first
+    rounds = []
+    for _ in range(ROUNDS):
+        jlab.kernel_value(ports, setup, "1")
+        live.settle(ports, figure, name, "the setup", timeout=15)
+        numbers = rates.slider_rate(ports, figure, handle, keys)
+        live.settle(ports, figure, name, f"holding {label!r}", timeout=15)
+        numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+        rounds.append(numbers)
+    seen = [r["updates_per_second"] for r in rounds]
+    summary = {
+        "updates_per_second": statistics.median(seen),
+        "updates_per_second_min_median_max": [min(seen), statistics.median(seen), max(seen)],
+        "target": SLIDER_TARGET, "floor": SLIDER_FLOOR,
+        "load_average": [round(v, 2) for v in os.getloadavg()], "rounds": rounds,
+    }
+    RESULTS[f"{name} slider {label!r} held"] = summary
+    MEASUREMENTS[f"live port {name}: {label} held at 60 Hz"] = json.dumps(
+        {k: summary[k] for k in ("updates_per_second_min_median_max", "load_average")})
+    assert all(r["message"] == "" for r in rounds), rounds
+    assert summary["updates_per_second"] >= SLIDER_FLOOR, summary
