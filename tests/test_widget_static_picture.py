@@ -4,6 +4,7 @@ live figure is one static picture: its cell output holds one ``image/png``
 whatever the matplotlib backend of the notebook. Executed in a real kernel
 without a frontend (nbclient)."""
 
+import ast
 import base64
 import io
 
@@ -48,3 +49,26 @@ def test_one_static_picture_per_live_figure_without_a_frontend(backend):
         for output in cell.outputs:
             assert output["output_type"] != "error", output
             assert output.get("name") != "stderr", output
+
+
+def test_page_drawn_widgets_are_one_whole_static_picture_without_a_frontend():
+    """Widgets whose moving parts the page draws (scatters and labels
+    among them): the cell output is the widget view and one PNG of the whole
+    figure, the same as ``to_png()`` in the kernel."""
+    names = ("BlendingExplorer", "SamplingComparison", "ArcLengthExplorer")
+    notebook = _execute([
+        "%matplotlib inline",
+        f"import base64\nfrom splinekit.widgets import {', '.join(names)}",
+        *[f"w{k} = {name}()\nw{k}.widget" for k, name in enumerate(names)],
+        "[base64.b64encode(w.to_png()).decode() for w in (w0, w1, w2)]",
+    ])
+    expected = ast.literal_eval(notebook.cells[-1].outputs[0]["data"]["text/plain"])
+    for k in range(len(names)):
+        outputs = notebook.cells[2 + k].outputs
+        assert len(outputs) == 1, [o.get("output_type") for o in outputs]
+        data = outputs[0]["data"]
+        assert WIDGET in data and "image/png" in data
+        shown = np.asarray(Image.open(io.BytesIO(base64.b64decode(data["image/png"]))))
+        whole = np.asarray(Image.open(io.BytesIO(base64.b64decode(expected[k]))))
+        np.testing.assert_array_equal(shown, whole)
+        assert (np.asarray(Image.fromarray(shown).convert("L")) < 128).mean() > 0.002
