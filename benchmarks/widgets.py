@@ -11,8 +11,12 @@ What is measured per update (a pointer move, a release, a slider step):
   page computes per move (in the browser it also draws the canvas:
   tests/browser/test_live_layer.py measures the whole). With a convex hull
   shown, moves do reach the kernel: that row times one ``move`` message
-  (update, hull vertices and frame to the page). Widgets the kernel still
-  draws alone send a whole frame (background + moving artists, PNG).
+  (update, hull vertices and frame to the page). BlendingExplorer,
+  SamplingComparison and ArcLengthExplorer are drawn by the page too: a
+  move or a slider step costs the kernel its update and a frame of data
+  (what is not ``W @ P``), beside the whole frame (background + moving
+  artists, PNG) the kernel drew for them before. Widgets the kernel still
+  draws alone send such a whole frame.
 - **ipympl** (the transport before): the same widget with an ipympl
   canvas in the kernel, each update the widget's handler, then a frame as
   ipympl sent it: the moving artists blitted on the saved background and the
@@ -180,25 +184,93 @@ def _editor_cases(dpr: float) -> list[Case]:
     return cases
 
 
+class KernelFrames:
+    """How a page-drawn widget was drawn before: every update a whole frame
+    in the kernel (the background restored, the page's layers drawn by Agg
+    on top, PNG), as ``LiveFigure._animate`` still draws."""
+
+    def __init__(self, live, dpr: float):
+        self.live, self.dpr = live, dpr
+        self.moving = [layer.artist for layer in live._layers.values()]
+        live._refresh = self.frame
+
+    def frame(self, full: bool = False) -> bytes:
+        return self.live.painter.render(self.dpr, self.moving).png
+
+
+#: Page-drawn widgets: (case, class, what an update is). "drag" is a move the
+#: page draws itself (W @ P, no kernel work), "move" one that reaches the
+#: kernel (its kernel-driven layers), else the name of a slider and values.
+PAGE_DRAWN = [
+    ("BlendingExplorer: drag move", "BlendingExplorer",
+     lambda live: ("drag", 1, [(1.8, 3.2), (2.2, 2.6), (1.2, 3.5)])),
+    ("BlendingExplorer: slider 't'", "BlendingExplorer",
+     lambda live: ("t", None, [0.1, 0.4, 0.7, 0.95])),
+    ("SamplingComparison: drag move", "SamplingComparison",
+     lambda live: ("move", 2, [live.state["points"][2] + d for d in
+                               ([0.3, 0.2], [-0.2, 0.4], [0.1, -0.3])])),
+    ("SamplingComparison: slider 'time'", "SamplingComparison",
+     lambda live: ("time", None, [0.1, 0.4, 0.7, 0.95])),
+    ("SamplingComparison: slider 'n'", "SamplingComparison",
+     lambda live: ("n", None, [8, 15, 30, 45])),
+    ("ArcLengthExplorer: drag move", "ArcLengthExplorer",
+     lambda live: ("move", 2, [live.state["points"][2] + d for d in
+                               ([0.5, 0.4], [-0.4, 0.6], [0.3, -0.5])])),
+    ("ArcLengthExplorer: slider 's'", "ArcLengthExplorer",
+     lambda live: ("s", None, [2.0, 7.5, 13.0, 18.5])),
+]
+
+
+def _page_drawn_cases(dpr: float) -> list[Case]:
+    """The widgets the page draws: the kernel's share of an update, beside
+    the whole frame per update the kernel drew for them before."""
+    from splinekit import widgets
+
+    cases = []
+    for name, cls, what in PAGE_DRAWN:
+        live = _attach(getattr(widgets, cls)(), dpr)
+        old = getattr(widgets, cls)()
+        KernelFrames(old, dpr)
+        control, index, values = what(live)
+        cycle, old_cycle = itertools.cycle(values), itertools.cycle(values)
+        page, seq = live.page, itertools.count(1)
+        if control == "drag":
+            _, _, matrices = live.page_state()
+            products = list(matrices.values())
+            points = live.state["points"]
+
+            def ours(points=points, products=products, cycle=cycle, index=index):
+                points = points.copy()
+                points[index] = next(cycle)
+                return [w @ points for w in products]
+            notes = (f"ours: no message, no kernel work; the page's W @ P "
+                     f"({sum(m.size for m in matrices.values())} weights) timed in numpy")
+        elif control == "move":
+            def ours(page=page, cycle=cycle, seq=seq, index=index):
+                page._receive(page, {"type": "move", "target": "points", "index": index,
+                                     "xy": list(next(cycle)), "seq": next(seq)}, [])
+            notes = "ours: one move message (update, the kernel's layers as data, frame)"
+        else:
+            def ours(page=page, control=control, cycle=cycle, seq=seq):
+                page._receive(page, {"type": "control", "name": control,
+                                     "value": next(cycle), "seq": next(seq)}, [])
+            notes = "ours: the slider's move from the page (update, frame of data)"
+        if control in ("drag", "move"):
+            def before(old=old, index=index, cycle=old_cycle):
+                old.move_point(index, next(cycle), preview=True)
+        else:
+            def before(old=old, control=control, cycle=old_cycle):
+                old.controls[control].value = next(cycle)
+        cases.append(Case(f"{name}, page layers, DPR {dpr:g}", ours, before,
+                          "kernel frame (before)", TARGET, f"{_size(live, dpr)}; {notes}"))
+    return cases
+
+
 def _kernel_frame_cases() -> list[Case]:
     """Widgets the kernel still draws alone: a whole frame per update."""
     from splinekit import widgets
 
     specs = [
-        ("BlendingExplorer: drag move", widgets.BlendingExplorer,
-         lambda live: ("move", 1, [(1.8, 3.2), (2.2, 2.6), (1.2, 3.5)])),
-        ("BlendingExplorer: slider 't'", widgets.BlendingExplorer,
-         lambda live: ("t", None, [0.1, 0.4, 0.7, 0.95])),
-        ("SamplingComparison: drag move", widgets.SamplingComparison,
-         lambda live: ("move", 2, [live.state["points"][2] + d for d in
-                                   ([0.3, 0.2], [-0.2, 0.4], [0.1, -0.3])])),
-        ("SamplingComparison: slider 'time'", widgets.SamplingComparison,
-         lambda live: ("time", None, [0.1, 0.4, 0.7, 0.95])),
-        ("ArcLengthExplorer: drag move", widgets.ArcLengthExplorer,
-         lambda live: ("move", 2, [live.state["points"][2] + d for d in
-                                   ([0.5, 0.4], [-0.4, 0.6], [0.3, -0.5])])),
-        ("ArcLengthExplorer: slider 's'", widgets.ArcLengthExplorer,
-         lambda live: ("s", None, [2.0, 7.5, 13.0, 18.5])),
         ("MotionCurveEditor: slider 'time'", widgets.MotionCurveEditor,
          lambda live: ("time", None, [0.1, 0.4, 0.7, 0.95])),
         ("CameraPath (3-D): slider 'time'", widgets.CameraPath,
@@ -230,5 +302,6 @@ def _kernel_frame_cases() -> list[Case]:
 def cases(quick: bool) -> list[Case]:
     result = _editor_cases(1.0)
     if not quick:
-        result += _editor_cases(2.0) + _kernel_frame_cases()
+        result += (_editor_cases(2.0) + _page_drawn_cases(1.0) + _page_drawn_cases(2.0)
+                   + _kernel_frame_cases())
     return result
