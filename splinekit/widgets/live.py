@@ -33,7 +33,11 @@ How a live figure works
   coordinates (``live.pointer.press / move / release / nudge / add /
   remove``), which tests call without a browser.
 - **Controls** (:mod:`.controls`): sliders and menus bound to state
-  entries; values put into a slider are ones the browser keeps.
+  entries; values put into a slider are ones the browser keeps. The page
+  hears the widget's sliders itself and passes their moves on, paced as
+  the pointer's (an ipywidgets slider sends its next value only after the
+  kernel has answered the last: about 20 a second here, where a slider the
+  kernel answers with a new frame of data reaches about 25).
 - **Static picture**: the display bundle of ``.widget`` carries an
   ``image/png`` of the whole figure (:meth:`LiveFigure.to_png`), what a
   notebook shows where no widget frontend runs (GitHub, nbviewer, nbval).
@@ -117,17 +121,14 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    kernel's state (``kernel_picture``: the picture pixel for pixel, the
    layers as data) and ``tests/browser/rates.py`` measures a drag.
 
-``curve_editor.py`` is a widget drawn by the page (every kind; add and
-remove points); the other widgets are still drawn as kernel frames.
+Widgets drawn by the page: ``curve_editor.py`` (every kind; add and remove
+points), ``blending_explorer.py`` (scatter and text layers as ``W @ P``, a
+cursor with ``target=None``), ``sampling_comparison.py`` and
+``arclength_explorer.py`` (linear layers beside kernel-driven ones).
 
-Recommendations for the widgets still on kernel frames. SamplingComparison:
-curves, polygons and the uniform-parameter dots are linear (``W`` from
-``curve_weights``), the arc-length and motion-curve samples and their ticks
-are kernel-driven layers. ArcLengthExplorer: curve and polygon linear; the
-table graph, lookup marks and the found/exact points kernel-driven (the
-``visited`` scatter needs a page scatter, or stays a kernel frame).
-MotionCurveEditor: the keys are linear (identity ``W``); the motion curve
-(monotone, not linear in the keys), speed and path samples kernel-driven.
+Recommendations for the widgets still on kernel frames. MotionCurveEditor:
+the keys are linear (identity ``W``); the motion curve (monotone, not
+linear in the keys), speed and path samples kernel-driven.
 CameraPath (3-D): keep it kernel-driven; nothing in it is linear in a
 point the page moves (the time slider drives it), and matplotlib's 3-D
 projection and depth order would have to be redone in the page. The next
@@ -135,10 +136,6 @@ step is kernel-driven layers whose vertices the kernel projects
 (``mpl_toolkits.mplot3d.proj3d.proj_transform`` with ``ax.get_proj()``)
 into the 3-D axes' 2-D data frame (``ax.transData`` is affine there), which
 saves the PNG per time step; turning the view stays a new background.
-BlendingExplorer: segment, polygon, handles, spokes and the curve point are
-linear in its four points (the Hermite geometry is a linear map of them
-too); its weighted dots (scatter) and labels (text) need those page layer
-types first.
 """
 
 from __future__ import annotations

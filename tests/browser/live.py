@@ -424,3 +424,56 @@ def check_dropdown(page, output, name: str) -> dict:
         return {"from": current, "to": label, "refused": refused, "same_picture": same}
     raise AssertionError(f"{name}: no other entry changed the picture; refused: {refused}, "
                          f"same picture: {same}")
+
+
+#: Defined in the kernel by :func:`layer_masks`: where the kernel's page
+#: layers put ink, at a scale (the full frame against the background).
+MASK_PROBE = '''
+def _browser_layer_mask(obj, scale):
+    import base64, io
+    import numpy as np
+    from PIL import Image
+    moving = [layer.artist for layer in obj._layers.values()]
+    def pixels(png):
+        return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA")).astype(int)
+    background = pixels(obj.painter.render(scale).png)
+    frame = pixels(obj.painter.render(scale, moving).png)
+    obj.painter._saved = None
+    mask = np.any(np.abs(frame - background) > 40, axis=2)
+    buffer = io.BytesIO()
+    Image.fromarray((mask * 255).astype(np.uint8)).save(buffer, format="png")
+    return base64.b64encode(buffer.getvalue()).decode("ascii")
+'''
+
+
+def layer_masks(page, figure, name: str):
+    """Where the page's canvas of moving artists has ink, and where Agg puts
+    the same layers' ink at the page's scale (boolean arrays, device px)."""
+    import numpy as np
+    from PIL import Image
+
+    jlab.kernel_value(page, MASK_PROBE, "1")
+    scale = figure.evaluate("(root) => { const o = root.querySelector("
+                            "'.splinekit-live-overlay'); return o.width / o.clientWidth; }")
+    kernel = np.asarray(Image.open(io.BytesIO(base64.b64decode(jlab.kernel_value(
+        page, "", f"_browser_layer_mask({name}, {scale!r})")))).convert("L")) > 127
+    url = figure.locator(".splinekit-live-overlay").evaluate(
+        "(c) => c.toDataURL('image/png')")
+    shown = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1])))
+                       .convert("RGBA"))[:, :, 3] > 40
+    return shown, kernel
+
+
+def mask_mismatch(a, b, reach: int = 2) -> float:
+    """The share of ``a``'s ink farther than ``reach`` px from ``b``'s."""
+    import numpy as np
+
+    grown = b.copy()
+    height, width = b.shape
+    for dy in range(-reach, reach + 1):
+        for dx in range(-reach, reach + 1):
+            shifted = np.zeros_like(b)
+            shifted[max(dy, 0):height + min(dy, 0), max(dx, 0):width + min(dx, 0)] = \
+                b[max(-dy, 0):height + min(-dy, 0), max(-dx, 0):width + min(-dx, 0)]
+            grown |= shifted
+    return float((a & ~grown).sum() / max(1, a.sum()))

@@ -4,8 +4,11 @@ Each widget, in JupyterLab and headless Chromium: a drag of one of its
 points and a slider moved with the keyboard, after which the page must show
 exactly the kernel's state (``live.settle``: the picture pixel for pixel,
 the points, the selection, every layer's visibility, vertices and style).
-Then the measurements, written to ``screenshots/live_ports.json`` (field
-``updates_per_second``):
+What the page draws is compared with what Agg draws for the same layers
+(scatters and labels among them), at device pixel ratio 1 and 2: the ink of
+the page's canvas of moving artists and of the kernel's layers must lie
+within 2 device pixels of each other. Then the measurements, written to
+``screenshots/live_ports.json`` (field ``updates_per_second``):
 
 - a 2-second drag at 60 Hz of each widget's points (``rates.drag_rate``):
   what is linear in the points (curves, polygons, weighted dots, labels)
@@ -52,6 +55,9 @@ ROUNDS = int(os.environ.get("SPLINEKIT_SLIDER_ROUNDS", "3"))
 #: A drag: the page draws W @ P on every move (the curve, polygon, dots).
 DRAG_FLOOR = 25.0
 
+#: Share of one drawing's ink farther than 2 device px from the other's.
+STYLE_FLOOR = 0.03
+
 RESULTS: dict[str, dict] = {}
 
 
@@ -84,6 +90,29 @@ def _output(page, name):
     return jlab.cell(page, WIDGETS[name][0]).locator(".jp-Cell-outputWrapper")
 
 
+def _same_drawing(page, name, label, screenshots) -> dict:
+    import numpy as np
+    from PIL import Image
+
+    figure = jlab.figures(_output(page, name)).first
+    live.settle(page, figure, name, "the previous action", timeout=15)
+    shown, kernel = live.layer_masks(page, figure, name)
+    assert shown.shape == kernel.shape, (shown.shape, kernel.shape)
+    numbers = {
+        "device_px": list(shown.shape[::-1]),
+        "page_ink_not_in_agg": round(live.mask_mismatch(shown, kernel), 4),
+        "agg_ink_not_in_page": round(live.mask_mismatch(kernel, shown), 4),
+        # what the check would see if the page drew everything 4 px too far right
+        "shifted_by_4px": round(live.mask_mismatch(np.roll(shown, 4, axis=1), kernel), 4),
+    }
+    side = np.zeros(shown.shape + (3,), dtype=np.uint8)
+    side[kernel] = (0, 160, 255)
+    side[shown] = side[shown] // 2 + (127, 0, 0)
+    Image.fromarray(side).save(screenshots / f"live_port_ink_{label}.png")
+    RESULTS[f"{label} drawing"] = numbers
+    return numbers
+
+
 @pytest.mark.parametrize("name", list(WIDGETS))
 def test_drag_and_slider_end_showing_the_kernels_state(ports, name, screenshots):
     output = _output(ports, name)
@@ -94,6 +123,45 @@ def test_drag_and_slider_end_showing_the_kernels_state(ports, name, screenshots)
                                                                  ensure_ascii=False)
     assert not jlab.widget_messages(output)
     assert not ports.errors, ports.errors
+
+
+@pytest.mark.parametrize("name", list(WIDGETS))
+def test_the_page_draws_the_layers_as_agg_does(ports, name, screenshots):
+    numbers = _same_drawing(ports, name, f"{name}_dpr1", screenshots)
+    MEASUREMENTS[f"live port {name}: page against Agg, DPR 1"] = json.dumps(numbers)
+    assert numbers["shifted_by_4px"] > STYLE_FLOOR  # the check can see a misplaced drawing
+    assert numbers["page_ink_not_in_agg"] < STYLE_FLOOR, numbers
+    assert numbers["agg_ink_not_in_page"] < STYLE_FLOOR, numbers
+
+
+def test_at_device_pixel_ratio_two(browser, lab, screenshots):
+    """BlendingExplorer (scatter, labels, spokes) on a HiDPI screen: twice the
+    pixels, drawn as Agg draws them there; a drag ends in the kernel's state."""
+    jlab.write_notebook(lab.root / "live_ports_dpr2.ipynb", CELLS[:2])
+    context = browser.new_context(viewport={"width": 1280, "height": 1000},
+                                  device_scale_factor=2)
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    page.errors = []
+    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    try:
+        jlab.open_notebook(page, lab, "live_ports_dpr2.ipynb")
+        jlab.run_all(page)
+        assert not jlab.cell_errors(page)
+        live.install_probe(page)
+        output = _output(page, "explorer")
+        live.check_drag(page, output, "explorer")
+        numbers = _same_drawing(page, "explorer", "explorer_dpr2", screenshots)
+        jlab.figures(output).first.screenshot(path=str(screenshots / "live_port_explorer_dpr2.png"))
+        MEASUREMENTS["live port explorer: page against Agg, DPR 2"] = json.dumps(numbers)
+        width = jlab.kernel_value(page, "", "explorer.figure.bbox.width")
+        assert numbers["device_px"][0] == round(2 * width)
+        assert numbers["page_ink_not_in_agg"] < STYLE_FLOOR, numbers
+        assert numbers["agg_ink_not_in_page"] < STYLE_FLOOR, numbers
+        assert not page.errors, page.errors
+    finally:
+        jlab.shutdown_kernel(page)
+        context.close()
 
 
 @pytest.mark.parametrize("name", list(WIDGETS))
