@@ -200,3 +200,40 @@ def slider_rate(page, figure, handle, keys) -> dict:
         if seconds else 0.0,
         "pictures": images_in - images_before,
     }
+
+
+def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
+    """Drag a slider's handle with the mouse at 60 Hz for ``duration``
+    seconds, along its track to the right end and back (a student moving
+    it), and measure what the figure showed meanwhile: every update comes
+    from the kernel."""
+    figure.evaluate(HOOKS)
+    handle = control.locator(".noUi-handle").first
+    handle.scroll_into_view_if_needed()
+    track = control.locator(".noUi-target").first.bounding_box()
+    box = handle.bounding_box()
+    x0, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    right = track["x"] + track["width"] - 2
+    count = int(duration * 60)
+    path = [(x0 + (right - x0) * (1 - abs(1 - 2 * (k + 1) / count)), y) for k in range(count)]
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    stats = "(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images]"
+    frames_before, images_before = figure.evaluate(stats)
+    started = figure.evaluate("(root) => root.__rate.start()")
+    moves = mouse_moves(page, path)
+    seen = figure.evaluate("(root) => root.__rate.stop()")
+    frames_in, images_in = figure.evaluate(stats)
+    page.mouse.up()
+    seconds = (seen["now"] - started) / 1000.0
+    frames = len(seen["frames"])
+    return {
+        "seconds": round(seconds, 3),
+        "mouse_moves": moves,
+        "browser_updates": frames,
+        "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
+        "kernel_frames": frames_in - frames_before,
+        "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
+        if seconds else 0.0,
+        "pictures": images_in - images_before,
+    }

@@ -16,10 +16,15 @@ within 2 device pixels of each other. Then the measurements, written to
   (arc-length samples, the table, the lookup) comes back two messages at a
   time;
 - the kernel-driven updates: SamplingComparison's ``samples n`` and
-  ArcLengthExplorer's ``distance s`` sliders held at 60 Hz for 2 s (arrow
-  key presses); every update is computed by the kernel and drawn by the
-  page. Target: >= 25 visible updates a second; the floors asserted are
-  well below, so that a loaded machine does not fail the run.
+  ArcLengthExplorer's ``distance s`` sliders moved for 2 s at 60 Hz, by the
+  mouse (the handle dragged along the track and back) and by the keyboard
+  (arrow key presses, as a held key); every update is computed by the
+  kernel and drawn by the page. Target: >= 25 visible updates a second;
+  the floors asserted (on the median of three rounds) are well below, so
+  that a loaded machine does not fail the run. Key presses at 60 Hz flood
+  the page with input (each a task the browser runs before the kernel's
+  messages): they reach fewer updates than the mouse, whose moves the
+  browser merges per frame.
 """
 
 from __future__ import annotations
@@ -49,8 +54,8 @@ HELD = {
     "arclength": ("distance s", "arclength.set_distance(0.2 * arclength.table.length)",
                   ["ArrowRight"] * 60 + ["ArrowLeft"] * 60),
 }
-#: Target and floor (asserted on the median of the rounds), visible updates a second.
-SLIDER_TARGET, SLIDER_FLOOR = 25.0, 10.0
+#: Target and floors (asserted on the median of the rounds), visible updates a second.
+SLIDER_TARGET, SLIDER_FLOOR = 25.0, {"mouse": 10.0, "keys": 5.0}
 ROUNDS = int(os.environ.get("SPLINEKIT_SLIDER_ROUNDS", "3"))
 #: A drag: the page draws W @ P on every move (the curve, polygon, dots).
 DRAG_FLOOR = 25.0
@@ -190,8 +195,9 @@ def test_a_two_second_drag(ports, name):
         assert numbers["kernel_frames"] >= 5, numbers
 
 
+@pytest.mark.parametrize("how", ["mouse", "keys"])
 @pytest.mark.parametrize("name", list(HELD))
-def test_a_kernel_driven_slider_held_at_sixty_hertz(ports, name):
+def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
     output = _output(ports, name)
     figure = jlab.figures(output).first
     label, setup, keys = HELD[name]
@@ -201,19 +207,23 @@ def test_a_kernel_driven_slider_held_at_sixty_hertz(ports, name):
     for _ in range(ROUNDS):
         jlab.kernel_value(ports, setup, "1")
         live.settle(ports, figure, name, "the setup", timeout=15)
-        numbers = rates.slider_rate(ports, figure, handle, keys)
-        live.settle(ports, figure, name, f"holding {label!r}", timeout=15)
+        if how == "mouse":
+            numbers = rates.slider_drag_rate(ports, figure, control)
+        else:
+            numbers = rates.slider_rate(ports, figure, handle, keys)
+        live.settle(ports, figure, name, f"moving {label!r}", timeout=15)
         numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
         rounds.append(numbers)
     seen = [r["updates_per_second"] for r in rounds]
     summary = {
         "updates_per_second": statistics.median(seen),
         "updates_per_second_min_median_max": [min(seen), statistics.median(seen), max(seen)],
-        "target": SLIDER_TARGET, "floor": SLIDER_FLOOR,
+        "target": SLIDER_TARGET, "floor": SLIDER_FLOOR[how],
         "load_average": [round(v, 2) for v in os.getloadavg()], "rounds": rounds,
     }
-    RESULTS[f"{name} slider {label!r} held"] = summary
-    MEASUREMENTS[f"live port {name}: {label} held at 60 Hz"] = json.dumps(
+    RESULTS[f"{name} slider {label!r} by {how}"] = summary
+    MEASUREMENTS[f"live port {name}: {label} by {how} at 60 Hz"] = json.dumps(
         {k: summary[k] for k in ("updates_per_second_min_median_max", "load_average")})
     assert all(r["message"] == "" for r in rounds), rounds
-    assert summary["updates_per_second"] >= SLIDER_FLOOR, summary
+    assert all(r["pictures"] == 0 for r in rounds), rounds  # data, no picture per update
+    assert summary["updates_per_second"] >= SLIDER_FLOOR[how], summary
