@@ -1,0 +1,361 @@
+"""A whole class at once: the one-machine hub under N simulated students.
+
+``python -m benchmarks.classroom`` starts deploy/one-machine's hub on
+127.0.0.1 (dummy authenticator, local process spawner, free ports) and, for
+each class size N, lets N students at once
+
+1. log in (the hub's login form), which starts their server; the server
+   pulls the lessons (nbgitpuller) into the student's home,
+2. open lesson 05 and run it top to bottom (a notebook session, every code
+   cell through the kernel's websocket, as JupyterLab's "Run All" does),
+3. drag a control point of the lesson's CurveEditor for a while, all
+   students at the same time.
+
+Simulated students are pages without a browser (benchmarks/kernel_page.py):
+they send the kernel exactly the widget messages the page sends
+(benchmarks/figure_drivers.py). ``--browsers K`` makes K of them real
+headless Chromium pages instead (JupyterLab, the mouse on the figure).
+
+Measured per student: seconds from login to a running lesson (server
+started, lessons pulled, every cell run), memory (RSS and PSS of the
+server plus the lesson's kernel), the kernel's CPU time per drag update,
+and the updates a second each student gets while all drag. Across the
+class: the hub's and the proxy's memory, the machine's load. Each class
+size starts from a fresh hub (so first-login clones are measured), and is
+stopped, with every process group it started, before the next.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import platform
+import statistics
+import sys
+import tempfile
+import threading
+import time
+import traceback
+from dataclasses import dataclass, field
+
+import psutil
+import requests
+
+from benchmarks.figure_drivers import DRIVERS
+from benchmarks.hub import Hub
+from benchmarks.kernel_page import KernelSocket
+
+LESSON = "splinekit/lessons/05_bspline.ipynb"
+FIGURE = "editor"  # lesson 05's CurveEditor
+SIZES = (1, 2, 4, 8, 16)
+#: a student "gets a live figure" when the drag shows at least this many
+#: updates a second (the lesson's figure is meant for direct manipulation:
+#: below ~10 updates/s a drag visibly stutters)
+USABLE_UPDATES = 10.0
+
+
+@dataclass
+class StudentResult:
+    name: str
+    kind: str = "kernel"
+    login_to_server: float = float("nan")
+    login_to_lesson: float = float("nan")
+    cell_errors: list = field(default_factory=list)
+    rss_mb: float = float("nan")
+    pss_mb: float = float("nan")
+    drag: dict = field(default_factory=dict)
+    kernel_cpu_s: float = float("nan")
+    error: str = ""
+
+    @property
+    def updates_per_s(self) -> float:
+        if not self.drag or not self.drag.get("seconds"):
+            return float("nan")
+        return self.drag["updates"] / self.drag["seconds"]
+
+    @property
+    def cpu_per_update_ms(self) -> float:
+        if not self.drag or not self.drag.get("updates"):
+            return float("nan")
+        return 1000.0 * self.kernel_cpu_s / self.drag["updates"]
+
+
+class KernelStudent:
+    """A student whose page is Python (no browser)."""
+
+    def __init__(self, hub: Hub, name: str, driver: str):
+        self.hub, self.name = hub, name
+        self.http = requests.Session()
+        self.result = StudentResult(name)
+        self.driver_class = DRIVERS[driver]
+        self.socket: KernelSocket | None = None
+        self.driver = None
+        self.kernel: psutil.Process | None = None
+        self.kernel_id = ""
+
+    def _xsrf(self) -> dict:
+        token = self.http.cookies.get("_xsrf", path=f"/user/{self.name}/")
+        return {"X-XSRFToken": token} if token else {}
+
+    def log_in(self, timeout: float = 240.0) -> None:
+        url = self.hub.url
+        start = time.monotonic()
+        self.http.get(f"{url}/hub/login", timeout=30)
+        self.http.post(f"{url}/hub/login", timeout=60, data={
+            "username": self.name, "password": "class", "_xsrf": self.http.cookies.get("_xsrf"),
+        })
+        deadline = start + timeout
+        while True:
+            # the hub answers 424 while the server is not up; the server itself
+            # answers (403 without its own login, 200 with it) once it is
+            answer = self.http.get(f"{url}/user/{self.name}/api/status", timeout=30)
+            if answer.status_code in (200, 403) and answer.url.startswith(
+                    f"{url}/user/{self.name}/"):
+                break
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.name}: no server after {timeout:.0f} s "
+                                   f"({answer.status_code})")
+            time.sleep(0.5)
+        # the lab page, as a browser opens it: the server's OAuth login with the
+        # hub (redirects), then the page, which sets the server's _xsrf cookie
+        page = self.http.get(f"{url}/user/{self.name}/lab/tree/{LESSON}", timeout=60)
+        page.raise_for_status()
+        self.http.get(f"{url}/user/{self.name}/api/status", timeout=30).raise_for_status()
+        self.result.login_to_server = time.monotonic() - start
+        self._start = start
+
+    def run_lesson(self) -> None:
+        base = f"{self.hub.url}/user/{self.name}"
+        notebook = self.http.get(f"{base}/api/contents/{LESSON}", timeout=60,
+                                 params={"content": "1"})
+        notebook.raise_for_status()
+        cells = notebook.json()["content"]["cells"]
+        session = self.http.post(f"{base}/api/sessions", headers=self._xsrf(), timeout=60, json={
+            "path": LESSON, "name": LESSON.rsplit("/", 1)[-1], "type": "notebook",
+            "kernel": {"name": "python3"},
+        })
+        session.raise_for_status()
+        self.kernel_id = session.json()["kernel"]["id"]
+        cookies = "; ".join(f"{c.name}={c.value}" for c in self.http.cookies)
+        ws_url = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
+        self.socket = KernelSocket(ws_url, cookies, self.name)
+        self.driver = self.driver_class(self.socket)
+        for cell in cells:
+            if cell["cell_type"] != "code":
+                continue
+            source = cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"])
+            reply = self.socket.execute(source, timeout=180)
+            if reply.get("status") != "ok" and reply.get("ename") not in (None,):
+                self.result.cell_errors.append(f"{reply.get('ename')}: {reply.get('evalue')}")
+        self.driver.show()  # the page displays the figures
+        self.result.login_to_lesson = time.monotonic() - self._start
+        self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
+
+    def measure_memory(self) -> None:
+        processes = [p for p in (self.hub.server_of(self.name), self.kernel) if p is not None]
+        rss = pss = 0
+        for process in processes:
+            try:
+                info = process.memory_full_info()
+                rss += info.rss
+                pss += getattr(info, "pss", info.rss)
+            except psutil.NoSuchProcess:
+                pass
+        self.result.rss_mb, self.result.pss_mb = rss / 2**20, pss / 2**20
+
+    def prepare_drag(self) -> dict:
+        return self.driver.target(FIGURE)
+
+    def drag(self, target: dict, seconds: float) -> None:
+        before = self.kernel.cpu_times() if self.kernel is not None else None
+        self.result.drag = self.driver.drag(target, seconds)
+        time.sleep(0.3)  # the release's answer
+        if before is not None:
+            after = self.kernel.cpu_times()
+            self.result.kernel_cpu_s = (after.user + after.system) - (before.user + before.system)
+
+    def close(self) -> None:
+        if self.socket is not None:
+            self.socket.close()
+
+
+def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
+    """One student's lesson: log in, run the lesson, wait for the class, drag."""
+    try:
+        student.log_in()
+        student.run_lesson()
+        student.measure_memory()
+        target = student.prepare_drag()
+        ready = True
+    except Exception as error:
+        student.result.error = f"{type(error).__name__}: {error}"
+        traceback.print_exc()
+        ready = False
+    try:
+        barrier.wait(timeout=600)  # everyone drags at the same time
+    except threading.BrokenBarrierError:
+        pass
+    if not ready:
+        return
+    try:
+        student.drag(target, seconds)
+        student.measure_memory()
+    except Exception as error:
+        student.result.error = f"{type(error).__name__}: {error}"
+
+
+def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
+              browsers: int = 0) -> dict:
+    """One class of ``size`` students on a fresh hub; returns its measurements."""
+    load_before = os.getloadavg()
+    with Hub(work / f"class-{size}") as hub:
+        students = [KernelStudent(hub, f"student{i:02d}", driver) for i in range(size - browsers)]
+        if browsers:
+            from benchmarks.browser_student import BrowserStudent
+
+            students += [BrowserStudent(hub, f"browser{i:02d}") for i in range(browsers)]
+        barrier = threading.Barrier(len(students))
+        threads = [threading.Thread(target=_student_thread, args=(s, barrier, seconds),
+                                    daemon=True) for s in students]
+        me = psutil.Process()
+        mine_before = me.cpu_times()
+        wall = time.monotonic()
+        infra_before = _cpu(hub.infrastructure())
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join(timeout=900)
+        infra = hub.infrastructure()
+        infra_cpu = _cpu(infra) - infra_before
+        infra_mb = sum(_rss(p) for p in infra) / 2**20
+        mine = me.cpu_times()
+        wall = time.monotonic() - wall
+        for student in students:
+            student.close()
+        results = [s.result for s in students]
+    return {
+        "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
+        "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
+        "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
+    }
+
+
+def _cpu(processes) -> float:
+    total = 0.0
+    for process in processes:
+        try:
+            times = process.cpu_times()
+            total += times.user + times.system
+        except psutil.NoSuchProcess:
+            pass
+    return total
+
+
+def _rss(process) -> int:
+    try:
+        return process.memory_info().rss
+    except psutil.NoSuchProcess:
+        return 0
+
+
+def _median(values) -> float:
+    values = [v for v in values if v == v]
+    return statistics.median(values) if values else float("nan")
+
+
+def summarize(run: dict) -> dict:
+    results = run["results"]
+    ok = [r for r in results if not r.error and not r.cell_errors]
+    rates = [r.updates_per_s for r in ok]
+    return {
+        "size": run["size"],
+        "ok": len(ok),
+        "login_to_lesson_median": _median([r.login_to_lesson for r in ok]),
+        "login_to_lesson_max": max([r.login_to_lesson for r in ok], default=float("nan")),
+        "rss_mb": _median([r.rss_mb for r in ok]),
+        "pss_mb": _median([r.pss_mb for r in ok]),
+        "cpu_per_update_ms": _median([r.cpu_per_update_ms for r in ok]),
+        "updates_min": min(rates, default=float("nan")),
+        "updates_median": _median(rates),
+        "kernel_cpu_share": _median([r.kernel_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
+        "infra_mb": run["infra_mb"],
+        "harness_cpu_share": run["harness_cpu_s"] / max(run["wall_s"], 1e-9),
+        "load": f"{run['load_before'][0]:.2f} -> {run['load_after'][0]:.2f}",
+        "errors": [f"{r.name}: {r.error or '; '.join(r.cell_errors)}" for r in results
+                   if r.error or r.cell_errors],
+        "kinds": sorted({r.kind for r in results}),
+    }
+
+
+def table(rows: list[dict]) -> str:
+    head = ("| students | ok | login → lesson running, median / max (s) | memory per student, "
+            "RSS / PSS (MB) | kernel CPU per update (ms) | kernel CPU while dragging "
+            "(% of a core) | updates/s per student, min / median | hub + proxy (MB) | load |")
+    lines = [head, "|" + "---|" * 9]
+    for r in rows:
+        lines.append(
+            f"| {r['size']} | {r['ok']} | {r['login_to_lesson_median']:.1f} / "
+            f"{r['login_to_lesson_max']:.1f} | {r['rss_mb']:.0f} / {r['pss_mb']:.0f} | "
+            f"{r['cpu_per_update_ms']:.1f} | {100 * r['kernel_cpu_share']:.0f} | "
+            f"{r['updates_min']:.1f} / {r['updates_median']:.1f} | {r['infra_mb']:.0f} | "
+            f"{r['load']} |"
+        )
+    return "\n".join(lines)
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    memory = psutil.virtual_memory().total / 2**30
+    return (f"{os.cpu_count()} cores ({cpu}), {memory:.0f} GiB, Python "
+            f"{platform.python_version()}, {platform.system()} {platform.release()}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sizes", default=",".join(map(str, SIZES)),
+                        help="class sizes, comma-separated (default 1,2,4,8,16)")
+    parser.add_argument("--drag", type=float, default=10.0, help="seconds of dragging")
+    parser.add_argument("--driver", choices=sorted(DRIVERS), default=sorted(DRIVERS)[0])
+    parser.add_argument("--browsers", type=int, default=0,
+                        help="students (of each class) that are headless Chromium pages")
+    parser.add_argument("--json", type=pathlib.Path, help="also write the numbers here")
+    args = parser.parse_args(argv)
+    sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    print("# A class at once: deploy/one-machine under N students\n")
+    print(f"machine: {machine()}")
+    print(f"widgets: {DRIVERS[args.driver].name}; drag {args.drag:.0f} s per student; "
+          f"{args.browsers} student(s) of each class in headless Chromium, the others "
+          f"simulated pages (widget messages over the kernel websocket)\n", flush=True)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="splinekit-classroom-") as work:
+        for size in sizes:
+            run = run_class(size, args.drag, args.driver, pathlib.Path(work),
+                            browsers=min(args.browsers, size))
+            rows.append(summarize(run))
+            print(f"N={size}: {json.dumps(rows[-1], default=str)}", flush=True)
+    print()
+    print(table(rows))
+    carried = [r["size"] for r in rows if r["ok"] == r["size"]
+               and r["updates_min"] >= USABLE_UPDATES]
+    print(f"\ncarried (every student ran the lesson and got >= {USABLE_UPDATES:.0f} updates/s): "
+          f"{max(carried) if carried else 'none'} of sizes {sizes}")
+    for r in rows:
+        for line in r["errors"]:
+            print(f"  N={r['size']} {line}")
+    if args.json:
+        args.json.write_text(json.dumps({"machine": machine(), "rows": rows}, indent=2,
+                                        default=str))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,223 @@
+"""The one-machine hub of deploy/one-machine, started for a load test.
+
+It runs exactly the configuration a teacher starts (``jupyterhub -f
+deploy/one-machine/jupyterhub_config.py``), with what a test changes set
+through its environment variables: the dummy authenticator, the local
+process spawner, 127.0.0.1 and free ports, a throw-away state folder.
+
+Every process the hub starts (proxy, idle culler, each student's server and
+kernels) runs in a process group of its own. :class:`Hub` notes the group of
+each while it runs and, when it stops, ends the hub's group and then every
+group it noted (SIGTERM, then SIGKILL), so nothing is left running.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import psutil
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+DEPLOY = ROOT / "deploy" / "one-machine"
+PROXY = DEPLOY / "node" / "node_modules" / ".bin" / "configurable-http-proxy"
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def ensure_proxy() -> pathlib.Path:
+    """configurable-http-proxy from npm, installed into deploy/one-machine/node
+    on first use (as deploy/one-machine/setup does)."""
+    if not PROXY.exists():
+        npm = shutil.which("npm")
+        if npm is None:
+            raise RuntimeError("npm not found: configurable-http-proxy comes from npm")
+        subprocess.run(
+            [npm, "install", "--prefix", str(DEPLOY / "node"), "--no-audit", "--no-fund",
+             "--loglevel=error", "configurable-http-proxy@5"],
+            check=True, timeout=300,
+        )
+    return PROXY
+
+
+class Hub:
+    """A running hub on 127.0.0.1. Use as a context manager."""
+
+    def __init__(self, state: pathlib.Path, auth: str = "dummy", env: dict | None = None,
+                 start_timeout: float = 90.0):
+        self.state = pathlib.Path(state)
+        self.auth = auth
+        self.extra_env = dict(env or {})
+        self.start_timeout = start_timeout
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.process: subprocess.Popen | None = None
+        self.groups: set[int] = set()
+        self._log = None
+
+    # -- start and stop ---------------------------------------------------------
+    def __enter__(self) -> Hub:
+        ensure_proxy()
+        self.state.mkdir(parents=True, exist_ok=True)
+        env = dict(os.environ)
+        env.update(
+            SPLINEKIT_HUB_IP="127.0.0.1",
+            SPLINEKIT_HUB_PORT=str(self.port),
+            SPLINEKIT_HUB_API_PORT=str(free_port()),
+            SPLINEKIT_PROXY_API_PORT=str(free_port()),
+            SPLINEKIT_HUB_STATE=str(self.state),
+            SPLINEKIT_HUB_AUTH=self.auth,
+            SPLINEKIT_HUB_SPAWNER="local",
+            SPLINEKIT_LESSONS_REPO=ROOT.as_uri(),
+        )
+        env.update(self.extra_env)
+        jupyterhub = pathlib.Path(sys.executable).with_name("jupyterhub")
+        self._log = open(self.state / "hub.log", "w")
+        self.process = subprocess.Popen(
+            [str(jupyterhub), "-f", str(DEPLOY / "jupyterhub_config.py")],
+            cwd=self.state, env=env, stdout=self._log, stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+        self.groups.add(self.process.pid)
+        try:
+            self._wait_ready()
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def _wait_ready(self) -> None:
+        deadline = time.monotonic() + self.start_timeout
+        while True:
+            if self.process.poll() is not None:
+                raise RuntimeError(f"jupyterhub exited with {self.process.returncode}:\n"
+                                   + self.log_tail())
+            try:
+                with urllib.request.urlopen(f"{self.url}/hub/api/", timeout=2) as answer:
+                    if answer.status == 200:
+                        self.note_groups()
+                        return
+            except OSError:
+                pass
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"the hub did not answer within {self.start_timeout:.0f} s:\n"
+                                   + self.log_tail())
+            time.sleep(0.3)
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    def stop(self) -> None:
+        """End the hub (which stops the servers it spawned), then every
+        process group noted while it ran."""
+        if self.process is None:
+            return
+        self.note_groups()
+        try:
+            os.killpg(self.process.pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+        try:
+            self.process.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            _kill_group(self.process.pid, signal.SIGKILL)
+            self.process.wait(timeout=10)
+        for group in sorted(self.groups):
+            _kill_group(group, signal.SIGTERM)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and any(_group_alive(g) for g in self.groups):
+            time.sleep(0.2)
+        for group in self.groups:
+            _kill_group(group, signal.SIGKILL)
+        if self._log is not None:
+            self._log.close()
+            self._log = None
+        self.process = None
+
+    def log_tail(self, characters: int = 4000) -> str:
+        try:
+            return (self.state / "hub.log").read_text(errors="replace")[-characters:]
+        except OSError:
+            return ""
+
+    # -- what runs ------------------------------------------------------------------
+    def processes(self) -> list[psutil.Process]:
+        """The hub and everything it started (noting their process groups)."""
+        try:
+            hub = psutil.Process(self.process.pid)
+            found = [hub, *hub.children(recursive=True)]
+        except psutil.NoSuchProcess:
+            return []
+        for process in found:
+            try:
+                self.groups.add(os.getpgid(process.pid))
+            except ProcessLookupError:
+                pass
+        return found
+
+    def note_groups(self) -> None:
+        self.processes()
+
+    def server_of(self, user: str) -> psutil.Process | None:
+        """The single-user server process of ``user``."""
+        for process in self.processes():
+            try:
+                if process.environ().get("JUPYTERHUB_USER") == user and any(
+                    "jupyterhub.singleuser" in part or "jupyterhub-singleuser" in part
+                    for part in process.cmdline()
+                ):
+                    return process
+            except (psutil.NoSuchProcess, psutil.AccessDenied):
+                continue
+        return None
+
+    def kernel_of(self, user: str, kernel_id: str) -> psutil.Process | None:
+        server = self.server_of(user)
+        if server is None:
+            return None
+        for child in server.children(recursive=True):
+            try:
+                if any(kernel_id in part for part in child.cmdline()):
+                    return child
+            except psutil.NoSuchProcess:
+                continue
+        return None
+
+    def infrastructure(self) -> list[psutil.Process]:
+        """The hub, the proxy and the idle culler (not any student's)."""
+        out = []
+        for process in self.processes():
+            try:
+                if "JUPYTERHUB_USER" not in process.environ() or process.pid == self.process.pid:
+                    out.append(process)
+            except (psutil.NoSuchProcess, psutil.AccessDenied):
+                continue
+        return out
+
+
+def _kill_group(group: int, sig: int) -> None:
+    if group == os.getpgrp():  # never our own (the hub's children all have their own)
+        return
+    try:
+        os.killpg(group, sig)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _group_alive(group: int) -> bool:
+    try:
+        os.killpg(group, 0)
+        return True
+    except (ProcessLookupError, PermissionError):
+        return False
