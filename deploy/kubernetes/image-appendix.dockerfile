@@ -1,0 +1,4 @@
+# Appended by repo2docker (--appendix) to the image it builds from binder/:
+# nbgitpuller pulls each student's lessons when their server starts (the
+# image's base, buildpack-deps, already has git).
+RUN ${KERNEL_PYTHON_PREFIX}/bin/pip install --no-cache-dir nbgitpuller==1.3.0

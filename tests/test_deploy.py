@@ -1,0 +1,247 @@
+"""The class configurations in deploy/: they load, say what the guide says,
+and keep a student's work when the lessons are updated.
+
+Nothing here starts a hub (that is the ``classroom`` load test); the
+one-machine configuration is loaded the way JupyterHub loads it (traitlets'
+Python config loader) in a subprocess with the environment a teacher sets.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import re
+import stat
+import subprocess
+import sys
+import textwrap
+
+import pytest
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+ONE_MACHINE = ROOT / "deploy" / "one-machine"
+KUBERNETES = ROOT / "deploy" / "kubernetes"
+
+_LOAD = textwrap.dedent("""
+    import json, sys
+    from traitlets.config.loader import PyFileConfigLoader
+    config = PyFileConfigLoader(sys.argv[1]).load_config()
+    def plain(value):
+        if isinstance(value, (set, frozenset)):
+            return sorted(value)
+        if isinstance(value, dict):
+            return {k: plain(v) for k, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [plain(v) for v in value]
+        return value if isinstance(value, (str, int, float, bool, type(None))) else repr(value)
+    print(json.dumps({section: plain(dict(values)) for section, values in config.items()}))
+""")
+
+
+def load_one_machine(tmp_path: pathlib.Path, **env: str) -> subprocess.CompletedProcess:
+    environment = {k: v for k, v in os.environ.items() if not k.startswith("SPLINEKIT_")}
+    environment.update(SPLINEKIT_HUB_STATE=str(tmp_path / "state"), **env)
+    return subprocess.run(
+        [sys.executable, "-c", _LOAD, str(ONE_MACHINE / "jupyterhub_config.py")],
+        env=environment, capture_output=True, text=True, timeout=60,
+    )
+
+
+def test_course_login_is_first_use_for_the_class_list_with_teachers_as_admins(tmp_path):
+    students, teachers = tmp_path / "students.txt", tmp_path / "teachers.txt"
+    students.write_text("# lab group A\nAda\nalan\n\n")
+    teachers.write_text("grace\n")
+    done = load_one_machine(tmp_path, SPLINEKIT_STUDENTS=str(students),
+                            SPLINEKIT_TEACHERS=str(teachers), SPLINEKIT_HUB_SPAWNER="local")
+    assert done.returncode == 0, done.stderr
+    config = json.loads(done.stdout)
+    assert config["JupyterHub"]["authenticator_class"].endswith("FirstUseAuthenticator")
+    assert config["FirstUseAuthenticator"]["create_users"] is False
+    assert config["Authenticator"]["allowed_users"] == ["ada", "alan", "grace"]
+    assert config["Authenticator"]["admin_users"] == ["grace"]
+    assert config["JupyterHub"]["bind_url"] == "http://0.0.0.0:8000"
+    # the hub's and the proxy's own APIs stay on the loopback interface
+    assert config["JupyterHub"]["hub_bind_url"].startswith("http://127.0.0.1:")
+    assert config["ConfigurableHTTPProxy"]["api_url"].startswith("http://127.0.0.1:")
+
+
+def test_without_a_class_list_the_hub_refuses_to_start_and_says_where_it_goes(tmp_path):
+    done = load_one_machine(tmp_path, SPLINEKIT_STUDENTS=str(tmp_path / "none.txt"),
+                            SPLINEKIT_TEACHERS=str(tmp_path / "none.txt"))
+    assert done.returncode != 0
+    assert "students.txt" in done.stderr
+
+
+def test_dummy_login_only_on_the_loopback_interface(tmp_path):
+    refused = load_one_machine(tmp_path, SPLINEKIT_HUB_AUTH="dummy")
+    assert refused.returncode != 0 and "127.0.0.1" in refused.stderr
+    allowed = load_one_machine(tmp_path, SPLINEKIT_HUB_AUTH="dummy", SPLINEKIT_HUB_IP="127.0.0.1",
+                               SPLINEKIT_HUB_SPAWNER="local")
+    assert allowed.returncode == 0, allowed.stderr
+    assert json.loads(allowed.stdout)["JupyterHub"]["authenticator_class"] == "dummy"
+
+
+def test_unknown_settings_are_refused_by_name(tmp_path):
+    for name, value in [("SPLINEKIT_HUB_AUTH", "ldap"), ("SPLINEKIT_HUB_SPAWNER", "docker")]:
+        settings = {"SPLINEKIT_HUB_AUTH": "dummy", "SPLINEKIT_HUB_IP": "127.0.0.1", name: value}
+        done = load_one_machine(tmp_path, **settings)
+        assert done.returncode != 0
+        assert name in done.stderr and value in done.stderr
+
+
+@pytest.mark.parametrize("spawner", ["local", "systemd"])
+def test_each_student_gets_limits_culling_and_the_lessons(tmp_path, spawner):
+    done = load_one_machine(tmp_path, SPLINEKIT_HUB_AUTH="dummy", SPLINEKIT_HUB_IP="127.0.0.1",
+                            SPLINEKIT_HUB_SPAWNER=spawner)
+    assert done.returncode == 0, done.stderr
+    config = json.loads(done.stdout)
+    spawner_config = config["Spawner"]
+    assert spawner_config["mem_limit"] == "1G" and spawner_config["cpu_limit"] == 1.0
+    command = pathlib.Path(spawner_config["cmd"][0])
+    assert command == ONE_MACHINE / "singleuser" and os.access(command, os.X_OK)
+    assert spawner_config["environment"]["SPLINEKIT_LESSONS_REPO"] == ROOT.as_uri()
+    assert spawner_config["environment"]["SPLINEKIT_LESSONS_BRANCH"]
+    assert spawner_config["default_url"] == "/lab/tree/splinekit/lessons/00_start_here.ipynb"
+    assert any("cull_idle_timeout" in arg for arg in spawner_config["args"])
+    if spawner == "systemd":  # the spawner that enforces the limits
+        assert config["JupyterHub"]["spawner_class"] == "systemdspawner.SystemdSpawner"
+        assert config["SystemdSpawner"]["dynamic_users"] is True
+    else:
+        assert config["JupyterHub"]["spawner_class"] == "simple"
+        assert config["SimpleLocalProcessSpawner"]["home_dir_template"].endswith("{username}")
+    (culler,) = config["JupyterHub"]["services"]
+    assert culler["command"][1:3] == ["-m", "jupyterhub_idle_culler"]
+    assert "--timeout=3600" in culler["command"]
+    (role,) = config["JupyterHub"]["load_roles"]
+    assert role["services"] == ["idle-culler"]
+    assert set(role["scopes"]) == {"list:users", "read:users:activity", "read:servers",
+                                   "delete:servers"}
+
+
+def _git(cwd: pathlib.Path, *args: str) -> str:
+    return subprocess.run(
+        ["git", "-c", "user.name=teacher", "-c", "user.email=teacher@example.org", *args],
+        cwd=cwd, check=True, capture_output=True, text=True, timeout=60,
+    ).stdout
+
+
+def _start_server(home: pathlib.Path, repo: pathlib.Path, shim: pathlib.Path) -> str:
+    """Run deploy/one-machine/singleuser as the hub does, with a Python that
+    pulls the lessons for real but only pretends to start JupyterLab."""
+    environment = dict(os.environ, HOME=str(home), SPLINEKIT_PYTHON=str(shim),
+                       SPLINEKIT_LESSONS_REPO=repo.as_uri(), SPLINEKIT_LESSONS_BRANCH="main")
+    done = subprocess.run([str(ONE_MACHINE / "singleuser"), "--port=1"], env=environment,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_a_student_keeps_their_work_when_the_lessons_are_updated(tmp_path):
+    upstream = tmp_path / "course"
+    (upstream / "lessons").mkdir(parents=True)
+    (upstream / "lessons" / "05_bspline.ipynb").write_text("line 1\nline 2\nline 3\n")
+    _git(upstream, "init", "-q", "-b", "main")
+    _git(upstream, "add", ".")
+    _git(upstream, "commit", "-q", "-m", "lesson 05")
+    shim = tmp_path / "python"
+    shim.write_text(f'#!/bin/sh\nif [ "$2" = "jupyterhub.singleuser" ]; then echo "lab $3"; '
+                    f'exit 0; fi\nexec {sys.executable} "$@"\n')
+    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    home = tmp_path / "home"
+    home.mkdir()
+
+    assert _start_server(home, upstream, shim).strip() == "lab --port=1"
+    lesson = home / "splinekit" / "lessons" / "05_bspline.ipynb"
+    assert lesson.read_text() == "line 1\nline 2\nline 3\n"
+
+    lesson.write_text("line 1\nline 2 as the student wrote it\nline 3\n")  # the student's work
+    (upstream / "lessons" / "05_bspline.ipynb").write_text("line 1\nline 2 fixed\nline 3\n")
+    (upstream / "lessons" / "06_physical_spline.ipynb").write_text("new lesson\n")
+    _git(upstream, "add", ".")
+    _git(upstream, "commit", "-q", "-m", "lesson 06, a fix in 05")
+
+    _start_server(home, upstream, shim)  # the next start pulls the update
+    assert lesson.read_text() == "line 1\nline 2 as the student wrote it\nline 3\n"
+    assert (home / "splinekit" / "lessons" / "06_physical_spline.ipynb").read_text() == (
+        "new lesson\n")
+    # a lesson the student deleted comes back
+    (home / "splinekit" / "lessons" / "06_physical_spline.ipynb").unlink()
+    _start_server(home, upstream, shim)
+    assert (home / "splinekit" / "lessons" / "06_physical_spline.ipynb").exists()
+
+
+# -- Kubernetes: Zero to JupyterHub values ------------------------------------------
+#: The value keys this configuration may use, as the chart's values schema
+#: (jupyterhub/values.schema.yaml of Zero to JupyterHub, chart 4 and the 5.0
+#: development line) documents them. ``*`` stands for any traitlets class
+#: under hub.config and for free-form Kubernetes objects.
+DOCUMENTED = {
+    "hub.config.*",
+    "singleuser.image.name", "singleuser.image.tag", "singleuser.image.pullPolicy",
+    "singleuser.defaultUrl", "singleuser.startTimeout", "singleuser.cmd",
+    "singleuser.memory.guarantee", "singleuser.memory.limit",
+    "singleuser.cpu.guarantee", "singleuser.cpu.limit",
+    "singleuser.storage.type", "singleuser.storage.capacity",
+    "singleuser.lifecycleHooks.postStart.*", "singleuser.extraEnv.*",
+    "cull.enabled", "cull.timeout", "cull.every", "cull.maxAge", "cull.users",
+    "prePuller.hook.enabled", "prePuller.continuous.enabled",
+    "scheduling.userScheduler.enabled", "scheduling.podPriority.enabled",
+    "scheduling.userPlaceholder.enabled", "scheduling.userPlaceholder.replicas",
+}
+
+
+def _leaves(tree: dict, prefix: str = ""):
+    for key, value in tree.items():
+        path = f"{prefix}{key}"
+        if isinstance(value, dict) and value:
+            yield from _leaves(value, path + ".")
+        else:
+            yield path
+
+
+def _documented(path: str) -> bool:
+    return any(path == key or (key.endswith(".*") and path.startswith(key[:-1]))
+               for key in DOCUMENTED)
+
+
+def _bytes(quantity: str) -> float:
+    match = re.fullmatch(r"(\d+(?:\.\d+)?)([KMGT]i?)?", str(quantity))
+    assert match, f"not a Kubernetes memory quantity: {quantity!r}"
+    number, unit = float(match.group(1)), match.group(2) or ""
+    powers = {"K": 1e3, "M": 1e6, "G": 1e9, "T": 1e12, "Ki": 2**10, "Mi": 2**20, "Gi": 2**30,
+              "Ti": 2**40, "": 1}
+    return number * powers[unit]
+
+
+def test_kubernetes_values_use_only_documented_keys():
+    values = yaml.safe_load((KUBERNETES / "config.yaml").read_text())
+    unknown = [path for path in _leaves(values) if not _documented(path)]
+    assert not unknown, f"keys the chart does not document: {unknown}"
+    for section in values["hub"]["config"]:
+        assert section[0].isupper(), f"hub.config.{section}: not a traitlets class name"
+
+
+def test_kubernetes_values_guarantee_what_a_student_needs_and_limit_it():
+    values = yaml.safe_load((KUBERNETES / "config.yaml").read_text())
+    user = values["singleuser"]
+    assert 0 < _bytes(user["memory"]["guarantee"]) <= _bytes(user["memory"]["limit"])
+    assert 0 < user["cpu"]["guarantee"] <= user["cpu"]["limit"]
+    assert user["storage"]["type"] == "dynamic"
+    assert values["cull"]["enabled"] is True and values["cull"]["timeout"] > 0
+    command = " ".join(user["lifecycleHooks"]["postStart"]["exec"]["command"])
+    assert "nbgitpuller.pull" in command and "|| true" in command
+    assert user["defaultUrl"].startswith("/lab/tree/splinekit/lessons/")
+    config = values["hub"]["config"]
+    assert config["JupyterHub"]["authenticator_class"].endswith("FirstUseAuthenticator")
+    assert config["KubeSpawner"]["notebook_dir"] == "/home/jovyan"
+
+
+def test_the_image_recipe_builds_from_binder_and_adds_the_lesson_puller():
+    script = (KUBERNETES / "build-image").read_text()
+    assert "jupyter-repo2docker" in script and "--target-repo-dir /srv/splinekit" in script
+    assert "image-appendix.dockerfile" in script
+    appendix = (KUBERNETES / "image-appendix.dockerfile").read_text()
+    assert re.search(r"pip install .*nbgitpuller==\d", appendix)
+    assert (ROOT / "binder" / "requirements.txt").exists()
