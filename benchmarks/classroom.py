@@ -154,19 +154,10 @@ class KernelStudent:
         self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
 
     def measure_memory(self) -> None:
-        processes = [p for p in (self.hub.server_of(self.name), self.kernel) if p is not None]
-        rss = pss = 0
-        for process in processes:
-            try:
-                info = process.memory_full_info()
-                rss += info.rss
-                pss += getattr(info, "pss", info.rss)
-            except psutil.NoSuchProcess:
-                pass
-        self.result.rss_mb, self.result.pss_mb = rss / 2**20, pss / 2**20
+        measure_memory(self)
 
-    def prepare_drag(self) -> dict:
-        return self.driver.target(FIGURE)
+    def prepare_drag(self, figure: str) -> dict:
+        return self.driver.target(figure)
 
     def drag(self, target: dict, seconds: float) -> None:
         before = self.kernel.cpu_times() if self.kernel is not None else None
@@ -181,13 +172,37 @@ class KernelStudent:
             self.socket.close()
 
 
+def measure_memory(student) -> None:
+    """RSS and PSS of the student's server and lesson kernel, in MiB."""
+    processes = [p for p in (student.hub.server_of(student.name), student.kernel) if p]
+    rss = pss = 0
+    for process in processes:
+        try:
+            info = process.memory_full_info()
+            rss += info.rss
+            pss += getattr(info, "pss", info.rss)
+        except psutil.NoSuchProcess:
+            pass
+    student.result.rss_mb, student.result.pss_mb = rss / 2**20, pss / 2**20
+
+
 def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
     """One student's lesson: log in, run the lesson, wait for the class, drag."""
+    try:
+        _lesson(student, barrier, seconds)
+    finally:
+        try:
+            student.close()  # in this thread: a browser belongs to the thread that opened it
+        except Exception as error:
+            student.result.error = student.result.error or f"closing: {error}"
+
+
+def _lesson(student, barrier: threading.Barrier, seconds: float) -> None:
     try:
         student.log_in()
         student.run_lesson()
         student.measure_memory()
-        target = student.prepare_drag()
+        target = student.prepare_drag(FIGURE)
         ready = True
     except Exception as error:
         student.result.error = f"{type(error).__name__}: {error}"
@@ -215,7 +230,8 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
         if browsers:
             from benchmarks.browser_student import BrowserStudent
 
-            students += [BrowserStudent(hub, f"browser{i:02d}") for i in range(browsers)]
+            students += [BrowserStudent(hub, f"browser{i:02d}", LESSON, DRIVERS[driver])
+                         for i in range(browsers)]
         barrier = threading.Barrier(len(students))
         threads = [threading.Thread(target=_student_thread, args=(s, barrier, seconds),
                                     daemon=True) for s in students]
@@ -232,8 +248,6 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
         infra_mb = sum(_rss(p) for p in infra) / 2**20
         mine = me.cpu_times()
         wall = time.monotonic() - wall
-        for student in students:
-            student.close()
         results = [s.result for s in students]
     return {
         "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,

@@ -29,6 +29,8 @@ class IpymplDrag:
 
     name = "ipympl (PNG frames from the kernel)"
     MOVE_INTERVAL = 0.033
+    #: in a browser: the canvas that takes the mouse, one per live figure
+    CANVAS_SELECTOR = ".jupyter-matplotlib-figure canvas:last-of-type"
 
     def __init__(self, socket):
         self.socket = socket
@@ -79,16 +81,28 @@ class IpymplDrag:
             self._custom(comm, {"type": "refresh"})
             self._custom(comm, {"type": "initialized"})
 
-    def target(self, figure: str) -> dict:
-        """Where the drag starts: the canvas of ``figure`` (a widget variable
-        of the lesson) and the page pixel of its fourth control point."""
-        info = self.socket.evaluate(
+    @staticmethod
+    def _where(socket, figure: str) -> dict:
+        return socket.evaluate(
             f"dict(model={figure}.figure.canvas.model_id, "
             f"height=float({figure}.figure.bbox.height), "
             f"xy=[float(v) for v in {figure}._targets()[0][1].transData.transform("
             f"{figure}._targets()[0][2][3])])"
         )
+
+    def target(self, figure: str) -> dict:
+        """Where the drag starts: the canvas of ``figure`` (a widget variable
+        of the lesson) and the canvas pixel of its fourth control point."""
+        info = self._where(self.socket, figure)
         return {"comm": info["model"], "x": info["xy"][0], "y": info["height"] - info["xy"][1]}
+
+    @classmethod
+    def css_target(cls, socket, figure: str) -> dict:
+        """In a browser (device pixel ratio 1): the CSS pixel of the point from
+        the top left of the figure's canvas; lesson 05's CurveEditor is its
+        first live figure."""
+        info = cls._where(socket, figure)
+        return {"nth": 0, "x": info["xy"][0], "y": info["height"] - info["xy"][1]}
 
     def drag(self, target: dict, seconds: float) -> dict:
         """Press on the point, circle it (radius 25 px) for ``seconds``, release."""

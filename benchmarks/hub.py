@@ -13,6 +13,7 @@ group it noted (SIGTERM, then SIGKILL), so nothing is left running.
 
 from __future__ import annotations
 
+import json
 import os
 import pathlib
 import shutil
@@ -51,6 +52,17 @@ def ensure_proxy() -> pathlib.Path:
     return PROXY
 
 
+def ensure_lab_settings() -> None:
+    """No news or update pop-ups in the students' JupyterLab (as
+    deploy/one-machine/setup writes it into the environment)."""
+    folder = pathlib.Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings"
+    overrides = folder / "overrides.json"
+    if not overrides.exists():
+        folder.mkdir(parents=True, exist_ok=True)
+        overrides.write_text(json.dumps({"@jupyterlab/apputils-extension:notification": {
+            "fetchNews": "false", "checkForUpdates": False}}, indent=2) + "\n")
+
+
 class Hub:
     """A running hub on 127.0.0.1. Use as a context manager."""
 
@@ -69,6 +81,7 @@ class Hub:
     # -- start and stop ---------------------------------------------------------
     def __enter__(self) -> Hub:
         ensure_proxy()
+        ensure_lab_settings()
         self.state.mkdir(parents=True, exist_ok=True)
         env = dict(os.environ)
         env.update(

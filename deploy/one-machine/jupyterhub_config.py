@@ -180,6 +180,9 @@ c.Spawner.args = [
     "--LabApp.news_url=None",
     "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
 ]
+# a lesson link (/hub/user-redirect/lab/tree/splinekit/lessons/05_bspline.ipynb)
+# starts the student's server if it is not running, instead of asking
+c.JupyterHub.implicit_spawn_seconds = 1
 # the first start clones the lessons; a full room starts at the same minute
 c.Spawner.start_timeout = 180
 c.Spawner.http_timeout = 120

@@ -1,0 +1,201 @@
+"""A student in headless Chromium: the hub's login page, JupyterLab, the mouse.
+
+Used by :mod:`benchmarks.classroom` for a few students of each class (a
+browser costs a few hundred MB and much CPU, so on 2 cores only a few).
+Everything the student does goes through the page: the login form, the
+lesson opened by its URL, "Run All Cells" from the Run menu, the drag with
+the mouse. Two things are asked outside the page: where the control point
+is on the canvas (the lesson's kernel is asked over a second connection,
+as a teacher looking at the code would know), and which process is the
+kernel (for its CPU time).
+
+The updates a student sees are counted in the page: a requestAnimationFrame
+loop counts the frames in which a canvas of the figure was drawn on
+(``drawImage``, ``putImageData``, ``stroke`` or ``fill`` of its 2-D context).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import time
+
+import requests
+
+from benchmarks.kernel_page import KernelSocket
+
+CHROMIUM = os.environ.get("SPLINEKIT_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_FLAGS = [
+    "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+    "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
+    "--disable-dev-shm-usage",
+]
+MOVE_INTERVAL = 1 / 60  # a mouse reports about 60 moves a second
+
+#: Counts animation frames in which a watched canvas was drawn on.
+_WATCH = """
+(() => {
+  const proto = CanvasRenderingContext2D.prototype;
+  window.__splinekit = { drawn: false, frames: 0, counting: false };
+  for (const name of ["drawImage", "putImageData", "stroke", "fill"]) {
+    const original = proto[name];
+    proto[name] = function (...args) {
+      if (window.__splinekit.counting && this.canvas.closest("[data-splinekit-watch]")) {
+        window.__splinekit.drawn = true;
+      }
+      return original.apply(this, args);
+    };
+  }
+  const tick = () => {
+    if (window.__splinekit.drawn) { window.__splinekit.frames += 1; }
+    window.__splinekit.drawn = false;
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+})();
+"""
+
+
+class BrowserStudent:
+    """A student working in headless Chromium (used from its own thread)."""
+
+    def __init__(self, hub, name: str, lesson: str, driver_class):
+        from benchmarks.classroom import StudentResult
+
+        self.hub, self.name, self.lesson = hub, name, lesson
+        self.driver_class = driver_class
+        self.result = StudentResult(name, kind="browser")
+        self._playwright = self._browser = self.page = None
+        self.kernel = None
+        self.kernel_id = ""
+        self.socket = None
+
+    # -- the lesson -----------------------------------------------------------------
+    def log_in(self) -> None:
+        from playwright.sync_api import sync_playwright
+
+        self._playwright = sync_playwright().start()
+        self._browser = self._playwright.chromium.launch(
+            executable_path=CHROMIUM, headless=True, args=CHROMIUM_FLAGS)
+        context = self._browser.new_context(viewport={"width": 1400, "height": 1000})
+        context.add_init_script(_WATCH)
+        self.page = context.new_page()
+        start = time.monotonic()
+        lab = f"/user/{self.name}/lab/tree/{self.lesson}"
+        self.page.goto(f"{self.hub.url}/hub/login?next={lab}", timeout=60_000)
+        self.page.fill("#username_input", self.name)
+        self.page.fill("#password_input", "class")
+        self.page.click("#login_submit")
+        # the hub shows its spawn page, then sends the browser on to the lesson
+        self.page.wait_for_selector(".jp-NotebookPanel .jp-Cell", timeout=240_000)
+        self.result.login_to_server = time.monotonic() - start
+        self._start = start
+
+    def _kernel_idle(self) -> bool:
+        """The status bar says the notebook's kernel is idle."""
+        text = self.page.locator(".jp-StatusBar-Widget").all_inner_texts()
+        return any("| Idle" in t for t in text) and not any("No Kernel" in t for t in text)
+
+    def _prompts(self) -> list[str]:
+        return self.page.evaluate(
+            """() => Array.from(document.querySelectorAll(
+                     '.jp-NotebookPanel .jp-CodeCell .jp-InputArea-prompt'))
+                     .map(e => e.textContent.trim())""")
+
+    def run_lesson(self, timeout: float = 300) -> None:
+        """Run > Run All Cells, and wait until every code cell has run."""
+        page = self.page
+        deadline = time.monotonic() + timeout
+        while not (self._kernel_idle() and len(self._prompts()) > 1):
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.name}: the notebook's kernel is not idle")
+            page.wait_for_timeout(300)
+        page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+        page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+        page.wait_for_timeout(1000)
+        while True:
+            prompts = self._prompts()
+            if all(re.fullmatch(r"\[\d+\]:", p) for p in prompts) and self._kernel_idle():
+                break
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.name}: cells still running after {timeout:.0f} s")
+            page.wait_for_timeout(300)
+        page.wait_for_timeout(800)  # the widget views render
+        errors = page.evaluate(
+            """() => Array.from(document.querySelectorAll(
+                     '.jp-NotebookPanel .jp-OutputArea-output[data-mime-type*="stderr"], '
+                     + '.jp-NotebookPanel .jp-RenderedText[data-mime-type*="error"]'))
+                     .map(e => e.textContent.slice(0, 200))""")
+        self.result.cell_errors += [e for e in errors if "Error" in e or "Traceback" in e]
+        self.result.login_to_lesson = time.monotonic() - self._start
+        self._connect_kernel()
+
+    def _connect_kernel(self) -> None:
+        """A second connection to the lesson's kernel (the harness's questions)."""
+        http = requests.Session()
+        for cookie in self.page.context.cookies():
+            http.cookies.set(cookie["name"], cookie["value"], path=cookie["path"])
+        base = f"{self.hub.url}/user/{self.name}"
+        sessions = http.get(f"{base}/api/sessions", timeout=30).json()
+        self.kernel_id = next(s["kernel"]["id"] for s in sessions
+                              if s["path"].endswith(self.lesson.rsplit("/", 1)[-1]))
+        cookies = "; ".join(f"{c.name}={c.value}" for c in http.cookies)
+        ws = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
+        self.socket = KernelSocket(ws, cookies, self.name)
+        self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
+
+    def measure_memory(self) -> None:
+        from benchmarks.classroom import measure_memory
+
+        measure_memory(self)
+
+    # -- the drag ----------------------------------------------------------------------
+    def prepare_drag(self, figure: str) -> dict:
+        where = self.driver_class.css_target(self.socket, figure)
+        element = self.page.locator(self.driver_class.CANVAS_SELECTOR).nth(where["nth"])
+        element.scroll_into_view_if_needed()
+        self.page.wait_for_timeout(500)
+        element.evaluate("e => e.closest('.jp-OutputArea-output')"
+                         ".setAttribute('data-splinekit-watch', '')")
+        box = element.bounding_box()
+        return {"x": box["x"] + where["x"], "y": box["y"] + where["y"]}
+
+    def drag(self, target: dict, seconds: float) -> None:
+        page = self.page
+        before = self.kernel.cpu_times() if self.kernel is not None else None
+        x0, y0 = target["x"], target["y"]
+        page.mouse.move(x0, y0)
+        page.evaluate("() => { window.__splinekit.frames = 0; "
+                      "window.__splinekit.counting = true; }")
+        page.mouse.down()
+        start = time.monotonic()
+        moves = 0
+        while time.monotonic() - start < seconds:
+            t = time.monotonic() - start
+            angle = 2 * math.pi * t / 2.0
+            page.mouse.move(x0 + 25 * math.sin(angle), y0 + 25 * (1 - math.cos(angle)))
+            moves += 1
+            page.wait_for_timeout(1000 * MOVE_INTERVAL)
+        elapsed = time.monotonic() - start
+        page.mouse.up()
+        frames = page.evaluate("() => { window.__splinekit.counting = false; "
+                               "return window.__splinekit.frames; }")
+        page.wait_for_timeout(300)
+        self.result.drag = {"moves": moves, "updates": frames, "seconds": elapsed}
+        if before is not None:
+            after = self.kernel.cpu_times()
+            self.result.kernel_cpu_s = (after.user + after.system) - (before.user + before.system)
+
+    def screenshot(self, path) -> None:
+        self.page.screenshot(path=str(path))
+
+    def close(self) -> None:
+        if self.socket is not None:
+            self.socket.close()
+        try:
+            if self._browser is not None:
+                self._browser.close()
+        finally:
+            if self._playwright is not None:
+                self._playwright.stop()
