@@ -28,6 +28,7 @@ stopped, with every process group it started, before the next.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import pathlib
@@ -249,11 +250,21 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
         mine = me.cpu_times()
         wall = time.monotonic() - wall
         results = [s.result for s in students]
+    left = [group for group in hub.groups if _alive(group)]
     return {
+        "left_running": left,
         "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
         "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
         "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
     }
+
+
+def _alive(group: int) -> bool:
+    try:
+        os.killpg(group, 0)
+        return True
+    except (ProcessLookupError, PermissionError):
+        return False
 
 
 def _cpu(processes) -> float:
@@ -333,12 +344,20 @@ def machine() -> str:
             f"{platform.python_version()}, {platform.system()} {platform.release()}")
 
 
+def default_driver() -> str:
+    """The protocol of the installed live figures: anywidget where
+    splinekit.widgets has its page layer, ipympl before it."""
+    return "anywidget" if importlib.util.find_spec("splinekit.widgets.page") else "ipympl"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)),
                         help="class sizes, comma-separated (default 1,2,4,8,16)")
     parser.add_argument("--drag", type=float, default=10.0, help="seconds of dragging")
-    parser.add_argument("--driver", choices=sorted(DRIVERS), default=sorted(DRIVERS)[0])
+    parser.add_argument("--driver", choices=sorted(DRIVERS), default=default_driver(),
+                        help="the widget protocol the simulated pages speak (default: the "
+                             "one splinekit.widgets uses)")
     parser.add_argument("--browsers", type=int, default=0,
                         help="students (of each class) that are headless Chromium pages")
     parser.add_argument("--json", type=pathlib.Path, help="also write the numbers here")

@@ -1,0 +1,55 @@
+"""A class at once on the one-machine hub (the ``classroom`` load test).
+
+Not part of the default run (pyproject's addopts deselect the marker); run
+it with ``python -m pytest -m classroom`` (about four minutes here: a hub per
+class size, every student runs lesson 05 and drags). It starts
+deploy/one-machine's hub on 127.0.0.1 with the dummy authenticator and
+checks, for the class sizes this 2-core machine carries, that every
+student logs in, gets a server, runs lesson 05 without an error and drags
+its CurveEditor with the kernel keeping up, and that every process the hub
+started is gone afterwards. The numbers themselves come from
+``python -m benchmarks.classroom``.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from benchmarks.classroom import (
+    USABLE_UPDATES,
+    default_driver,
+    run_class,
+    summarize,
+)
+
+pytestmark = pytest.mark.classroom
+
+CHROMIUM = os.environ.get("SPLINEKIT_CHROMIUM", "/usr/bin/chromium")
+
+
+def _check(run: dict, size: int) -> None:
+    summary = summarize(run)
+    assert summary["ok"] == size, summary["errors"]
+    for result in run["results"]:
+        assert result.login_to_lesson < 180, result
+        assert result.rss_mb > 50, result  # a server and a kernel were measured
+        assert result.drag["moves"] > 0 and result.drag["updates"] > 0, result
+        assert result.kernel_cpu_s > 0, result
+    assert summary["updates_min"] >= USABLE_UPDATES, summary
+    assert run["left_running"] == [], "process groups still running after the hub stopped"
+
+
+@pytest.mark.parametrize("size", [1, 4])
+def test_a_class_logs_in_runs_lesson_05_and_drags(size, tmp_path):
+    run = run_class(size, seconds=5.0, driver=default_driver(), work=tmp_path)
+    _check(run, size)
+
+
+def test_a_student_in_chromium_among_the_class(tmp_path):
+    if not os.path.exists(CHROMIUM):
+        pytest.skip(f"{CHROMIUM} not found (apt-get install chromium)")
+    run = run_class(2, seconds=5.0, driver=default_driver(), work=tmp_path, browsers=1)
+    _check(run, 2)
+    assert {r.kind for r in run["results"]} == {"browser", "kernel"}
