@@ -77,6 +77,13 @@ class StudentResult:
         return self.drag["updates"] / self.drag["seconds"]
 
     @property
+    def cpu_per_message_ms(self) -> float:
+        """Kernel CPU per message the page sent during the drag."""
+        if not self.drag or not self.drag.get("moves"):
+            return float("nan")
+        return 1000.0 * self.kernel_cpu_s / self.drag["moves"]
+
+    @property
     def cpu_per_update_ms(self) -> float:
         if not self.drag or not self.drag.get("updates"):
             return float("nan")
@@ -302,6 +309,9 @@ def summarize(run: dict) -> dict:
         "rss_mb": _median([r.rss_mb for r in ok]),
         "pss_mb": _median([r.pss_mb for r in ok]),
         "cpu_per_update_ms": _median([r.cpu_per_update_ms for r in ok]),
+        "cpu_per_message_ms": _median([r.cpu_per_message_ms for r in ok]),
+        "messages_per_s": _median([r.drag["moves"] / r.drag["seconds"] for r in ok if r.drag]),
+        "latency_ms": _median([r.drag.get("latency_ms", float("nan")) for r in ok if r.drag]),
         "updates_min": min(rates, default=float("nan")),
         "updates_median": _median(rates),
         "kernel_cpu_share": _median([r.kernel_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
@@ -316,14 +326,17 @@ def summarize(run: dict) -> dict:
 
 def table(rows: list[dict]) -> str:
     head = ("| students | ok | login → lesson running, median / max (s) | memory per student, "
-            "RSS / PSS (MB) | kernel CPU per update (ms) | kernel CPU while dragging "
-            "(% of a core) | updates/s per student, min / median | hub + proxy (MB) | load |")
-    lines = [head, "|" + "---|" * 9]
+            "RSS / PSS (MB) | page messages/s | kernel CPU per message / per update (ms) | "
+            "kernel answer (ms) | kernel CPU while dragging (% of a core) | updates/s per "
+            "student, min / median | hub + proxy (MB) | load |")
+    lines = [head, "|" + "---|" * 11]
     for r in rows:
         lines.append(
             f"| {r['size']} | {r['ok']} | {r['login_to_lesson_median']:.1f} / "
             f"{r['login_to_lesson_max']:.1f} | {r['rss_mb']:.0f} / {r['pss_mb']:.0f} | "
-            f"{r['cpu_per_update_ms']:.1f} | {100 * r['kernel_cpu_share']:.0f} | "
+            f"{r['messages_per_s']:.1f} | {r['cpu_per_message_ms']:.1f} / "
+            f"{r['cpu_per_update_ms']:.1f} | {r['latency_ms']:.0f} | "
+            f"{100 * r['kernel_cpu_share']:.0f} | "
             f"{r['updates_min']:.1f} / {r['updates_median']:.1f} | {r['infra_mb']:.0f} | "
             f"{r['load']} |"
         )
