@@ -162,8 +162,10 @@ class BrowserStudent:
         return {"x": box["x"] + where["x"], "y": box["y"] + where["y"]}
 
     def drag(self, target: dict, seconds: float) -> None:
+        from benchmarks.classroom import DragCpu
+
         page = self.page
-        before = self.kernel.cpu_times() if self.kernel is not None else None
+        cpu = DragCpu(self).__enter__()
         x0, y0 = target["x"], target["y"]
         page.mouse.move(x0, y0)
         page.evaluate("() => { window.__splinekit.frames = 0; "
@@ -183,9 +185,7 @@ class BrowserStudent:
                                "return window.__splinekit.frames; }")
         page.wait_for_timeout(300)
         self.result.drag = {"moves": moves, "updates": frames, "seconds": elapsed}
-        if before is not None:
-            after = self.kernel.cpu_times()
-            self.result.kernel_cpu_s = (after.user + after.system) - (before.user + before.system)
+        cpu.__exit__(None, None, None)
 
     def screenshot(self, path) -> None:
         self.page.screenshot(path=str(path))

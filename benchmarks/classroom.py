@@ -68,6 +68,7 @@ class StudentResult:
     pss_mb: float = float("nan")
     drag: dict = field(default_factory=dict)
     kernel_cpu_s: float = float("nan")
+    server_cpu_s: float = float("nan")
     error: str = ""
 
     @property
@@ -168,16 +169,33 @@ class KernelStudent:
         return self.driver.target(figure)
 
     def drag(self, target: dict, seconds: float) -> None:
-        before = self.kernel.cpu_times() if self.kernel is not None else None
-        self.result.drag = self.driver.drag(target, seconds)
-        time.sleep(0.3)  # the release's answer
-        if before is not None:
-            after = self.kernel.cpu_times()
-            self.result.kernel_cpu_s = (after.user + after.system) - (before.user + before.system)
+        with DragCpu(self):
+            self.result.drag = self.driver.drag(target, seconds)
+            time.sleep(0.3)  # the release's answer
 
     def close(self) -> None:
         if self.socket is not None:
             self.socket.close()
+
+
+class DragCpu:
+    """CPU time the student's kernel and server use while ``with`` runs."""
+
+    def __init__(self, student):
+        self.student = student
+        self.server = student.hub.server_of(student.name)
+
+    def __enter__(self):
+        self.kernel_before = _cpu([self.student.kernel] if self.student.kernel else [])
+        self.server_before = _cpu([self.server] if self.server else [])
+        return self
+
+    def __exit__(self, *exc):
+        result = self.student.result
+        if self.student.kernel is not None:
+            result.kernel_cpu_s = _cpu([self.student.kernel]) - self.kernel_before
+        if self.server is not None:
+            result.server_cpu_s = _cpu([self.server]) - self.server_before
 
 
 def measure_memory(student) -> None:
@@ -240,7 +258,13 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
 
             students += [BrowserStudent(hub, f"browser{i:02d}", LESSON, DRIVERS[driver])
                          for i in range(browsers)]
-        barrier = threading.Barrier(len(students))
+        drag_window: dict = {}
+
+        def dragging_starts() -> None:  # runs once, when every student is ready
+            drag_window["start"] = time.monotonic()
+            drag_window["infra"] = _cpu(hub.infrastructure())
+
+        barrier = threading.Barrier(len(students), action=dragging_starts)
         threads = [threading.Thread(target=_student_thread, args=(s, barrier, seconds),
                                     daemon=True) for s in students]
         me = psutil.Process()
@@ -253,6 +277,8 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
             thread.join(timeout=900)
         infra = hub.infrastructure()
         infra_cpu = _cpu(infra) - infra_before
+        drag_s = time.monotonic() - drag_window.get("start", time.monotonic())
+        infra_drag_cpu = _cpu(infra) - drag_window.get("infra", _cpu(infra))
         infra_mb = sum(_rss(p) for p in infra) / 2**20
         mine = me.cpu_times()
         wall = time.monotonic() - wall
@@ -260,6 +286,7 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
     left = [group for group in hub.groups if _alive(group)]
     return {
         "left_running": left,
+        "drag_s": drag_s, "infra_drag_cpu_s": infra_drag_cpu,
         "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
         "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
         "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
@@ -315,6 +342,8 @@ def summarize(run: dict) -> dict:
         "updates_min": min(rates, default=float("nan")),
         "updates_median": _median(rates),
         "kernel_cpu_share": _median([r.kernel_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
+        "server_cpu_share": _median([r.server_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
+        "infra_drag_cpu_share": run["infra_drag_cpu_s"] / max(run["drag_s"], 1e-9),
         "infra_mb": run["infra_mb"],
         "harness_cpu_share": run["harness_cpu_s"] / max(run["wall_s"], 1e-9),
         "load": f"{run['load_before'][0]:.2f} -> {run['load_after'][0]:.2f}",
@@ -327,7 +356,8 @@ def summarize(run: dict) -> dict:
 def table(rows: list[dict]) -> str:
     head = ("| students | ok | login → lesson running, median / max (s) | memory per student, "
             "RSS / PSS (MB) | page messages/s | kernel CPU per message / per update (ms) | "
-            "kernel answer (ms) | kernel CPU while dragging (% of a core) | updates/s per "
+            "kernel answer (ms) | CPU while dragging, kernel / server / hub+proxy (% of a "
+            "core) | updates/s per "
             "student, min / median | hub + proxy (MB) | load |")
     lines = [head, "|" + "---|" * 11]
     for r in rows:
@@ -336,10 +366,40 @@ def table(rows: list[dict]) -> str:
             f"{r['login_to_lesson_max']:.1f} | {r['rss_mb']:.0f} / {r['pss_mb']:.0f} | "
             f"{r['messages_per_s']:.1f} | {r['cpu_per_message_ms']:.1f} / "
             f"{r['cpu_per_update_ms']:.1f} | {r['latency_ms']:.0f} | "
-            f"{100 * r['kernel_cpu_share']:.0f} | "
+            f"{100 * r['kernel_cpu_share']:.0f} / {100 * r['server_cpu_share']:.0f} / "
+            f"{100 * r['infra_drag_cpu_share']:.0f} | "
             f"{r['updates_min']:.1f} / {r['updates_median']:.1f} | {r['infra_mb']:.0f} | "
             f"{r['load']} |"
         )
+    return "\n".join(lines)
+
+
+def sizing(rows: list[dict]) -> str:
+    """The sizing rule from the table: the smallest class (least contention)
+    gives the cost of one dragging student; memory is the largest median
+    per student seen; the hub's own share is added once."""
+    if not rows:
+        return "no measurements"
+    alone = min(rows, key=lambda r: r["size"])
+    # of one core, while dragging: the kernel, the student's server (it relays
+    # the websocket) and the student's share of the hub and proxy
+    cpu = (alone["kernel_cpu_share"] + alone["server_cpu_share"]
+           + alone["infra_drag_cpu_share"] / alone["size"])
+    memory = max(r["rss_mb"] for r in rows if r["rss_mb"] == r["rss_mb"])
+    hub = max(r["infra_mb"] for r in rows)
+    lines = [
+        f"one student dragging costs {100 * cpu:.0f} % of a core (kernel "
+        f"{100 * alone['kernel_cpu_share']:.0f} %, server {100 * alone['server_cpu_share']:.0f} %,"
+        f" hub + proxy {100 * alone['infra_drag_cpu_share'] / alone['size']:.0f} %; measured "
+        f"with {alone['size']} student(s)) and {memory:.0f} MB (server + kernel RSS); "
+        f"the hub, proxy and culler {hub:.0f} MB once.",
+    ]
+    for n in (30, 100, 300):
+        cores = n * cpu
+        lines.append(f"a class of {n} all dragging at once: {cores:.1f} cores, "
+                     f"{(hub + n * memory) / 1024:.1f} GB")
+    if cpu > 0:
+        lines.append(f"so 2 cores carry about {2 / cpu:.0f} students dragging at once")
     return "\n".join(lines)
 
 
@@ -394,6 +454,7 @@ def main(argv: list[str] | None = None) -> int:
                and r["updates_min"] >= USABLE_UPDATES]
     print(f"\ncarried (every student ran the lesson and got >= {USABLE_UPDATES:.0f} updates/s): "
           f"{max(carried) if carried else 'none'} of sizes {sizes}")
+    print("\nsizing rule: " + sizing(rows))
     for r in rows:
         for line in r["errors"]:
             print(f"  N={r['size']} {line}")
