@@ -245,3 +245,49 @@ def test_the_image_recipe_builds_from_binder_and_adds_the_lesson_puller():
     appendix = (KUBERNETES / "image-appendix.dockerfile").read_text()
     assert re.search(r"pip install .*nbgitpuller==\d", appendix)
     assert (ROOT / "binder" / "requirements.txt").exists()
+
+
+def test_kubernetes_hub_config_names_traits_that_exist():
+    """hub.config passes traitlets settings through: each must be a trait of
+    its class (KubeSpawner is not installed here: its own ``working_dir`` is
+    checked against kubespawner 7's source, the rest are Spawner traits)."""
+    from firstuseauthenticator import FirstUseAuthenticator
+    from jupyterhub.app import JupyterHub
+    from jupyterhub.auth import Authenticator
+    from jupyterhub.spawner import Spawner
+
+    classes = {"JupyterHub": JupyterHub, "Authenticator": Authenticator,
+               "FirstUseAuthenticator": FirstUseAuthenticator, "KubeSpawner": Spawner}
+    kubespawner_own = {"working_dir"}
+    values = yaml.safe_load((KUBERNETES / "config.yaml").read_text())
+    for section, settings in values["hub"]["config"].items():
+        traits = classes[section].class_traits(config=True)
+        for name in settings:
+            if section == "KubeSpawner" and name in kubespawner_own:
+                continue
+            assert name in traits, f"hub.config.{section}.{name} is not a trait"
+
+
+@pytest.mark.parametrize("auth,spawner", [("firstuse", "local"), ("native", "systemd"),
+                                          ("dummy", "local")])
+def test_one_machine_config_names_traits_that_exist(tmp_path, auth, spawner):
+    from firstuseauthenticator import FirstUseAuthenticator
+    from jupyterhub.app import JupyterHub
+    from jupyterhub.auth import Authenticator
+    from jupyterhub.proxy import ConfigurableHTTPProxy
+    from jupyterhub.spawner import SimpleLocalProcessSpawner, Spawner
+    from nativeauthenticator import NativeAuthenticator
+    from systemdspawner import SystemdSpawner
+
+    classes = {c.__name__: c for c in (JupyterHub, Authenticator, FirstUseAuthenticator,
+                                       NativeAuthenticator, ConfigurableHTTPProxy, Spawner,
+                                       SimpleLocalProcessSpawner, SystemdSpawner)}
+    students = tmp_path / "students.txt"
+    students.write_text("ada\n")
+    done = load_one_machine(tmp_path, SPLINEKIT_HUB_AUTH=auth, SPLINEKIT_HUB_SPAWNER=spawner,
+                            SPLINEKIT_HUB_IP="127.0.0.1", SPLINEKIT_STUDENTS=str(students))
+    assert done.returncode == 0, done.stderr
+    for section, settings in json.loads(done.stdout).items():
+        traits = classes[section].class_traits(config=True)
+        unknown = sorted(set(settings) - set(traits))
+        assert not unknown, f"{section}: {unknown} are not traits"
