@@ -266,7 +266,11 @@ class AnywidgetDrag:
         x0, y0 = target["xy"]
         scene = self.canvases.get(comm, {})
         info = next((t for t in scene.get("targets", []) if t.get("name") == name), {})
-        interval = (scene.get("move_interval_ms", 0) or 0) / 1000 if info.get("local") else 0.0
+        # as page.js: a target the kernel draws gets every move (as fast as the
+        # answers come); one the page draws, at most every move_interval_ms,
+        # and with None only the release (it carries the final position)
+        raw = scene.get("move_interval_ms", 0) if info.get("local") else 0
+        interval = None if raw is None else raw / 1000
         acks_before, frames_before = self.acks, self.frames
         self.latencies.clear()
         start = time.monotonic()
@@ -280,7 +284,8 @@ class AnywidgetDrag:
             angle = 2 * math.pi * (now - start) / 2.0
             xy = [x0 + 0.3 * math.sin(angle), y0 + 0.3 * (1 - math.cos(angle))]
             # the newest pointer position goes when the pacing lets it
-            if now - last_move >= interval and self._in_flight < self.IN_FLIGHT:
+            if (interval is not None and now - last_move >= interval
+                    and self._in_flight < self.IN_FLIGHT):
                 if self._paced_send(comm, {"type": "move", "target": name, "index": index,
                                            "xy": xy}, deadline):
                     sent += 1
@@ -297,7 +302,8 @@ class AnywidgetDrag:
         latencies = sorted(self.latencies)
         return {
             "moves": sent, "updates": self.acks - acks_before, "seconds": elapsed,
-            "frames": self.frames - frames_before, "interval_ms": 1000 * interval,
+            "frames": self.frames - frames_before,
+            "interval_ms": None if interval is None else 1000 * interval,
             "latency_ms": 1000 * latencies[len(latencies) // 2] if latencies else float("nan"),
         }
 
