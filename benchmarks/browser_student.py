@@ -57,6 +57,28 @@ _WATCH = """
 """
 
 
+#: Pointer moves at 60 Hz around (x0, y0) for ``seconds``, dispatched to the
+#: element under the pointer (the figure's overlay holds the pointer capture).
+_POINTER_MOVES = """
+([x0, y0, seconds, selector]) => new Promise((done) => {
+  const start = performance.now();
+  let moves = 0;
+  const timer = setInterval(() => {
+    const t = (performance.now() - start) / 1000;
+    if (t >= seconds) { clearInterval(timer); done(moves); return; }
+    const angle = 2 * Math.PI * t / 2.0;
+    const x = x0 + 25 * Math.sin(angle), y = y0 + 25 * (1 - Math.cos(angle));
+    const element = document.elementFromPoint(x0, y0).closest(selector)
+      || document.querySelector(selector);
+    element.dispatchEvent(new PointerEvent("pointermove", {
+      clientX: x, clientY: y, pointerId: 1, pointerType: "mouse", isPrimary: true,
+      buttons: 1, bubbles: true, cancelable: true }));
+    moves += 1;
+  }, 1000 / 60);
+})
+"""
+
+
 class BrowserStudent:
     """A student working in headless Chromium (used from its own thread)."""
 
@@ -172,14 +194,22 @@ class BrowserStudent:
                       "window.__splinekit.counting = true; }")
         page.mouse.down()
         start = time.monotonic()
-        moves = 0
-        while time.monotonic() - start < seconds:
-            t = time.monotonic() - start
-            angle = 2 * math.pi * t / 2.0
-            page.mouse.move(x0 + 25 * math.sin(angle), y0 + 25 * (1 - math.cos(angle)))
-            moves += 1
-            page.wait_for_timeout(1000 * MOVE_INTERVAL)
+        if getattr(self.driver_class, "IN_PAGE_POINTER", False):
+            # 60 pointer moves a second from a timer in the page (a Python
+            # loop of mouse.move calls reaches only ~20 a second on 2 busy
+            # cores); the press and the release are the real mouse's
+            moves = page.evaluate(_POINTER_MOVES, [x0, y0, seconds,
+                                                   self.driver_class.CANVAS_SELECTOR])
+        else:
+            moves = 0
+            while time.monotonic() - start < seconds:
+                t = time.monotonic() - start
+                angle = 2 * math.pi * t / 2.0
+                page.mouse.move(x0 + 25 * math.sin(angle), y0 + 25 * (1 - math.cos(angle)))
+                moves += 1
+                page.wait_for_timeout(1000 * MOVE_INTERVAL)
         elapsed = time.monotonic() - start
+        page.mouse.move(x0 + 20, y0 - 30)  # let go a little away from where it started
         page.mouse.up()
         frames = page.evaluate("() => { window.__splinekit.counting = false; "
                                "return window.__splinekit.frames; }")

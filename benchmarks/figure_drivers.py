@@ -157,6 +157,7 @@ class AnywidgetDrag:
     IN_FLIGHT = 2
     LOST_AFTER = 2.0
     CANVAS_SELECTOR = ".splinekit-live-overlay"
+    IN_PAGE_POINTER = True  # browser students: pointer events from a timer in the page
 
     def __init__(self, socket):
         self.socket = socket
