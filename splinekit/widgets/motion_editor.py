@@ -14,7 +14,9 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ._base import LiveFigure, fixed_limits, slider
+from .controls import slider
+from .figure import fixed_limits
+from .live import LiveFigure
 
 __all__ = ["MotionCurveEditor"]
 
@@ -58,7 +60,8 @@ class MotionCurveEditor(LiveFigure):
         Speed 0 at ``t = 0`` and ``t = 1`` (ease in / ease out).
     ticks : int, default 15
         Equal time steps marked on the path.
-    canvas : None, "agg" or "ipympl"
+    canvas : None or "agg"
+        Accepted for compatibility; the figure is always drawn with Agg.
     """
 
     def __init__(

@@ -13,6 +13,7 @@ they fail instead, so CI cannot pass without really running them.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import pathlib
@@ -186,8 +187,9 @@ def lab(tmp_path_factory):
         log.close()
 
 
-@pytest.fixture(scope="session")
-def browser(lab):
+@contextlib.contextmanager
+def launched_chromium():
+    """Headless Debian Chromium under Playwright's sync API (one per thread)."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
@@ -198,6 +200,25 @@ def browser(lab):
             yield chromium
         finally:
             chromium.close()
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    """One Chromium for the whole session (Playwright's sync API allows one
+    instance per thread): the JupyterLab, player and site tests share it."""
+    if not pathlib.Path(CHROMIUM).exists():
+        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        _missing_browser("playwright (Python) is not installed")
+    with launched_chromium() as browser:
+        yield browser
+
+
+@pytest.fixture(scope="session")
+def browser(lab, chromium):
+    return chromium
 
 
 @pytest.fixture
