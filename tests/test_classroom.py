@@ -41,7 +41,7 @@ def _check(run: dict, size: int) -> None:
     assert run["left_running"] == [], "process groups still running after the hub stopped"
 
 
-@pytest.mark.parametrize("size", [1, 4])
+@pytest.mark.parametrize("size", [1, 4, 8])
 def test_a_class_logs_in_runs_lesson_05_and_drags(size, tmp_path):
     run = run_class(size, seconds=5.0, driver=default_driver(), work=tmp_path)
     _check(run, size)

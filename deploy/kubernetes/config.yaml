@@ -43,8 +43,10 @@ singleuser:
     tag: "0.1.0"
   defaultUrl: /lab/tree/splinekit/lessons/00_start_here.ipynb
   startTimeout: 300
-  # the sizing rule (deploy/README.md): a student with lesson 05 open needs
-  # about 330 MB (server + kernel) and a quarter of a core while dragging
+  # the sizing rule (deploy/README.md): a student with lesson 05 open uses
+  # about 290 MB (server + kernel); a class dragging at once needs a quarter
+  # of a core per student (20 kernel updates/s each), one student alone may
+  # take up to 0.4 of a core
   memory:
     guarantee: 400M
     limit: 1G
