@@ -52,8 +52,11 @@ LESSON = "splinekit/lessons/05_bspline.ipynb"
 FIGURE = "editor"  # lesson 05's CurveEditor
 SIZES = (1, 2, 4, 8, 16)
 #: a student "gets a live figure" when the drag shows at least this many
-#: updates a second (the lesson's figure is meant for direct manipulation:
-#: below ~10 updates/s a drag visibly stutters)
+#: updates a second: frames drawn by a browser student's page; for a
+#: simulated page, the kernel's answers (on the live layer the page draws
+#: the curve itself at the screen's rate, and what the kernel draws, the
+#: hull and the readout, follows each answer; below ~10 a second it
+#: visibly trails the pointer)
 USABLE_UPDATES = 10.0
 
 

@@ -1,7 +1,7 @@
 """A class at once on the one-machine hub (the ``classroom`` load test).
 
 Not part of the default run (pyproject's addopts deselect the marker); run
-it with ``python -m pytest -m classroom`` (about four minutes here: a hub per
+it with ``python -m pytest -m classroom`` (about 2.5 minutes here: a hub per
 class size, every student runs lesson 05 and drags). It starts
 deploy/one-machine's hub on 127.0.0.1 with the dummy authenticator and
 checks, for the class sizes this 2-core machine carries, that every
