@@ -22,6 +22,7 @@ import html.parser
 import http.server
 import json
 import pathlib
+import posixpath
 import re
 import subprocess
 import sys
@@ -471,7 +472,9 @@ def test_lite_lesson_opens_and_asks_the_internet_only_for_pyodide(site, site_bro
     finally:
         context.close()
     for name in _lite_config(site)["federated_extensions"]:
-        assert any(f"/lite/extensions/{name['name']}/{name['load']}" in url for url in loaded), (
+        # "load" may start with "./" (anywidget's does); the browser asks for the plain path
+        entry = posixpath.normpath(f"/lite/extensions/{name['name']}/{name['load']}")
+        assert any(entry in url for url in loaded), (
             f"the page did not load the extension {name['name']}"
         )
     hosts = {urllib.parse.urlsplit(url).hostname for url in outside}
