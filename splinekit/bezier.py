@@ -18,7 +18,7 @@ from ._validation import (
 )
 from .basis import M_B
 from .curve import Curve
-from .segments import PiecewisePolynomial, segment_coefficients
+from .segments import CHUNK, PiecewisePolynomial, horner, point_groups, segment_coefficients
 
 __all__ = ["Bezier", "BezierSpline", "bernstein", "bernstein_matrix"]
 
@@ -62,11 +62,13 @@ def bernstein(degree: int, t: Any) -> np.ndarray:
 class Bezier(Curve):
     """A Bézier curve of degree ``n - 1`` through its end points, t in [0, 1].
 
-    ``r(t) = sum_i B_{i,n-1}(t) p_i``. For a cubic this is
-    ``r(t) = P · M_B · u(t)`` and it is evaluated through the shared
-    piecewise-polynomial engine; higher degrees use the Bernstein form, which
-    stays accurate where the power basis would not. Derivatives come from the
-    hodograph, the Bézier curve of the differences ``n (p_{i+1} - p_i)``.
+    ``r(t) = sum_i B_{i,n-1}(t) p_i``. Up to degree 3 this is
+    ``r(t) = P · M_B · u(t)``: one segment of the engine (the constructor
+    returns a :class:`CubicBezier`, which is both a ``Bezier`` and a
+    :class:`~splinekit.PiecewisePolynomial`). Higher degrees keep the
+    Bernstein form, which stays accurate where the power basis would not
+    (:meth:`_evaluate`). Derivatives come from the hodograph, the Bézier
+    curve of the differences ``n (p_{i+1} - p_i)``.
 
     Parameters
     ----------
@@ -74,26 +76,26 @@ class Bezier(Curve):
         Control points, n >= 2.
     """
 
-    _power_basis_degree = 3
+    def __new__(cls, points: Any):
+        return cls._checked(as_points(points, "points", min_count=2))
 
     def __init__(self, points: Any):
-        self._setup(as_points(points, "points", min_count=2))
+        """Everything is set up by ``__new__``, which chooses the class."""
 
     @classmethod
-    def _from_valid_points(cls, points: np.ndarray) -> Bezier:
+    def _checked(cls, points: np.ndarray) -> Bezier:
         """A curve from points already checked (a hodograph may have one point)."""
-        curve = cls.__new__(cls)
-        curve._setup(points)
+        curve = object.__new__(CubicBezier if len(points) <= POWER_BASIS_POINTS else Bezier)
+        curve._build(points)
         return curve
 
-    def _setup(self, points: np.ndarray) -> None:
+    def _build(self, points: np.ndarray) -> None:
         self._freeze(points)
         self._domain = (0.0, 1.0)
         self._hodographs: dict[int, np.ndarray] = {0: self._points}
-        self._engine: PiecewisePolynomial | None = None
-        if self.degree <= self._power_basis_degree:
-            coefficients = segment_coefficients(bernstein_matrix(self.degree), points[None])
-            self._engine = PiecewisePolynomial(coefficients, [0.0, 1.0], points)
+
+    def __reduce__(self):
+        return (Bezier, (np.array(self._points),))
 
     @property
     def degree(self) -> int:
@@ -104,7 +106,7 @@ class Bezier(Curve):
         with control points ``n (p_{i+1} - p_i)``."""
         if self.degree < 1:
             raise ValueError("a Bézier curve of degree 0 has no hodograph")
-        return Bezier._from_valid_points(self._difference_points(1))
+        return Bezier._checked(self._difference_points(1))
 
     def _difference_points(self, derivative: int) -> np.ndarray:
         points = self._hodographs.get(derivative)
@@ -115,17 +117,48 @@ class Bezier(Curve):
         return points
 
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
-        if self._engine is not None:
-            return self._engine._evaluate(t, derivative)
+        """The Bernstein form, by the engine's Horner on a ratio.
+
+        ``sum_i C(n,i) p_i t^i (1-t)^(n-i) = (1-t)^n sum_i C(n,i) p_i x^i``
+        with ``x = t / (1 - t)`` for ``t <= 1/2``, and mirrored (``x = (1 -
+        t) / t``, factor ``t^n``) above: ``x`` stays in ``[0, 1]`` and every
+        term keeps the sign of its control point's coordinate, so the sum
+        does not cancel as the power basis does (the algorithm of Schumaker
+        and Volk). Derivatives: the same on the hodograph's points.
+        """
         if derivative > self.degree:
             return np.zeros((t.size, self.dim))
         control = self._difference_points(derivative)
-        step = 16384
-        parts = [
-            bernstein(len(control) - 1, t[i : i + step]) @ control
-            for i in range(0, t.size, step)
-        ]
-        return np.concatenate(parts) if parts else np.empty((0, self.dim))
+        n = len(control) - 1
+        binomials = np.array([comb(n, i) for i in range(n + 1)], dtype=float)
+        weighted = binomials[:, None] * control
+        out = np.empty((self.dim, t.size))
+        for start in range(0, t.size, CHUNK):
+            chunk = t[start : start + CHUNK]
+            lower = chunk <= 0.5
+            for half, mirrored in ((lower, False), (~lower, True)):
+                where = np.flatnonzero(half)
+                if not where.size:
+                    continue
+                whole = where.size == chunk.size
+                near = chunk if whole else chunk[where]
+                if mirrored:  # t > 1/2: powers of (1 - t) / t, highest for p_0
+                    far, near = near, 1.0 - near
+                    terms = weighted
+                else:  # t <= 1/2: powers of t / (1 - t), highest for p_n
+                    far = 1.0 - near
+                    terms = weighted[::-1]
+                ratio = near / far
+                factor = far**n
+                value = np.empty(where.size)
+                for j in range(self.dim):
+                    horner(ratio, terms[:, j], value)
+                    value *= factor
+                    if whole:
+                        out[j, start : start + chunk.size] = value
+                    else:
+                        out[j, start + where] = value
+        return out.T
 
     def de_casteljau(self, t: float) -> list[np.ndarray]:
         """All levels of de Casteljau's algorithm at one parameter ``t``.
@@ -151,6 +184,26 @@ class Bezier(Curve):
         return Bezier(left), Bezier(right)
 
 
+#: Up to this many control points (degree 3) a Bézier curve is evaluated in
+#: the power basis by the engine; beyond, in the Bernstein form.
+POWER_BASIS_POINTS = 4
+
+
+class CubicBezier(PiecewisePolynomial, Bezier):
+    """A Bézier curve of degree <= 3 as one segment of the engine:
+    coefficients ``M_B.T @ P`` (``bernstein_matrix(degree)`` for lower
+    degrees) on the knots ``[0, 1]``. What ``Bezier(points)`` returns for
+    two to four points; hodographs of one go down to a single point."""
+
+    def __init__(self, points: Any):
+        """Everything is set up by ``Bezier.__new__``."""
+
+    def _build(self, points: np.ndarray) -> None:
+        coefficients = segment_coefficients(bernstein_matrix(len(points) - 1), points[None])
+        PiecewisePolynomial._build(self, coefficients, np.array([0.0, 1.0]), points)
+        self._hodographs = {0: self._points}
+
+
 class BezierSpline(PiecewisePolynomial):
     """Piecewise cubic Bézier curve: 3k + 1 points, k segments on ``[0, k]``.
 
@@ -161,9 +214,13 @@ class BezierSpline(PiecewisePolynomial):
 
     def __init__(self, points: Any):
         points = as_points(points, "points", min_count=4)
-        k = check_three_k_plus_one(len(points))
-        groups = np.stack([points[3 * i : 3 * i + 4] for i in range(k)])
-        super().__init__(segment_coefficients(M_B, groups), np.arange(k + 1.0), points)
+        check_three_k_plus_one(len(points))
+        self._build(points)
+
+    def _build(self, points: np.ndarray) -> None:
+        groups = point_groups(points, 3)
+        knots = np.arange(len(groups) + 1.0)
+        super()._build(segment_coefficients(M_B, groups), knots, points)
 
     def piece(self, i: int) -> Bezier:
         """Segment ``i`` as a :class:`Bezier` curve on its own."""

@@ -6,9 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import _describe, as_finite_array, as_points
+from ._validation import _describe, as_finite_array, as_parameter, as_points
 from .basis import M_S, blending
-from .segments import PiecewisePolynomial, segment_coefficients
+from .segments import PiecewisePolynomial, point_groups, segment_coefficients
 
 __all__ = ["BSpline", "bspline_basis"]
 
@@ -77,18 +77,19 @@ class BSpline(PiecewisePolynomial):
         points = as_points(points, "points", min_count=4 if not repeat_ends else 2)
         if not isinstance(repeat_ends, (bool, np.bool_)):
             raise TypeError(f"repeat_ends must be True or False, got {repeat_ends!r}")
-        self._repeat_ends = bool(repeat_ends)
-        control = self._control(points)
-        count = len(control) - 3
-        groups = np.stack([control[i : i + 4] for i in range(count)])
-        super().__init__(segment_coefficients(M_S, groups), np.arange(count + 1.0), points)
+        self._build(points, bool(repeat_ends))
+
+    def _build(self, points: np.ndarray, repeat_ends: bool = False) -> None:
+        self._repeat_ends = repeat_ends
+        if repeat_ends:
+            control = np.vstack([points[:1], points[:1], points, points[-1:], points[-1:]])
+        else:
+            control = np.array(points, dtype=float)
+        groups = point_groups(control, 1)
+        knots = np.arange(len(groups) + 1.0)
+        super()._build(segment_coefficients(M_S, groups), knots, points)
         control.setflags(write=False)
         self._control_points = control
-
-    def _control(self, points: np.ndarray) -> np.ndarray:
-        if self._repeat_ends:
-            return np.vstack([points[:1], points[:1], points, points[-1:], points[-1:]])
-        return np.array(points)
 
     @property
     def repeat_ends(self) -> bool:
@@ -103,8 +104,6 @@ class BSpline(PiecewisePolynomial):
     def basis_functions(self, t: Any, derivative: int = 0) -> np.ndarray:
         """``B_i(t)`` for every control point, shape ``(N, len(control_points))``,
         so that ``curve(t) == basis_functions(t) @ control_points``."""
-        from ._validation import as_parameter
-
         values = np.atleast_1d(as_parameter(t, self._domain, "t")).reshape(-1)
         columns = [bspline_basis(i, values, derivative) for i in range(len(self._control_points))]
         basis = np.stack(columns, axis=1)

@@ -9,7 +9,7 @@ import numpy as np
 
 from ._validation import as_finite_array, as_knots, as_points
 from .basis import M_CR, M_H
-from .segments import PiecewisePolynomial, segment_coefficients
+from .segments import PiecewisePolynomial, point_groups, segment_coefficients
 
 __all__ = ["Hermite", "CatmullRom", "KochanekBartels", "hermite_segments"]
 
@@ -25,9 +25,9 @@ def hermite_segments(
     segment length ``h_i``: geometry ``(p_i, p_{i+1}, h_i m_i, h_i m_{i+1})``
     with ``M_H``.
     """
-    steps = np.diff(knots)[:, None]
+    widths = np.diff(knots)[:, None]
     groups = np.stack(
-        [points[:-1], points[1:], steps * outgoing[:-1], steps * incoming[1:]], axis=1
+        [points[:-1], points[1:], widths * outgoing[:-1], widths * incoming[1:]], axis=1
     )
     return segment_coefficients(M_H, groups)
 
@@ -55,14 +55,22 @@ class Hermite(PiecewisePolynomial):
                 f"tangents must have the shape of points {points.shape} (one tangent per "
                 f"point), got {tangents.shape}"
             )
-        knots = as_knots(times, len(points))
-        self._tangents = np.array(tangents)
-        self._tangents.setflags(write=False)
-        super().__init__(hermite_segments(points, tangents, tangents, knots), knots, points)
+        self._build(points, tangents, as_knots(times, len(points)))
+
+    def _build(self, points: np.ndarray, tangents: np.ndarray, times: np.ndarray) -> None:
+        self._tangents = _frozen(tangents)
+        super()._build(hermite_segments(points, tangents, tangents, times), times, points)
 
     @property
     def tangents(self) -> np.ndarray:
+        """The tangent ``dr/dt`` at each point, shape ``(n, dim)`` (read-only)."""
         return self._tangents
+
+
+def _frozen(values: np.ndarray) -> np.ndarray:
+    array = np.array(values, dtype=float)
+    array.setflags(write=False)
+    return array
 
 
 def _kb_parameter(value: Any, name: str, count: int) -> np.ndarray:
@@ -114,15 +122,43 @@ class KochanekBartels(PiecewisePolynomial):
     ):
         points = as_points(points, "points", min_count=2)
         count = len(points)
-        T = _kb_parameter(tension, "tension", count)[:, None]
-        C = _kb_parameter(continuity, "continuity", count)[:, None]
-        B = _kb_parameter(bias, "bias", count)[:, None]
-        self.tension, self.continuity, self.bias = T[:, 0], C[:, 0], B[:, 0]
-        knots = as_knots(times, count)
+        self._build(
+            points,
+            _kb_parameter(tension, "tension", count),
+            _kb_parameter(continuity, "continuity", count),
+            _kb_parameter(bias, "bias", count),
+            as_knots(times, count),
+        )
+
+    def _build(
+        self, points: np.ndarray, tension: Any = 0.0, continuity: Any = 0.0, bias: Any = 0.0,
+        times: np.ndarray | None = None,
+    ) -> None:
+        count = len(points)
+        knots = np.arange(float(count)) if times is None else times
+        self._tension, self._continuity, self._bias = (
+            _frozen(np.broadcast_to(value, (count,))) for value in (tension, continuity, bias)
+        )
+        T, C, B = self._tension[:, None], self._continuity[:, None], self._bias[:, None]
         before, after = _chords(points, knots)
         outgoing = (1 - T) * ((1 + B) * (1 + C) * before + (1 - B) * (1 - C) * after) / 2
         incoming = (1 - T) * ((1 + B) * (1 - C) * before + (1 - B) * (1 + C) * after) / 2
-        super().__init__(hermite_segments(points, outgoing, incoming, knots), knots, points)
+        super()._build(hermite_segments(points, outgoing, incoming, knots), knots, points)
+
+    @property
+    def tension(self) -> np.ndarray:
+        """Tension ``T`` at each key (read-only)."""
+        return self._tension
+
+    @property
+    def continuity(self) -> np.ndarray:
+        """Continuity ``C`` at each key (read-only)."""
+        return self._continuity
+
+    @property
+    def bias(self) -> np.ndarray:
+        """Bias ``B`` at each key (read-only)."""
+        return self._bias
 
 
 def _chords(points: np.ndarray, knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -146,15 +182,17 @@ class CatmullRom(PiecewisePolynomial):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
+        self._build(points, None if times is None else as_knots(times, len(points)))
+
+    def _build(self, points: np.ndarray, times: np.ndarray | None = None) -> None:
         if times is not None:
-            knots = as_knots(times, len(points))
-            before, after = _chords(points, knots)
+            before, after = _chords(points, times)
             tangents = (before + after) / 2
-            coefficients = hermite_segments(points, tangents, tangents, knots)
+            coefficients = hermite_segments(points, tangents, tangents, times)
+            knots = times
         else:
             knots = np.arange(float(len(points)))
             first, last = 2 * points[:1] - points[1:2], 2 * points[-1:] - points[-2:-1]
             padded = np.vstack([first, points, last])
-            groups = np.stack([padded[i : i + 4] for i in range(len(points) - 1)])
-            coefficients = segment_coefficients(M_CR, groups)
-        super().__init__(coefficients, knots, points)
+            coefficients = segment_coefficients(M_CR, point_groups(padded, 1))
+        super()._build(coefficients, knots, points)

@@ -78,9 +78,12 @@ class LinearSpline(PiecewisePolynomial):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
-        knots = as_knots(times, len(points))
+        self._build(points, as_knots(times, len(points)))
+
+    def _build(self, points: np.ndarray, times: np.ndarray | None = None) -> None:
+        knots = np.arange(float(len(points))) if times is None else times
         coefficients = np.stack([points[:-1], np.diff(points, axis=0)], axis=1)
-        super().__init__(coefficients, knots, points)
+        super()._build(coefficients, knots, points)
 
 
 def _kb_defaults(interpolation: str, tension: Any, continuity: Any, bias: Any) -> None:

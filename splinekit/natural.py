@@ -72,7 +72,17 @@ class NaturalSpline(PiecewisePolynomial):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
-        knots = as_knots(times, len(points))
+        self._build(points, as_knots(times, len(points)))
+
+    def _build(self, points: np.ndarray, times: np.ndarray | None = None) -> None:
+        knots = np.arange(float(len(points))) if times is None else times
         tangents = natural_tangents(points, knots)
-        self.tangents = tangents
-        super().__init__(hermite_segments(points, tangents, tangents, knots), knots, points)
+        tangents.setflags(write=False)
+        self._tangents = tangents
+        super()._build(hermite_segments(points, tangents, tangents, knots), knots, points)
+
+    @property
+    def tangents(self) -> np.ndarray:
+        """The tangent ``dr/dt`` at each point, the solution of the C2
+        system, shape ``(n, dim)`` (read-only)."""
+        return self._tangents

@@ -10,7 +10,7 @@ import numpy as np
 from ._validation import as_increasing, as_points, check_three_k_plus_one
 from .basis import M_I, interpolation_matrix
 from .curve import Curve
-from .segments import PiecewisePolynomial, segment_coefficients
+from .segments import PiecewisePolynomial, point_groups, segment_coefficients
 
 __all__ = ["PolynomialCurve", "PiecewiseCubic"]
 
@@ -36,12 +36,17 @@ class PolynomialCurve(Curve):
 
     def __init__(self, points: Any, times: Any = None):
         points = as_points(points, "points", min_count=2)
+        if times is None:
+            self._build(points)
+            return
+        self._build(points, as_increasing(times, "times", count=len(points)))
+
+    def _build(self, points: np.ndarray, times: np.ndarray | None = None) -> None:
         n = len(points)
         if times is None:
             times = np.linspace(0.0, 1.0, n)
-        times = as_increasing(times, "times", count=n)
         self._freeze(points)
-        self._times = times
+        self._times = np.array(times, dtype=float)
         self._times.setflags(write=False)
         self._domain = (float(times[0]), float(times[-1]))
         # barycentric weights w_k = 1 / prod_{j != k} (t_k - t_j), rescaled
@@ -140,6 +145,10 @@ class PiecewiseCubic(PiecewisePolynomial):
 
     def __init__(self, points: Any):
         points = as_points(points, "points", min_count=4)
-        k = check_three_k_plus_one(len(points))
-        groups = np.stack([points[3 * i : 3 * i + 4] for i in range(k)])
-        super().__init__(segment_coefficients(M_I, groups), np.arange(k + 1.0), points)
+        check_three_k_plus_one(len(points))
+        self._build(points)
+
+    def _build(self, points: np.ndarray) -> None:
+        groups = point_groups(points, 3)
+        knots = np.arange(len(groups) + 1.0)
+        super()._build(segment_coefficients(M_I, groups), knots, points)

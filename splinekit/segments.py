@@ -1,4 +1,4 @@
-"""One evaluation engine for every piecewise cubic of the lecture.
+"""One evaluation engine for every polynomial piece of the lecture.
 
 Each segment ``i`` is stored once as power-basis coefficients
 ``C_i = P_i · M`` (in code, with points as rows: ``M.T @ P_i``, shape
@@ -8,28 +8,107 @@ parameter ``t``:
 1. segment ``i = floor(t - t_0)`` for the lecture's knots ``t_i = i``
    (binary search for any other knots); the last segment owns the end point,
 2. local parameter ``t' = (t - t_i) / h_i`` in ``[0, 1]``,
-3. Horner's rule on the gathered coefficients.
+3. Horner's rule, :func:`horner`: the only place in the library where a
+   polynomial is evaluated from its coefficients.
 
-Derivatives use the same table: ``d/dt`` of ``sum c_k t'^k`` has
-coefficients ``(k+1) c_{k+1}``, divided by ``h_i`` per order. Evaluation
-runs in cache-sized chunks, which keeps numpy's gather-and-Horner passes in
-the CPU cache instead of streaming a million-element temporary per step.
+Derivatives use the same table: the ``d``-th derivative of ``sum c_k t'^k``
+has coefficients ``k!/(k-d)! c_k`` (:func:`derivative_coefficients`),
+divided by ``h_i^d`` for the global parameter.
+
+Three ways through the engine, one Horner:
+
+- parameters in any order: the coefficients of each point's segment are
+  gathered (``np.take``) inside Horner's loop, in cache-sized chunks;
+- runs of sorted parameters (what ``np.linspace`` gives) lying in one
+  segment: Horner with that segment's coefficients as scalars, no gather;
+- a uniform grid of ``n`` local parameters in every segment (what figures
+  draw, :meth:`PiecewisePolynomial.on_grid`): the batched product
+  ``U (n, order) @ C (segments, order, dim)``, the lecture's ``u(t) · C``.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
 
-from ._validation import as_finite_array, as_increasing
+from ._validation import as_count, as_derivative, as_finite_array, as_increasing, as_parameter
+from .basis import _derivative_factors
 from .curve import Curve
 
-__all__ = ["PiecewisePolynomial", "segment_coefficients"]
+__all__ = [
+    "PiecewisePolynomial",
+    "derivative_coefficients",
+    "horner",
+    "point_groups",
+    "segment_coefficients",
+]
 
 # Points per chunk: small enough that the temporaries of one chunk stay in
 # the L2 cache, large enough that numpy's per-call overhead is amortised.
-CHUNK = 8192
+CHUNK = 16384
+# A sorted chunk is evaluated run by run (scalar coefficients) when its runs
+# hold at least this many points on average; shorter runs are gathered.
+MIN_RUN = 512
+
+
+def horner(x: Any, terms: Iterable[Any], out: np.ndarray) -> np.ndarray:
+    """Horner's rule: ``out = (((c_n x + c_{n-1}) x + ...) x + c_0``.
+
+    Parameters
+    ----------
+    x : ndarray or float
+        The variable; broadcasts against ``out``.
+    terms : iterable
+        The coefficients from the highest power down to ``c_0``: scalars or
+        arrays broadcasting against ``out``. They are taken one at a time, so
+        a generator may gather each one into the same buffer just before it
+        is used; a term that *is* ``out`` (the highest, gathered into it)
+        is not copied.
+    out : ndarray
+        Where the value accumulates (also returned).
+    """
+    terms = iter(terms)
+    first = next(terms)
+    if first is not out:
+        out[...] = first
+    for term in terms:
+        out *= x
+        out += term
+    return out
+
+
+def derivative_coefficients(coefficients: np.ndarray, derivative: int) -> np.ndarray:
+    """Coefficients of the ``derivative``-th derivative in the local parameter.
+
+    ``d^d/dt'^d sum_k c_k t'^k = sum_{k>=d} k!/(k-d)! c_k t'^(k-d)``.
+
+    Parameters
+    ----------
+    coefficients : ndarray, shape (segments, order, dim)
+    derivative : int, >= 0
+
+    Returns
+    -------
+    ndarray, shape (segments, max(order - derivative, 1), dim)
+        All zero (one power) when the derivative exceeds the degree.
+    """
+    segments, order, dim = coefficients.shape
+    if derivative == 0:
+        return coefficients
+    if derivative >= order:
+        return np.zeros((segments, 1, dim))
+    factors = _derivative_factors(order - 1, derivative)[derivative:]
+    return coefficients[:, derivative:] * factors[None, :, None]
+
+
+def point_groups(points: np.ndarray, step: int) -> np.ndarray:
+    """Groups of four consecutive points, a new group every ``step`` points:
+    ``step=1`` for the sliding groups of B-splines and Catmull-Rom, ``step=3``
+    for groups that share their end points; shape ``(groups, 4, dim)``."""
+    windows = np.lib.stride_tricks.sliding_window_view(points, 4, axis=0)
+    return np.ascontiguousarray(windows[::step].transpose(0, 2, 1))
 
 
 def segment_coefficients(M: Any, groups: np.ndarray) -> np.ndarray:
@@ -78,13 +157,16 @@ class PiecewisePolynomial(Curve):
                 f"segment, one power and one coordinate, got {coefficients.shape}"
             )
         knots = as_increasing(knots, "knots", count=coefficients.shape[0] + 1)
-        self._set_segments(coefficients, knots)
-        if points is None:
-            points = np.vstack([coefficients[:, 0], self._segment_end()])
-        self._freeze(as_finite_array(points, "points"))
+        if points is not None:
+            points = as_finite_array(points, "points")
+        self._build(coefficients, knots, points)
 
     # -- construction -----------------------------------------------------
-    def _set_segments(self, coefficients: np.ndarray, knots: np.ndarray) -> None:
+    def _build(
+        self, coefficients: np.ndarray, knots: np.ndarray, points: np.ndarray | None = None
+    ) -> None:
+        """Store the segments (read-only) and derive what evaluation needs;
+        the arguments are checked already."""
         coefficients = np.array(coefficients, dtype=float)
         coefficients.setflags(write=False)
         knots = np.array(knots, dtype=float)
@@ -92,16 +174,22 @@ class PiecewisePolynomial(Curve):
         self._coefficients = coefficients
         self._knots = knots
         self._domain = (float(knots[0]), float(knots[-1]))
-        steps = np.diff(knots)
-        self._steps = steps
-        # The floor rule is exact for unit steps from an integer start (the
+        self._widths = np.diff(knots)
+        self._widths.setflags(write=False)
+        # The floor rule is exact for unit widths from an integer start (the
         # lecture's t_i = i): t - t_0 is then computed without rounding. Other
         # knots are found by binary search, so t = t_i always lands in segment i.
-        self._uniform = bool(np.all(steps == 1.0) and float(knots[0]).is_integer())
-        self._tables: dict[int, np.ndarray] = {}
+        self._uniform = bool(np.all(self._widths == 1.0) and float(knots[0]).is_integer())
+        self._tables: dict[tuple[int, bool], np.ndarray] = {}
+        if points is None:
+            points = np.vstack([coefficients[:, 0], coefficients[-1].sum(axis=0)])
+        self._freeze(points)
 
-    def _segment_end(self) -> np.ndarray:
-        return self._coefficients[-1].sum(axis=0)
+    def with_knots(self, knots: Any) -> PiecewisePolynomial:
+        """The same segments on other knots (each segment keeps its shape;
+        the curve runs through it at another pace)."""
+        knots = as_increasing(knots, "knots", count=self.segments + 1)
+        return PiecewisePolynomial._checked(self._coefficients, knots, self._points)
 
     # -- what the lecture talks about -------------------------------------
     @property
@@ -113,6 +201,11 @@ class PiecewisePolynomial(Curve):
     def knots(self) -> np.ndarray:
         """Parameters of the joints, ends included, shape ``(segments + 1,)``."""
         return self._knots
+
+    @property
+    def widths(self) -> np.ndarray:
+        """Parameter length ``h_i = t_{i+1} - t_i`` of every segment."""
+        return self._widths
 
     @property
     def segments(self) -> int:
@@ -129,8 +222,6 @@ class PiecewisePolynomial(Curve):
         For uniform knots this is the lecture's floor rule,
         ``i = floor(t)``, ``t' = t - i``; the last segment owns the end point.
         """
-        from ._validation import as_parameter
-
         values = as_parameter(t, self._domain, "t")
         shape = values.shape
         index, local = self._locate(np.asarray(values, dtype=float).reshape(-1))
@@ -147,7 +238,7 @@ class PiecewisePolynomial(Curve):
         else:
             index = np.searchsorted(self._knots, t, side="right") - 1
             np.clip(index, 0, last, out=index)
-            local = (t - self._knots[index]) / self._steps[index]
+            local = (t - self._knots[index]) / self._widths[index]
         return index, local
 
     def evaluate_segment(self, segment: Any, local: Any, derivative: int = 0) -> np.ndarray:
@@ -155,8 +246,6 @@ class PiecewisePolynomial(Curve):
 
         The derivative is taken with respect to the global parameter.
         """
-        from ._validation import as_derivative
-
         derivative = as_derivative(derivative)
         index = np.asarray(segment)
         if not np.issubdtype(index.dtype, np.integer):
@@ -177,85 +266,129 @@ class PiecewisePolynomial(Curve):
                 f"and {local_values.shape}"
             ) from error
         shape = index.shape
-        result = self._horner(
-            index.reshape(-1).astype(np.intp), local_values.reshape(-1).astype(float), derivative
+        result = self._at_pieces(
+            index.reshape(-1).astype(np.intp), local_values.reshape(-1).astype(float),
+            derivative, local_derivative=False,
         )
         return result.reshape(shape + (self.dim,))
 
     # -- evaluation -------------------------------------------------------
-    def _table(self, derivative: int) -> np.ndarray:
-        """Coefficients of the ``derivative``-th derivative, laid out as
-        ``(order, dim, segments)`` so each gather reads one contiguous row."""
-        table = self._tables.get(derivative)
+    def _table(self, derivative: int, local_derivative: bool = False) -> np.ndarray:
+        """Coefficients of the ``derivative``-th derivative (in the global
+        parameter, or in the local one), laid out as ``(order, dim,
+        segments)`` so that each gather reads one contiguous row."""
+        key = (derivative, local_derivative and derivative > 0)
+        table = self._tables.get(key)
         if table is None:
-            order = self._coefficients.shape[1]
-            coefficients = self._coefficients
-            for _ in range(min(derivative, order)):
-                k = np.arange(1, coefficients.shape[1])
-                coefficients = coefficients[:, 1:] * k[None, :, None]
-            if coefficients.shape[1] == 0 or derivative >= order:
-                coefficients = np.zeros((self.segments, 1, self.dim))
-            elif derivative:
-                coefficients = coefficients / (self._steps ** derivative)[:, None, None]
+            coefficients = derivative_coefficients(self._coefficients, derivative)
+            if derivative and not local_derivative:
+                coefficients = coefficients / (self._widths**derivative)[:, None, None]
             table = np.ascontiguousarray(coefficients.transpose(1, 2, 0))
-            self._tables[derivative] = table
+            table.setflags(write=False)
+            self._tables[key] = table
         return table
 
-    def _horner(self, index: np.ndarray, local: np.ndarray, derivative: int) -> np.ndarray:
-        table = self._table(derivative)
-        order, dim = table.shape[0], table.shape[1]
-        out = np.empty((index.size, dim))
-        for j in range(dim):
-            column = out[:, j]
-            np.take(table[order - 1, j], index, out=column)
-            for k in range(order - 2, -1, -1):
-                column *= local
-                column += np.take(table[k, j], index)
-        return out
+    def _at_pieces(
+        self, segment: np.ndarray, local: np.ndarray, derivative: int = 0,
+        local_derivative: bool = True,
+    ) -> np.ndarray:
+        """Values at ``(segment, local)`` pairs, ``local`` of shape ``(N,)``
+        or ``(N, m)`` (m parameters on the segment of row i); derivatives in
+        the local parameter unless ``local_derivative`` is False. Shape
+        ``local.shape + (dim,)``."""
+        table = self._table(derivative, local_derivative)
+        grid = local if local.ndim == 2 else local[:, None]
+        out = np.empty((self.dim,) + grid.shape)
+        for j in range(self.dim):
+            rows = table[:, j]
+            horner(grid, (rows[k][segment][:, None] for k in range(len(rows) - 1, -1, -1)),
+                   out[j])
+        out = np.moveaxis(out, 0, -1)
+        return out if local.ndim == 2 else out[:, 0]
 
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
         table = self._table(derivative)
-        if self.segments == 1:
-            return self._evaluate_one_piece(t, table)
-        order, dim = table.shape[0], table.shape[1]
         n = t.size
-        out = np.empty((dim, n))
-        acc = np.empty(min(n, CHUNK))
-        gathered = np.empty_like(acc)
+        out = np.empty((self.dim, n))
+        scratch = (np.empty(min(n, CHUNK)), np.empty(min(n, CHUNK)))
         for start in range(0, n, CHUNK):
             stop = min(start + CHUNK, n)
-            index, local = self._locate(t[start:stop])
-            size = stop - start
-            a, g = acc[:size], gathered[:size]
-            for j in range(dim):
-                rows = table[:, j]
-                np.take(rows[order - 1], index, out=a)
-                for k in range(order - 2, -1, -1):
-                    a *= local
-                    np.take(rows[k], index, out=g)
-                    a += g
-                out[j, start:stop] = a
+            self._evaluate_chunk(t[start:stop], table, out[:, start:stop], scratch)
         return out.T
 
-    def _evaluate_one_piece(self, t: np.ndarray, table: np.ndarray) -> np.ndarray:
-        """One segment (a single Bézier or Hermite cubic): no lookup, Horner
-        with scalar coefficients."""
-        order, dim = table.shape[0], table.shape[1]
-        start, step = self._knots[0], self._steps[0]
+    def _evaluate_chunk(
+        self, t: np.ndarray, table: np.ndarray, out: np.ndarray,
+        scratch: tuple[np.ndarray, np.ndarray],
+    ) -> None:
+        """One chunk: run by run when it is sorted in long runs, else gathered."""
+        runs = self._runs(t)
+        if runs is not None:
+            local = scratch[0][: t.size]
+            for segment, first, last in runs:
+                x = local[first:last]
+                np.subtract(t[first:last], self._knots[segment], out=x)
+                if not self._uniform:
+                    x /= self._widths[segment]
+                for j in range(out.shape[0]):
+                    horner(x, table[::-1, j, segment], out[j, first:last])
+            return
+        index, local = self._locate(t)
+        gathered = scratch[1][: t.size]
+        order = table.shape[0]
+        for j in range(out.shape[0]):
+            rows, target = table[:, j], out[j]
+            terms = (np.take(rows[k], index, out=target if k == order - 1 else gathered,
+                             mode="clip") for k in range(order - 1, -1, -1))
+            horner(local, terms, target)
+
+    def _runs(self, t: np.ndarray) -> list[tuple[int, int, int]] | None:
+        """``(segment, first, last)`` of the runs of a sorted chunk, or None
+        when the chunk is not sorted or its runs are short."""
         n = t.size
-        out = np.empty((dim, n))
-        local = np.empty(min(n, CHUNK))
-        for first in range(0, n, CHUNK):
-            last = min(first + CHUNK, n)
-            x = local[: last - first]
-            np.subtract(t[first:last], start, out=x)
-            if step != 1.0:
-                x *= 1.0 / step
-            np.clip(x, 0.0, 1.0, out=x)
-            for j in range(dim):
-                a = out[j, first:last]
-                a.fill(table[order - 1, j, 0])
-                for k in range(order - 2, -1, -1):
-                    a *= x
-                    a += table[k, j, 0]
-        return out.T
+        if not n:
+            return []
+        if self.segments == 1:
+            return [(0, 0, n)]
+        # a cheap look at every 64th value first: random order fails at once
+        probe = t[::64]
+        if n < MIN_RUN or np.any(probe[1:] < probe[:-1]) or np.any(t[1:] < t[:-1]):
+            return None
+        # knot t_i starts segment i: searchsorted 'left' puts t = t_i after it
+        inner = self._knots[1:-1]
+        first_segment = int(np.searchsorted(inner, t[0], side="right"))
+        last_segment = int(np.searchsorted(inner, t[-1], side="right"))
+        if (last_segment - first_segment + 1) * MIN_RUN > n:
+            return None
+        bounds = np.searchsorted(t, inner[first_segment:last_segment], side="left")
+        edges = [0, *bounds.tolist(), n]
+        return [
+            (segment, edges[k], edges[k + 1])
+            for k, segment in enumerate(range(first_segment, last_segment + 1))
+            if edges[k + 1] > edges[k]
+        ]
+
+    # -- the uniform grid (what a figure draws) -----------------------------
+    def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
+        """The curve (or its derivative) at :meth:`grid` ``(per_segment)``.
+
+        One batched product ``U @ C``: the rows ``U[k] = u(k / n)`` of the
+        power basis at the grid's local parameters times every segment's
+        coefficients, written straight into the result; the end point comes
+        from the last segment at ``t' = 1``.
+
+        Returns
+        -------
+        ndarray, shape (segments * per_segment + 1, dim)
+        """
+        per_segment = as_count(per_segment, "per_segment", what=" (samples per segment)")
+        derivative = as_derivative(derivative)
+        table = self._table(derivative)  # (order, dim, segments)
+        coefficients = np.ascontiguousarray(table.transpose(2, 0, 1))
+        order = coefficients.shape[1]
+        local = np.arange(per_segment) / per_segment
+        powers = local[:, None] ** np.arange(order)[None, :]
+        out = np.empty((self.segments * per_segment + 1, self.dim))
+        inner = out[:-1].reshape(self.segments, per_segment, self.dim)
+        np.matmul(powers, coefficients, out=inner)
+        out[-1] = coefficients[-1].sum(axis=0)
+        return out
