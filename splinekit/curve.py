@@ -33,6 +33,8 @@ class Curve:
 
     _points: np.ndarray
     _domain: tuple[float, float]
+    #: The parameter's name in error messages.
+    _parameter = "t"
 
     @property
     def points(self) -> np.ndarray:
@@ -57,7 +59,7 @@ class Curve:
     def __call__(self, t: Any, derivative: int = 0, *, check: bool = True) -> np.ndarray:
         if check:
             derivative = as_derivative(derivative)
-            t = as_parameter(t, self._domain, "t")
+            t = as_parameter(t, self._domain, self._parameter)
         values = np.asarray(t, dtype=float)
         shape = values.shape
         flat = np.ascontiguousarray(values).reshape(-1)
