@@ -5,6 +5,8 @@ used exactly as printed, so one cubic segment is ``u(t) @ M.T @ points``
 (the slides' ``r(t) = P · M · u(t)`` with points as columns).
 """
 
+import importlib
+
 from . import motion
 from .arclength import ArcLengthTable, arc_length
 from .basis import (
@@ -25,7 +27,9 @@ from .continuity import continuity
 from .curve import Curve
 from .hermite import CatmullRom, Hermite, KochanekBartels
 from .keyfile import load_keys, save_keys
-from .keyframes import INTERPOLATIONS, KeyframeAnimation, LinearSpline, direction_path, key_path
+from .keyframes import INTERPOLATIONS, KeyframeAnimation, direction_path, key_path
+from .kinds import KINDS, make_curve
+from .linear import LinearSpline
 from .motion import MotionCurve
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
@@ -51,8 +55,6 @@ def __getattr__(name: str):
     # sk.plot and sk.widgets load on first use: matplotlib and ipywidgets stay
     # out of a plain ``import splinekit``
     if name in ("plot", "widgets"):
-        import importlib
-
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'splinekit' has no attribute {name!r}")
 
@@ -72,6 +74,7 @@ __all__ = [
     "ExactMatrix",
     "Hermite",
     "INTERPOLATIONS",
+    "KINDS",
     "KeyframeAnimation",
     "KochanekBartels",
     "LinearSpline",
@@ -94,6 +97,7 @@ __all__ = [
     "key_path",
     "load_keys",
     "look_at_frame",
+    "make_curve",
     "matrix_from_quaternion",
     "motion",
     "power_basis",

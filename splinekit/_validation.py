@@ -135,6 +135,21 @@ def as_increasing(values: Any, name: str, *, count: int | None = None) -> np.nda
     return array
 
 
+def as_tcb(value: Any, name: str, count: int) -> np.ndarray:
+    """A Kochanek-Bartels parameter (tension, continuity or bias): one number
+    or one per point, each in ``[-1, 1]``; returned with one per point."""
+    array = as_finite_array(value, name)
+    if array.ndim == 0:
+        array = np.full(count, float(array))
+    if array.shape != (count,):
+        raise ValueError(
+            f"{name} must be one number or one per point ({count}), got shape {array.shape}"
+        )
+    if np.any(np.abs(array) > 1):
+        raise ValueError(f"{name} must lie in [-1, 1], got {array[np.abs(array) > 1][0]:g}")
+    return array
+
+
 def as_knots(times: Any, count: int) -> np.ndarray:
     """Parameters of ``count`` points: ``0, 1, ..., count - 1`` by default,
     else ``times`` checked to be strictly increasing with one entry per point."""

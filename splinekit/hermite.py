@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_finite_array, as_knots, as_points
+from ._validation import as_knots, as_points, as_tcb
 from .basis import M_CR, M_H
 from .segments import PiecewisePolynomial, point_groups, segment_coefficients
 
@@ -73,19 +73,6 @@ def _frozen(values: np.ndarray) -> np.ndarray:
     return array
 
 
-def _kb_parameter(value: Any, name: str, count: int) -> np.ndarray:
-    array = as_finite_array(value, name)
-    if array.ndim == 0:
-        array = np.full(count, float(array))
-    if array.shape != (count,):
-        raise ValueError(
-            f"{name} must be one number or one per point ({count}), got shape {array.shape}"
-        )
-    if np.any(np.abs(array) > 1):
-        raise ValueError(f"{name} must lie in [-1, 1], got {array[np.abs(array) > 1][0]:g}")
-    return array
-
-
 class KochanekBartels(PiecewisePolynomial):
     """Kochanek-Bartels (TCB) spline: interpolating, with tension,
     continuity and bias at every key.
@@ -124,9 +111,9 @@ class KochanekBartels(PiecewisePolynomial):
         count = len(points)
         self._build(
             points,
-            _kb_parameter(tension, "tension", count),
-            _kb_parameter(continuity, "continuity", count),
-            _kb_parameter(bias, "bias", count),
+            as_tcb(tension, "tension", count),
+            as_tcb(continuity, "continuity", count),
+            as_tcb(bias, "bias", count),
             as_knots(times, count),
         )
 

@@ -23,25 +23,27 @@ from ``p_i`` the axis points are put; unit offsets are used.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from . import keyformat
 from ._validation import (
     as_choice,
     as_count,
     as_direction,
     as_finite_array,
     as_increasing,
-    as_knots,
     as_points,
     as_rotations,
+    as_tcb,
     check_domain,
 )
-from .bspline import BSpline
-from .hermite import CatmullRom, KochanekBartels
+from .arclength import arc_length
+from .kinds import make_curve
+from .linear import LinearSpline
 from .motion import as_motion
-from .natural import NaturalSpline
 from .rotation import (
     DEFAULT_UP,
     _frames_from_axes,
@@ -50,6 +52,7 @@ from .rotation import (
     _slerp,
     _where,
     look_at_frame,
+    matrix_from_quaternion,
     quaternion_from_matrix,
     rotation_2d,
 )
@@ -64,26 +67,13 @@ __all__ = [
     "key_path",
 ]
 
-#: The interpolation types a :class:`KeyframeAnimation` accepts.
+#: The interpolation types a :class:`KeyframeAnimation` accepts: curve kinds
+#: of :mod:`splinekit.kinds` that take one time per key.
 INTERPOLATIONS = ("linear", "catmull-rom", "kochanek-bartels", "natural", "b-spline")
 
-
-class LinearSpline(PiecewisePolynomial):
-    """Straight segments between the keys: ``r_i(t') = p_i + t' (p_{i+1} - p_i)``.
-
-    The degree-1 member of the engine's family (coefficients of order 2):
-    interpolating, C0, with a jump in velocity at every interior key. ``n``
-    points run on ``[0, n - 1]`` or on ``[times[0], times[-1]]``.
-    """
-
-    def __init__(self, points: Any, times: Any = None):
-        points = as_points(points, "points", min_count=2)
-        self._build(points, as_knots(times, len(points)))
-
-    def _build(self, points: np.ndarray, times: np.ndarray | None = None) -> None:
-        knots = np.arange(float(len(points))) if times is None else times
-        coefficients = np.stack([points[:-1], np.diff(points, axis=0)], axis=1)
-        super()._build(coefficients, knots, points)
+#: A key path starts at the first key and ends at the last one: the
+#: approximating B-spline gets its ends tripled for it.
+KEY_PATH_OPTIONS = {"b-spline": {"repeat_ends": True}}
 
 
 def _kb_defaults(interpolation: str, tension: Any, continuity: Any, bias: Any) -> None:
@@ -132,17 +122,24 @@ def key_path(
     _kb_defaults(interpolation, tension, continuity, bias)
     points = as_points(points, "points", min_count=2)
     times = as_increasing(times, "times", count=len(points))
-    if interpolation == "linear":
-        return LinearSpline(points, times=times)
-    if interpolation == "catmull-rom":
-        return CatmullRom(points, times=times)
-    if interpolation == "kochanek-bartels":
-        return KochanekBartels(points, tension, continuity, bias, times=times)
-    if interpolation == "natural":
-        return NaturalSpline(points, times=times)
-    spline = BSpline(points, repeat_ends=True)
-    knots = np.linspace(times[0], times[-1], spline.segments + 1)
-    return PiecewisePolynomial(spline.coefficients, knots, points)
+    kb = _kb_checked(interpolation, len(points), tension, continuity, bias)
+    return _key_path(times, points, interpolation, kb)
+
+
+def _kb_checked(interpolation: str, count: int, *values: Any) -> dict[str, np.ndarray]:
+    """The checked Kochanek-Bartels parameters (none for the other types)."""
+    if interpolation != "kochanek-bartels":
+        return {}
+    names = ("tension", "continuity", "bias")
+    return {name: as_tcb(value, name, count) for name, value in zip(names, values, strict=True)}
+
+
+def _key_path(
+    times: np.ndarray, points: np.ndarray, interpolation: str, kb: dict[str, np.ndarray]
+) -> PiecewisePolynomial:
+    """:func:`key_path` on checked arguments: the registry's trusted path."""
+    options = {**KEY_PATH_OPTIONS.get(interpolation, {}), **kb}
+    return make_curve(interpolation, points, times, check=False, **options)
 
 
 def direction_path(
@@ -220,12 +217,12 @@ class KeyframeAnimation:
         self._times = _frozen(times)
         self._positions = _frozen(positions)
         self._interpolation = interpolation
-        self._kb = {"tension": tension, "continuity": continuity, "bias": bias}
-        path_options = dict(interpolation=interpolation, **self._kb)
-        self._path = key_path(times, positions, **path_options)
+        _kb_defaults(interpolation, tension, continuity, bias)
+        kb = _kb_checked(interpolation, count, tension, continuity, bias)
+        self._path = _key_path(times, positions, interpolation, kb)
         self._kb = {
             name: (float(np.asarray(value)) if np.ndim(value) == 0 else _frozen(value))
-            for name, value in self._kb.items()
+            for name, value in (("tension", tension), ("continuity", continuity), ("bias", bias))
         }
         self._paths = {"position": self._path}
         self._orientations = None
@@ -234,9 +231,10 @@ class KeyframeAnimation:
         if orientations is not None:
             rotations = as_rotations(orientations, "orientations", count=count, dim=dim)
             self._orientations = _frozen(rotations)
-            self._paths["x"] = key_path(times, positions + rotations[:, :, 0], **path_options)
-            if dim == 3:
-                self._paths["z"] = key_path(times, positions + rotations[:, :, 2], **path_options)
+            for axis, name in ((0, "x"), (2, "z"))[: dim - 1]:
+                self._paths[name] = _key_path(
+                    times, positions + rotations[:, :, axis], interpolation, kb
+                )
         if look_at is not None:
             targets = as_points(look_at, "look_at", min_count=1, dims=(dim,))
             if len(targets) != count:
@@ -250,7 +248,7 @@ class KeyframeAnimation:
             if np.any(bad):
                 i = int(np.argmax(bad))
                 raise ValueError(f"look_at[{i}] gives a degenerate camera frame: {reason}")
-            self._paths["look_at"] = key_path(times, targets, **path_options)
+            self._paths["look_at"] = _key_path(times, targets, interpolation, kb)
         if up is not None and self._up is None:
             raise ValueError("up applies only to a 3-D camera (look_at keys in 3-D)")
         self._motion = None if motion is None else as_motion(motion)
@@ -357,8 +355,6 @@ class KeyframeAnimation:
         """Arc length of the position path."""
         if self._speed is not None:
             return self._speed.length
-        from .arclength import arc_length
-
         return float(arc_length(self._path))
 
     def parameter(self, t: Any) -> np.ndarray:
@@ -445,8 +441,6 @@ class KeyframeAnimation:
             turns = np.diff(angles)
             turns = (turns + np.pi) % (2 * np.pi) - np.pi
             return rotation_2d(angles[index] + local * turns[index])
-        from .rotation import matrix_from_quaternion
-
         q = quaternion_from_matrix(keys)
         return matrix_from_quaternion(_slerp(q[index], q[index + 1], local))
 
@@ -475,18 +469,39 @@ class KeyframeAnimation:
         return dict(self._kb)
 
     # -- files ------------------------------------------------------------
-    def save(self, path: Any) -> None:
-        """Write the keys to a JSON file (see :func:`splinekit.keyfile.save_keys`)."""
-        from .keyfile import save_keys
+    def to_dict(self) -> dict[str, Any]:
+        """The key set as plain lists and floats, ready for JSON (the layout
+        of a key file, see :mod:`splinekit.keyfile`)."""
+        return keyformat.key_set(self)
 
-        save_keys(self, path)
+    @classmethod
+    def from_dict(cls, data: Any, *, source: str = "") -> KeyframeAnimation:
+        """The animation of a key set (:meth:`to_dict`); ``ValueError``
+        ``"malformed key file SOURCE: ..."`` for anything that is not one."""
+        where = f" {source}" if source else ""
+        arguments = keyformat.animation_arguments(data, where)
+        try:
+            return cls(**arguments)
+        except (TypeError, ValueError) as error:
+            raise keyformat.malformed(where, str(error)) from error
+
+    @classmethod
+    def from_json(cls, text: str, *, source: str = "") -> KeyframeAnimation:
+        """The animation of a key file's JSON text."""
+        return cls.from_dict(keyformat.parse(text, f" {source}" if source else ""),
+                             source=source)
+
+    def save(self, path: Any) -> Path:
+        """Write the keys to the JSON file ``path`` (see :mod:`splinekit.keyfile`);
+        returns the path."""
+        target = Path(path)
+        target.write_text(keyformat.to_json(self.to_dict()) + "\n", encoding="utf-8")
+        return target
 
     @classmethod
     def load(cls, path: Any) -> KeyframeAnimation:
-        """Read keys written by :meth:`save` (see :func:`splinekit.keyfile.load_keys`)."""
-        from .keyfile import load_keys
-
-        return load_keys(path)
+        """Read keys written by :meth:`save` (see :mod:`splinekit.keyfile`)."""
+        return cls.from_json(keyformat.read_text(path), source=str(Path(path)))
 
 
 def _frozen(array: Any) -> np.ndarray:

@@ -9,14 +9,10 @@ from typing import Any
 import ipywidgets as widgets
 import numpy as np
 
-from .. import plot
+from .. import kinds, plot
 from .._validation import as_index, as_points, as_real, as_xy
-from ..bezier import Bezier, BezierSpline
-from ..bspline import BSpline
 from ..continuity import continuity
-from ..hermite import CatmullRom, KochanekBartels
-from ..natural import NaturalSpline
-from ..polynomial import PiecewiseCubic, PolynomialCurve
+from ..kinds import KINDS
 from ..segments import PiecewisePolynomial
 from ._base import LiveFigure, dropdown, fixed_limits, slider
 
@@ -27,18 +23,9 @@ DEFAULT_POINTS = np.array(
     [[0.5, 1.0], [2.0, 4.5], [4.0, 5.0], [5.0, 2.5], [6.5, 0.8], [8.5, 2.0], [9.5, 5.0]]
 )
 
-#: Curve types: key -> label shown in the dropdown.
-CURVE_KINDS = {
-    "polynomial": "polynomial (one, degree n-1)",
-    "piecewise-cubic": "piecewise cubic (M_I)",
-    "bezier": "Bézier (one, degree n-1)",
-    "bezier-spline": "Bézier spline (M_B)",
-    "b-spline": "B-spline (M_S)",
-    "b-spline-tripled": "B-spline, tripled ends",
-    "natural": "natural spline",
-    "catmull-rom": "Catmull-Rom (M_CR)",
-    "kochanek-bartels": "Kochanek-Bartels (TCB)",
-}
+#: Curve types: key -> label shown in the dropdown (every kind of the registry
+#: but the straight segments).
+CURVE_KINDS = {name: kind.label for name, kind in KINDS.items() if name != "linear"}
 
 #: Step of the x / y sliders.
 COORDINATE_STEP = 0.01
@@ -74,25 +61,7 @@ def make_curve(
     kind: str, points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0
 ):
     """The curve of type ``kind`` (a key of :data:`CURVE_KINDS`) on ``points``."""
-    if kind == "polynomial":
-        return PolynomialCurve(points)
-    if kind == "piecewise-cubic":
-        return PiecewiseCubic(points)
-    if kind == "bezier":
-        return Bezier(points)
-    if kind == "bezier-spline":
-        return BezierSpline(points)
-    if kind == "b-spline":
-        return BSpline(points)
-    if kind == "b-spline-tripled":
-        return BSpline(points, repeat_ends=True)
-    if kind == "natural":
-        return NaturalSpline(points)
-    if kind == "catmull-rom":
-        return CatmullRom(points)
-    if kind == "kochanek-bartels":
-        return KochanekBartels(points, tension, continuity, bias)
-    raise ValueError(f"kind must be one of {', '.join(CURVE_KINDS)}; got {kind!r}")
+    return kinds.make_curve(kind, points, tension=tension, continuity=continuity, bias=bias)
 
 
 def continuity_order(curve: Any, highest: int = 2) -> np.ndarray:
