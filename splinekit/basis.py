@@ -11,6 +11,7 @@ the matrices below are the lecture's matrices exactly as printed.
 from __future__ import annotations
 
 from fractions import Fraction
+from math import gcd, lcm
 from typing import Any
 
 import numpy as np
@@ -237,8 +238,6 @@ class ExactMatrix:
     @property
     def common_factor(self) -> tuple[Fraction, list[list[int]]]:
         """``(f, N)`` with integer ``N`` and ``self = f · N``."""
-        from math import gcd, lcm
-
         denominators = [v.denominator for row in self.entries for v in row]
         common = lcm(*denominators)
         integers = [[int(v * common) for v in row] for row in self.entries]

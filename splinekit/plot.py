@@ -31,6 +31,8 @@ from matplotlib.text import Text
 
 from ._validation import as_finite_array, as_points, as_real
 from .basis import blending
+from .bezier import Bezier
+from .bspline import BSpline
 from .curve import Curve
 
 __all__ = [
@@ -397,8 +399,6 @@ def bspline_basis_functions(
     """Plot ``B_i(t)`` for every control point of a :class:`~splinekit.BSpline`
     over its domain: four glued pieces ``b_3, b_2, b_1, b_0`` each, all
     shifts of one function; they sum to one (syllabus section 4)."""
-    from .bspline import BSpline
-
     _check_axes(ax)
     if not isinstance(spline, BSpline):
         raise TypeError(f"spline must be a splinekit BSpline, got {type(spline).__name__}")
@@ -432,8 +432,6 @@ class DeCasteljauArtists(Artists):
     def update(self, points: Any, t: Any) -> None:
         """Redraw the skeleton of ``points`` at ``t``; a lower degree than the
         one drawn first hides the unused levels."""
-        from .bezier import Bezier
-
         points = _planar(points, "points", min_count=2)
         stages = Bezier(points).de_casteljau(t)[1:]
         if len(stages) > len(self.levels) + 1:

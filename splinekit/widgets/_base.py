@@ -45,6 +45,8 @@ import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
+from .._validation import as_index, as_xy
+
 try:
     import ipywidgets as widgets
 except ImportError as error:  # pragma: no cover - the lessons extra installs it
@@ -414,8 +416,6 @@ class LiveFigure:
         defaults to the number of points, or ``xy`` not two finite numbers)
         are shown as the widget's message; the figure keeps its last good state.
         """
-        from .._validation import as_index, as_xy
-
         points = self._state["points"]
         try:
             index = as_index(index, "index", len(points) if count is None else count)
