@@ -29,7 +29,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 from matplotlib.text import Text
 
-from ._validation import as_finite_array, as_points, as_real
+from ._validation import as_finite_array, as_parameter, as_points, as_real
 from .basis import blending
 from .bezier import Bezier
 from .bspline import BSpline
@@ -115,23 +115,29 @@ class Artists:
 # --------------------------------------------------------------------------
 
 
-def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
-    """Parameters for drawing ``curve_``: ``per_segment`` uniform steps in each
-    segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
-    so corners at the joints are drawn sharp."""
-    _check_curve(curve_)
+def _per_piece(curve_: Curve, per_segment: int) -> int:
     count = int(per_segment)
     if count < 1:
         raise ValueError(f"per_segment must be a positive integer, got {per_segment}")
-    knots = np.asarray(curve_.knots, dtype=float)
-    if knots.size == 2:  # one piece (a polynomial, a Bézier curve): more samples
-        count *= 4
-    steps = np.linspace(0.0, 1.0, count, endpoint=False)
-    inner = knots[:-1, None] + np.diff(knots)[:, None] * steps[None, :]
-    return np.append(inner.reshape(-1), knots[-1])
+    # one piece (a polynomial, a Bézier curve): more samples
+    return 4 * count if len(curve_.knots) == 2 else count
 
 
-def _xy(values: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, ...]:
+def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
+    """Parameters for drawing ``curve_``: ``per_segment`` uniform steps in each
+    segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
+    so corners at the joints are drawn sharp (the curve's :meth:`grid`)."""
+    _check_curve(curve_)
+    return curve_.grid(_per_piece(curve_, per_segment))
+
+
+def _on_samples(curve_: Curve, per_segment: int, derivative: int = 0) -> np.ndarray:
+    """The curve at :func:`curve_samples`, by the curve's grid path (one
+    batched product for the engine's curves)."""
+    return curve_.on_grid(_per_piece(curve_, per_segment), derivative)
+
+
+def _xy(values: np.ndarray, t: np.ndarray | None) -> tuple[np.ndarray, ...]:
     """Coordinates to plot: (x, y) in 2-D, (x, y, z) in 3-D, (t, x) in 1-D."""
     if values.shape[-1] == 1:
         return t, values[:, 0]
@@ -149,8 +155,9 @@ class CurveArtists(Artists):
         """Resample ``curve`` and move the line onto it."""
         if per_segment is not None:
             self.per_segment = int(per_segment)
-        t = curve_samples(curve, self.per_segment)
-        coordinates = _xy(curve(t), t)
+        _check_curve(curve)
+        t = curve_samples(curve, self.per_segment) if curve.dim == 1 else None
+        coordinates = _xy(_on_samples(curve, self.per_segment), t)
         if len(coordinates) == 3:
             self.line.set_data_3d(*coordinates)
         else:
@@ -175,11 +182,11 @@ def curve(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -> CurveA
     _check_curve(curve)
     if curve.dim == 3 and getattr(ax, "name", "") != "3d":
         raise ValueError("a 3-D curve needs 3-D axes (projection='3d')")
-    t = curve_samples(curve, per_segment)
+    t = curve_samples(curve, per_segment) if curve.dim == 1 else None
     style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "black")
     style.setdefault("linewidth", 2.0)
-    (line,) = ax.plot(*_xy(curve(t), t), **style)
+    (line,) = ax.plot(*_xy(_on_samples(curve, per_segment), t), **style)
     return CurveArtists(line, int(per_segment))
 
 
@@ -488,9 +495,9 @@ class TangentArtists(Artists):
 
     def update(self, curve: Curve, t: Any = None) -> None:
         _check_curve(curve)
-        values = curve.knots if t is None else np.atleast_1d(as_finite_array(t, "t"))
-        start = curve(values)
-        end = start + self.scale * curve(values, derivative=1)
+        values = curve.knots if t is None else np.atleast_1d(as_parameter(t, curve.domain))
+        start = curve(values, check=False)
+        end = start + self.scale * curve(values, 1, check=False)
         self.segments.set_segments(np.stack([start, end], axis=1))
         self.tips.set_data(end[:, 0], end[:, 1])
 
@@ -528,8 +535,8 @@ class SampleTicks(Artists):
 
     def update(self, curve: Curve, t: Any) -> None:
         _check_curve(curve)
-        values = np.atleast_1d(as_finite_array(t, "t"))
-        self.set_points(curve(values), curve(values, derivative=1))
+        values = np.atleast_1d(as_parameter(t, curve.domain))
+        self.set_points(curve(values, check=False), curve(values, 1, check=False))
 
     def set_points(self, points: np.ndarray, derivatives: np.ndarray) -> None:
         """Place the ticks at given points with given tangent directions."""
@@ -572,7 +579,7 @@ class SpeedProfile(Artists):
     def update(self, curve: Curve) -> None:
         _check_curve(curve)
         t = curve_samples(curve, self.per_segment)
-        self.line.set_data(t, np.linalg.norm(curve(t, derivative=1), axis=1))
+        self.line.set_data(t, np.linalg.norm(_on_samples(curve, self.per_segment, 1), axis=1))
 
     def set_data(self, t: Any, speed: Any) -> None:
         """Show given samples, e.g. the speed of a motion curve."""
@@ -593,7 +600,7 @@ def speed_profile(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -
     style.setdefault("color", "tab:green")
     style.setdefault("linewidth", 1.8)
     t = curve_samples(curve, per_segment)
-    (line,) = ax.plot(t, np.linalg.norm(curve(t, derivative=1), axis=1), **style)
+    (line,) = ax.plot(t, np.linalg.norm(_on_samples(curve, per_segment, 1), axis=1), **style)
     cursor = ax.axvline(t[0], color="0.3", linewidth=1.0, linestyle=":")
     return SpeedProfile(line, cursor, int(per_segment))
 

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from ._validation import as_choice, as_count
+from .arclength import TABLE_STEPS
 from .curve import Curve
 from .motion import as_motion
 from .speed import ConstantSpeed
@@ -23,6 +24,7 @@ def sample(
     by: str = "parameter",
     motion: Any = None,
     *,
+    steps: int = TABLE_STEPS,
     return_parameters: bool = False,
 ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
     """``n`` points on a curve at evenly spaced times ``tau_k = k / (n - 1)``.
@@ -43,6 +45,9 @@ def sample(
     motion : callable, optional
         Distance-time curve ``r`` (see :mod:`splinekit.motion`); default
         constant speed.
+    steps : int, default 8
+        ``by="arc-length"``: rows per segment of the arc-length table the
+        exact inverse starts from (:data:`~splinekit.arclength.TABLE_STEPS`).
     return_parameters : bool, default False
         Also return the curve parameters ``t_k``.
 
@@ -62,8 +67,9 @@ def sample(
     if by == "parameter":
         start, end = curve.domain
         fraction = np.asarray(as_motion(motion)(times), dtype=float)
-        t = (1.0 - fraction) * start + fraction * end
+        t = np.clip((1.0 - fraction) * start + fraction * end, start, end)
     else:
-        t = np.asarray(ConstantSpeed(curve, motion).parameter(times), dtype=float)
-    points = curve(t)
+        speed = ConstantSpeed(curve, motion, steps=steps)
+        t = np.asarray(speed.parameter(times, check=False), dtype=float)
+    points = curve(t, check=False)
     return (points, t) if return_parameters else points

@@ -102,9 +102,10 @@ class ConstantSpeed(Curve):
         np.clip(distance, 0.0, self.length, out=distance)
         return self.grid.solve(distance)
 
-    def parameter(self, time: Any) -> np.ndarray | float:
-        """Curve parameter ``t`` reached at ``time`` (same shape as ``time``)."""
-        times = as_unit_time(time, "time")
+    def parameter(self, time: Any, *, check: bool = True) -> np.ndarray | float:
+        """Curve parameter ``t`` reached at ``time`` (same shape as ``time``).
+        ``check=False``: ``time`` is a float array inside ``[0, 1]``."""
+        times = as_unit_time(time, "time") if check else np.asarray(time, dtype=float)
         segment, local = self._solve(np.ascontiguousarray(times, dtype=float).reshape(-1))
         t = self.table.pieces.global_parameter(segment, local).reshape(times.shape)
         return float(t) if t.ndim == 0 else t
