@@ -105,7 +105,7 @@ class Curve:
             values = values * (np.diff(knots)[rows] ** derivative)[..., None]
         return values if local.ndim == 2 else values[:, 0]
 
-    def grid(self, per_segment: int) -> np.ndarray:
+    def parameter_grid(self, per_segment: int) -> np.ndarray:
         """Parameters of a uniform grid: ``per_segment`` equal steps in every
         knot interval, the joints and the end included."""
         per_segment = as_count(per_segment, "per_segment", what=" (samples per segment)")
@@ -115,10 +115,10 @@ class Curve:
         return np.append(inner.reshape(-1), knots[-1])
 
     def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
-        """The curve (or its derivative) at :meth:`grid` ``(per_segment)``,
+        """The curve (or its derivative) at :meth:`parameter_grid` ``(per_segment)``,
         shape ``(len(grid), dim)``."""
         derivative = as_derivative(derivative)
-        t = np.clip(self.grid(per_segment), *self._domain)
+        t = np.clip(self.parameter_grid(per_segment), *self._domain)
         return self._evaluate(t, derivative)
 
     def _freeze(self, points: np.ndarray) -> None:

@@ -126,9 +126,9 @@ def _per_piece(curve_: Curve, per_segment: int) -> int:
 def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
     """Parameters for drawing ``curve_``: ``per_segment`` uniform steps in each
     segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
-    so corners at the joints are drawn sharp (the curve's :meth:`grid`)."""
+    so corners at the joints are drawn sharp (the curve's :meth:`parameter_grid`)."""
     _check_curve(curve_)
-    return curve_.grid(_per_piece(curve_, per_segment))
+    return curve_.parameter_grid(_per_piece(curve_, per_segment))
 
 
 def _on_samples(curve_: Curve, per_segment: int, derivative: int = 0) -> np.ndarray:

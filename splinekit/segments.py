@@ -369,7 +369,7 @@ class PiecewisePolynomial(Curve):
 
     # -- the uniform grid (what a figure draws) -----------------------------
     def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
-        """The curve (or its derivative) at :meth:`grid` ``(per_segment)``.
+        """The curve (or its derivative) at :meth:`parameter_grid` ``(per_segment)``.
 
         One batched product ``U @ C``: the rows ``U[k] = u(k / n)`` of the
         power basis at the grid's local parameters times every segment's

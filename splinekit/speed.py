@@ -29,6 +29,9 @@ __all__ = ["ConstantSpeed"]
 
 # Curves shorter than this times their largest coordinate count as a point.
 STATIONARY = 1e-13
+# A local speed below this share of the mean speed (and of the derivatives
+# after it) is a stop of the path, not motion.
+STOP = 1e-12
 
 
 class ConstantSpeed(Curve):
@@ -114,37 +117,65 @@ class ConstantSpeed(Curve):
         segment, local = self._solve(t)
         if derivative == 0:
             return self.curve._at_pieces(segment, local, 0)
-        if self._stationary or derivative > 2:
-            if derivative > 2:
-                raise ValueError(
-                    "derivative must be 0 (point), 1 (velocity) or 2 (acceleration) for a "
-                    f"ConstantSpeed curve, got {derivative}"
-                )
+        if derivative > 2:
+            raise ValueError(
+                "derivative must be 0 (point), 1 (velocity) or 2 (acceleration) for a "
+                f"ConstantSpeed curve, got {derivative}"
+            )
+        if self._stationary:
             return np.zeros((t.size, self.dim))
         speed = np.asarray(self.motion._evaluate(t, 1), dtype=float)[:, None] * self.length
         velocity = self.curve._at_pieces(segment, local, 1, local_derivative=False)
-        norm = np.linalg.norm(velocity, axis=1)[:, None]
-        moving = norm[:, 0] > 0
-        tangent = np.empty_like(velocity)
-        tangent[moving] = velocity[moving] / norm[moving]
-        stopped = ~moving
-        second = None
-        if stopped.any() or derivative == 2:
-            second = self.curve._at_pieces(segment, local, 2, local_derivative=False)
-        if stopped.any():
-            # where the path stops (tripled B-spline ends) it leaves along p''
-            lean = second[stopped]
-            turn = np.linalg.norm(lean, axis=1)[:, None]
-            tangent[stopped] = np.divide(lean, turn, out=np.zeros_like(lean), where=turn > 0)
+        tangent, moving = self._tangent(segment, local, velocity)
         if derivative == 1:
             return tangent * speed
-        # q'' = T r'' L + kappa N (r' L)^2, with kappa N = (p'' - (p''.T) T) / |p'|^2;
-        # where the path stops the curvature has no finite value: left out there
+        # q'' = T r'' L + kappa N (r' L)^2 with kappa N = (p'' - (p''.T) T) / |p'|^2;
+        # where the path stops, the curvature has no finite value: left out there
         push = np.asarray(self.motion._evaluate(t, 2), dtype=float)[:, None] * self.length
+        second = self.curve._at_pieces(segment[moving], local[moving], 2, local_derivative=False)
+        along = np.einsum("ij,ij->i", second, tangent[moving])[:, None]
+        squared = np.einsum("ij,ij->i", velocity[moving], velocity[moving])[:, None]
         normal = np.zeros_like(velocity)
-        along = np.einsum("ij,ij->i", second, tangent)[:, None]
-        normal[moving] = (second[moving] - along[moving] * tangent[moving]) / norm[moving] ** 2
+        normal[moving] = (second - along * tangent[moving]) / squared
         return tangent * push + normal * speed**2
+
+    def _tangent(
+        self, segment: np.ndarray, local: np.ndarray, velocity: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Unit tangents in the direction of travel, and where the path moves.
+
+        Where the path stops (``p' = 0``: the tripled ends of a B-spline, a
+        cusp) the direction is the limit of ``p' / |p'|``: along the first
+        derivative after it that does not vanish, the second or the third
+        (the second reversed at the end of the path, which is reached from
+        behind).
+        """
+        norm = np.linalg.norm(velocity, axis=1)
+        pieces = self.table.pieces
+        widths = pieces.widths[segment]
+        # a stop shows as a local speed at rounding level: first against the
+        # mean speed, then against the derivatives after it
+        moving = norm * widths > STOP * self.length / pieces.count
+        tangent = np.zeros_like(velocity)
+        tangent[moving] = velocity[moving] / norm[moving, None]
+        stops = np.flatnonzero(~moving)
+        if not stops.size:
+            return tangent, moving
+        second = self.curve._at_pieces(segment[stops], local[stops], 2)
+        third = self.curve._at_pieces(segment[stops], local[stops], 3)
+        size2, size3 = np.linalg.norm(second, axis=1), np.linalg.norm(third, axis=1)
+        stopped = norm[stops] * widths[stops] <= STOP * (size2 + size3)
+        at_end = (segment[stops] == pieces.count - 1) & (local[stops] == 1.0)
+        lean = np.where((size2 > STOP * size3)[:, None],
+                        np.where(at_end[:, None], -second, second), third)
+        direction = np.zeros_like(lean)
+        size = np.linalg.norm(lean, axis=1)
+        np.divide(lean, size[:, None], out=direction, where=size[:, None] > 0)
+        slow = np.zeros_like(lean)
+        np.divide(velocity[stops], norm[stops, None], out=slow, where=norm[stops, None] > 0)
+        tangent[stops] = np.where(stopped[:, None], direction, slow)
+        moving[stops] = ~stopped
+        return tangent, moving
 
     def __repr__(self) -> str:
         return (
