@@ -168,7 +168,10 @@ class Bezier(Curve):
         single curve point ``r(t)``. These are the skeleton lines of the
         construction figure.
         """
-        value = float(as_parameter(as_real(t, "t"), self._domain, "t"))
+        return self._de_casteljau(float(as_parameter(as_real(t, "t"), self._domain, "t")))
+
+    def _de_casteljau(self, value: float) -> list[np.ndarray]:
+        """:meth:`de_casteljau` at a checked ``t`` in ``[0, 1]``."""
         levels = [self._points.copy()]
         while len(levels[-1]) > 1:
             q = levels[-1]

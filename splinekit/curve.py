@@ -108,18 +108,26 @@ class Curve:
     def parameter_grid(self, per_segment: int) -> np.ndarray:
         """Parameters of a uniform grid: ``per_segment`` equal steps in every
         knot interval, the joints and the end included."""
+        return self._parameter_grid(
+            as_count(per_segment, "per_segment", what=" (samples per segment)")
+        )
+
+    def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
+        """The curve (or its derivative) at :meth:`parameter_grid`
+        ``(per_segment)``, shape ``(len(grid), dim)``."""
         per_segment = as_count(per_segment, "per_segment", what=" (samples per segment)")
+        return self._on_grid(per_segment, as_derivative(derivative))
+
+    def _parameter_grid(self, per_segment: int) -> np.ndarray:
         knots = self.knots
         fractions = np.arange(per_segment) / per_segment
         inner = knots[:-1, None] + np.diff(knots)[:, None] * fractions[None, :]
         return np.append(inner.reshape(-1), knots[-1])
 
-    def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
-        """The curve (or its derivative) at :meth:`parameter_grid` ``(per_segment)``,
-        shape ``(len(grid), dim)``."""
-        derivative = as_derivative(derivative)
-        t = np.clip(self.parameter_grid(per_segment), *self._domain)
-        return self._evaluate(t, derivative)
+    def _on_grid(self, per_segment: int, derivative: int) -> np.ndarray:
+        """:meth:`on_grid` on checked arguments (the trusted path)."""
+        return self._evaluate(np.clip(self._parameter_grid(per_segment), *self._domain),
+                              derivative)
 
     def _freeze(self, points: np.ndarray) -> None:
         points = np.array(points, dtype=float)

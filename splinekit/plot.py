@@ -128,13 +128,13 @@ def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
     segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
     so corners at the joints are drawn sharp (the curve's :meth:`parameter_grid`)."""
     _check_curve(curve_)
-    return curve_.parameter_grid(_per_piece(curve_, per_segment))
+    return curve_._parameter_grid(_per_piece(curve_, per_segment))
 
 
 def _on_samples(curve_: Curve, per_segment: int, derivative: int = 0) -> np.ndarray:
     """The curve at :func:`curve_samples`, by the curve's grid path (one
     batched product for the engine's curves)."""
-    return curve_.on_grid(_per_piece(curve_, per_segment), derivative)
+    return curve_._on_grid(_per_piece(curve_, per_segment), derivative)
 
 
 def _xy(values: np.ndarray, t: np.ndarray | None) -> tuple[np.ndarray, ...]:
@@ -196,8 +196,11 @@ class ControlPolygon(Artists):
 
     line: Line2D
 
-    def update(self, points: Any) -> None:
-        points = as_points(points, "points", min_count=1, dims=(2, 3))
+    def update(self, points: Any, *, check: bool = True) -> None:
+        """Move the polygon to ``points``; ``check=False``: ``points`` is an
+        ``(n, 2)`` or ``(n, 3)`` float array already checked."""
+        if check:
+            points = as_points(points, "points", min_count=1, dims=(2, 3))
         if points.shape[1] == 3:
             self.line.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
         else:
@@ -236,7 +239,11 @@ def convex_hull_vertices(points: Any) -> np.ndarray:
     -------
     ndarray, shape (m, 2)
     """
-    points = _planar(points, "points")
+    return _hull(_planar(points, "points"))
+
+
+def _hull(points: np.ndarray) -> np.ndarray:
+    """:func:`convex_hull_vertices` of checked points."""
     order = np.lexsort((points[:, 1], points[:, 0]))
     unique = points[order]
     keep = np.ones(len(unique), dtype=bool)
@@ -268,9 +275,10 @@ class ConvexHull(Artists):
 
     patch: Polygon
 
-    def update(self, points: Any) -> None:
-        vertices = convex_hull_vertices(points)
-        self.patch.set_xy(vertices)
+    def update(self, points: Any, *, check: bool = True) -> None:
+        """Shade the hull of ``points``; ``check=False``: an ``(n, 2)`` float
+        array already checked."""
+        self.patch.set_xy(convex_hull_vertices(points) if check else _hull(points))
 
 
 def convex_hull(ax: Axes, points: Any, **style: Any) -> ConvexHull:
@@ -436,11 +444,15 @@ class DeCasteljauArtists(Artists):
     levels: list
     point: Line2D
 
-    def update(self, points: Any, t: Any) -> None:
+    def update(self, points: Any, t: Any, *, check: bool = True) -> None:
         """Redraw the skeleton of ``points`` at ``t``; a lower degree than the
-        one drawn first hides the unused levels."""
-        points = _planar(points, "points", min_count=2)
-        stages = Bezier(points).de_casteljau(t)[1:]
+        one drawn first hides the unused levels. ``check=False``: ``points``
+        an ``(n, 2)`` float array and ``t`` a float in ``[0, 1]``, checked."""
+        if check:
+            points = _planar(points, "points", min_count=2)
+            stages = Bezier(points).de_casteljau(t)[1:]
+        else:
+            stages = Bezier._checked(points)._de_casteljau(float(t))[1:]
         if len(stages) > len(self.levels) + 1:
             raise ValueError(
                 f"points may hold at most {len(self.levels) + 2} points (the degree drawn "
@@ -493,9 +505,13 @@ class TangentArtists(Artists):
     tips: Line2D
     scale: float = 1.0 / 3.0
 
-    def update(self, curve: Curve, t: Any = None) -> None:
-        _check_curve(curve)
-        values = curve.knots if t is None else np.atleast_1d(as_parameter(t, curve.domain))
+    def update(self, curve: Curve, t: Any = None, *, check: bool = True) -> None:
+        """Draw the tangents of ``curve`` at ``t`` (default: its knots);
+        ``check=False``: ``t`` is a float array inside the domain."""
+        if check:
+            _check_curve(curve)
+            t = None if t is None else np.atleast_1d(as_parameter(t, curve.domain))
+        values = curve.knots if t is None else np.atleast_1d(t)
         start = curve(values, check=False)
         end = start + self.scale * curve(values, 1, check=False)
         self.segments.set_segments(np.stack([start, end], axis=1))
@@ -533,9 +549,13 @@ class SampleTicks(Artists):
     ticks: LineCollection
     length: float = 0.15
 
-    def update(self, curve: Curve, t: Any) -> None:
-        _check_curve(curve)
-        values = np.atleast_1d(as_parameter(t, curve.domain))
+    def update(self, curve: Curve, t: Any, *, check: bool = True) -> None:
+        """Mark ``curve`` at ``t``; ``check=False``: ``t`` is a float array
+        inside the domain."""
+        if check:
+            _check_curve(curve)
+            t = as_parameter(t, curve.domain)
+        values = np.atleast_1d(t)
         self.set_points(curve(values, check=False), curve(values, 1, check=False))
 
     def set_points(self, points: np.ndarray, derivatives: np.ndarray) -> None:

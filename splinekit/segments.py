@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_count, as_derivative, as_finite_array, as_increasing, as_parameter
+from ._validation import as_derivative, as_finite_array, as_increasing, as_parameter
 from .basis import _derivative_factors
 from .curve import Curve
 
@@ -368,7 +368,7 @@ class PiecewisePolynomial(Curve):
         ]
 
     # -- the uniform grid (what a figure draws) -----------------------------
-    def on_grid(self, per_segment: int, derivative: int = 0) -> np.ndarray:
+    def _on_grid(self, per_segment: int, derivative: int) -> np.ndarray:
         """The curve (or its derivative) at :meth:`parameter_grid` ``(per_segment)``.
 
         One batched product ``U @ C``: the rows ``U[k] = u(k / n)`` of the
@@ -380,8 +380,6 @@ class PiecewisePolynomial(Curve):
         -------
         ndarray, shape (segments * per_segment + 1, dim)
         """
-        per_segment = as_count(per_segment, "per_segment", what=" (samples per segment)")
-        derivative = as_derivative(derivative)
         table = self._table(derivative)  # (order, dim, segments)
         coefficients = np.ascontiguousarray(table.transpose(2, 0, 1))
         order = coefficients.shape[1]
