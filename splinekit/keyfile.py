@@ -24,7 +24,8 @@ which reads back to the identical double: a saved and loaded animation has
 bit-for-bit the same keys. Motion kinds: ``{"kind": "named", "name":
 "linear" | "smoothstep" | "sine"}``, ``{"kind": "constant_acceleration",
 "t1": ..., "t2": ...}`` and ``{"kind": "MotionCurve", "times": [...],
-"distances": [...]}``; a motion given as a plain Python function cannot be
+"distances": [...]}`` (with ``"start_speed"`` and ``"end_speed"`` when the
+curve prescribes them); a motion given as a plain Python function cannot be
 saved (``ValueError``).
 """
 

@@ -29,6 +29,8 @@ __all__ = [
 FORMAT = "splinekit-keys"
 VERSION = 1
 NAMED_MOTIONS = ("linear", "smoothstep", "sine")
+#: Optional fields of a MotionCurve motion.
+END_SPEEDS = ("start_speed", "end_speed")
 FIELDS = (
     "format", "version", "times", "positions", "orientations", "look_at", "up",
     "interpolation", "tension", "continuity", "bias", "motion",
@@ -53,8 +55,12 @@ def motion_to_dict(motion: Any) -> dict[str, Any] | None:
     if isinstance(motion, motion_module.ConstantAcceleration):
         return {"kind": "constant_acceleration", "t1": motion.t1, "t2": motion.t2}
     if isinstance(motion, motion_module.MotionCurve):
-        return {"kind": "MotionCurve", "times": motion.times.tolist(),
+        data = {"kind": "MotionCurve", "times": motion.times.tolist(),
                 "distances": motion.distances.tolist()}
+        for name in END_SPEEDS:  # written only when prescribed
+            if getattr(motion, name) is not None:
+                data[name] = getattr(motion, name)
+        return data
     raise ValueError(
         f"cannot save the motion {motion!r}: only splinekit.motion.linear, smoothstep, "
         "sine, constant_acceleration(t1, t2) and MotionCurve(times, distances) can be "
@@ -101,10 +107,13 @@ def motion_from_dict(data: Any, where: str) -> Any:
         raise malformed(
             where, f"motion kind must be one of {', '.join(map(repr, expected))}, got {kind!r}"
         )
-    if set(data) != expected[kind]:
+    optional = set(END_SPEEDS) if kind == "MotionCurve" else set()
+    if not expected[kind] <= set(data) <= expected[kind] | optional:
         raise malformed(
             where, f"motion of kind {kind!r} needs exactly the fields "
-            f"{sorted(expected[kind])}, got {sorted(data)}"
+            f"{sorted(expected[kind])}"
+            + (f" and optionally {sorted(optional)}" if optional else "")
+            + f", got {sorted(data)}"
         )
     if kind == "named":
         if data["name"] not in NAMED_MOTIONS:
@@ -115,7 +124,8 @@ def motion_from_dict(data: Any, where: str) -> Any:
         return getattr(motion_module, data["name"])
     if kind == "constant_acceleration":
         return motion_module.constant_acceleration(data["t1"], data["t2"])
-    return motion_module.MotionCurve(data["times"], data["distances"])
+    speeds = {name: data[name] for name in END_SPEEDS if name in data}
+    return motion_module.MotionCurve(data["times"], data["distances"], **speeds)
 
 
 def _check_numbers(value: Any, name: str, where: str) -> None:
