@@ -14,11 +14,10 @@ from ._validation import (
     as_parameter,
     as_points,
     as_real,
-    check_three_k_plus_one,
 )
 from .basis import M_B
 from .curve import Curve
-from .segments import CHUNK, PiecewisePolynomial, horner, point_groups, segment_coefficients
+from .segments import CHUNK, PiecewisePolynomial, SharedEndCubics, horner, segment_coefficients
 
 __all__ = ["Bezier", "BezierSpline", "bernstein", "bernstein_matrix"]
 
@@ -207,7 +206,7 @@ class CubicBezier(PiecewisePolynomial, Bezier):
         self._hodographs = {0: self._points}
 
 
-class BezierSpline(PiecewisePolynomial):
+class BezierSpline(SharedEndCubics):
     """Piecewise cubic Bézier curve: 3k + 1 points, k segments on ``[0, k]``.
 
     Segment ``i`` uses ``p_{3i} .. p_{3i+3}`` with ``M_B``; neighbours share
@@ -215,15 +214,7 @@ class BezierSpline(PiecewisePolynomial):
     ``p_{3i-1}, p_{3i}, p_{3i+1}`` are collinear and equally long.
     """
 
-    def __init__(self, points: Any):
-        points = as_points(points, "points", min_count=4)
-        check_three_k_plus_one(len(points))
-        self._build(points)
-
-    def _build(self, points: np.ndarray) -> None:
-        groups = point_groups(points, 3)
-        knots = np.arange(len(groups) + 1.0)
-        super()._build(segment_coefficients(M_B, groups), knots, points)
+    matrix = M_B
 
     def piece(self, i: int) -> Bezier:
         """Segment ``i`` as a :class:`Bezier` curve on its own."""

@@ -23,13 +23,19 @@ def hermite_segments(
     ``p_{i+1}`` with tangent ``incoming[i+1]`` (derivatives with respect to
     the global parameter). On the local parameter the tangents scale by the
     segment length ``h_i``: geometry ``(p_i, p_{i+1}, h_i m_i, h_i m_{i+1})``
-    with ``M_H``.
+    with ``M_H``. The segment is built as ``p_i`` plus the Hermite curve of
+    the rise, geometry ``(0, p_{i+1} - p_i, h_i m_i, h_i m_{i+1})``: the
+    same polynomial, but a short segment far from the origin keeps the
+    precision of its rise, and ``p_i`` is added last (Horner's ``c_0``).
     """
     widths = np.diff(knots)[:, None]
+    rise = np.diff(points, axis=0)
     groups = np.stack(
-        [points[:-1], points[1:], widths * outgoing[:-1], widths * incoming[1:]], axis=1
+        [np.zeros_like(rise), rise, widths * outgoing[:-1], widths * incoming[1:]], axis=1
     )
-    return segment_coefficients(M_H, groups)
+    coefficients = segment_coefficients(M_H, groups)
+    coefficients[:, 0] = points[:-1]  # c_0 of the rise is 0: M_H's first column is e_0
+    return coefficients
 
 
 class Hermite(PiecewisePolynomial):

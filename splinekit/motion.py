@@ -34,6 +34,8 @@ from ._validation import (
     check_callable,
     check_unit_interval,
 )
+from .hermite import hermite_segments
+from .segments import PiecewisePolynomial
 
 __all__ = [
     "Motion",
@@ -273,9 +275,9 @@ class MotionCurve(Motion):
                 raise ValueError(
                     f"key {k} (time {t:g}, distance {d:g}) must lie in [0, 1] x [0, 1]"
                 )
-        steps = np.diff(distances)
-        if np.any(steps < 0):
-            k = int(np.argmax(steps < 0)) + 1
+        rises = np.diff(distances)
+        if np.any(rises < 0):
+            k = int(np.argmax(rises < 0)) + 1
             raise ValueError(
                 f"distances must not decrease (a motion curve is monotone): key {k} "
                 f"(time {times[k]:g}, distance {distances[k]:g}) lies below key {k - 1} "
@@ -304,6 +306,11 @@ class MotionCurve(Motion):
         )
         for array in (self._times, self._distances, self._tangents):
             array.setflags(write=False)
+        # the curve itself: cubic Hermite segments of the engine on the key times
+        slopes = self._tangents[:, None]
+        self._pieces = PiecewisePolynomial._checked(
+            hermite_segments(distances[:, None], slopes, slopes, times), times
+        )
 
     @property
     def times(self) -> np.ndarray:
@@ -331,31 +338,15 @@ class MotionCurve(Motion):
         return self._end_speed
 
     def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
-        times, values, slopes = self._times, self._distances, self._tangents
-        k = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
-        h = times[k + 1] - times[k]
-        u = (t - times[k]) / h
-        d0, d1 = values[k], values[k + 1]
-        m0, m1 = slopes[k] * h, slopes[k + 1] * h
-        # cubic Hermite in the local parameter u, derivatives by the chain rule
+        index, local = self._pieces._locate(t)
+        values = self._pieces._at_pieces(index, local, derivative, local_derivative=False)
+        values = values[:, 0]
         if derivative == 0:
-            h10 = u * (1 - u) ** 2
-            h01 = u**2 * (3 - 2 * u)
-            h11 = u**2 * (u - 1)
-            # d0 + (small rise): h00 d0 + h01 d1 = d0 + h01 (d1 - d0); adding the rise
-            # to a fixed d0 last keeps rounding from wobbling near a flat key
-            result = d0 + ((d1 - d0) * h01 + m0 * h10 + m1 * h11)
-            # a monotone piece stays between its keys; clip the rounding
-            return np.clip(result, d0, d1)
-        if derivative == 1:
-            g00 = 6 * u * (u - 1)
-            g10 = (1 - u) * (1 - 3 * u)
-            g11 = u * (3 * u - 2)
-            return (g00 * (d0 - d1) + g10 * m0 + g11 * m1) / h
-        g00 = 12 * u - 6
-        g10 = 6 * u - 4
-        g11 = 6 * u - 2
-        return (g00 * (d0 - d1) + g10 * m0 + g11 * m1) / h**2
+            # a monotone piece stays between its keys (the rounding is clipped)
+            # and ends on the next key
+            low, high = self._distances[index], self._distances[index + 1]
+            values = np.where(local == 1.0, high, np.clip(values, low, high))
+        return values
 
     def __repr__(self) -> str:
         pairs = zip(self._times, self._distances, strict=True)

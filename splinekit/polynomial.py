@@ -7,10 +7,10 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_increasing, as_points, check_three_k_plus_one
+from ._validation import as_increasing, as_points
 from .basis import M_I, interpolation_matrix
 from .curve import Curve
-from .segments import PiecewisePolynomial, point_groups, segment_coefficients
+from .segments import SharedEndCubics
 
 __all__ = ["PolynomialCurve", "PiecewiseCubic"]
 
@@ -134,7 +134,7 @@ class PolynomialCurve(Curve):
         return levels[derivative]
 
 
-class PiecewiseCubic(PiecewisePolynomial):
+class PiecewiseCubic(SharedEndCubics):
     """Interpolating cubics through groups of four points sharing their ends.
 
     Points ``p0..p3, p3..p6, p6..p9, ...`` (3k + 1 points) give ``k``
@@ -143,12 +143,4 @@ class PiecewiseCubic(PiecewisePolynomial):
     ``t' = 0, 1/3, 2/3, 1``. Local control, but only C0 at the joints.
     """
 
-    def __init__(self, points: Any):
-        points = as_points(points, "points", min_count=4)
-        check_three_k_plus_one(len(points))
-        self._build(points)
-
-    def _build(self, points: np.ndarray) -> None:
-        groups = point_groups(points, 3)
-        knots = np.arange(len(groups) + 1.0)
-        super()._build(segment_coefficients(M_I, groups), knots, points)
+    matrix = M_I

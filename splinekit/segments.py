@@ -33,12 +33,20 @@ from typing import Any
 
 import numpy as np
 
-from ._validation import as_derivative, as_finite_array, as_increasing, as_parameter
+from ._validation import (
+    as_derivative,
+    as_finite_array,
+    as_increasing,
+    as_parameter,
+    as_points,
+    check_three_k_plus_one,
+)
 from .basis import _derivative_factors
 from .curve import Curve
 
 __all__ = [
     "PiecewisePolynomial",
+    "SharedEndCubics",
     "derivative_coefficients",
     "horner",
     "point_groups",
@@ -390,3 +398,24 @@ class PiecewisePolynomial(Curve):
         np.matmul(powers, coefficients, out=inner)
         out[-1] = coefficients[-1].sum(axis=0)
         return out
+
+
+class SharedEndCubics(PiecewisePolynomial):
+    """Cubic segments from ``3k + 1`` points in groups of four that share
+    their end points (``p0..p3, p3..p6, ...``), each ``G_i · M · u(t')``
+    with the class's basis matrix :attr:`matrix`; ``k`` segments on
+    ``[0, k]``."""
+
+    #: The basis matrix of every segment (the lecture's convention).
+    matrix: np.ndarray
+
+    def __init__(self, points: Any):
+        points = as_points(points, "points", min_count=4)
+        check_three_k_plus_one(len(points))
+        self._build(points)
+
+    def _build(self, points: np.ndarray) -> None:
+        groups = point_groups(points, 3)
+        knots = np.arange(len(groups) + 1.0)
+        super()._build(segment_coefficients(self.matrix, groups), knots, points)
+
