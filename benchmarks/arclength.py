@@ -101,7 +101,8 @@ def cases(quick: bool) -> list[Case]:
             unit="us",
         ),
         Case(
-            "ConstantSpeed setup (64-step table + solver grid), 11 segments",
+            f"ConstantSpeed setup ({sk.arclength.TABLE_STEPS}-step table + solver grid), "
+            "11 segments",
             lambda: sk.ConstantSpeed(ours_curve),
             lambda: splines.UnitSpeedAdapter(peer_curve),
             "splines UnitSpeedAdapter(...)",

@@ -22,8 +22,8 @@ Three ways through the engine, one Horner:
 - runs of sorted parameters (what ``np.linspace`` gives) lying in one
   segment: Horner with that segment's coefficients as scalars, no gather;
 - a uniform grid of ``n`` local parameters in every segment (what figures
-  draw, :meth:`PiecewisePolynomial.on_grid`): the batched product
-  ``U (n, order) @ C (segments, order, dim)``, the lecture's ``u(t) · C``.
+  draw, :meth:`~splinekit.Curve.on_grid`): per coordinate one product
+  ``C (segments, order) @ U (order, n)``, the lecture's ``C · u(t)``.
 """
 
 from __future__ import annotations
@@ -59,6 +59,11 @@ CHUNK = 16384
 # A sorted chunk is evaluated run by run (scalar coefficients) when its runs
 # hold at least this many points on average; shorter runs are gathered.
 MIN_RUN = 512
+# Buckets per segment for locating parameters among non-uniform knots, and
+# the most steps up the knots one bucket may need before binary search wins.
+BUCKETS_PER_SEGMENT = 4
+MAX_BUCKETS = 1 << 16
+MAX_BUCKET_STEPS = 4
 
 
 def horner(x: Any, terms: Iterable[Any], out: np.ndarray) -> np.ndarray:
@@ -186,9 +191,11 @@ class PiecewisePolynomial(Curve):
         self._widths.setflags(write=False)
         # The floor rule is exact for unit widths from an integer start (the
         # lecture's t_i = i): t - t_0 is then computed without rounding. Other
-        # knots are found by binary search, so t = t_i always lands in segment i.
+        # knots are found through buckets (below), so t = t_i lands in segment i.
         self._uniform = bool(np.all(self._widths == 1.0) and float(knots[0]).is_integer())
         self._tables: dict[tuple[int, bool], np.ndarray] = {}
+        if not self._uniform:
+            self._set_buckets()
         if points is None:
             points = np.vstack([coefficients[:, 0], coefficients[-1].sum(axis=0)])
         self._freeze(points)
@@ -235,6 +242,24 @@ class PiecewisePolynomial(Curve):
         index, local = self._locate(np.asarray(values, dtype=float).reshape(-1))
         return index.reshape(shape), local.reshape(shape)
 
+    def _set_buckets(self) -> None:
+        """Equal buckets over the domain, each knowing the first segment a
+        parameter in it can lie on, so that a segment is found by one
+        multiplication and a step or two up the knots (not a binary search
+        per parameter)."""
+        knots, count = self._knots, self.segments
+        start, span = knots[0], knots[-1] - knots[0]
+        buckets = min(max(BUCKETS_PER_SEGMENT * count, 64), MAX_BUCKETS)
+        edges = start + np.arange(buckets + 1) * (span / buckets)
+        # the bucket number of t is rounded: look a little below and above
+        margin = 8 * np.finfo(float).eps * (abs(start) + span)
+        first = np.searchsorted(knots, edges[:-1] - margin, side="right") - 1
+        last = np.searchsorted(knots, edges[1:] + margin, side="right") - 1
+        first = np.clip(first, 0, count - 1)
+        self._bucket_scale = buckets / span
+        self._bucket_first = first
+        self._bucket_steps = int((np.clip(last, 0, count - 1) - first).max())
+
     def _locate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         last = self.segments - 1
         if self._uniform:
@@ -242,11 +267,17 @@ class PiecewisePolynomial(Curve):
             # x >= 0 after the domain check, so truncation is the floor
             index = x.astype(np.intp)
             np.minimum(index, last, out=index)
-            local = x - index
-        else:
+            return index, x - index
+        if self._bucket_steps > MAX_BUCKET_STEPS:  # knots crowded into one bucket
             index = np.searchsorted(self._knots, t, side="right") - 1
             np.clip(index, 0, last, out=index)
-            local = (t - self._knots[index]) / self._widths[index]
+        else:
+            bucket = ((t - self._knots[0]) * self._bucket_scale).astype(np.intp)
+            index = np.take(self._bucket_first, bucket, mode="clip")
+            for _ in range(self._bucket_steps):  # t_i <= t: segment i or later
+                index += t >= np.take(self._knots, index + 1, mode="clip")
+            np.minimum(index, last, out=index)
+        local = (t - np.take(self._knots, index)) / np.take(self._widths, index)
         return index, local
 
     def evaluate_segment(self, segment: Any, local: Any, derivative: int = 0) -> np.ndarray:
@@ -379,25 +410,31 @@ class PiecewisePolynomial(Curve):
     def _on_grid(self, per_segment: int, derivative: int) -> np.ndarray:
         """The curve (or its derivative) at :meth:`parameter_grid` ``(per_segment)``.
 
-        One batched product ``U @ C``: the rows ``U[k] = u(k / n)`` of the
-        power basis at the grid's local parameters times every segment's
-        coefficients, written straight into the result; the end point comes
-        from the last segment at ``t' = 1``.
+        One product per coordinate, ``C_j (segments, order) @ U (order, n)``
+        with ``U[k] = (k / n)^powers`` the power basis at the grid's local
+        parameters (the lecture's ``u(t)`` as columns): every segment's
+        coefficients times every local parameter, written straight into the
+        result, which lies segment after segment in memory; the end point
+        comes from the last segment at ``t' = 1``.
 
         Returns
         -------
         ndarray, shape (segments * per_segment + 1, dim)
         """
         table = self._table(derivative)  # (order, dim, segments)
-        coefficients = np.ascontiguousarray(table.transpose(2, 0, 1))
-        order = coefficients.shape[1]
-        local = np.arange(per_segment) / per_segment
-        powers = local[:, None] ** np.arange(order)[None, :]
-        out = np.empty((self.segments * per_segment + 1, self.dim))
-        inner = out[:-1].reshape(self.segments, per_segment, self.dim)
-        np.matmul(powers, coefficients, out=inner)
-        out[-1] = coefficients[-1].sum(axis=0)
-        return out
+        order = table.shape[0]
+        powers = np.empty((order, per_segment))
+        powers[0] = 1.0
+        if order > 1:
+            powers[1] = np.arange(per_segment) / per_segment
+        for k in range(2, order):
+            np.multiply(powers[k - 1], powers[1], out=powers[k])
+        out = np.empty((self.dim, self.segments * per_segment + 1))
+        for j in range(self.dim):
+            inner = out[j, :-1].reshape(self.segments, per_segment)
+            np.matmul(table[:, j].T, powers, out=inner)
+        out[:, -1] = table[:, :, -1].sum(axis=0)
+        return out.T
 
 
 class SharedEndCubics(PiecewisePolynomial):

@@ -184,3 +184,20 @@ def test_bezier_copies_and_pickles():
         for again in (copy.copy(curve), copy.deepcopy(curve), pickle.loads(pickle.dumps(curve))):
             assert type(again) is type(curve)
             assert_array_equal(again(np.linspace(0, 1, 5)), curve(np.linspace(0, 1, 5)))
+
+
+@pytest.mark.parametrize("widths", [
+    RNG.uniform(0.01, 3.0, 40),  # irregular: a step or two up the knots per bucket
+    np.r_[np.full(20, 1e-7), np.ones(5)],  # crowded knots: binary search instead
+    np.full(12, 0.1),  # uniform but not unit widths
+])
+def test_locating_among_non_uniform_knots(widths):
+    knots = np.r_[-2.5, -2.5 + np.cumsum(widths)]
+    curve = sk.PiecewisePolynomial(RNG.normal(size=(widths.size, 4, 2)), knots)
+    t = np.r_[knots, np.nextafter(knots, -np.inf)[1:], np.nextafter(knots, np.inf)[:-1],
+              RNG.uniform(knots[0], knots[-1], 5000)]
+    segment, local = curve.locate(t)
+    expected = np.clip(np.searchsorted(knots, t, side="right") - 1, 0, widths.size - 1)
+    assert_array_equal(segment, expected)
+    assert np.all((local >= 0) & (local <= 1))
+    assert_allclose(curve(t), reference(curve, t, 0), rtol=1e-12, atol=1e-12)
