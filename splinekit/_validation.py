@@ -124,10 +124,10 @@ def as_increasing(values: Any, name: str, *, count: int | None = None) -> np.nda
     if count is not None and array.size != count:
         raise ValueError(f"{name} must have {count} entries (one per point), got {array.size}")
     if array.size >= 2:
-        steps = np.diff(array)
-        if np.any(steps <= 0):
-            i = int(np.argmax(steps <= 0))
-            kind = "repeated" if steps[i] == 0 else "decreasing"
+        gaps = np.diff(array)
+        if np.any(gaps <= 0):
+            i = int(np.argmax(gaps <= 0))
+            kind = "repeated" if gaps[i] == 0 else "decreasing"
             raise ValueError(
                 f"{name} must be strictly increasing, but entry {i + 1} ({array[i + 1]:g}) "
                 f"follows {array[i]:g} ({kind})"
