@@ -108,6 +108,12 @@ def key_path(
     ``times[-1]`` (equal time per segment), so the interior key times do not
     affect it.
 
+    The path is the registry's curve of that kind
+    (:func:`splinekit.make_curve`) on the keys. A key set is given as
+    ``(times, values)``, like ``KeyframeAnimation(times, positions)`` and
+    ``MotionCurve(times, distances)``; a curve is given as ``(points, ...,
+    times)``, like every curve class and ``make_curve``.
+
     Parameters
     ----------
     times : array_like, shape (n,)

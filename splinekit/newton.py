@@ -92,7 +92,7 @@ class SolverGrid:
         target: from the table's lookup (the lecture's linear interpolation
         between its rows), then a few Newton steps on the interval's cubic
         model."""
-        segment, u = self.table.locate(np.minimum(targets, self.table.length))
+        segment, u = self.table.locate(np.minimum(targets, self.table.length), check=False)
         width = self.end[index] - self.start[index]
         same = segment == self.segment[index]
         goal = targets - self.s_start[index]
