@@ -59,6 +59,8 @@ CHUNK = 16384
 # A sorted chunk is evaluated run by run (scalar coefficients) when its runs
 # hold at least this many points on average; shorter runs are gathered.
 MIN_RUN = 512
+# Entries (segments x order x samples) of one block of the grid path's product.
+GRID_BLOCK = 1 << 17
 # Buckets per segment for locating parameters among non-uniform knots, and
 # the most steps up the knots one bucket may need before binary search wins.
 BUCKETS_PER_SEGMENT = 4
@@ -430,9 +432,19 @@ class PiecewisePolynomial(Curve):
         for k in range(2, order):
             np.multiply(powers[k - 1], powers[1], out=powers[k])
         out = np.empty((self.dim, self.segments * per_segment + 1))
+        # blocks of the product small enough to stay in the cache (and below
+        # the size where a BLAS library starts threads, which on a shared
+        # machine costs more than it gains)
+        rows = min(self.segments, max(1, GRID_BLOCK // (order * 256)))
+        columns = max(256, GRID_BLOCK // (order * rows))
         for j in range(self.dim):
+            coefficients = np.ascontiguousarray(table[:, j].T)  # (segments, order)
             inner = out[j, :-1].reshape(self.segments, per_segment)
-            np.matmul(table[:, j].T, powers, out=inner)
+            for first in range(0, self.segments, rows):
+                block = slice(first, first + rows)
+                for start in range(0, per_segment, columns):
+                    part = slice(start, start + columns)
+                    np.matmul(coefficients[block], powers[:, part], out=inner[block, part])
         out[:, -1] = table[:, :, -1].sum(axis=0)
         return out.T
 

@@ -201,3 +201,15 @@ def test_locating_among_non_uniform_knots(widths):
     assert_array_equal(segment, expected)
     assert np.all((local >= 0) & (local <= 1))
     assert_allclose(curve(t), reference(curve, t, 0), rtol=1e-12, atol=1e-12)
+
+
+def test_grid_path_in_blocks():
+    # more segments and samples than one block of the product holds
+    curve = sk.CatmullRom(RNG.normal(size=(301, 3)))
+    per_segment = 2 * segments.GRID_BLOCK // (4 * 128) + 7
+    values = curve.on_grid(per_segment, 1)
+    assert values.shape == (300 * per_segment + 1, 3)
+    t = curve.parameter_grid(per_segment)
+    picks = RNG.integers(0, t.size, 2000)
+    assert_allclose(values[picks], curve(t[picks], 1), rtol=1e-12, atol=1e-11)
+    assert_allclose(values[-1], curve(curve.domain[1], 1), rtol=1e-12)
