@@ -43,6 +43,15 @@ def _describe(value: Any) -> str:
 
 def as_finite_array(value: Any, name: str, *, dtype=float) -> np.ndarray:
     """Convert to a float array and reject NaN / infinite entries."""
+    array = _as_array(value, name, dtype)
+    # NaN propagates into the minimum and infinity shows at an end: two
+    # reductions instead of a boolean array as large as the input
+    if array.size and not (np.isfinite(array.min()) and np.isfinite(array.max())):
+        _not_finite(array, name)
+    return array
+
+
+def _as_array(value: Any, name: str, dtype=float) -> np.ndarray:
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name} must be numbers, got the string {value!r}")
     try:
@@ -53,14 +62,16 @@ def as_finite_array(value: Any, name: str, *, dtype=float) -> np.ndarray:
         ) from error
     except (TypeError, ValueError) as error:
         raise TypeError(f"{name} must be numbers, got {_describe(value)}") from error
-    if not np.all(np.isfinite(array)):
-        bad = np.argwhere(~np.isfinite(array))
-        where = tuple(int(i) for i in bad[0]) if array.ndim else ()
-        raise ValueError(
-            f"{name} must be finite, but contains NaN or infinity"
-            + (f" (first at index {where if len(where) > 1 else where[0]})" if where else "")
-        )
     return array
+
+
+def _not_finite(array: np.ndarray, name: str) -> None:
+    bad = np.argwhere(~np.isfinite(array))
+    where = tuple(int(i) for i in bad[0]) if array.ndim else ()
+    raise ValueError(
+        f"{name} must be finite, but contains NaN or infinity"
+        + (f" (first at index {where if len(where) > 1 else where[0]})" if where else "")
+    )
 
 
 def as_real(value: Any, name: str) -> float:
@@ -170,20 +181,36 @@ def as_derivative(derivative: Any) -> int:
 
 
 def check_domain(t: np.ndarray, domain: tuple[float, float], name: str = "t") -> np.ndarray:
-    """Reject parameters outside ``domain``; clip rounding-sized overshoot onto the ends."""
+    """Reject parameters outside ``domain``; clip rounding-sized overshoot onto
+    the ends. Parameters inside the domain come back as given (no copy)."""
+    if not t.size:
+        return t
+    return _in_domain(t, t.min(), t.max(), domain, name)
+
+
+def _in_domain(
+    t: np.ndarray, low: float, high: float, domain: tuple[float, float], name: str
+) -> np.ndarray:
     start, end = domain
     slack = DOMAIN_TOLERANCE * max(1.0, end - start)
-    if t.size and (t.min() < start - slack or t.max() > end + slack):
-        worst = t.min() if t.min() < start - slack else t.max()
+    if low < start - slack or high > end + slack:
+        worst = low if low < start - slack else high
         raise ValueError(
             f"{name} must lie in the domain [{start:g}, {end:g}], got {worst:g}"
         )
-    return np.clip(t, start, end)
+    return t if start <= low and high <= end else np.clip(t, start, end)
 
 
 def as_parameter(t: Any, domain: tuple[float, float], name: str = "t") -> np.ndarray:
-    """Parameter values as a finite float array inside ``domain``."""
-    return check_domain(as_finite_array(t, name), domain, name)
+    """Parameter values as a finite float array inside ``domain`` (as given,
+    without a copy, when nothing needs clipping)."""
+    array = _as_array(t, name)
+    if not array.size:
+        return array
+    low, high = array.min(), array.max()  # one look at the values for both checks
+    if not (np.isfinite(low) and np.isfinite(high)):
+        _not_finite(array, name)
+    return _in_domain(array, low, high, domain, name)
 
 
 # Tolerance for "is a rotation matrix": |R^T R - I| and |det R - 1| per entry.

@@ -370,7 +370,7 @@ class KeyframeAnimation:
         (the lecture's step 3, solved by :class:`splinekit.ConstantSpeed`)."""
         values = check_domain(as_finite_array(t, "t"), self.domain, "t")
         if self._speed is None:
-            return values
+            return np.array(values, dtype=float)  # never the caller's own array
         start, end = self.domain
         progress = np.clip((values - start) / (end - start), 0.0, 1.0)
         return np.asarray(self._speed.parameter(progress), dtype=float)
