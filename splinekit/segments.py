@@ -392,14 +392,17 @@ class PiecewisePolynomial(Curve):
             return [(0, 0, n)]
         # a cheap look at every 64th value first: random order fails at once
         probe = t[::64]
-        if n < MIN_RUN or np.any(probe[1:] < probe[:-1]) or np.any(t[1:] < t[:-1]):
+        if n < MIN_RUN or np.any(probe[1:] < probe[:-1]):
             return None
-        # knot t_i starts segment i: searchsorted 'left' puts t = t_i after it
+        # knot t_i starts segment i (searchsorted "right" counts it as passed)
         inner = self._knots[1:-1]
-        first_segment = int(np.searchsorted(inner, t[0], side="right"))
-        last_segment = int(np.searchsorted(inner, t[-1], side="right"))
-        if (last_segment - first_segment + 1) * MIN_RUN > n:
+        first_segment = int(np.searchsorted(inner, t.min(), side="right"))
+        last_segment = int(np.searchsorted(inner, t.max(), side="right"))
+        if first_segment == last_segment:  # one segment holds the chunk, in any order
+            return [(first_segment, 0, n)]
+        if (last_segment - first_segment + 1) * MIN_RUN > n or np.any(t[1:] < t[:-1]):
             return None
+        # sorted: the run of segment i starts at the first t >= t_i
         bounds = np.searchsorted(t, inner[first_segment:last_segment], side="left")
         edges = [0, *bounds.tolist(), n]
         return [
