@@ -1098,3 +1098,33 @@ def test_a_new_range_goes_to_the_browser_before_the_value(monkeypatch):
         # the browser keeps the value it gets under the range of the same message
     assert browser_echo(control, control.value) is None
     live.close()
+
+
+def test_curve_editor_moves_take_the_trusted_path_and_kind_changes_are_checked(monkeypatch):
+    """A move of a checked point rebuilds the curve without checking again; a
+    new kind (or point count) goes through the registry's checks, so a count
+    the kind refuses is still a message."""
+    from splinekit import kinds as registry
+
+    editor = widgets.CurveEditor(canvas="agg")
+    calls = []
+    original = registry.make_curve
+
+    def recording(kind, points, times=None, *, check=True, **options):
+        calls.append((kind, check))
+        return original(kind, points, times, check=check, **options)
+
+    monkeypatch.setattr(registry, "make_curve", recording)
+    assert editor.move_point(2, (4.2, 4.4))
+    assert calls and all(not check for _, check in calls)
+    calls.clear()
+    assert editor.set_kind("b-spline")
+    assert calls and calls[0] == ("b-spline", True)
+    calls.clear()
+    assert editor.remove_point(0)  # a new count: checked again
+    assert calls and calls[0] == ("b-spline", True)
+    six = editor.points[:6]
+    refused = widgets.CurveEditor(points=six, kind="catmull-rom", canvas="agg")
+    assert not refused.set_kind("bezier-spline")
+    assert "3k+1" in refused.message or "points" in refused.message
+    assert refused.state["kind"] == "catmull-rom"

@@ -305,10 +305,20 @@ class CurveEditor(LiveFigure):
             self._page_layer(f"skeleton-{k}", line, key=key, weights=level(k))
         self._page_layer("skeleton-point", self.skeleton.point, key=key, weights=level(None))
 
-    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0)):
+    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0), check: bool = True):
         if kind not in self.kinds:
             raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
-        return self.kinds[kind].build(points, *tcb)
+        entry = self.kinds[kind]
+        build = entry.build if check or entry.trusted is None else entry.trusted
+        return build(points, *tcb)
+
+    def _trusted(self, kind: str, points: np.ndarray, tcb: tuple) -> bool:
+        """The last frame's curve was built from points of this kind, count and
+        T/C/B, and moved points were checked on the way in (``_check_move``):
+        the curve may be built on the registry's trusted path."""
+        last = self._frame
+        return (last is not None and last["kind"] == kind and last["tcb"] == tcb
+                and len(last["points"]) == len(points))
 
     def _weights(self, frame: dict, construction: Any) -> np.ndarray | None:
         """``W`` of a construction on the frame's curve type (None when that
@@ -465,7 +475,8 @@ class CurveEditor(LiveFigure):
         kind = state["kind"]
         points = state["points"]
         tcb = (state["tension"], state["continuity"], state["bias"])
-        curve = self._build(kind, points, tcb)
+        checked = not self._trusted(kind, points, tcb)
+        curve = self._build(kind, points, tcb, check=checked)
         start, end = curve.domain
         t = float(np.clip(state["t"], start, end))
         knots = np.asarray(curve.knots, dtype=float)
@@ -474,9 +485,10 @@ class CurveEditor(LiveFigure):
             "points": points, "knots": knots,
             "samples": plot.curve_samples(curve, self.curve.per_segment),
             "selected": min(state["selected"], len(points) - 1), "shown": state["overlays"],
-            "point": curve(t),
+            "point": curve(t, check=False),  # t is held in the domain above
         }
-        frame["joints"] = curve(knots[1:-1]) if len(knots) > 2 else np.empty((0, 2))
+        frame["joints"] = (curve(knots[1:-1], check=False) if len(knots) > 2
+                           else np.empty((0, 2)))
         # while dragging, the continuity class keeps its last value (computed on release)
         last = self._frame
         frame["readout"] = last["readout"] if preview and last else _readout(curve)
@@ -493,15 +505,15 @@ class CurveEditor(LiveFigure):
         points, shown, curve = frame["points"], frame["shown"], frame["curve"]
         self._skeleton_for(len(points))
         self.curve.update(curve)
-        self.polygon.update(points)
-        self.hull.update(points)
+        self.polygon.update(points, check=False)  # the state's points, checked on the way in
+        self.hull.update(points, check=False)
         self.joints.set_data(frame["joints"][:, 0], frame["joints"][:, 1])
         selected = frame["selected"]
         self.selected.set_data([points[selected, 0]], [points[selected, 1]])
-        self.tangent.update(curve, [frame["t"]])
+        self.tangent.update(curve, [frame["t"]], check=False)  # t held in the domain
         self.marker.set_data([frame["point"][0]], [frame["point"][1]])
         if frame["skeleton"] is not None:
-            self.skeleton.update(frame["skeleton"], frame["local"])
+            self.skeleton.update(frame["skeleton"], frame["local"], check=False)
         self._set_static(self.text, frame["readout"], "readout" in shown)
         self.polygon.set_visible("polygon" in shown)
         self.hull.set_visible("hull" in shown)

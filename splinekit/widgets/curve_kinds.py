@@ -71,6 +71,10 @@ class CurveKind:
         The curve is ``W @ P`` for a ``W`` independent of the points.
     minimum, step : int
         Point counts allowed: ``minimum, minimum + step, ...``.
+    trusted : callable, optional
+        Like ``build``, without checking its input again: for points and
+        options this kind has accepted already (the registry's
+        ``check=False`` path). Without it ``build`` is used.
     split : callable, optional
         For ``step == 3``: ``split(points, piece, u) -> points`` puts three
         new points into piece ``piece`` at local ``u`` without changing the
@@ -83,6 +87,7 @@ class CurveKind:
     minimum: int = 2
     step: int = 1
     split: Callable[[np.ndarray, int, float], np.ndarray] | None = None
+    trusted: Callable[..., Curve] | None = None
 
     def allows(self, count: int) -> bool:
         return count >= self.minimum and (count - self.minimum) % self.step == 0
@@ -97,11 +102,15 @@ class CurveKind:
 def _editor_kind(name: str, **facts: Any) -> CurveKind:
     """The registry's kind ``name`` (:mod:`splinekit.kinds`: its class, its
     options, its label) with what the editor must know of it besides."""
-    def build(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0):
+    def build(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0,
+              check: bool = True):
         return registry.make_curve(name, points, tension=tension, continuity=continuity,
-                                   bias=bias)
+                                   bias=bias, check=check)
 
-    return CurveKind(registry.KINDS[name].label, build, **facts)
+    def trusted(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0):
+        return build(points, tension, continuity, bias, check=False)
+
+    return CurveKind(registry.KINDS[name].label, build, trusted=trusted, **facts)
 
 
 #: The lecture's curve types: key -> kind (every kind of the registry but the
