@@ -23,12 +23,10 @@ from typing import Any
 
 import numpy as np
 
-from ..bezier import Bezier, BezierSpline
-from ..bspline import BSpline
+from .. import kinds as registry
+from ..bezier import Bezier
 from ..curve import Curve
-from ..hermite import CatmullRom, KochanekBartels
-from ..natural import NaturalSpline
-from ..polynomial import PiecewiseCubic, PolynomialCurve
+from ..polynomial import PiecewiseCubic
 
 __all__ = ["CURVE_KINDS", "KINDS", "MAX_POINTS", "CurveKind", "make_curve"]
 
@@ -73,6 +71,10 @@ class CurveKind:
         The curve is ``W @ P`` for a ``W`` independent of the points.
     minimum, step : int
         Point counts allowed: ``minimum, minimum + step, ...``.
+    trusted : callable, optional
+        Like ``build``, without checking its input again: for points and
+        options this kind has accepted already (the registry's
+        ``check=False`` path). Without it ``build`` is used.
     split : callable, optional
         For ``step == 3``: ``split(points, piece, u) -> points`` puts three
         new points into piece ``piece`` at local ``u`` without changing the
@@ -85,6 +87,7 @@ class CurveKind:
     minimum: int = 2
     step: int = 1
     split: Callable[[np.ndarray, int, float], np.ndarray] | None = None
+    trusted: Callable[..., Curve] | None = None
 
     def allows(self, count: int) -> bool:
         return count >= self.minimum and (count - self.minimum) % self.step == 0
@@ -96,24 +99,33 @@ class CurveKind:
         return f"at least {self.minimum} points"
 
 
-def _kb(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0):
-    return KochanekBartels(points, tension, continuity, bias)
+def _editor_kind(name: str, **facts: Any) -> CurveKind:
+    """The registry's kind ``name`` (:mod:`splinekit.kinds`: its class, its
+    options, its label) with what the editor must know of it besides."""
+    def build(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0,
+              check: bool = True):
+        return registry.make_curve(name, points, tension=tension, continuity=continuity,
+                                   bias=bias, check=check)
+
+    def trusted(points: Any, tension: float = 0.0, continuity: float = 0.0, bias: float = 0.0):
+        return build(points, tension, continuity, bias, check=False)
+
+    return CurveKind(registry.KINDS[name].label, build, trusted=trusted, **facts)
 
 
-#: The lecture's curve types: key -> kind.
+#: The lecture's curve types: key -> kind (every kind of the registry but the
+#: straight segments).
 KINDS: dict[str, CurveKind] = {
-    "polynomial": CurveKind("polynomial (one, degree n-1)", lambda p, *_: PolynomialCurve(p)),
-    "piecewise-cubic": CurveKind("piecewise cubic (M_I)", lambda p, *_: PiecewiseCubic(p),
-                                 minimum=4, step=3, split=_split_interpolating),
-    "bezier": CurveKind("Bézier (one, degree n-1)", lambda p, *_: Bezier(p)),
-    "bezier-spline": CurveKind("Bézier spline (M_B)", lambda p, *_: BezierSpline(p),
-                               minimum=4, step=3, split=_split_bezier),
-    "b-spline": CurveKind("B-spline (M_S)", lambda p, *_: BSpline(p), minimum=4),
-    "b-spline-tripled": CurveKind("B-spline, tripled ends",
-                                  lambda p, *_: BSpline(p, repeat_ends=True)),
-    "natural": CurveKind("natural spline", lambda p, *_: NaturalSpline(p)),
-    "catmull-rom": CurveKind("Catmull-Rom (M_CR)", lambda p, *_: CatmullRom(p)),
-    "kochanek-bartels": CurveKind("Kochanek-Bartels (TCB)", _kb),
+    "polynomial": _editor_kind("polynomial"),
+    "piecewise-cubic": _editor_kind("piecewise-cubic", minimum=4, step=3,
+                                    split=_split_interpolating),
+    "bezier": _editor_kind("bezier"),
+    "bezier-spline": _editor_kind("bezier-spline", minimum=4, step=3, split=_split_bezier),
+    "b-spline": _editor_kind("b-spline", minimum=4),
+    "b-spline-tripled": _editor_kind("b-spline-tripled"),
+    "natural": _editor_kind("natural"),
+    "catmull-rom": _editor_kind("catmull-rom"),
+    "kochanek-bartels": _editor_kind("kochanek-bartels"),
 }
 
 #: Curve types: key -> label shown in the dropdown.
