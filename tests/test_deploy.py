@@ -12,6 +12,7 @@ import json
 import os
 import pathlib
 import re
+import shutil
 import stat
 import subprocess
 import sys
@@ -40,9 +41,23 @@ _LOAD = textwrap.dedent("""
 """)
 
 
-def load_one_machine(tmp_path: pathlib.Path, **env: str) -> subprocess.CompletedProcess:
+#: configurable-http-proxy as deploy/one-machine/setup installs it
+PROXY = ONE_MACHINE / "node" / "node_modules" / ".bin" / "configurable-http-proxy"
+
+
+def load_one_machine(tmp_path: pathlib.Path, proxy: bool = True,
+                     **env: str) -> subprocess.CompletedProcess:
+    """Load the one-machine configuration as JupyterHub does. The proxy is
+    only looked for by the configuration, never started: where setup has not
+    installed it, ``proxy=True`` puts a stand-in on the PATH."""
     environment = {k: v for k, v in os.environ.items() if not k.startswith("SPLINEKIT_")}
     environment.update(SPLINEKIT_HUB_STATE=str(tmp_path / "state"), **env)
+    if proxy and not PROXY.exists() and not shutil.which("configurable-http-proxy"):
+        stand_in = tmp_path / "bin" / "configurable-http-proxy"
+        stand_in.parent.mkdir(exist_ok=True)
+        stand_in.write_text("#!/bin/sh\nexit 1\n")
+        stand_in.chmod(0o755)
+        environment["PATH"] = f"{stand_in.parent}{os.pathsep}{environment.get('PATH', '')}"
     return subprocess.run(
         [sys.executable, "-c", _LOAD, str(ONE_MACHINE / "jupyterhub_config.py")],
         env=environment, capture_output=True, text=True, timeout=60,
@@ -291,3 +306,11 @@ def test_one_machine_config_names_traits_that_exist(tmp_path, auth, spawner):
         traits = classes[section].class_traits(config=True)
         unknown = sorted(set(settings) - set(traits))
         assert not unknown, f"{section}: {unknown} are not traits"
+
+
+def test_one_machine_config_refuses_to_start_without_the_proxy(tmp_path):
+    if PROXY.exists() or shutil.which("configurable-http-proxy"):
+        pytest.skip("configurable-http-proxy is installed here")
+    done = load_one_machine(tmp_path, proxy=False, SPLINEKIT_HUB_SPAWNER="local")
+    assert done.returncode != 0
+    assert "configurable-http-proxy not found: run deploy/one-machine/setup" in done.stderr
