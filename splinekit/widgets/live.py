@@ -156,6 +156,7 @@ except ImportError as error:  # pragma: no cover - the lessons extra installs it
         "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
     ) from error
 
+from .._validation import as_index, as_xy
 from .background import Painter
 from .controls import ControlSync, nice_step
 from .figure import new_figure, short_message
@@ -408,8 +409,6 @@ class LiveFigure:
         defaults to the number of points, or ``xy`` not two finite numbers)
         are shown as the widget's message; the figure keeps its last good state.
         """
-        from .._validation import as_index, as_xy
-
         points = self._state["points"]
         try:
             index = as_index(index, "index", len(points) if count is None else count)
