@@ -23,7 +23,7 @@ from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
 from ..weights import curve_weights
 from .controls import dropdown, nice_step, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve
+from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -217,7 +217,7 @@ class ArcLengthExplorer(LiveFigure):
         table changes (moving the distance slider reuses them)."""
         key = (state["points"].tobytes(), state["kind"], state["steps"], state["method"])
         if self._cache is None or self._cache[0] != key:
-            curve = make_curve(state["kind"], state["points"])
+            curve = remake_curve(state["kind"], state["points"], self._frame)
             table = ArcLengthTable(curve, state["steps"], method=state["method"])
             self._cache = (key, curve, table, None)
         if not preview and self._cache[3] is None:
@@ -232,16 +232,18 @@ class ArcLengthExplorer(LiveFigure):
         s = fraction * table.length
         lookup = table.lookup(s)
         # the exact point needs its own solver: left out while dragging
-        exact = curve(exact_solver.parameter(fraction)) if exact_solver else None
+        exact = curve(exact_solver.parameter(fraction), check=False) if exact_solver else None
+        # the table's and the lookup's parameters lie in the domain
         return {
             "curve": curve, "kind": state["kind"], "table": table, "lookup": lookup, "s": s,
-            "points": state["points"], "found": curve(lookup.t), "exact": exact,
-            "rows": curve(table.t), "row_tangents": curve(table.t, derivative=1),
+            "points": state["points"], "found": curve(lookup.t, check=False), "exact": exact,
+            "rows": curve(table.t, check=False),
+            "row_tangents": curve(table.t, derivative=1, check=False),
         }
 
     def _show(self, frame: dict[str, Any]) -> None:
         table, lookup, curve = frame["table"], frame["lookup"], frame["curve"]
-        self.polygon.update(frame["points"])
+        self.polygon.update(frame["points"], check=False)  # checked on the way in
         self.curve.update(curve)
         self.rows.set_points(frame["rows"], frame["row_tangents"])
         ends = frame["rows"][[lookup.lower, lookup.upper]]

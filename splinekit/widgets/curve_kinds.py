@@ -139,3 +139,16 @@ def make_curve(
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {', '.join(CURVE_KINDS)}; got {kind!r}")
     return KINDS[kind].build(points, tension, continuity, bias)
+
+
+def remake_curve(kind: str, points: np.ndarray, last: dict | None) -> Curve:
+    """The curve of type ``kind`` on ``points`` for a widget's next frame:
+    on the registry's trusted path (no second check of its input) when the
+    ``last`` frame (its ``"kind"`` and ``"points"``) had the same kind and
+    point count, so that only moved points are new, and these were checked
+    on their way in; checked as :func:`make_curve` otherwise."""
+    entry = KINDS.get(kind)
+    if (entry is None or entry.trusted is None or last is None or last.get("kind") != kind
+            or len(last["points"]) != len(points)):
+        return make_curve(kind, points)
+    return entry.trusted(points)

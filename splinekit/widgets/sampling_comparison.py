@@ -24,7 +24,7 @@ from ..curve import Curve
 from ..speed import ConstantSpeed
 from ..weights import curve_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve
+from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -201,7 +201,7 @@ class SamplingComparison(LiveFigure):
 
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
         points, kind = state["points"], state["kind"]
-        curve = self._fixed_curve or make_curve(kind, points)
+        curve = self._fixed_curve or remake_curve(kind, points, self._frame)
         n = int(state["n"])
         if n < 2:
             raise ValueError(f"n must be at least 2 samples, got {n}")
@@ -220,8 +220,9 @@ class SamplingComparison(LiveFigure):
             np.asarray(speed.parameter(np.append(tau, time)), dtype=float),
             np.asarray(speed.parameter(np.clip(eased, 0.0, 1.0)), dtype=float),
         ]
-        values = [curve(t) for t in parameters]
-        derivatives = [curve(t[:-1], derivative=1) for t in parameters]
+        # parameters in the domain (uniform steps, the solver's answers)
+        values = [curve(t, check=False) for t in parameters]
+        derivatives = [curve(t[:-1], derivative=1, check=False) for t in parameters]
         return {
             "curve": curve, "points": points, "kind": kind, "n": n, "time": time,
             "parameters": parameters,
@@ -232,7 +233,7 @@ class SamplingComparison(LiveFigure):
     def _show(self, frame: dict[str, Any]) -> None:
         for k in range(3):
             self.curves[k].update(frame["curve"])
-            self.polygons[k].update(frame["points"])
+            self.polygons[k].update(frame["points"], check=False)  # checked on the way in
             self.ticks[k].set_points(frame["samples"][k], frame["derivatives"][k])
             dot = frame["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
