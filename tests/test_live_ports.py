@@ -408,3 +408,30 @@ def test_scatter_and_text_layers_check_where_their_vertices_are():
         PageLayer("title", ax.text(0.5, 0.5, "x", transform=ax.transAxes))
     line = ax.axhline(2.5)
     _close(vertices_of(line), [[ax.get_xlim()[0], 2.5], [ax.get_xlim()[1], 2.5]])
+
+
+@pytest.mark.parametrize("cls", [widgets.SamplingComparison, widgets.ArcLengthExplorer],
+                         ids=lambda c: c.__name__)
+def test_moves_take_the_trusted_path_and_kind_changes_are_checked(monkeypatch, cls):
+    """A move of a checked point rebuilds the curve without checking its
+    input again; another kind goes through the registry's checks."""
+    from splinekit import kinds as registry
+
+    live = cls()
+    calls = []
+    original = registry.make_curve
+
+    def recording(kind, points, times=None, *, check=True, **options):
+        calls.append((kind, check))
+        return original(kind, points, times, check=check, **options)
+
+    monkeypatch.setattr(registry, "make_curve", recording)
+    assert live.move_point(2, live.state["points"][2] + (0.3, -0.2))
+    assert calls and all(not check for _, check in calls), calls
+    calls.clear()
+    live.controls["kind"].value = "b-spline"
+    assert live.message == "" and calls and calls[0] == ("b-spline", True)
+    calls.clear()
+    assert live.move_point(2, (np.nan, 1.0)) is False and "finite" in live.message
+    assert calls == []  # refused before any curve is built
+    live.close()
