@@ -632,12 +632,14 @@ function render({ model, el }) {
   // passes its changes on, two at a time (where the frontend lets a widget
   // find another one's model).
   const watched = [];
+  let closed = false;
   async function watchControls() {
     const manager = model.widget_manager;
     if (!manager || typeof manager.get_model !== "function") return;
     for (const [name, id] of Object.entries(model.get("controls") || {})) {
       let other;
       try { other = await manager.get_model(id); } catch (error) { continue; }
+      if (closed) return;
       if (!other || typeof other.on !== "function") continue;
       const handler = () => {
         // a value the kernel set is no move (ipywidgets applies kernel state
@@ -725,6 +727,7 @@ function render({ model, el }) {
   return () => {
     for (const [node, type, handler] of listeners) node.removeEventListener(type, handler);
     for (const [name, handler] of events) model.off(name, handler);
+    closed = true;
     for (const [other, handler] of watched) other.off("change:value", handler);
     resized.disconnect();
     if (ratio) ratio.removeEventListener("change", onRatio);

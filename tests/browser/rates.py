@@ -154,6 +154,11 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     }
 
 
+#: The page's own counters: kernel frames taken, pictures shown, messages sent.
+_STATS = ("(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images, "
+          "root.__splinekit.stats.sent]")
+
+
 def key_presses(page, target, keys, interval: float = 1 / 60) -> int:
     """Press each key of ``keys`` on ``target`` (a locator, focused first),
     one every ``interval`` seconds on a fixed schedule, without awaiting
@@ -182,12 +187,11 @@ def slider_rate(page, figure, handle, keys) -> dict:
     kernel (the slider's value goes there, the new state comes back)."""
     figure.evaluate(HOOKS)
     handle.scroll_into_view_if_needed()
-    stats = "(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images]"
-    frames_before, images_before = figure.evaluate(stats)
+    frames_before, images_before, sent_before = figure.evaluate(_STATS)
     started = figure.evaluate("(root) => root.__rate.start()")
     presses = key_presses(page, handle, keys)
     seen = figure.evaluate("(root) => root.__rate.stop()")
-    frames_in, images_in = figure.evaluate(stats)
+    frames_in, images_in, sent = figure.evaluate(_STATS)
     seconds = (seen["now"] - started) / 1000.0
     frames = len(seen["frames"])
     return {
@@ -199,6 +203,8 @@ def slider_rate(page, figure, handle, keys) -> dict:
         "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
         if seconds else 0.0,
         "pictures": images_in - images_before,
+        # the slider's moves the page passed on itself (besides the slider's own)
+        "page_messages": sent - sent_before,
     }
 
 
@@ -218,12 +224,11 @@ def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
     path = [(x0 + (right - x0) * (1 - abs(1 - 2 * (k + 1) / count)), y) for k in range(count)]
     page.mouse.move(x0, y)
     page.mouse.down()
-    stats = "(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images]"
-    frames_before, images_before = figure.evaluate(stats)
+    frames_before, images_before, sent_before = figure.evaluate(_STATS)
     started = figure.evaluate("(root) => root.__rate.start()")
     moves = mouse_moves(page, path)
     seen = figure.evaluate("(root) => root.__rate.stop()")
-    frames_in, images_in = figure.evaluate(stats)
+    frames_in, images_in, sent = figure.evaluate(_STATS)
     page.mouse.up()
     seconds = (seen["now"] - started) / 1000.0
     frames = len(seen["frames"])
@@ -236,4 +241,6 @@ def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
         "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
         if seconds else 0.0,
         "pictures": images_in - images_before,
+        # the slider's moves the page passed on itself (besides the slider's own)
+        "page_messages": sent - sent_before,
     }

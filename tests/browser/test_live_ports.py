@@ -226,4 +226,5 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
         {k: summary[k] for k in ("updates_per_second_min_median_max", "load_average")})
     assert all(r["message"] == "" for r in rounds), rounds
     assert all(r["pictures"] == 0 for r in rounds), rounds  # data, no picture per update
+    assert all(r["page_messages"] > 10 for r in rounds), rounds  # the page passed them on
     assert summary["updates_per_second"] >= SLIDER_FLOOR[how], summary
