@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import io  # noqa: E402
+import math  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -434,4 +435,34 @@ def test_moves_take_the_trusted_path_and_kind_changes_are_checked(monkeypatch, c
     calls.clear()
     assert live.move_point(2, (np.nan, 1.0)) is False and "finite" in live.message
     assert calls == []  # refused before any curve is built
+    live.close()
+
+
+def test_a_slider_moving_fast_updates_the_table_ten_times_a_second():
+    """Under a kernel's event loop, a slider's moves update the figure each
+    time and the other controls and readouts (the arc-length table beside
+    the figure) at most every CONTROLS_INTERVAL; the last state always
+    shows once the slider stops."""
+    import asyncio
+
+    from splinekit.widgets.arclength_explorer import _lookup_html
+
+    live = widgets.ArcLengthExplorer()
+    page = FakePage(live)
+
+    async def slide():
+        live._sync.synced_at = -math.inf  # long ago: the first move shows at once
+        changes = []
+        live.table_view.observe(lambda change: changes.append(change["new"]), names="value")
+        for k in range(12):
+            page.say({"type": "control", "name": "s", "value": 5.0 + 0.5 * k})
+        assert live.lookup.s == pytest.approx(10.5)
+        assert live.page.frame["seq"] == page.seq  # the figure followed every move
+        assert len(changes) == 1  # the table: the first move only, so far
+        assert live.table_view.value != _lookup_html(live.lookup)
+        await asyncio.sleep(live.CONTROLS_INTERVAL + 0.05)
+        assert live.table_view.value == _lookup_html(live.lookup)
+        assert len(changes) == 2
+
+    asyncio.run(slide())
     live.close()

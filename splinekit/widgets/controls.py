@@ -18,6 +18,7 @@ refused value snaps the slider back). Two things make that safe:
 
 from __future__ import annotations
 
+import asyncio
 import math
 import time
 from collections.abc import Callable
@@ -124,6 +125,9 @@ class ControlSync:
         self._sent: dict[int, tuple[Any, Any]] = {}
         self.syncing = False
         self.synced_at = -math.inf
+        #: True while a control's change is being applied (a slider moving).
+        self.from_control = False
+        self._later: asyncio.TimerHandle | None = None
 
     def bind(self, name: str, control: widgets.Widget, key: str | None = None,
              full: bool = False, to_state: Callable[[Any], Any] = lambda v: v,
@@ -151,7 +155,11 @@ class ControlSync:
         def changed(change: dict) -> None:
             if self.syncing or self.echo(control, change["new"]):
                 return
-            handler(change["new"])
+            self.from_control = True
+            try:
+                handler(change["new"])
+            finally:
+                self.from_control = False
 
         control.observe(changed, names="value")
 
@@ -210,8 +218,36 @@ class ControlSync:
         """Whether a drag's controls should follow now (at most every INTERVAL)."""
         return time.monotonic() - self.synced_at >= self.INTERVAL
 
+    def soon(self) -> None:
+        """Make the controls show the state now if the last time was at least
+        INTERVAL ago, else once it is (a slider moving fast: the other
+        controls and readouts follow ten times a second, and the last state
+        always shows). Without an event loop (no kernel): now."""
+        if self.due():
+            self.sync()
+            return
+        if self._later is not None:
+            return
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            self.sync()
+            return
+        wait = self.synced_at + self.INTERVAL - time.monotonic()
+        self._later = loop.call_later(max(0.0, wait), self._flush)
+
+    def _flush(self) -> None:
+        self._later = None
+        try:
+            self.sync()
+        except Exception as error:  # a timer's callback must not throw into the loop
+            self._fail(error)
+
     def sync(self) -> None:
         """Make the controls show the state (after a drag or a refused change)."""
+        if self._later is not None:
+            self._later.cancel()
+            self._later = None
         self.synced_at = time.monotonic()
         self.syncing = True
         state = self._state()
@@ -224,6 +260,9 @@ class ControlSync:
             self.syncing = False
 
     def close(self) -> None:
+        if self._later is not None:
+            self._later.cancel()
+            self._later = None
         for control in self.controls.values():
             control.close()
 

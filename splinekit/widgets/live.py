@@ -392,7 +392,9 @@ class LiveFigure:
         self.last_error = None
         self._set_message("")
         try:
-            if not preview or self._sync.due():
+            if self._sync.from_control:
+                self._sync.soon()  # a slider moving: the others follow ten times a second
+            elif not preview or self._sync.due():
                 self._sync.sync()
             self._refresh(full=full)
         except Exception as error:  # drawing failed: say so, keep the (valid) state
