@@ -160,25 +160,33 @@ _STATS = ("(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.imag
 
 
 def key_presses(page, target, keys, interval: float = 1 / 60) -> int:
-    """Press each key of ``keys`` on ``target`` (a locator, focused first),
-    one every ``interval`` seconds on a fixed schedule, without awaiting
-    each press (as a held key repeats); return how many were sent."""
+    """Hold the keys of ``keys`` on ``target`` (a locator, focused first): a
+    key down every ``interval`` seconds on a fixed schedule, repeated while
+    the same key follows (a held key's auto-repeat: key downs without key
+    ups), the key let go when another follows and at the end; the downs are
+    not awaited one by one. Returns how many key downs were sent."""
     target.focus()
     impl, loop = page._impl_obj, page._loop
     tasks = []
     start = time.perf_counter()
+    held = None
     for k, key in enumerate(keys):
-        tasks.append(loop.create_task(impl.keyboard.press(key, delay=None)))
+        if held is not None and key != held:
+            tasks.append(loop.create_task(impl.keyboard.up(held)))
+        held = key
+        tasks.append(loop.create_task(impl.keyboard.down(key)))
         wait = (start + (k + 1) * interval - time.perf_counter()) * 1000
         if wait > 0.5:
             page.wait_for_timeout(wait)
+    if held is not None:
+        tasks.append(loop.create_task(impl.keyboard.up(held)))
     deadline = time.monotonic() + 10
     while not all(task.done() for task in tasks) and time.monotonic() < deadline:
         page.wait_for_timeout(20)
     for task in tasks:
         if task.done() and task.exception() is not None:
             raise task.exception()
-    return len(tasks)
+    return len(keys)
 
 
 def slider_rate(page, figure, handle, keys) -> dict:
