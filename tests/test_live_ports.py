@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 
 import io  # noqa: E402
 import math  # noqa: E402
+import types  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -438,31 +439,44 @@ def test_moves_take_the_trusted_path_and_kind_changes_are_checked(monkeypatch, c
     live.close()
 
 
-def test_a_slider_moving_fast_updates_the_table_ten_times_a_second():
-    """Under a kernel's event loop, a slider's moves update the figure each
-    time and the other controls and readouts (the arc-length table beside
-    the figure) at most every CONTROLS_INTERVAL; the last state always
-    shows once the slider stops."""
-    import asyncio
-
+def test_a_slider_moving_fast_updates_the_table_ten_times_a_second(monkeypatch):
+    """In a kernel, a slider's moves update the figure each time and the
+    other controls and readouts (the arc-length table beside the figure)
+    at most every CONTROLS_INTERVAL, on a timer of the kernel's event loop
+    (here a stand-in whose timer the test fires); the last state always
+    shows once the slider stops. Outside a kernel they follow every move."""
+    from splinekit.widgets import controls
     from splinekit.widgets.arclength_explorer import _lookup_html
+
+    class Loop:  # the kernel's loop: call_later, fired by hand
+        def __init__(self):
+            self.timers = []
+
+        def call_later(self, delay, callback):
+            assert 0 <= delay <= controls.ControlSync.INTERVAL
+            self.timers.append(callback)
+            return types.SimpleNamespace(cancel=lambda: self.timers.remove(callback))
 
     live = widgets.ArcLengthExplorer()
     page = FakePage(live)
-
-    async def slide():
-        live._sync.synced_at = -math.inf  # long ago: the first move shows at once
-        changes = []
-        live.table_view.observe(lambda change: changes.append(change["new"]), names="value")
-        for k in range(12):
-            page.say({"type": "control", "name": "s", "value": 5.0 + 0.5 * k})
-        assert live.lookup.s == pytest.approx(10.5)
-        assert live.page.frame["seq"] == page.seq  # the figure followed every move
-        assert len(changes) == 1  # the table: the first move only, so far
-        assert live.table_view.value != _lookup_html(live.lookup)
-        await asyncio.sleep(live.CONTROLS_INTERVAL + 0.05)
-        assert live.table_view.value == _lookup_html(live.lookup)
-        assert len(changes) == 2
-
-    asyncio.run(slide())
+    assert controls.kernel_loop() is None  # no kernel here
+    page.say({"type": "control", "name": "s", "value": 4.0})
+    assert live.table_view.value == _lookup_html(live.lookup)
+    loop = Loop()
+    monkeypatch.setattr(controls, "kernel_loop", lambda: loop)
+    live._sync.synced_at = -math.inf  # long ago: the first move shows at once
+    changes = []
+    live.table_view.observe(lambda change: changes.append(change["new"]), names="value")
+    for k in range(12):
+        page.say({"type": "control", "name": "s", "value": 5.0 + 0.5 * k})
+    assert live.lookup.s == pytest.approx(10.5)
+    assert live.page.frame["seq"] == page.seq  # the figure followed every move
+    assert len(changes) == 1 and len(loop.timers) == 1  # the table: the first move, so far
+    assert live.table_view.value != _lookup_html(live.lookup)
+    loop.timers.pop(0)()  # the interval has passed
+    assert live.table_view.value == _lookup_html(live.lookup) and len(changes) == 2
+    # a drag's release (no slider moving) shows its controls at once
+    page.say({"type": "release", "target": "points", "index": 3, "xy": [13.0, 2.0]})
+    assert live.message == ""
+    assert live.table_view.value == _lookup_html(live.lookup) and not loop.timers
     live.close()

@@ -98,6 +98,22 @@ def nice_step(size: float) -> float:
     return power  # pragma: no cover - factor 1 always fits
 
 
+def kernel_loop() -> asyncio.AbstractEventLoop | None:
+    """The event loop of the Jupyter kernel this runs in (it runs whenever
+    the kernel waits for a message), or None outside a kernel."""
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - ipywidgets depends on IPython
+        return None
+    shell = get_ipython()
+    if shell is None or getattr(shell, "kernel", None) is None:
+        return None
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 class ControlSync:
     """The bindings between a widget's controls and its state.
 
@@ -222,15 +238,15 @@ class ControlSync:
         """Make the controls show the state now if the last time was at least
         INTERVAL ago, else once it is (a slider moving fast: the other
         controls and readouts follow ten times a second, and the last state
-        always shows). Without an event loop (no kernel): now."""
+        always shows). Outside a Jupyter kernel (no loop that runs while
+        the kernel waits for messages): now."""
         if self.due():
             self.sync()
             return
         if self._later is not None:
             return
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:
+        loop = kernel_loop()
+        if loop is None:
             self.sync()
             return
         wait = self.synced_at + self.INTERVAL - time.monotonic()

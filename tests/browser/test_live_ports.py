@@ -217,6 +217,11 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
             numbers = rates.slider_rate(ports, figure, handle, keys)
         live.settle(ports, figure, name, f"moving {label!r}", timeout=15)
         numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+        if name == "arclength":  # the table beside the figure shows the last lookup
+            ports.wait_for_timeout(200)  # its last update: at most CONTROLS_INTERVAL later
+            numbers["table_shows_lookup"] = jlab.kernel_value(
+                ports, "from splinekit.widgets.arclength_explorer import _lookup_html",
+                "arclength.table_view.value == _lookup_html(arclength.lookup)")
         rounds.append(numbers)
     seen = [r["updates_per_second"] for r in rounds]
     summary = {
@@ -229,6 +234,10 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
     MEASUREMENTS[f"live port {name}: {label} by {how} at 60 Hz"] = json.dumps(
         {k: summary[k] for k in ("updates_per_second_min_median_max", "load_average")})
     assert all(r["message"] == "" for r in rounds), rounds
+    assert all(r.get("table_shows_lookup", True) for r in rounds), rounds
+    # in a kernel, the other controls follow a moving slider on the kernel's loop
+    assert jlab.kernel_value(ports, "from splinekit.widgets import controls as _c",
+                             "_c.kernel_loop() is not None")
     assert all(r["pictures"] == 0 for r in rounds), rounds  # data, no picture per update
     if how == "mouse":
         assert all(r["page_messages"] > 10 for r in rounds), rounds  # the page passed them on
