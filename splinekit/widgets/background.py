@@ -61,6 +61,27 @@ class Picture:
         }
 
 
+def _device_affine(ax: Any, height: int) -> list[float]:
+    """``ax.transData`` (affine) as the canvas' ``setTransform`` takes it,
+    origin top left, ``height`` device pixels tall."""
+    m = ax.transData.get_affine().get_matrix()
+    return [float(m[0, 0]), float(-m[1, 0]), float(m[0, 1]), float(-m[1, 1]),
+            float(m[0, 2]), float(height - m[1, 2])]
+
+
+def _projection_geometry(ax: Any, height: int) -> dict:
+    """3-D axes (linear scales): matplotlib projects a 3-D point with the
+    4x4 matrix ``ax.M`` of this draw into the axes' 2-D frame, which
+    ``ax.transData`` (affine there) maps to pixels. The page gets both, and
+    projects the 3-D vertices of the layers itself, with the matrix of the
+    picture it shows (see :func:`.layers.project_3d`)."""
+    from .layers import projection_of
+
+    M, perspective = projection_of(ax)
+    return {"transform": _device_affine(ax, height),
+            "projection": [float(v) for v in M.reshape(-1)], "perspective": perspective}
+
+
 class Painter:
     """Renders a figure's background (and whole frames) with Agg."""
 
@@ -120,12 +141,13 @@ class Painter:
         transform = None
         if ax.name == "rectilinear" and ax.get_xscale() == "linear" \
                 and ax.get_yscale() == "linear":
-            m = ax.transData.get_affine().get_matrix()
-            transform = [float(m[0, 0]), float(-m[1, 0]), float(m[0, 1]), float(-m[1, 1]),
-                         float(m[0, 2]), float(height - m[1, 2])]
-        return {"transform": transform, "clip": clip,
-                "limits": [*map(float, ax.get_xlim()), *map(float, ax.get_ylim())]
-                if ax.name == "rectilinear" else None}
+            transform = _device_affine(ax, height)
+        geometry = {"transform": transform, "clip": clip,
+                    "limits": [*map(float, ax.get_xlim()), *map(float, ax.get_ylim())]
+                    if ax.name == "rectilinear" else None}
+        if ax.name == "3d":
+            geometry.update(_projection_geometry(ax, height))
+        return geometry
 
     def full_png(self) -> bytes:
         """Everything drawn (moving artists included), at the figure's 100

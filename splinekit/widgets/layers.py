@@ -14,7 +14,11 @@ one of three *sources*:
   hull, anything not linear in the points).
 
 Rows of NaN in the vertices break a line (``LineCollection`` segments are
-sent that way). :func:`style_of` reads the style as the page needs it
+sent that way). A line in 3-D axes (``Line3D``) is a ``"data"`` layer whose
+vertices go to the page in 3-D data coordinates (:func:`page_vertices`); the
+page projects them with the projection matrix of the picture it shows
+(:func:`project_3d`, matplotlib's own ``M``, see :mod:`.background`), so
+the lines stay on their background while a view turns. :func:`style_of` reads the style as the page needs it
 (colours as RGBA, widths and dashes in points, the marker as a path in
 points), :func:`vertices_of` the artist's current data; the page's picture
 at rest is compared with these as data (see tests/browser).
@@ -33,7 +37,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
-__all__ = ["PageLayer", "style_of", "vertices_of"]
+__all__ = ["PageLayer", "page_vertices", "project_3d", "style_of", "vertices_of"]
 
 log = logging.getLogger("splinekit.widgets")
 
@@ -51,6 +55,7 @@ class PageLayer:
     id : str
         Unique within the widget.
     artist : Line2D, LineCollection or Polygon
+        In 3-D axes a ``Line3D`` (kernel-driven, no ``weights``).
     target : str
         Name of the draggable point set ``P`` the vertices depend on.
     weights : callable, optional
@@ -80,6 +85,12 @@ class PageLayer:
                 "a page layer draws a Line2D, a LineCollection or a Polygon, got "
                 f"{type(self.artist).__name__}"
             )
+        axes = self.artist.axes
+        if axes is not None and axes.name == "3d" and not _in_3d(self.artist):
+            raise TypeError("in 3-D axes a page layer draws a line (Line3D, from ax.plot), "
+                            f"got {type(self.artist).__name__}")
+        if _in_3d(self.artist) and self.weights is not None:
+            raise ValueError("a line in 3-D axes is drawn from the kernel's data: no weights")
         self.artist.set_animated(True)  # left out of the background
 
     @property
@@ -134,7 +145,11 @@ def _reproduces(matrix: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> bo
 # -- vertices ---------------------------------------------------------------------
 def vertices_of(artist: Any) -> np.ndarray:
     """The artist's vertices in data coordinates, shape ``(m, 2)``; segments
-    of a ``LineCollection`` are separated by a row of NaN."""
+    of a ``LineCollection`` are separated by a row of NaN. A line in 3-D
+    axes: its points projected into the axes' 2-D frame, as matplotlib
+    draws them (:func:`project_3d`)."""
+    if _in_3d(artist):
+        return project_3d(_vertices_3d(artist), *projection_of(artist.axes))
     if isinstance(artist, Line2D):
         x, y = artist.get_data()
         x = np.asarray(x, dtype=float).reshape(-1)
@@ -150,6 +165,51 @@ def vertices_of(artist: Any) -> np.ndarray:
     if isinstance(artist, Polygon):
         return np.asarray(artist.get_xy(), dtype=float).reshape(-1, 2)
     raise TypeError(f"no vertices for {type(artist).__name__}")  # pragma: no cover
+
+
+# -- lines in 3-D axes ---------------------------------------------------------------
+def _in_3d(artist: Any) -> bool:
+    axes = artist.axes
+    return (isinstance(artist, Line2D) and hasattr(artist, "get_data_3d")
+            and axes is not None and axes.name == "3d")
+
+
+def _vertices_3d(artist: Any) -> np.ndarray:
+    xs, ys, zs = (np.asarray(v, dtype=float).reshape(-1) for v in artist.get_data_3d())
+    return np.column_stack([xs, ys, zs]) if xs.size else np.empty((0, 3))
+
+
+def page_vertices(artist: Any) -> np.ndarray:
+    """The vertices the page gets for a ``"data"`` layer: :func:`vertices_of`,
+    except for a line in 3-D axes, whose points go in 3-D (``(m, 3)``)."""
+    return _vertices_3d(artist) if _in_3d(artist) else vertices_of(artist)
+
+
+def projection_of(axes: Any) -> tuple[np.ndarray, bool]:
+    """``(M, perspective)`` of 3-D axes: the projection matrix of their last
+    draw (``axes.M``; before any draw, ``axes.get_proj()``) and whether it
+    is a perspective one (points outside the view are then left out). The
+    axes' scales are linear."""
+    M = getattr(axes, "M", None)
+    if M is None:
+        M = axes.get_proj()
+    return np.asarray(M, dtype=float), bool(np.isfinite(getattr(axes, "_focal_length", np.inf)))
+
+
+def project_3d(points: np.ndarray, M: np.ndarray, perspective: bool) -> np.ndarray:
+    """Points ``(m, 3)`` in 3-D data coordinates -> ``(m, 2)`` in the 2-D
+    frame of their axes, as ``mpl_toolkits.mplot3d`` projects a line:
+    ``(x', y', z', w) = M (x, y, z, 1)``, the point ``(x'/w, y'/w)``; with
+    a perspective ``M``, a point with ``x'/w`` or ``y'/w`` outside
+    ``[-1, 1]`` or ``z'/w > 0`` is not drawn (NaN)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    h = np.column_stack([points, np.ones(len(points))]) @ np.asarray(M, dtype=float).T
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = h[:, :3] / h[:, 3:4]
+    if perspective:
+        inside = (np.abs(t[:, 0]) <= 1) & (np.abs(t[:, 1]) <= 1) & (t[:, 2] <= 0)
+        t[~inside] = np.nan
+    return t[:, :2].copy()
 
 
 def drawn(artist: Any) -> bool:

@@ -77,7 +77,10 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    shape), ``LineCollection`` (one colour, width and dash for all its
    segments; segments separated by NaN rows) and ``Polygon`` (face, edge),
    in 2-D rectilinear axes with linear scales, in data coordinates (not
-   ``axvline``'s axes-fraction y, not offset transforms). Scatter sizes or
+   ``axvline``'s axes-fraction y, not offset transforms), and lines in 3-D
+   axes (``Line3D``, kernel-driven: the page projects their 3-D vertices
+   with the projection of the picture it shows, so a time step costs no
+   picture and turning the view only a new background). Scatter sizes or
    colours per point (``PathCollection``) and text are not page layers yet.
 2. Build controls and bind them: ``self._bind(name, control, key=...,
    to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` in
@@ -152,7 +155,7 @@ except ImportError as error:  # pragma: no cover - the lessons extra installs it
 from .background import Painter
 from .controls import ControlSync, nice_step
 from .figure import new_figure, short_message
-from .layers import PageLayer, drawn, style_of, vertices_of
+from .layers import PageLayer, drawn, page_vertices, style_of
 from .page import PageCanvas, pack_weights
 from .pointer import PICK_RADIUS, PointerInput
 
@@ -539,7 +542,7 @@ class LiveFigure:
             if source == "weights":
                 matrices[layer.id] = layer.matrix(self._frame, points)
             elif source == "data" and shown:
-                data[layer.id] = _plain(vertices_of(layer.artist))
+                data[layer.id] = _plain(page_vertices(layer.artist))
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
                            "target": layer.target, "source": source,
                            "style": style_of(layer.artist)})

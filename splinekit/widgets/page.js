@@ -205,6 +205,28 @@ function render({ model, el }) {
     return data[layer.id] || [];
   }
 
+  // 3-D axes: a layer's vertices come in 3-D data coordinates; they are
+  // projected with the matrix M (4x4, rows) of the picture shown, as
+  // matplotlib projects a line: (x', y', z', w) = M (x, y, z, 1) -> (x'/w, y'/w),
+  // left out (a break) when a perspective M puts it outside the view
+  function projected(V, axes) {
+    const M = axes && axes.projection;
+    if (!M || !V) return V;
+    return V.map((p) => {
+      if (p.length < 3) return p;
+      const [x, y, z] = p;
+      if (![x, y, z].every(Number.isFinite)) return [NaN, NaN];
+      const w = M[12] * x + M[13] * y + M[14] * z + M[15];
+      const u = (M[0] * x + M[1] * y + M[2] * z + M[3]) / w;
+      const v = (M[4] * x + M[5] * y + M[6] * z + M[7]) / w;
+      const depth = (M[8] * x + M[9] * y + M[10] * z + M[11]) / w;
+      if (axes.perspective && !(Math.abs(u) <= 1 && Math.abs(v) <= 1 && depth <= 0)) {
+        return [NaN, NaN];
+      }
+      return [u, v];
+    });
+  }
+
   let drawQueued = false;
   function requestDraw() {
     // changes from the kernel: drawn once in the next frame, however many came
@@ -225,7 +247,7 @@ function render({ model, el }) {
       if (!visible[layer.id]) continue;
       const axes = meta.axes[layer.axes];
       if (!axes || !axes.transform) continue;
-      const V = vertices(layer);
+      const V = projected(vertices(layer), axes);
       if (!V || !V.length) continue;
       const [a, b, c, d, e, f] = axes.transform;
       const px = V.map(([x, y]) => [a * x + c * y + e, b * x + d * y + f]);
@@ -612,7 +634,7 @@ function render({ model, el }) {
         selected: Object.fromEntries(Object.entries(selected)
           .filter(([name]) => kernelSelects.has(name))),
         layers: layers.map((layer) => {
-          const V = vertices(layer);
+          const V = projected(vertices(layer), meta && meta.axes[layer.axes]);
           return { id: layer.id, source: layer.source, visible: !!visible[layer.id],
                    style: layer.style,
                    vertices: V ? V.map(([x, y]) => [Number.isFinite(x) ? x : null,
