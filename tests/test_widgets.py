@@ -732,7 +732,8 @@ def test_motion_editor_drag_a_key(motion_editor):
     grid = motion_editor.motion_curve.samples
     np.testing.assert_allclose(motion_editor.motion_curve.line.get_ydata(), expected(grid))
     np.testing.assert_allclose(motion_editor.speed_line.get_ydata(), expected(grid, 1))
-    np.testing.assert_allclose(motion_editor.motion_curve.keys.get_xdata()[1], keys[0, 0])
+    np.testing.assert_allclose(line_xy(motion_editor.motion_curve.keys), keys)  # the inner keys
+    np.testing.assert_array_equal(line_xy(motion_editor.end_keys), [[0, 0], [1, 1]])
 
 
 def test_motion_editor_starts_with_a_real_ease_in_ease_out(motion_editor):

@@ -1,5 +1,14 @@
 """CameraPath: a keyframed camera in 3-D, its look-at path and view frames,
-and three ways of turning it between the keys."""
+and three ways of turning it between the keys.
+
+On the live layer (:mod:`.live`): the paths, the view frames along them and
+the error curves are the background (they change with the method or the
+interpolation, not with time); the camera at ``time``, its line of sight
+and its axes, and the cursor on the error graph are page layers the kernel
+computes: the page projects the 3-D ones with the view of the picture it
+shows, so moving the time slider sends a few points and no picture, and
+turning the view (a drag on the 3-D axes) sends a new background.
+"""
 
 from __future__ import annotations
 
@@ -130,7 +139,12 @@ class CameraPath(LiveFigure):
         (self.sight,) = ax.plot([], [], [], color="tab:red", linewidth=1.4, linestyle=":")
         self.current_axes = [ax.plot([], [], [], color=c, linewidth=3.0)[0]
                              for c in AXIS_COLORS]
-        self._animate(self.camera, self.sight, *self.current_axes)
+        # drawn by the page, from 3-D points the kernel sends: a time step
+        # costs no picture (the page projects them with the picture's view)
+        self._page_layer("camera", self.camera)
+        self._page_layer("sight", self.sight)
+        for name, line in zip("xyz", self.current_axes, strict=True):
+            self._page_layer(f"camera-{name}", line)
 
         errors.set_xlim(start, end)
         errors.set_ylim(0, 90)
@@ -147,7 +161,8 @@ class CameraPath(LiveFigure):
         errors.legend(fontsize=7, loc="upper right", frameon=False)
         (self.error_cursor,) = errors.plot([], [], color="tab:red", linewidth=1.0)
         (self.error_dot,) = errors.plot([], [], marker="o", color="tab:red", markersize=6)
-        self._animate(self.error_cursor, self.error_dot)
+        self._page_layer("error-cursor", self.error_cursor)
+        self._page_layer("error-dot", self.error_dot)
 
         self._bind("time", slider("time", float(time), start, end, nice_step((end - start) / 400)))
         self._bind("method", widgets.ToggleButtons(

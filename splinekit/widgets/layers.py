@@ -18,7 +18,8 @@ sent that way). A line in 3-D axes (``Line3D``) is a ``"data"`` layer whose
 vertices go to the page in 3-D data coordinates (:func:`page_vertices`); the
 page projects them with the projection matrix of the picture it shows
 (:func:`project_3d`, matplotlib's own ``M``, see :mod:`.background`), so
-the lines stay on their background while a view turns. :func:`style_of` reads the style as the page needs it
+the lines stay on their background while a view turns.
+:func:`style_of` reads the style as the page needs it
 (colours as RGBA, widths and dashes in points, the marker as a path in
 points), :func:`vertices_of` the artist's current data; the page's picture
 at rest is compared with these as data (see tests/browser).
@@ -80,18 +81,24 @@ class PageLayer:
     _checked: Any = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        self._check_3d()
         if not isinstance(self.artist, (Line2D, LineCollection, Polygon)):
             raise TypeError(
                 "a page layer draws a Line2D, a LineCollection or a Polygon, got "
                 f"{type(self.artist).__name__}"
             )
-        axes = self.artist.axes
-        if axes is not None and axes.name == "3d" and not _in_3d(self.artist):
+        self.artist.set_animated(True)  # left out of the background
+
+    def _check_3d(self) -> None:
+        """In 3-D axes only lines, drawn from the kernel's data."""
+        axes = getattr(self.artist, "axes", None)
+        if axes is None or axes.name != "3d":
+            return
+        if not _in_3d(self.artist):
             raise TypeError("in 3-D axes a page layer draws a line (Line3D, from ax.plot), "
                             f"got {type(self.artist).__name__}")
-        if _in_3d(self.artist) and self.weights is not None:
+        if self.weights is not None or self.selected:
             raise ValueError("a line in 3-D axes is drawn from the kernel's data: no weights")
-        self.artist.set_animated(True)  # left out of the background
 
     @property
     def axes(self) -> Any:

@@ -1,5 +1,13 @@
 """MotionCurveEditor: drag the 2-D keys of a distance-time curve, see its
-speed and a dot travelling along a path with it."""
+speed and a dot travelling along a path with it.
+
+On the live layer (:mod:`.live`): the inner keys are drawn by the page
+itself (``W`` the identity: they are the points dragged); the motion curve
+``d(t)`` is monotone by construction, not linear in its keys, so it, the
+speed, the cursors and the ticks and dot on the path come from the kernel
+after each move (two moves at a time, the newest wins). The fixed end keys
+``(0, 0)`` and ``(1, 1)``, the axes and the path are the background.
+"""
 
 from __future__ import annotations
 
@@ -14,6 +22,7 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
+from ..weights import linear_weights
 from .controls import slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -110,7 +119,10 @@ class MotionCurveEditor(LiveFigure):
         plot.curve(right, self.path, color="0.3", linewidth=1.2)
 
         first = self._motion_of(keys, ease_ends)
-        self.motion_curve = plot.motion_curve(left, first, self._all_keys(keys))
+        # the inner keys move; the end keys (0, 0) and (1, 1) never do
+        self.motion_curve = plot.motion_curve(left, first, keys)
+        (self.end_keys,) = left.plot([0.0, 1.0], [0.0, 1.0])
+        self.end_keys.update_from(self.motion_curve.keys)
         (self.cursor,) = left.plot([], [], marker="o", markersize=7, color="tab:red", zorder=5)
         (self.speed_line,) = middle.plot([], [], color="tab:green", linewidth=1.8)
         (self.speed_cursor,) = middle.plot([], [], marker="o", markersize=6, color="tab:red")
@@ -118,8 +130,18 @@ class MotionCurveEditor(LiveFigure):
                                             color="tab:purple")
         (self.dot,) = right.plot([], [], marker="o", markersize=10, color="tab:red",
                                  markeredgecolor="black", zorder=6)
-        self._animate(self.motion_curve, self.cursor, self.speed_line, self.speed_cursor,
-                      self.path_ticks, self.dot)
+        # the keys as W @ P with W the identity (while a key is held between
+        # its neighbours, the kernel's keys instead); the rest from the kernel
+        self._page_layer("keys", self.motion_curve.keys, target="keys",
+                         key=lambda f: f["held"], weights=lambda f: None if f["held"] else
+                         linear_weights(lambda P: P, len(f["keys"]) - 2))
+        self._page_layer("motion", self.motion_curve.line)
+        self._page_layer("cursor", self.cursor)
+        self._page_layer("speed", self.speed_line)
+        self._page_layer("speed-cursor", self.speed_cursor)
+        self._page_layer("ticks", self.path_ticks.ticks)
+        self._page_layer("tick-dots", self.path_ticks.dots)
+        self._page_layer("dot", self.dot)
 
         self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
         self._bind("keep_monotone", widgets.Checkbox(value=bool(keep_monotone),
@@ -129,7 +151,7 @@ class MotionCurveEditor(LiveFigure):
                                                  description="ease in/out at the ends",
                                                  indent=False))
         self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone),
-                     "ease_ends": ease_ends})
+                     "ease_ends": ease_ends, "held": False})
 
     # -- public ---------------------------------------------------------------------
     @property
@@ -161,7 +183,7 @@ class MotionCurveEditor(LiveFigure):
             return False
         moved = keys.copy()
         moved[index] = xy
-        done = self._apply(preview=preview, keys=moved)
+        done = self._apply(preview=preview, keys=moved, held=held)
         if done and held:
             self._set_message("kept monotone: a key stays between its neighbours")
         return done
@@ -206,6 +228,7 @@ class MotionCurveEditor(LiveFigure):
                                                               0, 1)), dtype=float)
         return {
             "motion": motion, "keys": self._all_keys(keys), "time": time,
+            "held": bool(state.get("held", False)),
             "distance": float(motion(time)), "speed": speed, "speed_now": float(
                 motion(time, derivative=1)),
             "ticks": self.path(parameters[:-1]),
@@ -214,7 +237,7 @@ class MotionCurveEditor(LiveFigure):
         }
 
     def _show(self, frame: dict[str, Any]) -> None:
-        self.motion_curve.update(frame["motion"], frame["keys"])
+        self.motion_curve.update(frame["motion"], frame["keys"][1:-1])
         time = frame["time"]
         self.cursor.set_data([time], [frame["distance"]])
         self.speed_line.set_data(self.motion_curve.samples, frame["speed"])
