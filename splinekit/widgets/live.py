@@ -112,7 +112,10 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    layers as data) and ``tests/browser/rates.py`` measures a drag.
 
 ``curve_editor.py`` is a widget drawn by the page (every kind; add and
-remove points); the other widgets are still drawn as kernel frames.
+remove points). ``motion_editor.py`` (keys as ``W @ P`` with ``W`` the
+identity; the motion curve, speed and path samples kernel-driven) and
+``camera_path.py`` (3-D lines kernel-driven, projected by the page) are
+on page layers too.
 
 Recommendations for the widgets still on kernel frames. SamplingComparison:
 curves, polygons and the uniform-parameter dots are linear (``W`` from
@@ -120,15 +123,6 @@ curves, polygons and the uniform-parameter dots are linear (``W`` from
 are kernel-driven layers. ArcLengthExplorer: curve and polygon linear; the
 table graph, lookup marks and the found/exact points kernel-driven (the
 ``visited`` scatter needs a page scatter, or stays a kernel frame).
-MotionCurveEditor: the keys are linear (identity ``W``); the motion curve
-(monotone, not linear in the keys), speed and path samples kernel-driven.
-CameraPath (3-D): keep it kernel-driven; nothing in it is linear in a
-point the page moves (the time slider drives it), and matplotlib's 3-D
-projection and depth order would have to be redone in the page. The next
-step is kernel-driven layers whose vertices the kernel projects
-(``mpl_toolkits.mplot3d.proj3d.proj_transform`` with ``ax.get_proj()``)
-into the 3-D axes' 2-D data frame (``ax.transData`` is affine there), which
-saves the PNG per time step; turning the view stays a new background.
 BlendingExplorer: segment, polygon, handles, spokes and the curve point are
 linear in its four points (the Hermite geometry is a linear map of them
 too); its weighted dots (scatter) and labels (text) need those page layer
