@@ -181,7 +181,8 @@ def _editor_cases(dpr: float) -> list[Case]:
 
 
 def _kernel_frame_cases() -> list[Case]:
-    """Widgets the kernel still draws alone: a whole frame per update."""
+    """Widgets the kernel draws alone (a whole frame per update) or whose page
+    layers the kernel computes (their vertices per update, no picture)."""
     from splinekit import widgets
 
     specs = [
@@ -222,8 +223,10 @@ def _kernel_frame_cases() -> list[Case]:
                 def call(live=live, control=control, cycle=cycle):
                     live.controls[control].value = next(cycle)
             calls.append(call)
-        cases.append(Case(f"{name}, kernel frame, DPR 1", calls[0], calls[1], "ipympl frame",
-                          TARGET, f"{_size(live)}; drawn by the kernel for now"))
+        how = ("kernel frame", "drawn by the kernel for now") if live._kernel_animated else (
+            "page layers", "ours: the kernel's vertices to the page, no picture")
+        cases.append(Case(f"{name}, {how[0]}, DPR 1", calls[0], calls[1], "ipympl frame",
+                          TARGET, f"{_size(live)}; {how[1]}"))
     return cases
 
 

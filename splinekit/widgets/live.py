@@ -168,7 +168,11 @@ def _check_canvas(canvas: Any) -> None:
 
 def _plain(vertices: np.ndarray) -> list:
     """Vertices as JSON lists, NaN (a break) as None."""
-    return [[None if not np.isfinite(v) else float(v) for v in row] for row in vertices]
+    vertices = np.asarray(vertices, dtype=float)
+    finite = np.isfinite(vertices)
+    if finite.all():
+        return vertices.tolist()
+    return np.where(finite, vertices, None).tolist()
 
 
 class _Panel(widgets.VBox):

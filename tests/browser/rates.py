@@ -149,3 +149,47 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
         "kernel_frames": frames_in,
         "kernel_frames_per_second": round(frames_in / seconds, 1) if seconds else 0.0,
     }
+
+
+def slider_rate(page, figure, control, duration: float = 2.0, sweeps: int = 2,
+                rate_hz: float = 60.0) -> dict:
+    """Press the mouse on the handle of the ipywidgets slider ``control``,
+    sweep it at ``rate_hz`` between 10 % and 90 % of its track ``sweeps`` times
+    back and forth in ``duration`` seconds, release; measure what the
+    figure's overlay showed (each value goes to the kernel, which sends the
+    new state; the page draws it). ``kernel_frames_per_second``: states the
+    page received."""
+    figure.evaluate(HOOKS)
+    handle = control.locator(".noUi-handle").first
+    track = control.locator(".noUi-target").first
+    handle.scroll_into_view_if_needed()
+    box, knob = track.bounding_box(), handle.bounding_box()
+    y = knob["y"] + knob["height"] / 2
+    x0 = knob["x"] + knob["width"] / 2
+    low, high = box["x"] + 0.1 * box["width"], box["x"] + 0.9 * box["width"]
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    count = int(duration * rate_hz)
+    path = []
+    for k in range(count):
+        phase = (k + 1) / count * sweeps % 1.0  # low -> high -> low per sweep
+        f = 2 * phase if phase < 0.5 else 2 - 2 * phase
+        path.append((low + f * (high - low), y))
+    frames_before = figure.evaluate("(root) => root.__splinekit.stats.frames")
+    started = figure.evaluate("(root) => root.__rate.start()")
+    moves = mouse_moves(page, path, 1 / rate_hz)
+    seen = figure.evaluate("(root) => root.__rate.stop()")
+    frames_in = figure.evaluate("(root) => root.__splinekit.stats.frames") - frames_before
+    page.mouse.up()
+    seconds = (seen["now"] - started) / 1000.0
+    latency = sorted(_latencies(seen["inputs"], seen["draws"]))
+    frames = len(seen["frames"])
+    return {
+        "seconds": round(seconds, 3),
+        "moves_sent": moves,
+        "browser_updates": frames,
+        "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
+        "input_to_redraw_ms_median": round(statistics.median(latency), 2) if latency else None,
+        "kernel_frames": frames_in,
+        "kernel_frames_per_second": round(frames_in / seconds, 1) if seconds else 0.0,
+    }
