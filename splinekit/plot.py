@@ -14,6 +14,11 @@ fixes its limits once.
 
 Each returned object has ``.artists`` (everything it drew), and
 ``set_visible`` / ``set_animated`` acting on all of them.
+
+:func:`subplots` and :func:`figure` make figures in a style, e.g.
+``subplots(figsize=(6, 3), style="projector")`` for the lecture hall
+(larger fonts, lines and markers, colour-blind-safe colours; see
+:mod:`splinekit.style`); the helpers draw on them in the style's colours.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 from matplotlib.text import Text
 
+from . import style as styles
 from ._validation import as_finite_array, as_points, as_real
 from .basis import blending
 from .curve import Curve
@@ -55,10 +61,12 @@ __all__ = [
     "curve",
     "curve_samples",
     "de_casteljau",
+    "figure",
     "motion_curve",
     "readout",
     "sample_ticks",
     "speed_profile",
+    "subplots",
     "tangents",
 ]
 
@@ -80,6 +88,21 @@ def _check_curve(value: Any, name: str = "curve") -> Curve:
 
 def _planar(points: Any, name: str, min_count: int = 1) -> np.ndarray:
     return as_points(points, name, min_count=min_count, dims=(2,))
+
+
+_COLOR_KEYS = ("color", "colors", "c", "facecolor", "facecolors", "edgecolor", "edgecolors",
+               "markerfacecolor", "markeredgecolor")
+
+
+def _in_style(ax: Axes, style: dict) -> dict:
+    """``style`` with its colours as the figure of ``ax`` draws them (the
+    projector style's palette, :mod:`splinekit.style`)."""
+    for key in _COLOR_KEYS:
+        if key in style:
+            value = style[key]
+            style[key] = ([styles.color(v, ax) for v in value]
+                          if isinstance(value, (list, tuple)) else styles.color(value, ax))
+    return style
 
 
 @dataclass
@@ -106,6 +129,40 @@ class Artists:
         draws them on top of a saved background (blitting)."""
         for artist in self.artists:
             artist.set_animated(bool(animated))
+
+
+# --------------------------------------------------------------------------
+# Figures in a style
+# --------------------------------------------------------------------------
+
+
+def figure(figsize: Any = None, style: str = "default", **kwargs: Any) -> Any:
+    """A pyplot figure of ``figsize`` inches (default: matplotlib's) drawn
+    in ``style`` (:mod:`splinekit.style`): with ``"projector"`` the same
+    pixels with every point size 1.5 times larger (fonts, lines, markers),
+    and the helpers here draw on it in colour-blind-safe colours. Other
+    arguments go to ``plt.figure``."""
+    import matplotlib.pyplot as plt
+    from matplotlib import rcParams
+
+    style = styles.check_style(style)
+    size = rcParams["figure.figsize"] if figsize is None else figsize
+    size, dpi = styles.figure_geometry(size, style, kwargs.pop("dpi", rcParams["figure.dpi"]))
+    return styles.remember(plt.figure(figsize=size, dpi=dpi, **kwargs), style)
+
+
+def subplots(nrows: int = 1, ncols: int = 1, *, figsize: Any = None, style: str = "default",
+             **kwargs: Any) -> tuple[Any, Any]:
+    """``plt.subplots`` in a style: ``(figure, axes)`` of :func:`figure`;
+    in the projector style the axes' own colour cycle (``ax.plot`` without a
+    colour) is the Okabe-Ito colours too. ``kwargs`` go to
+    ``Figure.subplots`` (``sharex``, ``squeeze``, ``subplot_kw``, ...)."""
+    fig = figure(figsize, style)
+    axes = fig.subplots(nrows, ncols, **kwargs)
+    if styles.style_of(fig) != "default":
+        for ax in np.atleast_1d(axes).ravel():
+            ax.set_prop_cycle(color=[styles.color(f"C{k}", fig) for k in range(10)])
+    return fig, axes
 
 
 # --------------------------------------------------------------------------
@@ -177,7 +234,7 @@ def curve(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -> CurveA
     style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "black")
     style.setdefault("linewidth", 2.0)
-    (line,) = ax.plot(*_xy(curve(t), t), **style)
+    (line,) = ax.plot(*_xy(curve(t), t), **_in_style(ax, style))
     return CurveArtists(line, int(per_segment))
 
 
@@ -206,7 +263,7 @@ def control_polygon(ax: Axes, points: Any, **style: Any) -> ControlPolygon:
     style.setdefault("marker", "o")
     style.setdefault("markersize", 7)
     style.setdefault("markerfacecolor", "white")
-    (line,) = ax.plot(*points.T, **style)
+    (line,) = ax.plot(*points.T, **_in_style(ax, style))
     return ControlPolygon(line)
 
 
@@ -272,7 +329,7 @@ def convex_hull(ax: Axes, points: Any, **style: Any) -> ConvexHull:
     style.setdefault("facecolor", "tab:blue")
     style.setdefault("alpha", 0.12)
     style.setdefault("edgecolor", "none")
-    patch = Polygon(convex_hull_vertices(points), closed=True, **style)
+    patch = Polygon(convex_hull_vertices(points), closed=True, **_in_style(ax, style))
     ax.add_patch(patch)
     return ConvexHull(patch)
 
@@ -337,6 +394,7 @@ def blending_functions(
         raise ValueError(f"M must be a square basis matrix such as M_B, got shape {matrix.shape}")
     grid = np.linspace(0.0, 1.0, int(samples))
     values = blending(matrix, grid)
+    colors = [styles.color(c, ax) for c in colors]
     lines = []
     for j in range(matrix.shape[0]):
         (line,) = ax.plot(
@@ -404,7 +462,7 @@ def bspline_basis_functions(
         raise TypeError(f"spline must be a splinekit BSpline, got {type(spline).__name__}")
     grid = curve_samples(spline, per_segment)
     values = spline.basis_functions(grid)
-    colors = [f"C{j % 10}" for j in range(values.shape[1])]
+    colors = [styles.color(f"C{j % 10}", ax) for j in range(values.shape[1])]
     lines = [ax.plot(grid, values[:, j], color=colors[j], linewidth=1.5)[0]
              for j in range(values.shape[1])]
     start = spline.domain[0] if t is None else as_real(t, "t")
@@ -456,7 +514,8 @@ def de_casteljau(ax: Axes, points: Any, t: float, **style: Any) -> DeCasteljauAr
     _check_axes(ax)
     points = _planar(points, "points", min_count=2)
     degree = len(points) - 1
-    color = style.pop("color", "tab:purple")
+    color = styles.color(style.pop("color", "tab:purple"), ax)
+    style = _in_style(ax, style)
     levels = []
     for k in range(1, degree):
         (line,) = ax.plot(
@@ -511,7 +570,7 @@ def tangents(
         raise ValueError(f"tangents draws 2-D curves, got a curve in {curve.dim}-D")
     style.setdefault("color", "tab:red")
     style.setdefault("linewidth", 1.5)
-    segments = LineCollection([], **style)
+    segments = LineCollection([], **_in_style(ax, style))
     ax.add_collection(segments, autolim=False)
     (tips,) = ax.plot([], [], linestyle="none", marker="o", markersize=3, color=style["color"])
     artists = TangentArtists(segments, tips, float(scale))
@@ -549,7 +608,8 @@ def sample_ticks(
     _check_curve(curve)
     if curve.dim != 2:
         raise ValueError(f"sample_ticks draws 2-D curves, got a curve in {curve.dim}-D")
-    color = style.pop("color", "tab:blue")
+    color = styles.color(style.pop("color", "tab:blue"), ax)
+    style = _in_style(ax, style)
     (dots,) = ax.plot([], [], linestyle="none", marker="o", markersize=4, color=color, **style)
     ticks = LineCollection([], colors=color, linewidths=1.0)
     ax.add_collection(ticks, autolim=False)
@@ -595,7 +655,7 @@ def speed_profile(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -
     style.setdefault("color", "tab:green")
     style.setdefault("linewidth", 1.8)
     t = curve_samples(curve, per_segment)
-    (line,) = ax.plot(t, np.linalg.norm(curve(t, derivative=1), axis=1), **style)
+    (line,) = ax.plot(t, np.linalg.norm(curve(t, derivative=1), axis=1), **_in_style(ax, style))
     cursor = ax.axvline(t[0], color="0.3", linewidth=1.0, linestyle=":")
     return SpeedProfile(line, cursor, int(per_segment))
 
@@ -650,7 +710,7 @@ def arc_length_table(ax: Axes, table: Any, **style: Any) -> ArcLengthTableArtist
     style.setdefault("marker", ".")
     style.setdefault("markersize", 5)
     style.setdefault("linewidth", 1.0)
-    (line,) = ax.plot(parameter, s, **style)
+    (line,) = ax.plot(parameter, s, **_in_style(ax, style))
     return ArcLengthTableArtists(line, parameter, s)
 
 
@@ -689,7 +749,7 @@ def motion_curve(
     style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "tab:purple")
     style.setdefault("linewidth", 2.0)
-    (line,) = ax.plot(grid, _motion_values(motion, grid), **style)
+    (line,) = ax.plot(grid, _motion_values(motion, grid), **_in_style(ax, style))
     (marks,) = ax.plot([], [], linestyle="none", marker="s", markersize=7,
                        markerfacecolor="white", color=style["color"], zorder=4)
     artists = MotionCurveArtists(line, marks, grid)
@@ -703,4 +763,4 @@ def readout(ax: Axes, x: float, y: float, value: str = "", **style: Any) -> Text
     _check_axes(ax)
     style.setdefault("fontsize", 9)
     style.setdefault("va", "top")
-    return ax.text(x, y, value, transform=ax.transAxes, **style)
+    return ax.text(x, y, value, transform=ax.transAxes, **_in_style(ax, style))

@@ -52,11 +52,12 @@ class Picture:
     axes: list[dict]
     key: tuple
     frame: bool  # a whole frame (kernel-animated artists drawn in), not a background
+    dpi: float = DPI  # of the figure at scale 1 (a figure pixel is a CSS pixel)
 
     def meta(self, version: int) -> dict:
         return {
             "version": version, "width": self.width, "height": self.height,
-            "scale": self.scale, "pixels_per_point": self.scale * DPI / 72.0,
+            "scale": self.scale, "pixels_per_point": self.scale * self.dpi / 72.0,
             "axes": self.axes, "frame": self.frame,
         }
 
@@ -87,6 +88,7 @@ class Painter:
 
     def __init__(self, figure: Any):
         self.figure = figure
+        self.dpi = float(figure.dpi)  # at scale 1: 100, more in a style with larger points
         self.static_version = 0
         self._saved: tuple[tuple, Any] | None = None  # (key, BufferRegion) of the background
 
@@ -112,7 +114,7 @@ class Painter:
         key = self.key(scale)
         dpi = figure.dpi
         try:
-            figure.dpi = DPI * scale
+            figure.dpi = self.dpi * scale
             if self._saved is not None and self._saved[0] == key and animated:
                 renderer = canvas.get_renderer()
                 canvas.restore_region(self._saved[1])
@@ -130,7 +132,7 @@ class Painter:
             png = png_bytes(pixels)
         finally:
             figure.dpi = dpi
-        return Picture(png, width, height, float(scale), axes, key, bool(animated))
+        return Picture(png, width, height, float(scale), axes, key, bool(animated), self.dpi)
 
     @staticmethod
     def _axes_geometry(ax: Any, height: int) -> dict:

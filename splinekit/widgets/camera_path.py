@@ -86,6 +86,9 @@ class CameraPath(LiveFigure):
         Default: between the second and the third key.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -97,6 +100,7 @@ class CameraPath(LiveFigure):
         method: str = "look-at",
         time: float | None = None,
         canvas: str | None = None,
+        style: str | None = None,
     ):
         times = DEFAULT_TIMES if times is None else times
         positions = as_points(DEFAULT_POSITIONS if positions is None else positions,
@@ -109,7 +113,7 @@ class CameraPath(LiveFigure):
         # default: between keys 1 and 2, where the three methods differ most
         time = (start + 0.425 * (end - start)) if time is None else as_real(time, "time")
         self._keys = (animation.times, animation.positions, animation.look_at_keys)
-        super().__init__(figsize=(9.0, 4.4), canvas=canvas)
+        super().__init__(figsize=(9.0, 4.4), canvas=canvas, style=style)
         ax = self.figure.add_axes((0.0, 0.0, 0.6, 1.0), projection="3d")
         errors = self.figure.add_axes((0.68, 0.14, 0.3, 0.76))
         self.ax, self.errors = ax, errors
@@ -127,18 +131,20 @@ class CameraPath(LiveFigure):
         ax.view_init(elev=38, azim=-72)
         keys, targets = animation.positions, animation.look_at_keys
         ax.plot(*keys.T, linestyle="none", marker="o", color="black", markersize=5)
-        ax.plot(*targets.T, linestyle="none", marker="x", color="tab:orange", markersize=6)
+        orange, red = self.color("tab:orange"), self.color("tab:red")
+        ax.plot(*targets.T, linestyle="none", marker="x", color=orange, markersize=6)
         # static while the time slider moves; they change with the method or type
         (self.path,) = ax.plot([], [], [], color="black", linewidth=1.5)
-        (self.target_path,) = ax.plot([], [], [], color="tab:orange", linewidth=1.2,
+        (self.target_path,) = ax.plot([], [], [], color=orange, linewidth=1.2,
                                       linestyle="--")
-        self.frame_axes = [ax.plot([], [], [], color=c, linewidth=1.0)[0] for c in AXIS_COLORS]
+        axis_colors = [self.color(c) for c in AXIS_COLORS]
+        self.frame_axes = [ax.plot([], [], [], color=c, linewidth=1.0)[0] for c in axis_colors]
         # moving with time
-        (self.camera,) = ax.plot([], [], [], marker="o", markersize=8, color="tab:red",
+        (self.camera,) = ax.plot([], [], [], marker="o", markersize=8, color=red,
                                  markeredgecolor="black", linestyle="none")
-        (self.sight,) = ax.plot([], [], [], color="tab:red", linewidth=1.4, linestyle=":")
+        (self.sight,) = ax.plot([], [], [], color=red, linewidth=1.4, linestyle=":")
         self.current_axes = [ax.plot([], [], [], color=c, linewidth=3.0)[0]
-                             for c in AXIS_COLORS]
+                             for c in axis_colors]
         # drawn by the page, from 3-D points the kernel sends: a time step
         # costs no picture (the page projects them with the picture's view)
         self._page_layer("camera", self.camera)
@@ -155,12 +161,13 @@ class CameraPath(LiveFigure):
         errors.locator_params(nbins=5)
         self.error_lines = {
             key: errors.plot([], [], label=label, color=color, linewidth=1.5)[0]
-            for (key, label), color in zip(METHODS.items(), ("black", "tab:blue", "tab:purple"),
+            for (key, label), color in zip(METHODS.items(), ("black", self.color("tab:blue"),
+                                                              self.color("tab:purple")),
                                            strict=True)
         }
         errors.legend(fontsize=7, loc="upper right", frameon=False)
-        (self.error_cursor,) = errors.plot([], [], color="tab:red", linewidth=1.0)
-        (self.error_dot,) = errors.plot([], [], marker="o", color="tab:red", markersize=6)
+        (self.error_cursor,) = errors.plot([], [], color=red, linewidth=1.0)
+        (self.error_dot,) = errors.plot([], [], marker="o", color=red, markersize=6)
         self._page_layer("error-cursor", self.error_cursor)
         self._page_layer("error-dot", self.error_dot)
 

@@ -147,6 +147,9 @@ class CurveEditor(LiveFigure):
         More curve types for the dropdown, ``{key: CurveKind(...)}``.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
 
     Attributes
     ----------
@@ -169,6 +172,7 @@ class CurveEditor(LiveFigure):
         overlays: Any = ("polygon", "joints", "readout", "construction"),
         kinds: dict[str, CurveKind] | None = None,
         canvas: str | None = None,
+        style: str | None = None,
     ):
         self.kinds = dict(KINDS)
         for key, extra in (kinds or {}).items():
@@ -186,7 +190,7 @@ class CurveEditor(LiveFigure):
                 f"overlays must be among {', '.join(self.OVERLAYS)}; got {sorted(unknown)}"
             )
         height = _figure_height(points)
-        super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas)
+        super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas, style=style)
         curve = self._build(kind, points, (tension, continuity, bias))
         start, end = curve.domain
         t = (start + end) / 2 if t is None else as_real(t, "t")
@@ -204,15 +208,16 @@ class CurveEditor(LiveFigure):
         self.polygon = plot.control_polygon(ax, points, zorder=3)
         self.curve = plot.curve(ax, curve, per_segment=64, zorder=2)
         (self.joints,) = ax.plot([], [], linestyle="none", marker="D", markersize=5,
-                                 color="tab:orange", zorder=4)
+                                 color=self.color("tab:orange"), zorder=4)
         (self.selected,) = ax.plot([], [], linestyle="none", marker="o", markersize=13,
-                                   markerfacecolor="none", markeredgecolor="tab:red",
+                                   markerfacecolor="none",
+                                   markeredgecolor=self.color("tab:red"),
                                    markeredgewidth=1.5, zorder=5)
         self.skeleton = None
         self._skeleton_for(len(points))
         self.tangent = plot.tangents(ax, curve, [t], zorder=6)
         (self.marker,) = ax.plot([], [], linestyle="none", marker="o", markersize=7,
-                                 color="tab:red", zorder=6)
+                                 color=self.color("tab:red"), zorder=6)
         self.text = plot.readout(ax, 0.02, 0.98, "")  # changes rarely: the background
         self._declare_layers()
 

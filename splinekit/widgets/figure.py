@@ -4,7 +4,9 @@ The figure is made under ``plt.ioff()`` on an Agg canvas and never enters
 pyplot's list of figures, so it is shown exactly once (where the widget is
 displayed), whatever the notebook's backend (``inline``, ``widget``), and a
 later ``plt.show()`` or ``plt.close("all")`` leaves it alone. It is 100 dpi:
-one figure pixel is one CSS pixel of the page at its natural size.
+one figure pixel is one CSS pixel of the page at its natural size (in the
+projector style it is drawn at a higher dpi and fewer inches: the same
+pixels, larger points).
 """
 
 from __future__ import annotations
@@ -14,22 +16,26 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-__all__ = ["DPI", "fixed_limits", "new_figure", "short_message"]
+__all__ = ["DPI", "fixed_limits", "keep_inside", "new_figure", "short_message"]
 
 #: Figure resolution: one figure pixel per CSS pixel.
 DPI = 100.0
 
 
-def new_figure(figsize: tuple[float, float]) -> Figure:
+def new_figure(figsize: tuple[float, float], style: str = "default") -> Figure:
     """A figure for a widget (``figsize`` in inches at 100 dpi), on an Agg
-    canvas, outside pyplot's figure list."""
+    canvas, outside pyplot's figure list. In another ``style``
+    (:mod:`splinekit.style`) it has the same pixels and larger points."""
     import matplotlib.pyplot as plt
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+    from ..style import figure_geometry, remember
+
+    size, dpi = figure_geometry(figsize, style, DPI)
     with plt.ioff():
-        figure = Figure(figsize=figsize, dpi=DPI)
+        figure = Figure(figsize=size, dpi=dpi)
         FigureCanvasAgg(figure)
-    return figure
+    return remember(figure, style)
 
 
 def fixed_limits(ax: Any, points: np.ndarray, margin: float = 0.15, equal: bool = True) -> None:
@@ -61,3 +67,32 @@ def short_message(error: BaseException) -> str:
     if not isinstance(error, ValueError) or not text:
         text = f"{type(error).__name__}: {text}" if text else type(error).__name__
     return text if len(text) <= 240 else text[:237] + "..."
+
+
+def keep_inside(figure: Figure, pad: float = 2.0) -> bool:
+    """Move axes in whose labels, ticks or legend reach out of the figure
+    (larger points in the projector style need wider margins than a
+    widget's layout gives): each such axes shrinks by what sticks out, plus
+    ``pad`` pixels. Returns whether any axes moved."""
+    moved = False
+    for _ in range(3):  # labels move with their axes: settles in one or two passes
+        renderer = figure.canvas.get_renderer()
+        width, height = figure.bbox.width, figure.bbox.height
+        changed = False
+        for ax in figure.axes:
+            outer = ax.get_tightbbox(renderer)
+            if outer is None:
+                continue
+            left, bottom = max(0.0, pad - outer.x0), max(0.0, pad - outer.y0)
+            right, top = max(0.0, outer.x1 - width + pad), max(0.0, outer.y1 - height + pad)
+            if left + bottom + right + top <= 0.5:
+                continue
+            box = ax.get_position(original=True)
+            ax.set_position((box.x0 + left / width, box.y0 + bottom / height,
+                             box.width - (left + right) / width,
+                             box.height - (bottom + top) / height))
+            changed = True
+        if not changed:
+            break
+        moved = True
+    return moved

@@ -146,9 +146,10 @@ except ImportError as error:  # pragma: no cover - the lessons extra installs it
         "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
     ) from error
 
+from ..style import check_style, color
 from .background import Painter
 from .controls import ControlSync, nice_step
-from .figure import new_figure, short_message
+from .figure import keep_inside, new_figure, short_message
 from .layers import PageLayer, drawn, page_vertices, style_of
 from .page import PageCanvas, pack_weights
 from .pointer import PICK_RADIUS, PointerInput
@@ -209,9 +210,13 @@ class LiveFigure:
     #: device pixel ratio 2 (tests/browser/test_live_layer.py).
     DRAG_REPORT_MS: float | None = None
 
-    def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
+    def __init__(self, figsize: tuple[float, float], canvas: str | None = None,
+                 style: str | None = None):
         _check_canvas(canvas)
-        self.figure = new_figure(figsize)
+        #: "default" or "projector" (larger points, colour-blind-safe colours:
+        #: :mod:`splinekit.style`)
+        self.style = check_style(style)
+        self.figure = new_figure(figsize, self.style)
         self.last_error: BaseException | None = None
         self._state: dict[str, Any] = {}
         self._frame: Any = None
@@ -284,6 +289,11 @@ class LiveFigure:
         if self._page is not None:
             self._page.close()
         self.pointer.disconnect()
+
+    def color(self, value: Any) -> Any:
+        """A colour as this figure draws it in its style (a tableau colour
+        becomes an Okabe-Ito colour in the projector style)."""
+        return color(value, self.style)
 
     # -- subclass hooks ------------------------------------------------------------------
     def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
@@ -359,6 +369,8 @@ class LiveFigure:
         """First frame: must succeed (bad constructor arguments raise here)."""
         frame = self._compute(state, False)
         self._show(frame)
+        if self.style != "default":  # larger points: margins for the labels
+            keep_inside(self.figure)
         self._state, self._frame = dict(state), frame
         self._after(self._state, frame)
         self._sync.sync()

@@ -71,6 +71,9 @@ class MotionCurveEditor(LiveFigure):
         Equal time steps marked on the path.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -82,6 +85,7 @@ class MotionCurveEditor(LiveFigure):
         ticks: int = 15,
         canvas: str | None = None,
         ease_ends: bool = True,
+        style: str | None = None,
     ):
         keys = as_points(DEFAULT_KEYS if keys is None else keys, "keys", min_count=1, dims=(2,))
         if isinstance(path, Curve):
@@ -94,7 +98,7 @@ class MotionCurveEditor(LiveFigure):
         self._motion_of(keys, ease_ends)  # bad keys raise here, with the reason
         self._speed = ConstantSpeed(self.path)  # the path never changes: one table
         self._ticks = int(ticks)
-        super().__init__(figsize=(9.0, 2.9), canvas=canvas)
+        super().__init__(figsize=(9.0, 2.9), canvas=canvas, style=style)
         left = self.figure.add_axes((0.065, 0.15, 0.26, 0.78))
         middle = self.figure.add_axes((0.39, 0.15, 0.26, 0.78))
         right = self.figure.add_axes((0.68, 0.02, 0.31, 0.92))
@@ -123,12 +127,13 @@ class MotionCurveEditor(LiveFigure):
         self.motion_curve = plot.motion_curve(left, first, keys)
         (self.end_keys,) = left.plot([0.0, 1.0], [0.0, 1.0])
         self.end_keys.update_from(self.motion_curve.keys)
-        (self.cursor,) = left.plot([], [], marker="o", markersize=7, color="tab:red", zorder=5)
-        (self.speed_line,) = middle.plot([], [], color="tab:green", linewidth=1.8)
-        (self.speed_cursor,) = middle.plot([], [], marker="o", markersize=6, color="tab:red")
+        red = self.color("tab:red")
+        (self.cursor,) = left.plot([], [], marker="o", markersize=7, color=red, zorder=5)
+        (self.speed_line,) = middle.plot([], [], color=self.color("tab:green"), linewidth=1.8)
+        (self.speed_cursor,) = middle.plot([], [], marker="o", markersize=6, color=red)
         self.path_ticks = plot.sample_ticks(right, self.path, self.path.knots, length=0.4,
-                                            color="tab:purple")
-        (self.dot,) = right.plot([], [], marker="o", markersize=10, color="tab:red",
+                                            color=self.color("tab:purple"))
+        (self.dot,) = right.plot([], [], marker="o", markersize=10, color=red,
                                  markeredgecolor="black", zorder=6)
         # the keys as W @ P with W the identity (while a key is held between
         # its neighbours, the kernel's keys instead); the rest from the kernel
