@@ -35,8 +35,10 @@ from matplotlib.patches import Polygon
 from matplotlib.text import Text
 
 from . import style as styles
-from ._validation import as_finite_array, as_points, as_real
+from ._validation import as_finite_array, as_parameter, as_points, as_real
 from .basis import blending
+from .bezier import Bezier
+from .bspline import BSpline
 from .curve import Curve
 
 __all__ = [
@@ -170,23 +172,29 @@ def subplots(nrows: int = 1, ncols: int = 1, *, figsize: Any = None, style: str 
 # --------------------------------------------------------------------------
 
 
-def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
-    """Parameters for drawing ``curve_``: ``per_segment`` uniform steps in each
-    segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
-    so corners at the joints are drawn sharp."""
-    _check_curve(curve_)
+def _per_piece(curve_: Curve, per_segment: int) -> int:
     count = int(per_segment)
     if count < 1:
         raise ValueError(f"per_segment must be a positive integer, got {per_segment}")
-    knots = np.asarray(curve_.knots, dtype=float)
-    if knots.size == 2:  # one piece (a polynomial, a Bézier curve): more samples
-        count *= 4
-    steps = np.linspace(0.0, 1.0, count, endpoint=False)
-    inner = knots[:-1, None] + np.diff(knots)[:, None] * steps[None, :]
-    return np.append(inner.reshape(-1), knots[-1])
+    # one piece (a polynomial, a Bézier curve): more samples
+    return 4 * count if len(curve_.knots) == 2 else count
 
 
-def _xy(values: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, ...]:
+def curve_samples(curve_: Curve, per_segment: int = 48) -> np.ndarray:
+    """Parameters for drawing ``curve_``: ``per_segment`` uniform steps in each
+    segment (``[t_i, t_{i+1}]`` between consecutive knots), knots included,
+    so corners at the joints are drawn sharp (the curve's :meth:`parameter_grid`)."""
+    _check_curve(curve_)
+    return curve_._parameter_grid(_per_piece(curve_, per_segment))
+
+
+def _on_samples(curve_: Curve, per_segment: int, derivative: int = 0) -> np.ndarray:
+    """The curve at :func:`curve_samples`, by the curve's grid path (one
+    batched product for the engine's curves)."""
+    return curve_._on_grid(_per_piece(curve_, per_segment), derivative)
+
+
+def _xy(values: np.ndarray, t: np.ndarray | None) -> tuple[np.ndarray, ...]:
     """Coordinates to plot: (x, y) in 2-D, (x, y, z) in 3-D, (t, x) in 1-D."""
     if values.shape[-1] == 1:
         return t, values[:, 0]
@@ -204,8 +212,9 @@ class CurveArtists(Artists):
         """Resample ``curve`` and move the line onto it."""
         if per_segment is not None:
             self.per_segment = int(per_segment)
-        t = curve_samples(curve, self.per_segment)
-        coordinates = _xy(curve(t), t)
+        _check_curve(curve)
+        t = curve_samples(curve, self.per_segment) if curve.dim == 1 else None
+        coordinates = _xy(_on_samples(curve, self.per_segment), t)
         if len(coordinates) == 3:
             self.line.set_data_3d(*coordinates)
         else:
@@ -230,11 +239,11 @@ def curve(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -> CurveA
     _check_curve(curve)
     if curve.dim == 3 and getattr(ax, "name", "") != "3d":
         raise ValueError("a 3-D curve needs 3-D axes (projection='3d')")
-    t = curve_samples(curve, per_segment)
+    t = curve_samples(curve, per_segment) if curve.dim == 1 else None
     style = cbook.normalize_kwargs(style, Line2D)  # lw=, ls=, ms= as well as full names
     style.setdefault("color", "black")
     style.setdefault("linewidth", 2.0)
-    (line,) = ax.plot(*_xy(curve(t), t), **_in_style(ax, style))
+    (line,) = ax.plot(*_xy(_on_samples(curve, per_segment), t), **_in_style(ax, style))
     return CurveArtists(line, int(per_segment))
 
 
@@ -244,8 +253,11 @@ class ControlPolygon(Artists):
 
     line: Line2D
 
-    def update(self, points: Any) -> None:
-        points = as_points(points, "points", min_count=1, dims=(2, 3))
+    def update(self, points: Any, *, check: bool = True) -> None:
+        """Move the polygon to ``points``; ``check=False``: ``points`` is an
+        ``(n, 2)`` or ``(n, 3)`` float array already checked."""
+        if check:
+            points = as_points(points, "points", min_count=1, dims=(2, 3))
         if points.shape[1] == 3:
             self.line.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
         else:
@@ -284,7 +296,11 @@ def convex_hull_vertices(points: Any) -> np.ndarray:
     -------
     ndarray, shape (m, 2)
     """
-    points = _planar(points, "points")
+    return _hull(_planar(points, "points"))
+
+
+def _hull(points: np.ndarray) -> np.ndarray:
+    """:func:`convex_hull_vertices` of checked points."""
     order = np.lexsort((points[:, 1], points[:, 0]))
     unique = points[order]
     keep = np.ones(len(unique), dtype=bool)
@@ -316,9 +332,10 @@ class ConvexHull(Artists):
 
     patch: Polygon
 
-    def update(self, points: Any) -> None:
-        vertices = convex_hull_vertices(points)
-        self.patch.set_xy(vertices)
+    def update(self, points: Any, *, check: bool = True) -> None:
+        """Shade the hull of ``points``; ``check=False``: an ``(n, 2)`` float
+        array already checked."""
+        self.patch.set_xy(convex_hull_vertices(points) if check else _hull(points))
 
 
 def convex_hull(ax: Axes, points: Any, **style: Any) -> ConvexHull:
@@ -455,8 +472,6 @@ def bspline_basis_functions(
     """Plot ``B_i(t)`` for every control point of a :class:`~splinekit.BSpline`
     over its domain: four glued pieces ``b_3, b_2, b_1, b_0`` each, all
     shifts of one function; they sum to one (syllabus section 4)."""
-    from .bspline import BSpline
-
     _check_axes(ax)
     if not isinstance(spline, BSpline):
         raise TypeError(f"spline must be a splinekit BSpline, got {type(spline).__name__}")
@@ -487,13 +502,15 @@ class DeCasteljauArtists(Artists):
     levels: list
     point: Line2D
 
-    def update(self, points: Any, t: Any) -> None:
+    def update(self, points: Any, t: Any, *, check: bool = True) -> None:
         """Redraw the skeleton of ``points`` at ``t``; a lower degree than the
-        one drawn first hides the unused levels."""
-        from .bezier import Bezier
-
-        points = _planar(points, "points", min_count=2)
-        stages = Bezier(points).de_casteljau(t)[1:]
+        one drawn first hides the unused levels. ``check=False``: ``points``
+        an ``(n, 2)`` float array and ``t`` a float in ``[0, 1]``, checked."""
+        if check:
+            points = _planar(points, "points", min_count=2)
+            stages = Bezier(points).de_casteljau(t)[1:]
+        else:
+            stages = Bezier._checked(points)._de_casteljau(float(t))[1:]
         if len(stages) > len(self.levels) + 1:
             raise ValueError(
                 f"points may hold at most {len(self.levels) + 2} points (the degree drawn "
@@ -547,11 +564,15 @@ class TangentArtists(Artists):
     tips: Line2D
     scale: float = 1.0 / 3.0
 
-    def update(self, curve: Curve, t: Any = None) -> None:
-        _check_curve(curve)
-        values = curve.knots if t is None else np.atleast_1d(as_finite_array(t, "t"))
-        start = curve(values)
-        end = start + self.scale * curve(values, derivative=1)
+    def update(self, curve: Curve, t: Any = None, *, check: bool = True) -> None:
+        """Draw the tangents of ``curve`` at ``t`` (default: its knots);
+        ``check=False``: ``t`` is a float array inside the domain."""
+        if check:
+            _check_curve(curve)
+            t = None if t is None else np.atleast_1d(as_parameter(t, curve.domain))
+        values = curve.knots if t is None else np.atleast_1d(t)
+        start = curve(values, check=False)
+        end = start + self.scale * curve(values, 1, check=False)
         self.segments.set_segments(np.stack([start, end], axis=1))
         self.tips.set_data(end[:, 0], end[:, 1])
 
@@ -587,10 +608,14 @@ class SampleTicks(Artists):
     ticks: LineCollection
     length: float = 0.15
 
-    def update(self, curve: Curve, t: Any) -> None:
-        _check_curve(curve)
-        values = np.atleast_1d(as_finite_array(t, "t"))
-        self.set_points(curve(values), curve(values, derivative=1))
+    def update(self, curve: Curve, t: Any, *, check: bool = True) -> None:
+        """Mark ``curve`` at ``t``; ``check=False``: ``t`` is a float array
+        inside the domain."""
+        if check:
+            _check_curve(curve)
+            t = as_parameter(t, curve.domain)
+        values = np.atleast_1d(t)
+        self.set_points(curve(values, check=False), curve(values, 1, check=False))
 
     def set_points(self, points: np.ndarray, derivatives: np.ndarray) -> None:
         """Place the ticks at given points with given tangent directions."""
@@ -634,7 +659,7 @@ class SpeedProfile(Artists):
     def update(self, curve: Curve) -> None:
         _check_curve(curve)
         t = curve_samples(curve, self.per_segment)
-        self.line.set_data(t, np.linalg.norm(curve(t, derivative=1), axis=1))
+        self.line.set_data(t, np.linalg.norm(_on_samples(curve, self.per_segment, 1), axis=1))
 
     def set_data(self, t: Any, speed: Any) -> None:
         """Show given samples, e.g. the speed of a motion curve."""
@@ -655,7 +680,8 @@ def speed_profile(ax: Axes, curve: Curve, per_segment: int = 48, **style: Any) -
     style.setdefault("color", "tab:green")
     style.setdefault("linewidth", 1.8)
     t = curve_samples(curve, per_segment)
-    (line,) = ax.plot(t, np.linalg.norm(curve(t, derivative=1), axis=1), **_in_style(ax, style))
+    (line,) = ax.plot(t, np.linalg.norm(_on_samples(curve, per_segment, 1), axis=1),
+                      **_in_style(ax, style))
     cursor = ax.axvline(t[0], color="0.3", linewidth=1.0, linestyle=":")
     return SpeedProfile(line, cursor, int(per_segment))
 
