@@ -42,8 +42,12 @@ How to port a widget onto the layer
 -----------------------------------
 Subclass :class:`LiveFigure` and, in ``__init__``:
 
-1. ``super().__init__(figsize)``; make axes and artists on ``self.figure``
-   (fixed limits: :func:`.figure.fixed_limits`; no autoscaling later).
+1. ``super().__init__(figsize, canvas=canvas, style=style)`` (take a
+   ``style`` argument: ``"projector"`` draws larger points at the same
+   pixels, :mod:`splinekit.style`; give colours as ``self.color("tab:red")``
+   so that they turn colour-blind-safe there); make axes and artists on
+   ``self.figure`` (fixed limits: :func:`.figure.fixed_limits`; no
+   autoscaling later).
    Every artist is *static* (part of the background, re-rendered only when
    a view, the size or a static artist changes: call ``_set_static(artist,
    text=..., visible=...)`` or set ``self._stale_background = True``)

@@ -236,9 +236,10 @@ class MotionCurveEditor(LiveFigure):
             "held": bool(state.get("held", False)),
             "distance": float(motion(time)), "speed": speed, "speed_now": float(
                 motion(time, derivative=1)),
-            "ticks": self.path(parameters[:-1]),
-            "tick_tangents": self.path(parameters[:-1], derivative=1),
-            "dot": self.path(parameters[-1]),
+            # parameters from the path's own arc-length table: in its domain
+            "ticks": self.path(parameters[:-1], check=False),
+            "tick_tangents": self.path(parameters[:-1], derivative=1, check=False),
+            "dot": self.path(parameters[-1:], check=False)[0],
         }
 
     def _show(self, frame: dict[str, Any]) -> None:
