@@ -13,12 +13,12 @@ What is measured per update (a pointer move, a release, a slider step):
   shown, moves do reach the kernel: that row times one ``move`` message
   (update, hull vertices and frame to the page). Widgets the kernel still
   draws alone send a whole frame (background + moving artists, PNG).
-- **ipympl** (the transport before): the same widget with an ipympl
-  canvas in the kernel, each update the widget's handler, then a frame as
-  ipympl sent it: the moving artists blitted on the saved background and the
-  whole canvas encoded as PNG (``get_diff_image`` with a full frame), at
-  device pixel ratio 1 or 2 (ipympl doubles the figure's dpi on HiDPI
-  screens).
+- **ipympl** (the transport before): the same widget on the canvas ipympl
+  is built on (matplotlib's WebAgg core, without ipympl's widget around
+  it), each update the widget's handler, then a frame as ipympl sent it:
+  the moving artists blitted on the saved background and the whole canvas
+  encoded as PNG (``get_diff_image`` with a full frame), at device pixel
+  ratio 1 or 2 (ipympl doubled the figure's dpi on HiDPI screens).
 
 Left out on both sides: the websocket and the browser (decode, paint).
 A page->kernel message also costs the page ~14 ms (the kernel's busy and
@@ -28,6 +28,7 @@ idle replies): the live layer's drag sends none, ipympl sent one per move.
 from __future__ import annotations
 
 import itertools
+import types
 
 import matplotlib
 
@@ -51,20 +52,23 @@ def _attach(live, dpr: float):
 
 
 class IpymplFrames:
-    """The transport before the live layer, on the same widget: an ipympl
-    canvas in the kernel; every update ends in a whole frame pushed as PNG
-    (blit of the moving artists on the saved background, then ipympl's
-    full-frame ``get_diff_image``)."""
+    """The transport before the live layer, on the same widget: every update
+    ends in a whole frame pushed as PNG (blit of the moving artists on the
+    saved background, then a full-frame ``get_diff_image``), as ipympl did.
+    Done on matplotlib's WebAgg core canvas, the canvas ipympl's is built
+    on (its ``get_diff_image`` is that canvas' own), so ipympl itself need
+    not be installed; left out is only ipympl's sending of the bytes."""
 
     def __init__(self, live, dpr: float):
-        from ipympl.backend_nbagg import Canvas, FigureManager
+        from matplotlib.backends.backend_webagg_core import FigureCanvasWebAggCore
 
         self.live = live
         figure = live.figure
         figure.dpi = 100.0 * dpr
-        self.canvas = Canvas(figure)
-        FigureManager(self.canvas, 1)
-        self.canvas.syncing_data_url = False  # as after the frontend's "initialized"
+        self.canvas = FigureCanvasWebAggCore(figure)
+        # a manager with no page attached: a draw pushes nothing (as ipympl's
+        # with no open view)
+        self.canvas.manager = types.SimpleNamespace(refresh_all=lambda: None)
         self.moving = sorted([layer.artist for layer in live._layers.values()]
                              + list(live._kernel_animated), key=lambda a: a.get_zorder())
         for artist in self.moving:
