@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 __all__ = ["static"]
 
 
-def static(figure: Figure, dpi: int = 100) -> None:
+def static(figure: Figure, dpi: float | None = None) -> None:
     """Display ``figure`` as a PNG image in the notebook and close it.
 
     Parameters
@@ -23,15 +23,18 @@ def static(figure: Figure, dpi: int = 100) -> None:
     figure : matplotlib.figure.Figure
         The figure to show; it is closed afterwards, so it is not shown a
         second time as a live canvas.
-    dpi : int, default 100
-        Resolution of the image.
+    dpi : float, optional
+        Resolution of the image; default the figure's own (100 for
+        matplotlib's default figures, more for one in the projector style of
+        :func:`splinekit.plot.subplots`: the same pixels, larger points).
     """
     if not isinstance(figure, Figure):
         raise TypeError(f"figure must be a matplotlib Figure, got {type(figure).__name__}")
     from IPython.display import Image, display
 
     buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
+    figure.savefig(buffer, format="png", dpi=figure.dpi if dpi is None else dpi,
+                   bbox_inches="tight", metadata={"Software": None})
     import matplotlib.pyplot as plt
 
     plt.close(figure)

@@ -228,3 +228,24 @@ def test_a_projector_editor_drags_as_the_default_one():
     finally:
         default.close()
         live.close()
+
+
+def test_a_projector_figure_shows_as_a_picture_of_the_same_size(monkeypatch):
+    import io
+
+    import IPython.display
+    from PIL import Image
+
+    from splinekit import notebook
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", lambda image: shown.append(image.data))
+    for name in ("default", "projector"):
+        fig, ax = plot.subplots(figsize=(6.0, 3.0), style=name)
+        plot.curve(ax, sk.CatmullRom(POINTS))
+        notebook.static(fig)
+    default, projector = (Image.open(io.BytesIO(data)) for data in shown)
+    # the figure's own dpi: about the same pixels (the tight crop around the
+    # larger labels differs a little), not two thirds of them as at 100 dpi
+    for a, b in zip(default.size, projector.size, strict=True):
+        assert 0.9 <= b / a <= 1.12, (default.size, projector.size)
