@@ -151,8 +151,8 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     }
 
 
-def slider_rate(page, figure, control, duration: float = 2.0, sweeps: int = 2,
-                rate_hz: float = 60.0) -> dict:
+def slider_drag_rate(page, figure, control, duration: float = 2.0, sweeps: int = 2,
+                     rate_hz: float = 60.0) -> dict:
     """Press the mouse on the handle of the ipywidgets slider ``control``,
     sweep it at ``rate_hz`` between 10 % and 90 % of its track ``sweeps`` times
     back and forth in ``duration`` seconds, release; measure what the

@@ -75,7 +75,7 @@ def _slide(page, name: str, label: str) -> dict:
     figure = _figure(page, name)
     live.settle(page, figure, name, "the previous action", strict=False)
     control = jlab.slider(_output(page, name), label)
-    numbers = rates.slider_rate(page, figure, control)
+    numbers = rates.slider_drag_rate(page, figure, control)
     live.settle(page, figure, name, f"sweeping the slider {label!r}", timeout=15)
     numbers["message"] = jlab.kernel_value(page, "", f"{name}.message")
     return numbers
