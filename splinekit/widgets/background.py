@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from .figure import DPI
+from .layers import projection_of
 
 __all__ = ["Painter", "Picture", "png_bytes"]
 
@@ -76,8 +77,6 @@ def _projection_geometry(ax: Any, height: int) -> dict:
     ``ax.transData`` (affine there) maps to pixels. The page gets both, and
     projects the 3-D vertices of the layers itself, with the matrix of the
     picture it shows (see :func:`.layers.project_3d`)."""
-    from .layers import projection_of
-
     M, perspective = projection_of(ax)
     return {"transform": _device_affine(ax, height),
             "projection": [float(v) for v in M.reshape(-1)], "perspective": perspective}

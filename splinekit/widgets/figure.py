@@ -16,6 +16,8 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..style import figure_geometry, remember
+
 __all__ = ["DPI", "fixed_limits", "keep_inside", "new_figure", "short_message"]
 
 #: Figure resolution: one figure pixel per CSS pixel.
@@ -28,8 +30,6 @@ def new_figure(figsize: tuple[float, float], style: str = "default") -> Figure:
     (:mod:`splinekit.style`) it has the same pixels and larger points."""
     import matplotlib.pyplot as plt
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    from ..style import figure_geometry, remember
 
     size, dpi = figure_geometry(figsize, style, DPI)
     with plt.ioff():
