@@ -143,7 +143,7 @@ def lab(tmp_path_factory):
         JUPYTERLAB_WORKSPACES_DIR=str(base / "workspaces"),
         JUPYTER_RUNTIME_DIR=str(base / "runtime"),
         JUPYTER_CONFIG_DIR=str(base / "config"),
-        MPLBACKEND="module://ipympl.backend_nbagg",
+        MPLBACKEND="module://matplotlib_inline.backend_inline",
     )
     port, token = _free_port(), secrets.token_hex(16)
     command = [

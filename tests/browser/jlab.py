@@ -254,21 +254,15 @@ def screenshot_notebook(page, stem: pathlib.Path, max_parts: int = 40) -> list[p
 
 
 # -- figures -----------------------------------------------------------------------
-#: A live figure of splinekit (its page layer) or a plain ipympl figure.
-FIGURES = ".splinekit-live, .jupyter-matplotlib-figure"
+#: A live figure of splinekit (its picture and its page layers).
+FIGURES = ".splinekit-live"
 
 
 def figures(scope):
     """The live figures in ``scope`` (page or locator), in document order:
-    splinekit's own (``.splinekit-live``: a picture canvas and the canvas of
-    what moves over it) and ipympl figures (plain matplotlib figures of a
-    lesson under ``%matplotlib widget``)."""
+    ``.splinekit-live``, a picture canvas and the canvas of what moves over
+    it (plain matplotlib figures of the lessons are images)."""
     return scope.locator(FIGURES)
-
-
-def is_live(figure) -> bool:
-    """Whether ``figure`` is a splinekit live figure (not an ipympl one)."""
-    return figure.evaluate("(e) => e.classList.contains('splinekit-live')")
 
 
 def event_canvas(figure):
@@ -290,13 +284,11 @@ def canvas_pixels(page, figure) -> str:
     """A fingerprint of what the figure shows (every pixel): ``WxH:h`` with
     ``h = sum_i (i + 1) * pixel_i mod 2**32``, the pixels read as
     little-endian uint32 RGBA (the same as the kernel's, see live.PROBE), of
-    the picture canvas; for a splinekit live figure that of the canvas of
-    what moves follows, after a ``|``."""
+    the picture canvas, then, after a ``|``, that of the canvas of what
+    moves."""
     canvases = figure.locator("canvas")
-    shown = canvases.first.evaluate(_FINGERPRINT)
-    if is_live(figure):
-        shown += "|" + canvases.last.evaluate(_FINGERPRINT)
-    return shown
+    return (canvases.first.evaluate(_FINGERPRINT) + "|"
+            + canvases.last.evaluate(_FINGERPRINT))
 
 
 def canvas_colors(figure) -> dict:

@@ -20,8 +20,6 @@ figure pixels (origin bottom left) to the canvas' box in the page.
 
 from __future__ import annotations
 
-import base64
-import io
 import math
 import pathlib
 import time
@@ -61,29 +59,6 @@ def _browser_plain(value):
     if value is None or isinstance(value, (bool, int, float, str)):
         return value
     return repr(value)
-
-def _browser_shown(obj):
-    """Fingerprint of the kernel's canvas buffer, as jlab.canvas_pixels."""
-    import numpy as np
-    canvas = obj.figure.canvas
-    pixels = np.ascontiguousarray(np.asarray(canvas.get_renderer().buffer_rgba()))
-    height, width = pixels.shape[:2]
-    words = pixels.view("<u4").ravel().astype(np.uint64)
-    weights = np.arange(1, words.size + 1, dtype=np.uint64)
-    h = int((words * weights).sum(dtype=np.uint64) % np.uint64(2**32))
-    # a frame asked for but not rendered yet: the buffer is not the last state
-    pending = bool(getattr(obj, "_draw_pending", False) or getattr(obj, "_dirty", False))
-    return {"fingerprint": f"{width}x{height}:{h}", "draw_pending": pending}
-
-def _browser_png(obj):
-    """The kernel's canvas buffer as a base64 PNG (only to show a difference)."""
-    import base64, io
-    import numpy as np
-    from PIL import Image
-    buffer = io.BytesIO()
-    Image.fromarray(np.asarray(obj.figure.canvas.get_renderer().buffer_rgba())).save(
-        buffer, format="png")
-    return base64.b64encode(buffer.getvalue()).decode("ascii")
 
 def _browser_watch(obj):
     """Start recording value changes of the widget's controls that the
@@ -223,25 +198,16 @@ def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
 
 
 def kernel_picture(page, figure, name: str, timeout: float = 10) -> tuple[bool, str]:
-    """Wait until the browser shows exactly the kernel's state: for a
-    splinekit live figure see :func:`live_difference`, for an ipympl figure
-    the canvas holds the kernel's last frame (and no frame is pending).
-    Returns (shown, a fingerprint of the picture); shown is False if the
-    browser does not show it within ``timeout`` s."""
+    """Wait until the browser shows exactly the kernel's state (see
+    :func:`live_difference`). Returns (shown, a fingerprint of what the
+    figure shows); shown is False if the browser does not show it within
+    ``timeout`` s."""
     deadline = time.monotonic() + timeout
-    if jlab.is_live(figure):
-        while True:
-            if not live_difference(page, figure, name):
-                return True, jlab.canvas_pixels(page, figure)
-            if time.monotonic() > deadline:
-                return False, jlab.canvas_pixels(page, figure)
-            time.sleep(0.1)
     while True:
-        kernel = jlab.kernel_value(page, "", f"_browser_shown({name})")
-        if not kernel["draw_pending"] and jlab.canvas_pixels(page, figure) == kernel["fingerprint"]:
-            return True, kernel["fingerprint"]
+        if not live_difference(page, figure, name):
+            return True, jlab.canvas_pixels(page, figure)
         if time.monotonic() > deadline:
-            return False, kernel["fingerprint"]
+            return False, jlab.canvas_pixels(page, figure)
         time.sleep(0.1)
 
 
@@ -250,46 +216,22 @@ DIFFERENCES: pathlib.Path | None = None
 
 
 def difference(page, figure, name: str, label: str) -> str:
-    """How the browser's canvas differs from the kernel's frame; with
-    :data:`DIFFERENCES` set, also saves browser | kernel (differences in
-    magenta) side by side as ``difference_<label>.png`` there."""
-    import numpy as np
-    from PIL import Image
-
-    if jlab.is_live(figure):
-        text = live_difference(page, figure, name) or "no difference any more"
-        if DIFFERENCES is not None:
-            path = DIFFERENCES / f"difference_{label}.png"
-            figure.screenshot(path=str(path))
-            text += f" (the figure now: {path.name})"
-        return text
-    url = figure.locator("canvas").first.evaluate("(c) => c.toDataURL('image/png')")
-    shown = np.asarray(
-        Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGBA"))
-    kernel = np.asarray(Image.open(io.BytesIO(base64.b64decode(
-        jlab.kernel_value(page, "", f"_browser_png({name})")))).convert("RGBA"))
-    if shown.shape != kernel.shape:
-        return f"browser canvas {shown.shape[:2]}, kernel frame {kernel.shape[:2]}"
-    differ = np.any(shown != kernel, axis=2)
-    text = f"{int(differ.sum())} of {differ.size} pixels differ"
+    """How what the browser shows differs from the kernel's state; with
+    :data:`DIFFERENCES` set, also saves a screenshot of the figure as
+    ``difference_<label>.png`` there."""
+    text = live_difference(page, figure, name) or "no difference any more"
     if DIFFERENCES is not None:
-        marked = kernel.copy()
-        marked[differ] = (255, 0, 255, 255)
-        height, width = kernel.shape[:2]
-        side = Image.new("RGBA", (2 * width + 10, height), "white")
-        side.paste(Image.fromarray(shown), (0, 0))
-        side.paste(Image.fromarray(marked), (width + 10, 0))
         path = DIFFERENCES / f"difference_{label}.png"
-        side.save(path)
-        text += f" (browser | kernel: {path.name})"
+        figure.screenshot(path=str(path))
+        text += f" (the figure now: {path.name})"
     return text
 
 
 def settle(page, figure, name: str, after: str, timeout: float = 10,
            strict: bool = True) -> str:
-    """After an action: let ipympl's last throttled mouse move go out, wait
-    until the kernel has handled everything and the browser shows the
-    kernel's frame; return the fingerprint of the kernel's frame. With
+    """After an action: let the last paced message go out, wait until the
+    kernel has handled everything and the browser shows the kernel's
+    state; return the fingerprint of what the figure shows. With
     ``strict`` a browser that keeps showing something else is an error
     (without, e.g. before an action, it only shortens the wait)."""
     page.wait_for_timeout(120)

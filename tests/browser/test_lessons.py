@@ -7,7 +7,7 @@ idle, then check that
 - every code cell ran (run-all did not stop at an error),
 - no cell shows an error output or a traceback on stderr,
 - no widget failed to display ("Error displaying widget", "model not found"),
-- every ipympl figure drew a picture (a canvas of non-zero size with more
+- every live figure drew a picture (a canvas of non-zero size with more
   than a background colour), and there is one per displayed live figure,
 
 and save screenshots of the whole notebook, one per screenful, as
@@ -50,7 +50,7 @@ def test_lesson_runs_in_the_browser(name, lessons, screenshots):
     displays = jlab.widget_displays(LESSONS / name)
     assert count >= len(displays), (
         f"{name}: {len(displays)} cells display a live figure "
-        f"({', '.join(d.name for d in displays)}), only {count} ipympl figures on the page"
+        f"({', '.join(d.name for d in displays)}), only {count} live figures on the page"
     )
     blank = []
     for index in range(count):
@@ -59,6 +59,6 @@ def test_lesson_runs_in_the_browser(name, lessons, screenshots):
         seen = jlab.canvas_colors(figure)
         if seen["width"] == 0 or seen["height"] == 0 or seen["colors"] < 3:
             blank.append(f"figure {index}: {seen}")
-    assert not blank, f"{name}: ipympl figures without a picture: {blank}"
+    assert not blank, f"{name}: live figures without a picture: {blank}"
     messages = jlab.widget_messages(page.locator(".jp-NotebookPanel").first)
     assert not messages, f"{name}: widgets show errors: {messages}"

@@ -85,7 +85,7 @@ def test_lesson_widget(lesson, display, action, lessons, screenshots):
 
 # -- a notebook of its own -----------------------------------------------------------
 PROBE_CELLS = [
-    "%matplotlib widget\nfrom splinekit.widgets import BlendingExplorer, CurveEditor",
+    "%matplotlib inline\nfrom splinekit.widgets import BlendingExplorer, CurveEditor",
     "editor = CurveEditor()\neditor.widget",
     "explorer = BlendingExplorer()\nexplorer.widget",
 ]
