@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from .figure import DPI
+from .layers import projection_of
 
 __all__ = ["Painter", "Picture", "png_bytes"]
 
@@ -52,13 +53,33 @@ class Picture:
     axes: list[dict]
     key: tuple
     frame: bool  # a whole frame (kernel-animated artists drawn in), not a background
+    dpi: float = DPI  # of the figure at scale 1 (a figure pixel is a CSS pixel)
 
     def meta(self, version: int) -> dict:
         return {
             "version": version, "width": self.width, "height": self.height,
-            "scale": self.scale, "pixels_per_point": self.scale * DPI / 72.0,
+            "scale": self.scale, "pixels_per_point": self.scale * self.dpi / 72.0,
             "axes": self.axes, "frame": self.frame,
         }
+
+
+def _device_affine(ax: Any, height: int) -> list[float]:
+    """``ax.transData`` (affine) as the canvas' ``setTransform`` takes it,
+    origin top left, ``height`` device pixels tall."""
+    m = ax.transData.get_affine().get_matrix()
+    return [float(m[0, 0]), float(-m[1, 0]), float(m[0, 1]), float(-m[1, 1]),
+            float(m[0, 2]), float(height - m[1, 2])]
+
+
+def _projection_geometry(ax: Any, height: int) -> dict:
+    """3-D axes (linear scales): matplotlib projects a 3-D point with the
+    4x4 matrix ``ax.M`` of this draw into the axes' 2-D frame, which
+    ``ax.transData`` (affine there) maps to pixels. The page gets both, and
+    projects the 3-D vertices of the layers itself, with the matrix of the
+    picture it shows (see :func:`.layers.project_3d`)."""
+    M, perspective = projection_of(ax)
+    return {"transform": _device_affine(ax, height),
+            "projection": [float(v) for v in M.reshape(-1)], "perspective": perspective}
 
 
 class Painter:
@@ -66,6 +87,7 @@ class Painter:
 
     def __init__(self, figure: Any):
         self.figure = figure
+        self.dpi = float(figure.dpi)  # at scale 1: 100, more in a style with larger points
         self.static_version = 0
         self._saved: tuple[tuple, Any] | None = None  # (key, BufferRegion) of the background
 
@@ -91,7 +113,7 @@ class Painter:
         key = self.key(scale)
         dpi = figure.dpi
         try:
-            figure.dpi = DPI * scale
+            figure.dpi = self.dpi * scale
             if self._saved is not None and self._saved[0] == key and animated:
                 renderer = canvas.get_renderer()
                 canvas.restore_region(self._saved[1])
@@ -109,7 +131,7 @@ class Painter:
             png = png_bytes(pixels)
         finally:
             figure.dpi = dpi
-        return Picture(png, width, height, float(scale), axes, key, bool(animated))
+        return Picture(png, width, height, float(scale), axes, key, bool(animated), self.dpi)
 
     @staticmethod
     def _axes_geometry(ax: Any, height: int) -> dict:
@@ -120,12 +142,13 @@ class Painter:
         transform = None
         if ax.name == "rectilinear" and ax.get_xscale() == "linear" \
                 and ax.get_yscale() == "linear":
-            m = ax.transData.get_affine().get_matrix()
-            transform = [float(m[0, 0]), float(-m[1, 0]), float(m[0, 1]), float(-m[1, 1]),
-                         float(m[0, 2]), float(height - m[1, 2])]
-        return {"transform": transform, "clip": clip,
-                "limits": [*map(float, ax.get_xlim()), *map(float, ax.get_ylim())]
-                if ax.name == "rectilinear" else None}
+            transform = _device_affine(ax, height)
+        geometry = {"transform": transform, "clip": clip,
+                    "limits": [*map(float, ax.get_xlim()), *map(float, ax.get_ylim())]
+                    if ax.name == "rectilinear" else None}
+        if ax.name == "3d":
+            geometry.update(_projection_geometry(ax, height))
+        return geometry
 
     def full_png(self) -> bytes:
         """Everything drawn (moving artists included), at the figure's 100

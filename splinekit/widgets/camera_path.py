@@ -1,5 +1,14 @@
 """CameraPath: a keyframed camera in 3-D, its look-at path and view frames,
-and three ways of turning it between the keys."""
+and three ways of turning it between the keys.
+
+On the live layer (:mod:`.live`): the paths, the view frames along them and
+the error curves are the background (they change with the method or the
+interpolation, not with time); the camera at ``time``, its line of sight
+and its axes, and the cursor on the error graph are page layers the kernel
+computes: the page projects the 3-D ones with the view of the picture it
+shows, so moving the time slider sends a few points and no picture, and
+turning the view (a drag on the 3-D axes) sends a new background.
+"""
 
 from __future__ import annotations
 
@@ -77,6 +86,9 @@ class CameraPath(LiveFigure):
         Default: between the second and the third key.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -88,6 +100,7 @@ class CameraPath(LiveFigure):
         method: str = "look-at",
         time: float | None = None,
         canvas: str | None = None,
+        style: str | None = None,
     ):
         times = DEFAULT_TIMES if times is None else times
         positions = as_points(DEFAULT_POSITIONS if positions is None else positions,
@@ -100,7 +113,7 @@ class CameraPath(LiveFigure):
         # default: between keys 1 and 2, where the three methods differ most
         time = (start + 0.425 * (end - start)) if time is None else as_real(time, "time")
         self._keys = (animation.times, animation.positions, animation.look_at_keys)
-        super().__init__(figsize=(9.0, 4.4), canvas=canvas)
+        super().__init__(figsize=(9.0, 4.4), canvas=canvas, style=style)
         ax = self.figure.add_axes((0.0, 0.0, 0.6, 1.0), projection="3d")
         errors = self.figure.add_axes((0.68, 0.14, 0.3, 0.76))
         self.ax, self.errors = ax, errors
@@ -118,19 +131,26 @@ class CameraPath(LiveFigure):
         ax.view_init(elev=38, azim=-72)
         keys, targets = animation.positions, animation.look_at_keys
         ax.plot(*keys.T, linestyle="none", marker="o", color="black", markersize=5)
-        ax.plot(*targets.T, linestyle="none", marker="x", color="tab:orange", markersize=6)
+        orange, red = self.color("tab:orange"), self.color("tab:red")
+        ax.plot(*targets.T, linestyle="none", marker="x", color=orange, markersize=6)
         # static while the time slider moves; they change with the method or type
         (self.path,) = ax.plot([], [], [], color="black", linewidth=1.5)
-        (self.target_path,) = ax.plot([], [], [], color="tab:orange", linewidth=1.2,
+        (self.target_path,) = ax.plot([], [], [], color=orange, linewidth=1.2,
                                       linestyle="--")
-        self.frame_axes = [ax.plot([], [], [], color=c, linewidth=1.0)[0] for c in AXIS_COLORS]
+        axis_colors = [self.color(c) for c in AXIS_COLORS]
+        self.frame_axes = [ax.plot([], [], [], color=c, linewidth=1.0)[0] for c in axis_colors]
         # moving with time
-        (self.camera,) = ax.plot([], [], [], marker="o", markersize=8, color="tab:red",
+        (self.camera,) = ax.plot([], [], [], marker="o", markersize=8, color=red,
                                  markeredgecolor="black", linestyle="none")
-        (self.sight,) = ax.plot([], [], [], color="tab:red", linewidth=1.4, linestyle=":")
+        (self.sight,) = ax.plot([], [], [], color=red, linewidth=1.4, linestyle=":")
         self.current_axes = [ax.plot([], [], [], color=c, linewidth=3.0)[0]
-                             for c in AXIS_COLORS]
-        self._animate(self.camera, self.sight, *self.current_axes)
+                             for c in axis_colors]
+        # drawn by the page, from 3-D points the kernel sends: a time step
+        # costs no picture (the page projects them with the picture's view)
+        self._page_layer("camera", self.camera)
+        self._page_layer("sight", self.sight)
+        for name, line in zip("xyz", self.current_axes, strict=True):
+            self._page_layer(f"camera-{name}", line)
 
         errors.set_xlim(start, end)
         errors.set_ylim(0, 90)
@@ -141,13 +161,15 @@ class CameraPath(LiveFigure):
         errors.locator_params(nbins=5)
         self.error_lines = {
             key: errors.plot([], [], label=label, color=color, linewidth=1.5)[0]
-            for (key, label), color in zip(METHODS.items(), ("black", "tab:blue", "tab:purple"),
+            for (key, label), color in zip(METHODS.items(), ("black", self.color("tab:blue"),
+                                                              self.color("tab:purple")),
                                            strict=True)
         }
         errors.legend(fontsize=7, loc="upper right", frameon=False)
-        (self.error_cursor,) = errors.plot([], [], color="tab:red", linewidth=1.0)
-        (self.error_dot,) = errors.plot([], [], marker="o", color="tab:red", markersize=6)
-        self._animate(self.error_cursor, self.error_dot)
+        (self.error_cursor,) = errors.plot([], [], color=red, linewidth=1.0)
+        (self.error_dot,) = errors.plot([], [], marker="o", color=red, markersize=6)
+        self._page_layer("error-cursor", self.error_cursor)
+        self._page_layer("error-dot", self.error_dot)
 
         self._bind("time", slider("time", float(time), start, end, nice_step((end - start) / 400)))
         self._bind("method", widgets.ToggleButtons(

@@ -46,8 +46,12 @@ How to port a widget onto the layer
 -----------------------------------
 Subclass :class:`LiveFigure` and, in ``__init__``:
 
-1. ``super().__init__(figsize)``; make axes and artists on ``self.figure``
-   (fixed limits: :func:`.figure.fixed_limits`; no autoscaling later).
+1. ``super().__init__(figsize, canvas=canvas, style=style)`` (take a
+   ``style`` argument: ``"projector"`` draws larger points at the same
+   pixels, :mod:`splinekit.style`; give colours as ``self.color("tab:red")``
+   so that they turn colour-blind-safe there); make axes and artists on
+   ``self.figure`` (fixed limits: :func:`.figure.fixed_limits`; no
+   autoscaling later).
    Every artist is *static* (part of the background, re-rendered only when
    a view, the size or a static artist changes: call ``_set_static(artist,
    text=..., visible=...)`` or set ``self._stale_background = True``)
@@ -91,7 +95,10 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    an ``offset_copy`` shift in points is kept), in 2-D rectilinear axes with
    linear scales. Per-point sizes and colours and a text's string are
    style: the kernel sends them with each update (``W @ P`` moves the
-   points, e.g. labels that follow their points).
+   points, e.g. labels that follow their points). Lines in 3-D axes
+   (``Line3D``) are kernel-driven: the page projects their 3-D vertices
+   with the projection of the picture it shows, so a time step costs no
+   picture and turning the view only a new background.
 2. Build controls and bind them: ``self._bind(name, control, key=...,
    to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` in
    :mod:`.controls`); ``self._listen(control, handler)`` for a control that
@@ -121,21 +128,15 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    kernel's state (``kernel_picture``: the picture pixel for pixel, the
    layers as data) and ``tests/browser/rates.py`` measures a drag.
 
-Widgets drawn by the page: ``curve_editor.py`` (every kind; add and remove
-points), ``blending_explorer.py`` (scatter and text layers as ``W @ P``, a
-cursor with ``target=None``), ``sampling_comparison.py`` and
-``arclength_explorer.py`` (linear layers beside kernel-driven ones).
-
-Recommendations for the widgets still on kernel frames. MotionCurveEditor:
-the keys are linear (identity ``W``); the motion curve (monotone, not
-linear in the keys), speed and path samples kernel-driven.
-CameraPath (3-D): keep it kernel-driven; nothing in it is linear in a
-point the page moves (the time slider drives it), and matplotlib's 3-D
-projection and depth order would have to be redone in the page. The next
-step is kernel-driven layers whose vertices the kernel projects
-(``mpl_toolkits.mplot3d.proj3d.proj_transform`` with ``ax.get_proj()``)
-into the 3-D axes' 2-D data frame (``ax.transData`` is affine there), which
-saves the PNG per time step; turning the view stays a new background.
+Every widget is drawn by the page: ``curve_editor.py`` (every kind; add
+and remove points), ``blending_explorer.py`` (scatter and text layers as
+``W @ P``, a cursor with ``target=None``), ``sampling_comparison.py`` and
+``arclength_explorer.py`` (linear layers beside kernel-driven ones),
+``motion_editor.py`` (keys as ``W @ P`` with ``W`` the identity; the
+motion curve, speed and path samples kernel-driven) and ``camera_path.py``
+(3-D lines kernel-driven, projected by the page). ``_animate`` (a whole
+frame from the kernel) stays for a new widget that needs what the page
+cannot draw yet.
 """
 
 from __future__ import annotations
@@ -157,10 +158,11 @@ except ImportError as error:  # pragma: no cover - the lessons extra installs it
     ) from error
 
 from .._validation import as_index, as_xy
+from ..style import check_style, color
 from .background import Painter
 from .controls import ControlSync, nice_step
-from .figure import new_figure, short_message
-from .layers import PageLayer, drawn, style_of, vertices_of
+from .figure import keep_inside, new_figure, short_message
+from .layers import PageLayer, drawn, page_vertices, style_of
 from .page import PageCanvas, pack_weights
 from .pointer import PICK_RADIUS, PointerInput
 
@@ -179,7 +181,11 @@ def _check_canvas(canvas: Any) -> None:
 
 def _plain(vertices: np.ndarray) -> list:
     """Vertices as JSON lists, NaN (a break) as None."""
-    return [[None if not np.isfinite(v) else float(v) for v in row] for row in vertices]
+    vertices = np.asarray(vertices, dtype=float)
+    finite = np.isfinite(vertices)
+    if finite.all():
+        return vertices.tolist()
+    return np.where(finite, vertices, None).tolist()
 
 
 class _Panel(widgets.VBox):
@@ -216,9 +222,13 @@ class LiveFigure:
     #: device pixel ratio 2 (tests/browser/test_live_layer.py).
     DRAG_REPORT_MS: float | None = None
 
-    def __init__(self, figsize: tuple[float, float], canvas: str | None = None):
+    def __init__(self, figsize: tuple[float, float], canvas: str | None = None,
+                 style: str | None = None):
         _check_canvas(canvas)
-        self.figure = new_figure(figsize)
+        #: "default" or "projector" (larger points, colour-blind-safe colours:
+        #: :mod:`splinekit.style`)
+        self.style = check_style(style)
+        self.figure = new_figure(figsize, self.style)
         self.last_error: BaseException | None = None
         self._state: dict[str, Any] = {}
         self._frame: Any = None
@@ -296,6 +306,11 @@ class LiveFigure:
             self._page.close()
         self.pointer.disconnect()
 
+    def color(self, value: Any) -> Any:
+        """A colour as this figure draws it in its style (a tableau colour
+        becomes an Okabe-Ito colour in the projector style)."""
+        return color(value, self.style)
+
     # -- subclass hooks ------------------------------------------------------------------
     def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
         raise NotImplementedError
@@ -370,6 +385,8 @@ class LiveFigure:
         """First frame: must succeed (bad constructor arguments raise here)."""
         frame = self._compute(state, False)
         self._show(frame)
+        if self.style != "default":  # larger points: margins for the labels
+            keep_inside(self.figure)
         self._state, self._frame = dict(state), frame
         self._after(self._state, frame)
         self._sync.sync()
@@ -551,7 +568,7 @@ class LiveFigure:
             if source == "weights":
                 matrices[layer.id] = layer.matrix(self._frame, points)
             elif source == "data" and shown:
-                data[layer.id] = _plain(vertices_of(layer.artist))
+                data[layer.id] = _plain(page_vertices(layer.artist))
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
                            "target": layer.target, "source": source,
                            "style": style_of(layer.artist)})
