@@ -9,7 +9,7 @@ site follows it when the widget packages change:
 * their browser halves, the JupyterLab extensions that those packages or
   their dependencies ship, are federated into the site;
 * what the kernel packages need that Pyodide does not bring (comm,
-  ipywidgets and its JupyterLab half, ipympl, ...) is bundled with the site
+  ipywidgets and its JupyterLab half, anywidget, ...) is bundled with the site
   as pure-Python wheels, in the versions installed here so that the Python
   and the JavaScript halves of each widget package match, beside the
   splinekit wheel built from the checkout. Pyodide brings IPython and the
@@ -155,7 +155,7 @@ def provided_by_the_kernel() -> set[str]:
 def bundled_distributions() -> dict[str, str]:
     """Name -> installed version of every distribution the kernel packages
     need in the browser that neither Pyodide nor its kernel brings (comm,
-    ipywidgets and its JupyterLab half, ipympl, ...): served with the site."""
+    ipywidgets and its JupyterLab half, anywidget, ...): served with the site."""
     needed = closure([r.name for r in kernel_requirements()])
     needed -= provided_by_pyodide() | provided_by_the_kernel()
     found = {}
