@@ -6,6 +6,7 @@ without a frontend (nbclient)."""
 
 import ast
 import base64
+import importlib.util
 import io
 
 import nbformat
@@ -23,7 +24,13 @@ def _execute(cells: list[str]) -> nbformat.NotebookNode:
     return notebook
 
 
-@pytest.mark.parametrize("backend", ["inline", "widget"])
+#: ipympl's backend (``%matplotlib widget``) where a user still has it installed;
+#: splinekit does not depend on it.
+_IPYMPL = pytest.mark.skipif(importlib.util.find_spec("ipympl") is None,
+                             reason="ipympl is not installed (not a dependency)")
+
+
+@pytest.mark.parametrize("backend", ["inline", "agg", pytest.param("widget", marks=_IPYMPL)])
 def test_one_static_picture_per_live_figure_without_a_frontend(backend):
     notebook = _execute([
         f"%matplotlib {backend}",

@@ -199,10 +199,11 @@ function render({ model, el }) {
     stats.frames += 1;
     frameSeq = frame.seq || 0;
     visible = frame.visible || {};
-    // vertices as JSON: a break of a line (NaN) comes as null
+    // vertices as JSON (2-D, or 3-D for a line in 3-D axes): a break of a
+    // line (NaN) comes as null
     data = {};
     for (const [id, V] of Object.entries(frame.data || {})) {
-      data[id] = V.map(([x, y]) => [x === null ? NaN : x, y === null ? NaN : y]);
+      data[id] = V.map((row) => row.map((c) => (c === null ? NaN : c)));
     }
     // the kernel's points and selection, unless the page is ahead of them
     // (a drag, or moves not yet answered): at rest it shows exactly the kernel's
