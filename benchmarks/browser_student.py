@@ -24,6 +24,7 @@ import time
 import requests
 
 from benchmarks.kernel_page import KernelSocket
+from benchmarks.student import DragCpu, StudentResult, measure_memory
 
 CHROMIUM = os.environ.get("SPLINEKIT_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_FLAGS = [
@@ -83,8 +84,6 @@ class BrowserStudent:
     """A student working in headless Chromium (used from its own thread)."""
 
     def __init__(self, hub, name: str, lesson: str, driver_class):
-        from benchmarks.classroom import StudentResult
-
         self.hub, self.name, self.lesson = hub, name, lesson
         self.driver_class = driver_class
         self.result = StudentResult(name, kind="browser")
@@ -168,8 +167,6 @@ class BrowserStudent:
         self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
 
     def measure_memory(self) -> None:
-        from benchmarks.classroom import measure_memory
-
         measure_memory(self)
 
     # -- the drag ----------------------------------------------------------------------
@@ -184,8 +181,6 @@ class BrowserStudent:
         return {"x": box["x"] + where["x"], "y": box["y"] + where["y"]}
 
     def drag(self, target: dict, seconds: float) -> None:
-        from benchmarks.classroom import DragCpu
-
         page = self.page
         cpu = DragCpu(self).__enter__()
         x0, y0 = target["x"], target["y"]

@@ -39,14 +39,15 @@ import tempfile
 import threading
 import time
 import traceback
-from dataclasses import dataclass, field
 
 import psutil
 import requests
 
+from benchmarks.browser_student import BrowserStudent
 from benchmarks.figure_drivers import DRIVERS
 from benchmarks.hub import Hub
 from benchmarks.kernel_page import KernelSocket
+from benchmarks.student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"
 FIGURE = "editor"  # lesson 05's CurveEditor
@@ -58,40 +59,6 @@ SIZES = (1, 2, 4, 8, 16)
 #: hull and the readout, follows each answer; below ~10 a second it
 #: visibly trails the pointer)
 USABLE_UPDATES = 10.0
-
-
-@dataclass
-class StudentResult:
-    name: str
-    kind: str = "kernel"
-    login_to_server: float = float("nan")
-    login_to_lesson: float = float("nan")
-    cell_errors: list = field(default_factory=list)
-    rss_mb: float = float("nan")
-    pss_mb: float = float("nan")
-    drag: dict = field(default_factory=dict)
-    kernel_cpu_s: float = float("nan")
-    server_cpu_s: float = float("nan")
-    error: str = ""
-
-    @property
-    def updates_per_s(self) -> float:
-        if not self.drag or not self.drag.get("seconds"):
-            return float("nan")
-        return self.drag["updates"] / self.drag["seconds"]
-
-    @property
-    def cpu_per_message_ms(self) -> float:
-        """Kernel CPU per message the page sent during the drag."""
-        if not self.drag or not self.drag.get("moves"):
-            return float("nan")
-        return 1000.0 * self.kernel_cpu_s / self.drag["moves"]
-
-    @property
-    def cpu_per_update_ms(self) -> float:
-        if not self.drag or not self.drag.get("updates"):
-            return float("nan")
-        return 1000.0 * self.kernel_cpu_s / self.drag["updates"]
 
 
 class KernelStudent:
@@ -181,40 +148,6 @@ class KernelStudent:
             self.socket.close()
 
 
-class DragCpu:
-    """CPU time the student's kernel and server use while ``with`` runs."""
-
-    def __init__(self, student):
-        self.student = student
-        self.server = student.hub.server_of(student.name)
-
-    def __enter__(self):
-        self.kernel_before = _cpu([self.student.kernel] if self.student.kernel else [])
-        self.server_before = _cpu([self.server] if self.server else [])
-        return self
-
-    def __exit__(self, *exc):
-        result = self.student.result
-        if self.student.kernel is not None:
-            result.kernel_cpu_s = _cpu([self.student.kernel]) - self.kernel_before
-        if self.server is not None:
-            result.server_cpu_s = _cpu([self.server]) - self.server_before
-
-
-def measure_memory(student) -> None:
-    """RSS and PSS of the student's server and lesson kernel, in MiB."""
-    processes = [p for p in (student.hub.server_of(student.name), student.kernel) if p]
-    rss = pss = 0
-    for process in processes:
-        try:
-            info = process.memory_full_info()
-            rss += info.rss
-            pss += getattr(info, "pss", info.rss)
-        except psutil.NoSuchProcess:
-            pass
-    student.result.rss_mb, student.result.pss_mb = rss / 2**20, pss / 2**20
-
-
 def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
     """One student's lesson: log in, run the lesson, wait for the class, drag."""
     try:
@@ -257,7 +190,6 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
     with Hub(work / f"class-{size}") as hub:
         students = [KernelStudent(hub, f"student{i:02d}", driver) for i in range(size - browsers)]
         if browsers:
-            from benchmarks.browser_student import BrowserStudent
 
             students += [BrowserStudent(hub, f"browser{i:02d}", LESSON, DRIVERS[driver])
                          for i in range(browsers)]
@@ -265,7 +197,7 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
 
         def dragging_starts() -> None:  # runs once, when every student is ready
             drag_window["start"] = time.monotonic()
-            drag_window["infra"] = _cpu(hub.infrastructure())
+            drag_window["infra"] = cpu_seconds(hub.infrastructure())
 
         barrier = threading.Barrier(len(students), action=dragging_starts)
         threads = [threading.Thread(target=_student_thread, args=(s, barrier, seconds),
@@ -273,16 +205,16 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
         me = psutil.Process()
         mine_before = me.cpu_times()
         wall = time.monotonic()
-        infra_before = _cpu(hub.infrastructure())
+        infra_before = cpu_seconds(hub.infrastructure())
         for thread in threads:
             thread.start()
         for thread in threads:
             thread.join(timeout=900)
         infra = hub.infrastructure()
-        infra_cpu = _cpu(infra) - infra_before
+        infra_cpu = cpu_seconds(infra) - infra_before
         drag_s = time.monotonic() - drag_window.get("start", time.monotonic())
-        infra_drag_cpu = _cpu(infra) - drag_window.get("infra", _cpu(infra))
-        infra_mb = sum(_rss(p) for p in infra) / 2**20
+        infra_drag_cpu = cpu_seconds(infra) - drag_window.get("infra", cpu_seconds(infra))
+        infra_mb = sum(rss_bytes(p) for p in infra) / 2**20
         mine = me.cpu_times()
         wall = time.monotonic() - wall
         results = [s.result for s in students]
@@ -302,24 +234,6 @@ def _alive(group: int) -> bool:
         return True
     except (ProcessLookupError, PermissionError):
         return False
-
-
-def _cpu(processes) -> float:
-    total = 0.0
-    for process in processes:
-        try:
-            times = process.cpu_times()
-            total += times.user + times.system
-        except psutil.NoSuchProcess:
-            pass
-    return total
-
-
-def _rss(process) -> int:
-    try:
-        return process.memory_info().rss
-    except psutil.NoSuchProcess:
-        return 0
 
 
 def _median(values) -> float:
