@@ -318,11 +318,13 @@ class PiecewisePolynomial(Curve):
         """Coefficients of the ``derivative``-th derivative (in the global
         parameter, or in the local one), laid out as ``(order, dim,
         segments)`` so that each gather reads one contiguous row."""
+        # every derivative past the degree is the same zero polynomial
+        derivative = min(derivative, self._coefficients.shape[1])
         key = (derivative, local_derivative and derivative > 0)
         table = self._tables.get(key)
         if table is None:
             coefficients = derivative_coefficients(self._coefficients, derivative)
-            if derivative and not local_derivative:
+            if 0 < derivative < self._coefficients.shape[1] and not local_derivative:
                 coefficients = coefficients / (self._widths**derivative)[:, None, None]
             table = np.ascontiguousarray(coefficients.transpose(1, 2, 0))
             table.setflags(write=False)

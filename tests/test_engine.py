@@ -111,6 +111,16 @@ def test_derivative_coefficients():
     assert_array_equal(segments.derivative_coefficients(c, 4), np.zeros((1, 1, 1)))
 
 
+
+@pytest.mark.parametrize("name", CURVES)
+def test_a_derivative_past_the_degree_is_zero_however_large(name):
+    curve = CURVES[name]
+    t = np.linspace(*curve.domain, 7)
+    order = curve.coefficients.shape[1]  # the degree + 1
+    for derivative in (order, order + 1, 10**400):
+        assert_array_equal(curve(t, derivative), np.zeros((7, curve.dim)))
+        assert_array_equal(curve(t[3], derivative), np.zeros(curve.dim))
+
 def test_trusted_constructors_build_the_same_curves():
     t = np.linspace(0, 1, 13)
     times = np.array([0.0, 0.5, 1.5, 2.0, 4.0])
