@@ -12,7 +12,8 @@ A style is two things:
   draws with (``"tab:blue"``, ``"tab:orange"``, ..., and ``"C0"``, ``"C1"``,
   ...) become the Okabe-Ito colours, a set chosen to stay apart for every
   common colour-vision deficiency (Okabe & Ito 2002, "Color Universal
-  Design"); greys, black, white and any other colour stay as given.
+  Design"), and so does ``"yellow"`` (a highlight); greys, black, white
+  and any other colour stay as given.
 
 Every widget takes ``style="projector"``; :func:`splinekit.plot.subplots`
 and :func:`splinekit.plot.figure` make figures in a style, and the plot
@@ -60,6 +61,7 @@ _PALETTES: dict[str, dict[str, str]] = {
     "projector": {
         **{f"tab:{name}": OKABE_ITO[k % len(OKABE_ITO)] for k, name in enumerate(_TABLEAU)},
         **{f"C{k}": OKABE_ITO[k % len(OKABE_ITO)] for k in range(10)},
+        "yellow": OKABE_ITO[6],  # the highlight of a marked point
     },
 }
 
@@ -116,7 +118,7 @@ def style_of(where: Any) -> str:
 
 def color(value: Any, where: Any = "default") -> Any:
     """The colour ``value`` as drawn in a style: in ``"projector"`` a
-    tableau colour (``"tab:red"``, ``"C3"``) becomes its Okabe-Ito
+    tableau colour (``"tab:red"``, ``"C3"``) or ``"yellow"`` becomes its Okabe-Ito
     counterpart (see :data:`OKABE_ITO`); any other colour, and every colour
     in ``"default"``, is returned as given. ``where``: a style name, or a
     figure or axes (its style)."""

@@ -464,6 +464,9 @@ def test_a_slider_moving_fast_updates_the_table_ten_times_a_second(monkeypatch):
     assert live.table_view.value == _lookup_html(live.lookup)
     loop = Loop()
     monkeypatch.setattr(controls, "kernel_loop", lambda: loop)
+    # the kernel's clock stands still while the slider moves (a busy machine
+    # must not turn twelve quick moves into two intervals)
+    monkeypatch.setattr(controls, "time", types.SimpleNamespace(monotonic=lambda: 0.0))
     live._sync.synced_at = -math.inf  # long ago: the first move shows at once
     changes = []
     live.table_view.observe(lambda change: changes.append(change["new"]), names="value")

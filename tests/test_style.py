@@ -23,8 +23,9 @@ from splinekit.widgets.layers import style_of  # noqa: E402
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]])
 SAFE = {mcolors.to_hex(c) for c in style.OKABE_ITO}
 
-#: The widgets that take ``style``.
-STYLED_WIDGETS = [widgets.CurveEditor, widgets.MotionCurveEditor, widgets.CameraPath]
+#: The widgets that take ``style``: every one.
+STYLED_WIDGETS = [widgets.CurveEditor, widgets.BlendingExplorer, widgets.SamplingComparison,
+                  widgets.ArcLengthExplorer, widgets.MotionCurveEditor, widgets.CameraPath]
 
 
 def _hue(rgba) -> str | None:
@@ -47,6 +48,9 @@ def _colours(figure) -> set[str]:
             if artist.get_marker() not in ("None", "none", "", " ", None):
                 values += [artist.get_markerfacecolor(), artist.get_markeredgecolor()]
         elif isinstance(artist, Collection):
+            if len(artist.get_paths()) == 0 or len(artist.get_offsets()) == 0:
+                continue  # draws nothing (an empty scatter still has a default colour)
+            artist.update_scalarmappable()  # colours from a colormap, as a draw makes them
             values = [*artist.get_facecolors(), *artist.get_edgecolors()]
         elif isinstance(artist, Patch) and artist.axes is not None and artist is not \
                 artist.axes.patch:
@@ -68,6 +72,13 @@ def _text_px(figure, text) -> float:
 
 def _tick_label_px(figure, ax) -> float:
     return _text_px(figure, ax.xaxis.get_major_ticks()[0].label1)
+
+
+def _label_px(figure, ax) -> float:
+    """A tick label's size in pixels, or the title's where the axes has no ticks."""
+    if ax.get_xticks().size:
+        return _tick_label_px(figure, ax)
+    return _text_px(figure, ax.title)
 
 
 # -- the names ----------------------------------------------------------------------
@@ -180,8 +191,8 @@ def test_every_widget_takes_the_projector_style(cls):
         assert tuple(projector.figure.bbox.size) == pytest.approx(
             tuple(default.figure.bbox.size))  # the same pixels in the page
         ax_d, ax_p = default.figure.axes[0], projector.figure.axes[0]
-        assert _tick_label_px(projector.figure, ax_p) == pytest.approx(
-            1.5 * _tick_label_px(default.figure, ax_d))
+        assert _label_px(projector.figure, ax_p) == pytest.approx(
+            1.5 * _label_px(default.figure, ax_d))
         # colours: only safe ones with a hue; the page layers take them along
         assert _colours(projector.figure) <= SAFE
         for layer in projector._layers.values():

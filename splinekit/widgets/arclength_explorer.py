@@ -84,6 +84,9 @@ class ArcLengthExplorer(LiveFigure):
         How the table measures each piece.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -94,12 +97,13 @@ class ArcLengthExplorer(LiveFigure):
         s: float | None = None,
         method: str = "quadrature",
         canvas: str | None = None,
+        style: str | None = None,
     ):
         points = as_points(DEFAULT_POINTS if points is None else points, "points", dims=(2,))
         curve = make_curve(kind, points)
         table = ArcLengthTable(curve, steps, method=method)
         fraction = 0.4 if s is None else as_real(s, "s") / max(table.length, 1e-300)
-        super().__init__(figsize=(9.0, 3.6), canvas=canvas)
+        super().__init__(figsize=(9.0, 3.6), canvas=canvas, style=style)
         self._cache: tuple | None = None
         left = self.figure.add_axes((0.01, 0.03, 0.47, 0.94))
         right = self.figure.add_axes((0.58, 0.13, 0.4, 0.84))
@@ -112,9 +116,9 @@ class ArcLengthExplorer(LiveFigure):
         self.curve = plot.curve(left, curve, per_segment=48, linewidth=1.5)
         self.rows = plot.sample_ticks(left, curve, table.t, length=0.5, color="tab:blue")
         (self.bracket,) = left.plot([], [], linestyle="none", marker="o", markersize=8,
-                                    color="tab:orange", zorder=5)
+                                    color=self.color("tab:orange"), zorder=5)
         (self.found,) = left.plot([], [], linestyle="none", marker="o", markersize=9,
-                                  color="tab:red", zorder=6)
+                                  color=self.color("tab:red"), zorder=6)
         (self.exact,) = left.plot([], [], linestyle="none", marker="o", markersize=15,
                                   markerfacecolor="none", markeredgecolor="black", zorder=6)
         start, end = curve.domain
@@ -127,15 +131,15 @@ class ArcLengthExplorer(LiveFigure):
         right.tick_params(labelsize=8)
         right.locator_params(nbins=5)
         self.graph = plot.arc_length_table(right, table)
-        (self.level,) = right.plot([start, end], [0, 0], color="tab:red", linewidth=1.0,
+        (self.level,) = right.plot([start, end], [0, 0], color=self.color("tab:red"), linewidth=1.0,
                                    linestyle="--")
-        (self.drop,) = right.plot([], [], color="tab:red", linewidth=1.0)
+        (self.drop,) = right.plot([], [], color=self.color("tab:red"), linewidth=1.0)
         self.visited = right.scatter([], [], s=40, c=[], cmap="Greys", vmin=-1, vmax=8,
                                      edgecolors="black", linewidths=0.5, zorder=4)
         (self.ends,) = right.plot([], [], linestyle="none", marker="o", markersize=8,
-                                  color="tab:orange", zorder=5)
+                                  color=self.color("tab:orange"), zorder=5)
         (self.answer,) = right.plot([], [], linestyle="none", marker="o", markersize=8,
-                                    color="tab:red", zorder=6)
+                                    color=self.color("tab:red"), zorder=6)
         self._declare_layers()
 
         # a box of fixed height (the table scrolls in it): a lookup that marks

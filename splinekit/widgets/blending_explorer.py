@@ -104,6 +104,9 @@ class BlendingExplorer(LiveFigure):
         More bases: ``{"name": 4x4 matrix}``, geometry read as four points.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -113,6 +116,7 @@ class BlendingExplorer(LiveFigure):
         t: float = 0.35,
         bases: dict | None = None,
         canvas: str | None = None,
+        style: str | None = None,
     ):
         self.bases = dict(BASES)
         for name, matrix in (bases or {}).items():
@@ -129,7 +133,7 @@ class BlendingExplorer(LiveFigure):
         t = as_real(t, "t")
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
-        super().__init__(figsize=(8.4, 3.6), canvas=canvas)
+        super().__init__(figsize=(8.4, 3.6), canvas=canvas, style=style)
         left = self.figure.add_axes((0.06, 0.12, 0.36, 0.78))
         right = self.figure.add_axes((0.5, 0.06, 0.48, 0.9))
         self.axes = (left, right)
@@ -145,7 +149,7 @@ class BlendingExplorer(LiveFigure):
         fixed_limits(right, points, margin=0.3)
         right.tick_params(labelsize=8)
         right.locator_params(nbins=5)
-        colors = list(plot.BLENDING_COLORS)
+        colors = [self.color(c) for c in plot.BLENDING_COLORS]
         (self.segment,) = right.plot([], [], color="black", linewidth=2, zorder=2)
         (self.polygon,) = right.plot([], [], color="0.6", linestyle="--", linewidth=1, zorder=1)
         self.spokes = [right.plot([], [], color=c, linewidth=1.0, zorder=1)[0] for c in colors]
@@ -155,7 +159,7 @@ class BlendingExplorer(LiveFigure):
         (self.handles,) = right.plot(points[:, 0], points[:, 1], linestyle="none", marker="o",
                                      markersize=4, color="black", zorder=4)
         (self.point,) = right.plot([], [], linestyle="none", marker="o", markersize=9,
-                                   color="black", markerfacecolor="yellow", zorder=5)
+                                   color="black", markerfacecolor=self.color("yellow"), zorder=5)
         offset = offset_copy(right.transData, fig=self.figure, x=7, y=5, units="points")
         self.labels = [right.text(0, 0, "", fontsize=9, color=c, zorder=6, transform=offset)
                        for c in colors]
@@ -238,7 +242,7 @@ class BlendingExplorer(LiveFigure):
         handles, point = frame["handles"], frame["point"]
         rows = _rows_on_screen(frame["key"])
         weights = frame["weights"][rows]  # the weight of each point on screen
-        colors = [plot.BLENDING_COLORS[r] for r in rows]
+        colors = [self.color(plot.BLENDING_COLORS[r]) for r in rows]
         self.segment.set_data(frame["segment"][:, 0], frame["segment"][:, 1])
         polygon = _polygon(frame["key"], handles)
         self.polygon.set_data(polygon[:, 0], polygon[:, 1])
@@ -259,10 +263,10 @@ class BlendingExplorer(LiveFigure):
             spoke.set_alpha(float(min(1.0, 0.15 + abs(w))))
             spoke.set_visible(is_point)
         self.point.set_data([point[0]], [point[1]])
-        for label, handle, row in zip(self.labels, handles, rows, strict=True):
+        for label, handle, row, color in zip(self.labels, handles, rows, colors, strict=True):
             label.set_position((handle[0], handle[1]))
             label.set_text(frame["names"][row])
-            label.set_color(plot.BLENDING_COLORS[row])
+            label.set_color(color)
         self.readout.value = (
             f"t = {frame['t']:.2f}: b(t) = ("
             + ", ".join(f"{w:.3f}" for w in frame["weights"])

@@ -74,6 +74,9 @@ class SamplingComparison(LiveFigure):
     time : float, default 0.3
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
+    style : {"default", "projector"}, optional
+        ``"projector"``: larger fonts, lines and markers and colour-blind-safe
+        colours, for the lecture hall (:mod:`splinekit.style`).
     """
 
     def __init__(
@@ -85,6 +88,7 @@ class SamplingComparison(LiveFigure):
         motion: Any = "smoothstep",
         time: float = 0.3,
         canvas: str | None = None,
+        style: str | None = None,
     ):
         self.motions = dict(MOTIONS)
         if not isinstance(motion, str):
@@ -103,12 +107,12 @@ class SamplingComparison(LiveFigure):
                                dims=(2,))
             self._fixed_curve = None
             make_curve(kind, points)  # bad kind or point count raises here
-        super().__init__(figsize=(9.0, 2.45), canvas=canvas)
+        super().__init__(figsize=(9.0, 2.45), canvas=canvas, style=style)
         self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
         self.axes = []
         first = make_curve(kind, points) if curve is None else curve
         outline = first(plot.curve_samples(first, 32))
-        colors = ("tab:blue", "tab:green", "tab:purple")
+        colors = [self.color(c) for c in ("tab:blue", "tab:green", "tab:purple")]
         self.curves, self.polygons, self.ticks, self.dots = [], [], [], []
         for k, title in enumerate(PANELS):
             ax = self.figure.add_axes((0.01 + k * 0.33, 0.02, 0.31, 0.85))
