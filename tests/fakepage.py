@@ -1,5 +1,34 @@
 """A page attached to a live figure, without a browser: what a test needs
-to talk to a widget as page.js does (see splinekit/widgets/page.py)."""
+to talk to a widget as page.js does (see splinekit/widgets/page.py), and
+the pictures the kernel draws for it."""
+
+import io
+
+import numpy as np
+from PIL import Image
+
+
+def pixels(png: bytes) -> np.ndarray:
+    """A PNG as an RGBA array."""
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
+
+
+def pictures_without_layers(live):
+    """``(background, without, whole)`` of a live figure as RGBA arrays: the
+    background the page gets, the whole static picture with the page's
+    layers hidden, and the whole static picture. The background must equal
+    ``without`` (every static artist, none of the page's)."""
+    layers = [layer.artist for layer in live._layers.values()]
+    background = pixels(live.painter.render(1.0).png)
+    shown = [artist.get_visible() for artist in layers]
+    for artist in layers:
+        artist.set_visible(False)
+    try:
+        without = pixels(live.to_png())
+    finally:
+        for artist, visible in zip(layers, shown, strict=True):
+            artist.set_visible(visible)
+    return background, without, pixels(live.to_png())
 
 
 class FakePage:

@@ -11,8 +11,7 @@ import io  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
-from PIL import Image  # noqa: E402
+from fakepage import FakePage, pictures_without_layers  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
@@ -23,10 +22,6 @@ from splinekit.widgets.layers import (  # noqa: E402
     project_3d,
     vertices_of,
 )
-
-
-def _pixels(png):
-    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
 
 
 def _drawn_2d(line):
@@ -44,18 +39,9 @@ def _sources(live):
 def _background_is_the_picture_without_layers(live):
     """The background holds every static artist and none of the page's: it
     is exactly the full picture with the page's layers hidden."""
-    layers = [layer.artist for layer in live._layers.values()]
-    background = _pixels(live.painter.render(1.0).png)
-    shown = [artist.get_visible() for artist in layers]
-    for artist in layers:
-        artist.set_visible(False)
-    try:
-        without = _pixels(live.to_png())
-    finally:
-        for artist, visible in zip(layers, shown, strict=True):
-            artist.set_visible(visible)
+    background, without, whole = pictures_without_layers(live)
     np.testing.assert_array_equal(background, without)
-    assert not np.array_equal(_pixels(live.to_png()), without)  # the layers do draw
+    assert not np.array_equal(whole, without)  # the layers do draw
 
 
 # -- projecting 3-D lines as matplotlib does -------------------------------------------

@@ -9,15 +9,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import io  # noqa: E402
 import math  # noqa: E402
 import types  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
+from fakepage import FakePage, pictures_without_layers  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
-from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
@@ -295,25 +293,12 @@ def test_background_and_page_layers_make_the_whole_picture(cls):
     layers (scatters and texts included); the static picture (no frontend)
     is all of it, drawn by Agg."""
     live = cls()
-    layers = [layer.artist for layer in live._layers.values()]
     assert not live._kernel_animated  # no whole frames any more
-    background = _pixels(live.painter.render(1.0).png)
-    shown = [artist.get_visible() for artist in layers]
-    for artist in layers:
-        artist.set_visible(False)
-    try:
-        without = _pixels(live.to_png())
-    finally:
-        for artist, visible in zip(layers, shown, strict=True):
-            artist.set_visible(visible)
+    background, without, whole = pictures_without_layers(live)
     np.testing.assert_array_equal(background, without)
-    whole = _pixels(live.to_png())
     assert (np.any(whole != without, axis=2)).mean() > 0.005  # the layers do draw
     live.close()
 
-
-def _pixels(png):
-    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
 
 
 BAD_MOVES = {

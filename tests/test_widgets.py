@@ -11,7 +11,7 @@ import io  # noqa: E402
 import ipywidgets  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
+from fakepage import FakePage, pictures_without_layers, pixels  # noqa: E402
 from matplotlib.backend_bases import MouseEvent  # noqa: E402
 from PIL import Image  # noqa: E402
 
@@ -378,22 +378,10 @@ def test_background_and_page_layers_make_the_whole_picture(editor):
     """The background holds every static artist and none of the moving ones:
     it is exactly the full picture with the page's layers left out."""
     editor.move_point(3, (6.0, 4.0))
-    layers = [layer.artist for layer in editor._layers.values()]
-    background = _frame_pixels(editor.painter.render(1.0).png)
-    shown = [artist.get_visible() for artist in layers]
-    for artist in layers:
-        artist.set_visible(False)
-    try:
-        without = _frame_pixels(editor.to_png())
-    finally:
-        for artist, visible in zip(layers, shown, strict=True):
-            artist.set_visible(visible)
+    background, without, whole = pictures_without_layers(editor)
     np.testing.assert_array_equal(background, without)
-    assert not np.array_equal(_frame_pixels(editor.to_png()), without)  # they do draw
+    assert not np.array_equal(whole, without)  # they do draw
 
-
-def _frame_pixels(png):
-    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA"))
 
 
 def test_nothing_goes_to_the_page_before_it_says_hello(editor):
@@ -472,7 +460,7 @@ def test_pictures_are_paced_by_the_page():
     assert len(page.images) == pacer.IN_FLIGHT and pacer.stale
     page.ack_image()
     assert len(page.images) == pacer.IN_FLIGHT + 1 and not pacer.stale
-    newest = _frame_pixels(live.page.image)
+    newest = pixels(live.page.image)
     for _ in range(3):
         page.ack_image()
     assert len(page.images) == pacer.IN_FLIGHT + 1  # nothing new to send
@@ -480,7 +468,7 @@ def test_pictures_are_paced_by_the_page():
     # background drawn afresh with the moving artists on top (no blitting)
     live.painter._saved = None
     fresh = live.painter.render(1.0, live._kernel_animated)
-    np.testing.assert_array_equal(newest, _frame_pixels(fresh.png))
+    np.testing.assert_array_equal(newest, pixels(fresh.png))
     live.close()
 
 
@@ -952,8 +940,8 @@ def test_every_widget_displays_a_static_image_and_a_page(cls):
     image = Image.open(io.BytesIO(base64.b64decode(bundle["image/png"])))
     assert image.size == tuple(round(v) for v in live.figure.bbox.size)
     # the picture is not blank: the moving artists are in it
-    pixels = np.asarray(image.convert("L"))
-    assert (pixels < 128).mean() > 0.002
+    grey = np.asarray(image.convert("L"))
+    assert (grey < 128).mean() > 0.002
     # a page gets a picture of the same size at its pixel ratio
     FakePage(live, dpr=2.0)
     meta = live.page.image_meta

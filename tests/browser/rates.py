@@ -195,16 +195,23 @@ def slider_rate(page, figure, handle, keys) -> dict:
     kernel (the slider's value goes there, the new state comes back)."""
     figure.evaluate(HOOKS)
     handle.scroll_into_view_if_needed()
-    frames_before, images_before, sent_before = figure.evaluate(_STATS)
+    before = figure.evaluate(_STATS)
     started = figure.evaluate("(root) => root.__rate.start()")
     presses = key_presses(page, handle, keys)
     seen = figure.evaluate("(root) => root.__rate.stop()")
-    frames_in, images_in, sent = figure.evaluate(_STATS)
+    return _slider_numbers(started, seen, before, figure.evaluate(_STATS),
+                           key_presses=presses)
+
+
+def _slider_numbers(started, seen, before, after, **inputs) -> dict:
+    """What the figure showed while a slider moved, from the rate hooks
+    (``started``, ``seen``) and the page's counters before and after."""
     seconds = (seen["now"] - started) / 1000.0
     frames = len(seen["frames"])
+    (frames_before, images_before, sent_before), (frames_in, images_in, sent) = before, after
     return {
         "seconds": round(seconds, 3),
-        "key_presses": presses,
+        **inputs,
         "browser_updates": frames,
         "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
         "kernel_frames": frames_in - frames_before,
@@ -232,23 +239,10 @@ def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
     path = [(x0 + (right - x0) * (1 - abs(1 - 2 * (k + 1) / count)), y) for k in range(count)]
     page.mouse.move(x0, y)
     page.mouse.down()
-    frames_before, images_before, sent_before = figure.evaluate(_STATS)
+    before = figure.evaluate(_STATS)
     started = figure.evaluate("(root) => root.__rate.start()")
     moves = mouse_moves(page, path)
     seen = figure.evaluate("(root) => root.__rate.stop()")
-    frames_in, images_in, sent = figure.evaluate(_STATS)
+    after = figure.evaluate(_STATS)
     page.mouse.up()
-    seconds = (seen["now"] - started) / 1000.0
-    frames = len(seen["frames"])
-    return {
-        "seconds": round(seconds, 3),
-        "mouse_moves": moves,
-        "browser_updates": frames,
-        "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
-        "kernel_frames": frames_in - frames_before,
-        "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
-        if seconds else 0.0,
-        "pictures": images_in - images_before,
-        # the slider's moves the page passed on itself (besides the slider's own)
-        "page_messages": sent - sent_before,
-    }
+    return _slider_numbers(started, seen, before, after, mouse_moves=moves)
