@@ -32,12 +32,6 @@ def _close(got, expected, tolerance=1e-12):
     assert worst <= tolerance * scale, f"differ by {worst:.3g} (scale {scale:g})"
 
 
-@pytest.fixture
-def editor():
-    live = widgets.CurveEditor()
-    yield live
-    live.close()
-
 
 # -- the library: W from unit points -------------------------------------------------
 

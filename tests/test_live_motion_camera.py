@@ -14,7 +14,6 @@ import pytest  # noqa: E402
 from fakepage import FakePage, pictures_without_layers  # noqa: E402
 
 import splinekit as sk  # noqa: E402
-from splinekit import widgets  # noqa: E402
 from splinekit.widgets.figure import new_figure  # noqa: E402
 from splinekit.widgets.layers import (  # noqa: E402
     PageLayer,
@@ -86,12 +85,6 @@ def test_a_3d_page_layer_is_a_line_from_the_kernel():
 
 # -- CameraPath ----------------------------------------------------------------------------
 
-
-@pytest.fixture
-def camera():
-    live = widgets.CameraPath()
-    yield live
-    live.close()
 
 
 def test_camera_path_moves_in_the_page(camera):
@@ -172,12 +165,6 @@ def test_camera_path_background_and_layers_make_the_whole_picture(camera):
 
 # -- MotionCurveEditor ------------------------------------------------------------------------
 
-
-@pytest.fixture
-def motion():
-    live = widgets.MotionCurveEditor()
-    yield live
-    live.close()
 
 
 def test_the_keys_are_the_pages_points_and_the_rest_comes_from_the_kernel(motion):

@@ -51,25 +51,7 @@ def _drawn_as_weights_match_the_artists(live, W):
             _close(W[layer.id] @ points, vertices_of(layer.artist))
 
 
-@pytest.fixture
-def explorer():
-    live = widgets.BlendingExplorer()
-    yield live
-    live.close()
 
-
-@pytest.fixture
-def comparison():
-    live = widgets.SamplingComparison()
-    yield live
-    live.close()
-
-
-@pytest.fixture
-def arclength():
-    live = widgets.ArcLengthExplorer()
-    yield live
-    live.close()
 
 
 # -- BlendingExplorer: W @ P is the lecture's r(t) = G · M · u(t) ------------------------

@@ -64,12 +64,6 @@ def random_points_in(ax, rng, count):
 # -- CurveEditor ------------------------------------------------------------------
 
 
-@pytest.fixture
-def editor():
-    live = widgets.CurveEditor()
-    yield live
-    live.close()
-
 
 def test_curve_editor_defaults(editor):
     assert isinstance(editor.widget, ipywidgets.VBox)
@@ -256,12 +250,6 @@ def test_curve_editor_fuzz():
 
 # -- BlendingExplorer ---------------------------------------------------------
 
-
-@pytest.fixture
-def explorer():
-    live = widgets.BlendingExplorer()
-    yield live
-    live.close()
 
 
 def test_blending_explorer_t_slider(explorer):
@@ -552,12 +540,6 @@ def test_the_page_is_an_anywidget_with_one_es_module(editor):
 # -- SamplingComparison ---------------------------------------------------------
 
 
-@pytest.fixture
-def comparison():
-    live = widgets.SamplingComparison()
-    yield live
-    live.close()
-
 
 def test_sampling_comparison_three_strategies(comparison):
     curve = make_curve("catmull-rom", comparison.state["points"])
@@ -648,12 +630,6 @@ def test_sampling_comparison_fuzz():
 
 # -- ArcLengthExplorer --------------------------------------------------------------
 
-
-@pytest.fixture
-def arclength():
-    live = widgets.ArcLengthExplorer()
-    yield live
-    live.close()
 
 
 def test_arc_length_explorer_table_like_the_slide(arclength):
@@ -845,12 +821,6 @@ def test_motion_editor_fuzz():
 
 # -- CameraPath -------------------------------------------------------------------
 
-
-@pytest.fixture
-def camera():
-    live = widgets.CameraPath()
-    yield live
-    live.close()
 
 
 def z_axis_direction(line):
