@@ -15,7 +15,36 @@ import threading
 import time
 
 
-class IpymplDrag:
+class _Driver:
+    """What every driver does with the kernel's widgets: take the comms of
+    its figures (``_takes``), hear their messages (``_message``), answer with
+    custom messages as the page does."""
+
+    socket: object
+
+    def _opened(self, message: dict) -> bool:
+        content = message["content"]
+        if content.get("target_name") != "jupyter.widget":
+            return False
+        comm = content["comm_id"]
+        if not self._takes(comm, content.get("data", {}).get("state", {})):
+            return False
+        self.socket.comm_handlers[comm] = lambda m, comm=comm: self._message(comm, m)
+        return True
+
+    def _takes(self, comm: str, state: dict) -> bool:
+        """Whether the widget model ``comm`` (its first ``state``) is one of
+        this driver's figures; if so, note it."""
+        raise NotImplementedError
+
+    def _message(self, comm: str, message: dict) -> None:
+        raise NotImplementedError
+
+    def _custom(self, comm: str, content: dict) -> None:
+        self.socket.comm_send(comm, {"method": "custom", "content": content})
+
+
+class IpymplDrag(_Driver):
     """The live figures on ipympl (a PNG frame per update, drawn by the kernel).
 
     The page (ipympl's canvas view) sets each canvas up with
@@ -40,20 +69,11 @@ class IpymplDrag:
         self._lock = threading.Lock()
         socket.comm_openers.append(self._opened)
 
-    def _opened(self, message: dict) -> bool:
-        content = message["content"]
-        state = content.get("data", {}).get("state", {})
-        if content.get("target_name") != "jupyter.widget":
-            return False
+    def _takes(self, comm: str, state: dict) -> bool:
         if state.get("_model_name") != "MPLCanvasModel":
             return False
-        comm = content["comm_id"]
         self.canvases.append(comm)
-        self.socket.comm_handlers[comm] = lambda m, comm=comm: self._message(comm, m)
         return True
-
-    def _custom(self, comm: str, content: dict) -> None:
-        self.socket.comm_send(comm, {"method": "custom", "content": content})
 
     def _message(self, comm: str, message: dict) -> None:
         data = message["content"].get("data", {})
@@ -130,7 +150,7 @@ class IpymplDrag:
         return {"moves": moves, "updates": self.frames - frames_before, "seconds": elapsed}
 
 
-class AnywidgetDrag:
+class AnywidgetDrag(_Driver):
     """The live figures on anywidget (splinekit.widgets.page, ``page.js``):
     the page draws the moving layers itself as ``W @ P`` and tells the
     kernel about the drag in paced custom messages.
@@ -172,20 +192,11 @@ class AnywidgetDrag:
         self._lock = threading.Condition()
         socket.comm_openers.append(self._opened)
 
-    def _opened(self, message: dict) -> bool:
-        content = message["content"]
-        state = content.get("data", {}).get("state", {})
-        if content.get("target_name") != "jupyter.widget":
-            return False
+    def _takes(self, comm: str, state: dict) -> bool:
         if "scene" not in state or "frame" not in state or "image_meta" not in state:
             return False
-        comm = content["comm_id"]
         self.canvases[comm] = state.get("scene") or {}
-        self.socket.comm_handlers[comm] = lambda m, comm=comm: self._message(comm, m)
         return True
-
-    def _custom(self, comm: str, content: dict) -> None:
-        self.socket.comm_send(comm, {"method": "custom", "content": content})
 
     def _message(self, comm: str, message: dict) -> None:
         data = message["content"].get("data", {})

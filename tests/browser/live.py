@@ -120,6 +120,16 @@ def _browser_live(obj):
 SLIDERS = {"CurveEditor": "x", "BlendingExplorer": "t"}
 
 
+def open_and_run(page, lab, name: str) -> None:
+    """Open notebook ``name`` of the lab, run all its cells (none may fail)
+    and install the probe: the page is then ready for the checks here."""
+    jlab.open_notebook(page, lab, name)
+    jlab.run_all(page)
+    errors = jlab.cell_errors(page)
+    assert not errors, errors
+    install_probe(page)
+
+
 def install_probe(page) -> None:
     jlab.kernel_value(page, PROBE, "1")
 

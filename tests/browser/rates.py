@@ -70,6 +70,17 @@ HOOKS = """(root) => {
 }"""
 
 
+def _finish(page, tasks, seconds: float = 10.0) -> None:
+    """Let the sync API's tasks (input events sent without awaiting each)
+    finish, for at most ``seconds``; raise the first one's error."""
+    deadline = time.monotonic() + seconds
+    while not all(task.done() for task in tasks) and time.monotonic() < deadline:
+        page.wait_for_timeout(20)
+    for task in tasks:
+        if task.done() and task.exception() is not None:
+            raise task.exception()
+
+
 def mouse_moves(page, points, interval: float = 1 / 60) -> int:
     """Move Playwright's mouse through ``points`` (CSS px of the page), one
     every ``interval`` seconds on a fixed schedule, without awaiting each
@@ -83,12 +94,7 @@ def mouse_moves(page, points, interval: float = 1 / 60) -> int:
         wait = (start + (k + 1) * interval - time.perf_counter()) * 1000
         if wait > 0.5:
             page.wait_for_timeout(wait)
-    deadline = time.monotonic() + 10
-    while not all(task.done() for task in tasks) and time.monotonic() < deadline:
-        page.wait_for_timeout(20)
-    for task in tasks:
-        if task.done() and task.exception() is not None:
-            raise task.exception()
+    _finish(page, tasks)
     return len(tasks)
 
 
@@ -180,12 +186,7 @@ def key_presses(page, target, keys, interval: float = 1 / 60) -> int:
             page.wait_for_timeout(wait)
     if held is not None:
         tasks.append(loop.create_task(impl.keyboard.up(held)))
-    deadline = time.monotonic() + 10
-    while not all(task.done() for task in tasks) and time.monotonic() < deadline:
-        page.wait_for_timeout(20)
-    for task in tasks:
-        if task.done() and task.exception() is not None:
-            raise task.exception()
+    _finish(page, tasks)
     return len(keys)
 
 

@@ -60,11 +60,7 @@ def _open(browser, lab, name: str, **context_options):
     page.errors = []
     page.on("pageerror", lambda error: page.errors.append(str(error)))
     try:
-        jlab.open_notebook(page, lab, name)
-        jlab.run_all(page)
-        errors = jlab.cell_errors(page)
-        assert not errors, errors
-        live.install_probe(page)
+        live.open_and_run(page, lab, name)
     except BaseException:
         context.close()
         raise

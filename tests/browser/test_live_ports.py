@@ -80,11 +80,7 @@ def ports(browser, lab, screenshots):
     page.on("pageerror", lambda error: page.errors.append(str(error)))
     live.DIFFERENCES = screenshots
     try:
-        jlab.open_notebook(page, lab, "live_ports.ipynb")
-        jlab.run_all(page)
-        errors = jlab.cell_errors(page)
-        assert not errors, errors
-        live.install_probe(page)
+        live.open_and_run(page, lab, "live_ports.ipynb")
         yield page
     finally:
         live.DIFFERENCES = None
@@ -154,10 +150,7 @@ def test_at_device_pixel_ratio_two(browser, lab, screenshots):
     page.errors = []
     page.on("pageerror", lambda error: page.errors.append(str(error)))
     try:
-        jlab.open_notebook(page, lab, "live_ports_dpr2.ipynb")
-        jlab.run_all(page)
-        assert not jlab.cell_errors(page)
-        live.install_probe(page)
+        live.open_and_run(page, lab, "live_ports_dpr2.ipynb")
         output = _output(page, "explorer")
         live.check_drag(page, output, "explorer")
         numbers = _same_drawing(page, "explorer", "explorer_dpr2", screenshots)

@@ -43,11 +43,7 @@ def notebook(browser, lab, screenshots):
     jlab.write_notebook(lab.root / "browser_motion_camera.ipynb", CELLS)
     context, page = new_page(browser)
     try:
-        jlab.open_notebook(page, lab, "browser_motion_camera.ipynb")
-        jlab.run_all(page)
-        errors = jlab.cell_errors(page)
-        assert not errors, errors
-        live.install_probe(page)
+        live.open_and_run(page, lab, "browser_motion_camera.ipynb")
         yield page
         results = {"load_average": [round(v, 2) for v in os.getloadavg()], **RESULTS}
         (screenshots / "live_motion_camera.json").write_text(json.dumps(results, indent=1))

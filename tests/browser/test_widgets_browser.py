@@ -97,11 +97,7 @@ def probe(browser, lab):
     jlab.write_notebook(lab.root / "browser_widgets.ipynb", PROBE_CELLS)
     context, page = new_page(browser)
     try:
-        jlab.open_notebook(page, lab, "browser_widgets.ipynb")
-        jlab.run_all(page)
-        errors = jlab.cell_errors(page)
-        assert not errors, errors
-        live.install_probe(page)
+        live.open_and_run(page, lab, "browser_widgets.ipynb")
         yield page
     finally:
         jlab.shutdown_kernel(page)
