@@ -247,3 +247,100 @@ def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
     after = figure.evaluate(_STATS)
     page.mouse.up()
     return _slider_numbers(started, seen, before, after, mouse_moves=moves)
+
+
+# -- the same run's baseline ------------------------------------------------------------------
+#
+# A rate the page shows depends on the host: on a busy machine Chromium
+# delivers fewer of the mouse's moves (43 of 120 in 2 s were seen), and every
+# design slows down with it. So no rate is held to an absolute number. What
+# separates a broken design from a slow host is the ratio to what an *empty
+# page* shows in the same browser, at the same time, for the same input: a
+# canvas that draws a dot on each pointer move it receives.
+
+#: The empty page: every pointer move draws at once; the rate hooks count
+#: the frames with a new drawing, as on a figure.
+EMPTY_PAGE = """<!doctype html><html><body style="margin:0">
+<div id="root"><canvas class="splinekit-live-base" width="640" height="480"
+ style="position:absolute;left:0;top:0"></canvas><canvas class="splinekit-live-overlay"
+ width="640" height="480" style="position:absolute;left:0;top:0;touch-action:none"></canvas></div>
+<script>
+const over = document.querySelector('.splinekit-live-overlay');
+const ctx = over.getContext('2d');
+over.addEventListener('pointermove', (event) => {
+  ctx.clearRect(0, 0, over.width, over.height);
+  ctx.beginPath();
+  ctx.arc(event.offsetX, event.offsetY, 4, 0, 2 * Math.PI);
+  ctx.fill();
+});
+</script></body></html>"""
+
+
+def empty_page_rate(context, duration: float = 2.0, radius: float = 40.0) -> dict:
+    """The baseline: the same 60 Hz circular drag as ``drag_rate`` over an
+    empty page in a new page of ``context``; its visible updates a second,
+    the moves it received and its input -> drawing latency."""
+    page = context.new_page()
+    try:
+        page.set_content(EMPTY_PAGE)
+        root = page.locator("#root")
+        root.evaluate(HOOKS)
+        x0, y0 = 320.0, 300.0
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        started = root.evaluate("(root) => root.__rate.start()")
+        count = int(duration * 60)
+        path = [(x0 + radius * math.sin(2 * math.pi * (k + 1) / count),
+                 y0 - radius * (1 - math.cos(2 * math.pi * (k + 1) / count)))
+                for k in range(count)]
+        moves = mouse_moves(page, path)
+        seen = root.evaluate("(root) => root.__rate.stop()")
+        page.mouse.up()
+    finally:
+        page.close()
+    seconds = (seen["now"] - started) / 1000.0
+    latency = sorted(_latencies(seen["inputs"], seen["draws"]))
+    return {
+        "seconds": round(seconds, 3),
+        "moves_sent": moves,
+        "moves_received": len(seen["inputs"]),
+        "updates_per_second": round(len(seen["frames"]) / seconds, 1) if seconds else 0.0,
+        "latency_ms_median": round(statistics.median(latency), 2) if latency else None,
+    }
+
+
+def against_baseline(context, measure, floor: float, key: str = "updates_per_second",
+                     rounds: int = 3, baseline: dict | None = None,
+                     latency_margin_ms: float | None = None) -> tuple[dict, list[dict]]:
+    """Run ``measure()`` (a dict with ``key``), then the empty page's rate in
+    ``context`` (the first round may reuse ``baseline``, one measured
+    earlier in the same run); the round passes when ``numbers[key]`` is at
+    least ``floor`` times the baseline's updates a second. Up to ``rounds``
+    rounds, until one passes, each later one with a fresh baseline (a load
+    spike that hit one measurement and not the other does not decide).
+    Returns the passing round, or else the best one, with ``baseline``,
+    ``ratio``, ``floor``, ``floor_met`` and every round's ratio in
+    ``ratios`` (``assert numbers["floor_met"], numbers``), and every round
+    measured (assert what they show on each). With
+    ``latency_margin_ms`` a round also needs a median latency at most that
+    much above the empty page's."""
+    best, ratios, tried = None, [], []
+    for round_ in range(rounds):
+        numbers = measure()
+        tried.append(numbers)
+        if round_ > 0 or baseline is None:
+            baseline = empty_page_rate(context)
+        reference = baseline["updates_per_second"]
+        ratio = numbers[key] / reference if reference else 0.0
+        ratios.append(round(ratio, 3))
+        met = ratio >= floor
+        if latency_margin_ms is not None:
+            mine, theirs = numbers.get("latency_ms_median"), baseline["latency_ms_median"]
+            met = met and mine is not None and mine <= (theirs or 0.0) + latency_margin_ms
+        numbers.update(baseline=baseline, ratio=round(ratio, 3), floor=floor, floor_met=met)
+        if best is None or (met, ratio) > (best["floor_met"], best["ratio"]):
+            best = numbers
+        if numbers["floor_met"]:
+            break
+    best["ratios"] = ratios
+    return best, tried

@@ -5,9 +5,13 @@ context with ``device_scale_factor=2``): a 2-second drag with the mouse at
 60 Hz, measured in the page (visible curve updates a second, input -> new
 curve; see ``rates.py``), written to ``screenshots/live_drag_dpr{1,2}.json``
 (field ``updates_per_second``). Targets: >= 50 updates/s at ratio 1, >= 45
-at ratio 2, median latency <= 10 ms; the asserted floors are well below, so
-that a loaded machine does not fail the run while a design that asks the
-kernel on every move (about 30/s here) still would at ratio 1.
+at ratio 2, median latency <= 10 ms, on a quiet machine. No rate is held to
+an absolute number (a busy host slows every page): the floor is a share of
+what an empty page shows in the same run for the same input
+(``rates.against_baseline``), well below the targets' share but above what
+a design that waits for the kernel on each move reaches (about 33 of an
+empty page's 58 updates/s here), with a median latency at most 15 ms above
+the empty page's.
 
 After every release the page must show exactly the kernel's state, proven
 as data (``live.live_difference``: the picture pixel for pixel, the points,
@@ -30,9 +34,11 @@ from .conftest import MEASUREMENTS
 KINDS = ["polynomial", "piecewise-cubic", "bezier", "bezier-spline", "b-spline",
          "b-spline-tripled", "natural", "catmull-rom", "kochanek-bartels"]
 
-#: Floors asserted (targets: 50 and 45 updates/s, 10 ms).
-UPDATES_FLOOR = {1: 30.0, 2: 25.0}
-LATENCY_FLOOR_MS = 25.0
+#: Floors asserted, as shares of the empty page's updates a second in the
+#: same run (targets: 50 and 45 updates/s, 10 ms, where it shows about 60);
+#: the median latency's margin over the empty page's.
+UPDATES_FLOOR = {1: 0.6, 2: 0.5}
+LATENCY_MARGIN_MS = 15.0
 
 #: Drags per curve kind (``SPLINEKIT_DRAG_ROUNDS=3`` for min/median/max of
 #: three); each is asserted on, the JSON keeps every round.
@@ -113,11 +119,18 @@ def test_drag_every_curve_kind(editor_page, screenshots):
     dpr, page = editor_page
     figure = _figure(page)
     assert page.evaluate("() => window.devicePixelRatio") == dpr
-    results, rounds = {}, {}
+    results, rounds, tried = {}, {}, []
+    baseline = rates.empty_page_rate(page.context)
     for kind in KINDS:
         assert jlab.kernel_value(page, f"editor.set_kind({kind!r})", "editor.message") == ""
         _settled(page, figure, f"choosing {kind}")
-        rounds[kind] = [_one_drag(page, figure) for _ in range(ROUNDS)]
+        rounds[kind] = []
+        for _ in range(ROUNDS):
+            numbers, every_try = rates.against_baseline(
+                page.context, lambda: _one_drag(page, figure), UPDATES_FLOOR[dpr],
+                baseline=baseline, latency_margin_ms=LATENCY_MARGIN_MS)
+            rounds[kind].append(numbers)
+            tried += [(kind, t) for t in every_try]
         results[kind] = min(rounds[kind], key=lambda r: r["updates_per_second"])
     figure.screenshot(path=str(screenshots / f"live_editor_dpr{dpr}.png"))
     every = [r for kind in KINDS for r in rounds[kind]]
@@ -132,8 +145,9 @@ def test_drag_every_curve_kind(editor_page, screenshots):
         "latency_ms_median_min_median_max": [min(latencies), statistics.median(latencies),
                                              max(latencies)],
         "targets": {"updates_per_second": 50 if dpr == 1 else 45, "latency_ms_median": 10},
-        "floors": {"updates_per_second": UPDATES_FLOOR[dpr],
-                   "latency_ms_median": LATENCY_FLOOR_MS},
+        "empty_page": baseline,
+        "floors": {"updates_per_second_share_of_empty_page": UPDATES_FLOOR[dpr],
+                   "latency_ms_median_over_empty_page": LATENCY_MARGIN_MS},
         "rounds_per_kind": ROUNDS,
         "kinds": results,  # per kind: its slowest round
         "kinds_min_median_max": {
@@ -146,16 +160,16 @@ def test_drag_every_curve_kind(editor_page, screenshots):
     MEASUREMENTS[f"CurveEditor live layer, DPR {dpr}"] = json.dumps(
         {k: summary[k] for k in ("updates_per_second_min_median_max",
                                  "latency_ms_median_min_median_max", "load_average")})
-    for kind, numbers in [(k, r) for k in KINDS for r in rounds[k]]:
+    for kind, numbers in tried:
         assert numbers["page_shows_kernel_state"], (
             f"{kind}: after the release the page does not show the kernel's state: "
             f"{numbers['difference']}")
         assert numbers["message"] == "", f"{kind}: {numbers['message']}"
         assert numbers["release_miss_px"] < 2.5, (
             f"{kind}: the point ended {numbers['release_miss_px']} px from the release")
-        assert numbers["updates_per_second"] >= UPDATES_FLOOR[dpr], (kind, numbers)
         assert numbers["latency_ms_median"] is not None
-        assert numbers["latency_ms_median"] <= LATENCY_FLOOR_MS, (kind, numbers)
+    for kind, numbers in [(k, r) for k in KINDS for r in rounds[k]]:
+        assert numbers["floor_met"], (kind, numbers)
     assert not page.errors, page.errors
 
 

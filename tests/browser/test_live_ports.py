@@ -19,9 +19,11 @@ within 2 device pixels of each other. Then the measurements, written to
   ArcLengthExplorer's ``distance s`` sliders moved for 2 s at 60 Hz, by the
   mouse (the handle dragged along the track and back) and by the keyboard
   (arrow key presses, as a held key); every update is computed by the
-  kernel and drawn by the page. Target: >= 25 visible updates a second;
-  the floor asserted for the mouse (on the median of three rounds) is well
-  below, so that a loaded machine does not fail the run. A key held at
+  kernel and drawn by the page. Target: >= 25 visible updates a second on
+  a quiet machine. No rate is held to an absolute number: a floor is a
+  share of what an empty page shows in the same run for the same mouse
+  (``rates.against_baseline``), well below the target's share, asserted
+  for the mouse on the median of three rounds. A key held at
   60 Hz floods the page with input (each key down a task the browser runs
   before the kernel's messages, where the mouse's moves are merged per
   frame): some rounds starve the page's messages for a second or more
@@ -57,12 +59,14 @@ HELD = {
     "arclength": ("distance s", "arclength.set_distance(0.2 * arclength.table.length)",
                   ["ArrowRight"] * 60 + ["ArrowLeft"] * 60),
 }
-#: Target and floors, visible updates a second: the mouse's on the median of
-#: the rounds, the keyboard's on the best round.
-SLIDER_TARGET, SLIDER_FLOOR = 25.0, {"mouse": 10.0, "keys": 5.0}
+#: Target (visible updates a second) and floors (shares of the empty page's
+#: updates a second in the same run, about 60 on a quiet machine): the
+#: mouse's on the median of the rounds, the keyboard's on the best round.
+SLIDER_TARGET, SLIDER_FLOOR = 25.0, {"mouse": 0.17, "keys": 0.08}
 ROUNDS = int(os.environ.get("SPLINEKIT_SLIDER_ROUNDS", "3"))
-#: A drag: the page draws W @ P on every move (the curve, polygon, dots).
-DRAG_FLOOR = 25.0
+#: A drag: the page draws W @ P on every move (the curve, polygon, dots);
+#: the floor is a share of the empty page's updates a second.
+DRAG_FLOOR = 0.42
 
 #: Share of one drawing's ink farther than 2 device px from the other's.
 STYLE_FLOOR = 0.03
@@ -177,19 +181,26 @@ def test_a_two_second_drag(ports, name):
     canvas = jlab.event_canvas(figure)
     canvas.scroll_into_view_if_needed()
     start = live._to_css(geo, canvas.bounding_box(), target["pixels"][index])
-    numbers = rates.drag_rate(ports, figure, start, radius=25.0)
-    live.settle(ports, figure, name, "a two-second drag", timeout=15)
-    numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+
+    def drag():
+        numbers = rates.drag_rate(ports, figure, start, radius=25.0)
+        live.settle(ports, figure, name, "a two-second drag", timeout=15)
+        numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+        return numbers
+
+    numbers, tried = rates.against_baseline(ports.context, drag, DRAG_FLOOR)
     RESULTS[f"{name} drag"] = numbers
     MEASUREMENTS[f"live port {name}: 2 s drag"] = json.dumps(
         {k: numbers[k] for k in ("updates_per_second", "latency_ms_median",
-                                 "kernel_frames_per_second", "page_messages_during_drag")})
-    assert numbers["message"] == ""
-    assert numbers["updates_per_second"] >= DRAG_FLOOR, numbers
-    if name == "explorer":  # all of it linear in the points: the kernel hears nothing
-        assert numbers["page_messages_during_drag"] <= 1, numbers
-    else:  # the kernel's layers came back while dragging
-        assert numbers["kernel_frames"] >= 5, numbers
+                                 "kernel_frames_per_second", "page_messages_during_drag",
+                                 "ratio")})
+    for each in tried:
+        assert each["message"] == ""
+        if name == "explorer":  # all of it linear in the points: the kernel hears nothing
+            assert each["page_messages_during_drag"] <= 1, each
+        else:  # the kernel's layers came back while dragging
+            assert each["kernel_frames"] >= 5, each
+    assert numbers["floor_met"], numbers
 
 
 @pytest.mark.parametrize("how", ["mouse", "keys"])
@@ -201,31 +212,42 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
     control = jlab.slider(output, label)
     handle = control.locator(".noUi-handle").first
     rounds = []
-    for _ in range(ROUNDS):
-        jlab.kernel_value(ports, setup, "1")
-        live.settle(ports, figure, name, "the setup", timeout=15)
-        if how == "mouse":
-            numbers = rates.slider_drag_rate(ports, figure, control)
-        else:
-            numbers = rates.slider_rate(ports, figure, handle, keys)
-        live.settle(ports, figure, name, f"moving {label!r}", timeout=15)
-        numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
-        if name == "arclength":  # the table beside the figure shows the last lookup
-            ports.wait_for_timeout(200)  # its last update: at most CONTROLS_INTERVAL later
-            numbers["table_shows_lookup"] = jlab.kernel_value(
-                ports, "from splinekit.widgets.arclength_explorer import _lookup_html",
-                "arclength.table_view.value == _lookup_html(arclength.lookup)")
-        rounds.append(numbers)
-    seen = [r["updates_per_second"] for r in rounds]
-    summary = {
-        "updates_per_second": statistics.median(seen),
-        "updates_per_second_min_median_max": [min(seen), statistics.median(seen), max(seen)],
-        "target": SLIDER_TARGET, "floor": SLIDER_FLOOR[how],
-        "load_average": [round(v, 2) for v in os.getloadavg()], "rounds": rounds,
-    }
+
+    def held():
+        these = []
+        for _ in range(ROUNDS):
+            jlab.kernel_value(ports, setup, "1")
+            live.settle(ports, figure, name, "the setup", timeout=15)
+            if how == "mouse":
+                numbers = rates.slider_drag_rate(ports, figure, control)
+            else:
+                numbers = rates.slider_rate(ports, figure, handle, keys)
+            live.settle(ports, figure, name, f"moving {label!r}", timeout=15)
+            numbers["message"] = jlab.kernel_value(ports, "", f"{name}.message")
+            if name == "arclength":  # the table beside the figure shows the last lookup
+                ports.wait_for_timeout(200)  # its last update: at most CONTROLS_INTERVAL later
+                numbers["table_shows_lookup"] = jlab.kernel_value(
+                    ports, "from splinekit.widgets.arclength_explorer import _lookup_html",
+                    "arclength.table_view.value == _lookup_html(arclength.lookup)")
+            these.append(numbers)
+        rounds.extend(these)
+        seen = [r["updates_per_second"] for r in these]
+        return {
+            "updates_per_second": statistics.median(seen),
+            "updates_per_second_min_median_max": [min(seen), statistics.median(seen), max(seen)],
+            # the mouse's floor is on the median, the keyboard's on the best round
+            "asserted": statistics.median(seen) if how == "mouse" else max(seen),
+            "target": SLIDER_TARGET,
+            "load_average": [round(v, 2) for v in os.getloadavg()], "rounds": these,
+        }
+
+    summary, _ = rates.against_baseline(ports.context, held, SLIDER_FLOOR[how], key="asserted",
+                                        rounds=2)
+    summary["floor"] = SLIDER_FLOOR[how]
     RESULTS[f"{name} slider {label!r} by {how}"] = summary
     MEASUREMENTS[f"live port {name}: {label} by {how} at 60 Hz"] = json.dumps(
-        {k: summary[k] for k in ("updates_per_second_min_median_max", "load_average")})
+        {k: summary[k] for k in ("updates_per_second_min_median_max", "ratio",
+                                 "load_average")})
     assert all(r["message"] == "" for r in rounds), rounds
     assert all(r.get("table_shows_lookup", True) for r in rounds), rounds
     # in a kernel, the other controls follow a moving slider on the kernel's loop
@@ -234,6 +256,4 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
     assert all(r["pictures"] == 0 for r in rounds), rounds  # data, no picture per update
     if how == "mouse":
         assert all(r["page_messages"] > 10 for r in rounds), rounds  # the page passed them on
-        assert summary["updates_per_second"] >= SLIDER_FLOOR[how], summary
-    else:
-        assert max(seen) >= SLIDER_FLOOR[how], summary
+    assert summary["floor_met"], summary

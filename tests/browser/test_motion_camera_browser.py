@@ -11,7 +11,9 @@ After each, the page must show exactly the kernel's state
 Measured while a slider moves continuously (60 Hz for 2 s) and during a
 key drag: visible updates a second, written to
 ``screenshots/live_motion_camera.json`` (field ``updates_per_second``).
-The floors asserted are well below what this machine shows at rest.
+No rate is held to an absolute number: a floor is a share of what an empty
+page shows in the same run for the same mouse (``rates.against_baseline``),
+well below what this machine shows at rest.
 """
 
 from __future__ import annotations
@@ -31,9 +33,10 @@ CELLS = [
 ]
 CELL = {"motion": 1, "camera": 2}
 
-#: Asserted floors (updates a second the page shows from the kernel while a
-#: slider moves, or a key is dragged).
-KERNEL_FLOOR = 10.0
+#: Asserted floor: updates a second the page shows from the kernel while a
+#: slider moves, or a key is dragged, as a share of the empty page's updates
+#: a second in the same run (10 of about 60 on a quiet machine).
+KERNEL_FLOOR = 0.17
 
 RESULTS: dict[str, dict] = {}
 
@@ -66,15 +69,20 @@ def _record(key: str, numbers: dict) -> None:
     MEASUREMENTS[key] = json.dumps(numbers)
 
 
-def _slide(page, name: str, label: str) -> dict:
-    """Sweep slider ``label`` for 2 s; then the page must show the kernel's state."""
+def _slide(page, name: str, label: str) -> tuple[dict, list[dict]]:
+    """Sweep slider ``label`` for 2 s; then the page must show the kernel's
+    state. The rounds (``rates.against_baseline``), the one held to the floor first."""
     figure = _figure(page, name)
     live.settle(page, figure, name, "the previous action", strict=False)
     control = jlab.slider(_output(page, name), label)
-    numbers = rates.slider_drag_rate(page, figure, control)
-    live.settle(page, figure, name, f"sweeping the slider {label!r}", timeout=15)
-    numbers["message"] = jlab.kernel_value(page, "", f"{name}.message")
-    return numbers
+
+    def sweep():
+        numbers = rates.slider_drag_rate(page, figure, control)
+        live.settle(page, figure, name, f"sweeping the slider {label!r}", timeout=15)
+        numbers["message"] = jlab.kernel_value(page, "", f"{name}.message")
+        return numbers
+
+    return rates.against_baseline(page.context, sweep, KERNEL_FLOOR)
 
 
 # -- MotionCurveEditor ----------------------------------------------------------------------
@@ -102,20 +110,27 @@ def test_motion_editor_key_drag_rate(notebook):
     geo = live.geometry(notebook, "motion")
     box = jlab.event_canvas(figure).bounding_box()
     start = live._to_css(geo, box, geo["targets"][0]["pixels"][0])
-    numbers = rates.drag_rate(notebook, figure, start)
-    live.settle(notebook, figure, "motion", "a key drag", timeout=15)
-    numbers["message"] = jlab.kernel_value(notebook, "", "motion.message")
+
+    def drag():
+        numbers = rates.drag_rate(notebook, figure, start)
+        live.settle(notebook, figure, "motion", "a key drag", timeout=15)
+        numbers["message"] = jlab.kernel_value(notebook, "", "motion.message")
+        return numbers
+
+    numbers, tried = rates.against_baseline(notebook.context, drag, KERNEL_FLOOR,
+                                            key="kernel_frames_per_second")
     _record("MotionCurveEditor key drag", numbers)
-    assert numbers["message"] == ""
-    assert numbers["page_messages_during_drag"] > 10  # the moves went to the kernel
-    assert numbers["kernel_frames_per_second"] >= KERNEL_FLOOR, numbers
+    for each in tried:
+        assert each["message"] == ""
+        assert each["page_messages_during_drag"] > 10  # the moves went to the kernel
+    assert numbers["floor_met"], numbers
 
 
 def test_motion_editor_time_slider_rate(notebook):
-    numbers = _slide(notebook, "motion", "time")
+    numbers, tried = _slide(notebook, "motion", "time")
     _record("MotionCurveEditor time slider", numbers)
-    assert numbers["message"] == ""
-    assert numbers["updates_per_second"] >= KERNEL_FLOOR, numbers
+    assert all(each["message"] == "" for each in tried), tried
+    assert numbers["floor_met"], numbers
 
 
 # -- CameraPath ------------------------------------------------------------------------------
@@ -133,13 +148,13 @@ def test_camera_path_time_slider_costs_no_picture(notebook):
     figure = _figure(notebook, "camera")
     live.settle(notebook, figure, "camera", "the previous action", strict=False)
     pictures = jlab.kernel_value(notebook, "", "camera.page.image_version")
-    numbers = _slide(notebook, "camera", "time")
+    numbers, tried = _slide(notebook, "camera", "time")
     numbers["pictures_sent"] = jlab.kernel_value(
         notebook, "", "camera.page.image_version") - pictures
     _record("CameraPath time slider", numbers)
-    assert numbers["message"] == ""
-    assert numbers["pictures_sent"] == 0  # the time moved, the view did not
-    assert numbers["updates_per_second"] >= KERNEL_FLOOR, numbers
+    assert all(each["message"] == "" for each in tried), tried
+    assert numbers["pictures_sent"] == 0  # the time moved, the view did not (in any round)
+    assert numbers["floor_met"], numbers
 
 
 def test_camera_path_turning_the_view(notebook):
