@@ -1,0 +1,1 @@
+"""The graded exercise sheets: an nbgrader course directory (see README.md)."""
