@@ -314,3 +314,172 @@ def test_one_machine_config_refuses_to_start_without_the_proxy(tmp_path):
     done = load_one_machine(tmp_path, proxy=False, SPLINEKIT_HUB_SPAWNER="local")
     assert done.returncode != 0
     assert "configurable-http-proxy not found: run deploy/one-machine/setup" in done.stderr
+
+
+# -- graded sheets: nbgrader per role -------------------------------------------------
+GRADING = ONE_MACHINE / "grading"
+
+_ROLES = textwrap.dedent("""
+    import json, sys, types
+    from traitlets.config.loader import PyFileConfigLoader
+    config = PyFileConfigLoader(sys.argv[1]).load_config()
+    environment = config.Spawner.environment
+    out = {}
+    for name in sys.argv[2:]:
+        spawner = types.SimpleNamespace(user=types.SimpleNamespace(name=name))
+        out[name] = {k: v(spawner) if callable(v) else v for k, v in environment.items()
+                     if k.startswith(("SPLINEKIT_", "JUPYTER_"))}
+    print(json.dumps(out))
+""")
+
+
+def test_teachers_get_the_formgrader_settings_students_the_assignment_list(tmp_path):
+    students, teachers = tmp_path / "students.txt", tmp_path / "teachers.txt"
+    students.write_text("ada\n")
+    teachers.write_text("Grace\n")
+    environment = {k: v for k, v in os.environ.items() if not k.startswith("SPLINEKIT_")}
+    environment.update(SPLINEKIT_HUB_STATE=str(tmp_path / "state"), SPLINEKIT_HUB_SPAWNER="local",
+                       SPLINEKIT_STUDENTS=str(students), SPLINEKIT_TEACHERS=str(teachers),
+                       PATH=f"{tmp_path / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}")
+    (tmp_path / "bin").mkdir()
+    (tmp_path / "bin" / "configurable-http-proxy").write_text("#!/bin/sh\nexit 1\n")
+    (tmp_path / "bin" / "configurable-http-proxy").chmod(0o755)
+    done = subprocess.run([sys.executable, "-c", _ROLES, str(ONE_MACHINE / "jupyterhub_config.py"),
+                           "ada", "grace"], env=environment, capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 0, done.stderr
+    roles = json.loads(done.stdout)
+    assert roles["grace"]["SPLINEKIT_ROLE"] == "teacher"
+    assert roles["ada"]["SPLINEKIT_ROLE"] == "student"
+    assert roles["grace"]["JUPYTER_CONFIG_PATH"] == str(GRADING / "teacher")
+    assert roles["ada"]["JUPYTER_CONFIG_PATH"] == str(GRADING / "student")
+    assert roles["ada"]["SPLINEKIT_EXCHANGE"] == roles["grace"]["SPLINEKIT_EXCHANGE"]
+    exchange = pathlib.Path(roles["ada"]["SPLINEKIT_EXCHANGE"])
+    # made at the hub's start, writable by every student as nbgrader requires
+    assert exchange.is_dir() and stat.S_IMODE(exchange.stat().st_mode) == 0o777
+    assert exchange == (tmp_path / "state" / "exchange").resolve()
+    assert roles["ada"]["SPLINEKIT_COURSE"] == "splinekit"
+
+
+def test_a_students_jupyterlab_has_no_grading_ui_they_do_not_need():
+    page = json.loads((GRADING / "student" / "labconfig" / "page_config.json").read_text())
+    disabled = {name for name, off in page["disabledExtensions"].items() if off}
+    assert disabled == {"@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:course-list",
+                        "@jupyter/nbgrader:create-assignment",
+                        "@jupyter/nbgrader:validate-assignment",
+                        "@jupyter-notebook/lab-extension"}
+    server = json.loads((GRADING / "student" / "jupyter_server_config.json").read_text())
+    extensions = server["ServerApp"]["jpserver_extensions"]
+    assert extensions["nbgrader.server_extensions.assignment_list"] is True
+    for name in ("formgrader", "course_list", "validate_assignment"):
+        assert extensions[f"nbgrader.server_extensions.{name}"] is False
+    # the teacher's folder disables nothing
+    assert not (GRADING / "teacher" / "labconfig").exists()
+
+
+def test_the_lab_extensions_a_student_loses_are_nbgraders_own_plugin_names():
+    """The names in page_config.json are the plugins nbgrader's lab extension
+    and Notebook 7's register (a misspelt name would disable nothing)."""
+    pytest.importorskip("nbgrader")
+    labextensions = pathlib.Path(sys.prefix) / "share" / "jupyter" / "labextensions"
+    code = "".join(path.read_text(errors="replace")
+                   for path in (labextensions / "@jupyter" / "nbgrader" / "static").glob("*.js"))
+    page = json.loads((GRADING / "student" / "labconfig" / "page_config.json").read_text())
+    for name in page["disabledExtensions"]:
+        if name.startswith("@jupyter/nbgrader:"):
+            assert f'id:"{name}"' in code or f'"{name}"' in code, name
+        else:
+            assert (labextensions / name / "package.json").exists(), name
+
+
+def _nbgrader_config(role: str, home: pathlib.Path, course_config: bool) -> dict:
+    if course_config:
+        (home / "course").mkdir(parents=True)
+        shutil.copy(ROOT / "assignments" / "nbgrader_config.py", home / "course")
+    script = textwrap.dedent("""
+        import json, sys
+        from traitlets.config.loader import PyFileConfigLoader
+        config = PyFileConfigLoader(sys.argv[1]).load_config()
+        print(json.dumps({k: {n: v for n, v in dict(s).items()} for k, s in config.items()},
+                         default=repr))
+    """)
+    environment = dict(os.environ, HOME=str(home), SPLINEKIT_EXCHANGE=str(home / "exchange"),
+                       SPLINEKIT_COURSE="splinekit")
+    done = subprocess.run([sys.executable, "-c", script,
+                           str(GRADING / role / "nbgrader_config.py")],
+                          env=environment, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def test_nbgrader_settings_per_role(tmp_path):
+    student = _nbgrader_config("student", tmp_path / "ada", course_config=False)
+    assert student["Exchange"]["root"] == str(tmp_path / "ada" / "exchange")
+    assert student["CourseDirectory"] == {"course_id": "splinekit"}
+    teacher = _nbgrader_config("teacher", tmp_path / "grace", course_config=True)
+    assert teacher["CourseDirectory"]["root"] == str(tmp_path / "grace" / "course")
+    assert teacher["CourseDirectory"]["course_id"] == "splinekit"
+    # the course directory's own settings come along (how sheets are generated)
+    assert teacher["ClearSolutions"]["code_stub"] == {"python": ""}
+    for config in (student, teacher):
+        from nbgrader.coursedir import CourseDirectory
+        from nbgrader.exchange.default.exchange import Exchange
+        from nbgrader.preprocessors import ClearSolutions
+
+        classes = {"CourseDirectory": CourseDirectory, "Exchange": Exchange,
+                   "ClearSolutions": ClearSolutions}
+        for section, settings in config.items():
+            traits = classes[section].class_traits(config=True)
+            assert set(settings) <= set(traits), (section, set(settings) - set(traits))
+
+
+def test_a_teachers_server_may_frame_its_own_formgrader_students_keep_the_hubs_rule():
+    script = textwrap.dedent("""
+        import json, sys
+        from traitlets.config.loader import PyFileConfigLoader
+        config = PyFileConfigLoader(sys.argv[1]).load_config()
+        print(json.dumps(config.ServerApp.tornado_settings))
+    """)
+    done = subprocess.run([sys.executable, "-c", script,
+                           str(GRADING / "teacher" / "jupyter_server_config.py")],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    headers = json.loads(done.stdout)["headers"]
+    assert headers["Content-Security-Policy"] == "frame-ancestors 'self'"
+    assert not (GRADING / "student" / "jupyter_server_config.py").exists()
+
+
+@pytest.mark.parametrize("role", ["teacher", "student"])
+def test_a_teacher_gets_a_course_directory_from_the_lessons_a_student_does_not(tmp_path, role):
+    upstream = tmp_path / "course-repo"
+    (upstream / "assignments" / "source" / "sheet05").mkdir(parents=True)
+    (upstream / "assignments" / "nbgrader_config.py").write_text("c = get_config()\n")
+    (upstream / "assignments" / "source" / "sheet05" / "sheet05_bspline.ipynb").write_text("{}\n")
+    _git(upstream, "init", "-q", "-b", "main")
+    _git(upstream, "add", ".")
+    _git(upstream, "commit", "-q", "-m", "sheets")
+    shim = tmp_path / "python"
+    shim.write_text(f'#!/bin/sh\nif [ "$2" = "jupyterhub.singleuser" ]; then echo "PATH=$PATH"; '
+                    f'exit 0; fi\nexec {sys.executable} "$@"\n')
+    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    home = tmp_path / "home"
+    home.mkdir()
+    environment = dict(os.environ, HOME=str(home), SPLINEKIT_PYTHON=str(shim),
+                       SPLINEKIT_LESSONS_REPO=upstream.as_uri(), SPLINEKIT_LESSONS_BRANCH="main",
+                       SPLINEKIT_ROLE=role)
+    done = subprocess.run([str(ONE_MACHINE / "singleuser")], env=environment,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    # the hub's venv first on the PATH (nbgrader runs alembic by name)
+    assert done.stdout.strip().startswith(f"PATH={tmp_path}{os.pathsep}")
+    course = home / "course"
+    if role == "student":
+        assert not course.exists()
+        return
+    assert (course / "source" / "sheet05" / "sheet05_bspline.ipynb").read_text() == "{}\n"
+    assert (course / "nbgrader_config.py").exists()
+    # later starts leave the teacher's course directory as it is
+    (course / "source" / "sheet05" / "sheet05_bspline.ipynb").write_text("edited\n")
+    subprocess.run([str(ONE_MACHINE / "singleuser")], env=environment, check=True,
+                   capture_output=True, timeout=120)
+    assert (course / "source" / "sheet05" / "sheet05_bspline.ipynb").read_text() == "edited\n"

@@ -20,6 +20,14 @@
 #   SPLINEKIT_CULL_TIMEOUT                 stop a server idle this many seconds
 #   SPLINEKIT_LESSONS_REPO, ..._BRANCH     the git repository the lessons are
 #                                          pulled from (default: this clone)
+#   SPLINEKIT_EXCHANGE                     nbgrader's exchange folder, where sheets
+#                                          are released and submitted (default:
+#                                          the state folder's exchange/)
+#   SPLINEKIT_COURSE                       nbgrader's course id (splinekit)
+#
+# Graded sheets (nbgrader): teachers get the formgrader and the course
+# directory ~/course, students the assignment list only (the settings per
+# role are in grading/teacher and grading/student).
 #
 # Lessons: at every start of a student's server, nbgitpuller pulls the
 # repository into ~/splinekit. The first start clones it; later starts merge
@@ -119,6 +127,20 @@ else:
     sys.exit(f"SPLINEKIT_HUB_AUTH must be firstuse, native or dummy, got {auth!r}")
 c.Authenticator.admin_users = teachers
 
+# -- graded sheets (nbgrader) -------------------------------------------------------
+# one exchange folder for the class, writable by everyone as nbgrader wants it
+exchange = pathlib.Path(setting("SPLINEKIT_EXCHANGE", str(state / "exchange"))).resolve()
+exchange.mkdir(parents=True, exist_ok=True)
+if exchange.stat().st_uid == os.geteuid():
+    exchange.chmod(0o777)
+course_id = setting("SPLINEKIT_COURSE", "splinekit")
+
+
+def role(spawner):
+    """teacher (teachers.txt) or student: which nbgrader settings a server gets."""
+    return "teacher" if spawner.user.name in teachers else "student"
+
+
 # -- each student's server ------------------------------------------------------
 spawner = setting("SPLINEKIT_HUB_SPAWNER")
 if not spawner:
@@ -139,6 +161,9 @@ if spawner == "systemd":
     c.SystemdSpawner.dynamic_users = True
     c.SystemdSpawner.isolate_tmp = True
     c.SystemdSpawner.disable_user_sudo = True
+    # a dynamic user sees the file system read-only but for its home: nbgrader's
+    # exchange must stay writable for release, submit and collect
+    c.SystemdSpawner.readwrite_paths = [str(exchange)]
 elif spawner == "local":
     # all servers run as the hub's own unix user, each in its own home; no
     # isolation between students, and mem_limit/cpu_limit are only passed on
@@ -171,6 +196,11 @@ c.Spawner.environment = {
     "GIT_CONFIG_COUNT": "1",
     "GIT_CONFIG_KEY_0": "safe.directory",
     "GIT_CONFIG_VALUE_0": "*",
+    # nbgrader: the settings of the role (formgrader or assignment list only)
+    "SPLINEKIT_ROLE": role,
+    "JUPYTER_CONFIG_PATH": lambda spawner: str(HERE / "grading" / role(spawner)),
+    "SPLINEKIT_EXCHANGE": str(exchange),
+    "SPLINEKIT_COURSE": course_id,
 }
 c.Spawner.args = [
     *server_args,
