@@ -404,7 +404,7 @@ def _nbgrader_config(role: str, home: pathlib.Path, course_config: bool) -> dict
                          default=repr))
     """)
     environment = dict(os.environ, HOME=str(home), SPLINEKIT_EXCHANGE=str(home / "exchange"),
-                       SPLINEKIT_COURSE="splinekit")
+                       SPLINEKIT_COURSE="splinekit", JUPYTERHUB_USER=home.name)
     done = subprocess.run([sys.executable, "-c", script,
                            str(GRADING / role / "nbgrader_config.py")],
                           env=environment, capture_output=True, text=True, timeout=60)
@@ -415,7 +415,7 @@ def _nbgrader_config(role: str, home: pathlib.Path, course_config: bool) -> dict
 def test_nbgrader_settings_per_role(tmp_path):
     student = _nbgrader_config("student", tmp_path / "ada", course_config=False)
     assert student["Exchange"]["root"] == str(tmp_path / "ada" / "exchange")
-    assert student["CourseDirectory"] == {"course_id": "splinekit"}
+    assert student["CourseDirectory"] == {"course_id": "splinekit", "student_id": "ada"}
     teacher = _nbgrader_config("teacher", tmp_path / "grace", course_config=True)
     assert teacher["CourseDirectory"]["root"] == str(tmp_path / "grace" / "course")
     assert teacher["CourseDirectory"]["course_id"] == "splinekit"

@@ -8,3 +8,6 @@ c = get_config()  # noqa: F821 - provided by nbgrader when it loads this file
 
 c.Exchange.root = os.environ["SPLINEKIT_EXCHANGE"]
 c.CourseDirectory.course_id = os.environ.get("SPLINEKIT_COURSE", "splinekit")
+# a submission carries the student's name on the hub: by default nbgrader
+# takes the unix user's, which on the local spawner is the same for everyone
+c.CourseDirectory.student_id = os.environ.get("JUPYTERHUB_USER", "*")
