@@ -48,6 +48,10 @@ SHEET, NOTEBOOK = "sheet05", "sheet05_bspline"
 COURSE = "splinekit"
 SOURCE = ROOT / "assignments" / "source" / SHEET / f"{NOTEBOOK}.ipynb"
 GRADING = ROOT / "deploy" / "one-machine" / "grading"
+#: Console errors of the test environment, there before nbgrader: the site's
+#: JupyterLite kernel extension (pyproject's site extra, not the hub's install)
+#: logs this on every JupyterLab page.
+KNOWN_ERRORS = ("Error: Shared module @jupyterlite/services doesn't exist",)
 
 
 class HubUser:
@@ -242,7 +246,8 @@ def test_a_sheet_released_answered_submitted_graded_and_fed_back(tmp_path):
         # both students fetch and read their feedback
         for student, total in ((ada, 8.0), (bert, 5.0)):
             listed = student.assignments("fetch_feedback")
-            assert any(a.get("has_local_feedback") for a in listed), listed
+            assert any(s["has_local_feedback"] for a in listed for s in a.get("submissions", [])
+                       ), listed
             folder = student.get(f"api/contents/{SHEET}/feedback").json()["content"]
             (stamp,) = [item["path"] for item in folder if item["type"] == "directory"]
             page = student.get(f"api/contents/{stamp}/{NOTEBOOK}.html",
@@ -268,8 +273,13 @@ def test_a_sheet_released_answered_submitted_graded_and_fed_back(tmp_path):
             assert pages["student"]["menu"] == ["Assignment List"]
             assert SHEET in pages["student"]["panel"]
             assert pages["student"]["top level"] == 404  # no formgrader on a student's server
-            for who in ("teacher", "student"):
-                assert pages[who]["errors"] == [], (who, pages[who]["errors"])
+            assert pages["student"]["grading ui in a lesson"] == {"validate": 0,
+                                                                  "create assignment": 0}
+            # (the same look-up finds them in the teacher's lab: it can fail)
+            assert all(pages["teacher"]["grading ui in a lesson"].values()), pages["teacher"]
+            for who in ("teacher", "student"):  # nbgrader adds no error to the console
+                errors = [e for e in pages[who]["errors"] if not e.startswith(KNOWN_ERRORS)]
+                assert errors == [], (who, errors)
             clock = step("browser: formgrader and assignment list pages", clock)
         left = hub.processes()
     print("\ngrading cycle, sheet 05, two students (s):")
@@ -337,9 +347,21 @@ def grading_pages(hub_url: str, *, teacher: str, student: str,
                 listing.locator(f"text={SHEET}").first.wait_for()
                 panel = listing.inner_text()
             page.screenshot(path=str(screenshots / f"grading-{who}.png"))
+            # a lesson as each of them sees it: nbgrader's notebook button (Validate)
+            # and its side panel (Create Assignment) are the teacher's only
+            page.goto(f"{hub_url}/user/{name}/lab/tree/splinekit/lessons/05_bspline.ipynb")
+            page.wait_for_selector(".jp-NotebookPanel .jp-Cell")
+            page.wait_for_timeout(1500)
+            grading_ui = {
+                "validate": page.locator(".jp-NotebookPanel-toolbar :text-is('Validate')").count(),
+                "create assignment": page.locator(
+                    ".jp-SideBar [title='Create Assignment'], "
+                    ".jp-SideBar .lm-TabBar-tabLabel:text-is('Create Assignment')").count(),
+            }
+            page.screenshot(path=str(screenshots / f"lesson-{who}.png"))
             in_lab = list(errors)  # the lab's own; the page below may be a 404
             top = page.goto(f"{hub_url}/user/{name}/formgrader")
             seen[who] = {"menu": menu, "panel": panel, "top level": top.status,
-                         "errors": in_lab}
+                         "errors": in_lab, "grading ui in a lesson": grading_ui}
             context.close()
     return seen
