@@ -483,3 +483,84 @@ def test_a_teacher_gets_a_course_directory_from_the_lessons_a_student_does_not(t
     subprocess.run([str(ONE_MACHINE / "singleuser")], env=environment, check=True,
                    capture_output=True, timeout=120)
     assert (course / "source" / "sheet05" / "sheet05_bspline.ipynb").read_text() == "edited\n"
+
+
+# -- graded sheets on Kubernetes: a second values file ----------------------------------
+#: Further value keys the nbgrader values use, as the chart's values.yaml
+#: documents them (hub.extraConfig: named Python snippets run at the end of
+#: the hub's configuration; the extra volumes of every user pod).
+DOCUMENTED_NBGRADER = {
+    "hub.extraConfig.*", "singleuser.extraEnv.*", "singleuser.lifecycleHooks.postStart.*",
+    "singleuser.storage.extraVolumes", "singleuser.storage.extraVolumeMounts",
+}
+
+
+def _nbgrader_values() -> dict:
+    return yaml.safe_load((KUBERNETES / "nbgrader.yaml").read_text())
+
+
+def test_kubernetes_nbgrader_values_use_only_documented_keys():
+    unknown = [path for path in _leaves(_nbgrader_values())
+               if not any(path == key or (key.endswith(".*") and path.startswith(key[:-1]))
+                          for key in DOCUMENTED_NBGRADER)]
+    assert not unknown, f"keys the chart does not document: {unknown}"
+
+
+def test_kubernetes_nbgrader_mounts_one_shared_exchange_everyone_writes():
+    values = _nbgrader_values()["singleuser"]
+    (volume,) = values["storage"]["extraVolumes"]
+    (mount,) = values["storage"]["extraVolumeMounts"]
+    assert mount["name"] == volume["name"]
+    assert mount["mountPath"] == values["extraEnv"]["SPLINEKIT_EXCHANGE"]
+    claim = yaml.safe_load((KUBERNETES / "nbgrader-exchange.yaml").read_text())
+    assert claim["kind"] == "PersistentVolumeClaim"
+    assert claim["metadata"]["name"] == volume["persistentVolumeClaim"]["claimName"]
+    assert claim["spec"]["accessModes"] == ["ReadWriteMany"]
+    appendix = (KUBERNETES / "image-appendix.dockerfile").read_text()
+    assert re.search(r"NB_PYTHON_PREFIX\}/bin/pip install .*nbgrader==0\.9\.\d", appendix)
+
+
+def test_kubernetes_nbgrader_gives_the_admins_the_teachers_settings():
+    import types
+
+    from traitlets.config import Config
+
+    config = Config()
+    admins = yaml.safe_load((KUBERNETES / "config.yaml").read_text())["hub"]["config"][
+        "Authenticator"]["admin_users"]
+    config.Authenticator.admin_users = admins
+    (snippet,) = _nbgrader_values()["hub"]["extraConfig"].values()
+    exec(compile(snippet, "hub.extraConfig", "exec"), {"c": config})  # noqa: S102
+    hook = config.KubeSpawner.pre_spawn_hook
+    for name, role in ((admins[0], "teacher"), ("student01", "student")):
+        spawner = types.SimpleNamespace(user=types.SimpleNamespace(name=name), environment={})
+        hook(spawner)
+        assert spawner.environment["SPLINEKIT_ROLE"] == role
+        folder = spawner.environment["JUPYTER_CONFIG_PATH"]
+        assert folder == f"/srv/splinekit/deploy/one-machine/grading/{role}"
+        assert (ROOT / folder.removeprefix("/srv/splinekit/")).is_dir()
+
+
+def test_kubernetes_nbgrader_post_start_keeps_the_lesson_pull_and_adds_the_course(tmp_path):
+    hook = _nbgrader_values()["singleuser"]["lifecycleHooks"]["postStart"]["exec"]["command"]
+    plain = yaml.safe_load((KUBERNETES / "config.yaml").read_text())["singleuser"][
+        "lifecycleHooks"]["postStart"]["exec"]["command"]
+    assert hook[:2] == plain[:2] == ["sh", "-c"]
+    pull = re.search(r"python -m nbgitpuller\.pull \S+ \S+ \S+", plain[2]).group(0)
+    assert pull in hook[2]
+    assert "cp -R splinekit/assignments/source course/source" in hook[2]
+    script = tmp_path / "post-start.sh"
+    script.write_text(hook[2] + "\n")
+    syntax = subprocess.run(["sh", "-n", str(script)], capture_output=True, text=True)
+    assert syntax.returncode == 0, syntax.stderr
+    # run it in a home of its own (the pull fails offline, which the hook tolerates)
+    for role in ("teacher", "student"):
+        home = tmp_path / role
+        (home / "splinekit" / "assignments" / "source" / "sheet05").mkdir(parents=True)
+        (home / "splinekit" / "assignments" / "nbgrader_config.py").write_text("c = 1\n")
+        local = hook[2].replace("cd /home/jovyan", f"cd {home}").replace(
+            "python -m nbgitpuller.pull", "false")
+        done = subprocess.run(["sh", "-c", local], env=dict(os.environ, SPLINEKIT_ROLE=role),
+                              capture_output=True, text=True, timeout=60)
+        assert done.returncode == 0, done.stderr
+        assert (home / "course" / "source" / "sheet05").is_dir() == (role == "teacher")
