@@ -142,11 +142,32 @@ def _git(cwd: pathlib.Path, *args: str) -> str:
     ).stdout
 
 
-def _start_server(home: pathlib.Path, repo: pathlib.Path, shim: pathlib.Path) -> str:
+def _repository(folder: pathlib.Path, files: dict[str, str]) -> pathlib.Path:
+    """A git repository (branch main) with ``files`` (path -> text) committed."""
+    for name, text in files.items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        (folder / name).write_text(text)
+    _git(folder, "init", "-q", "-b", "main")
+    _git(folder, "add", ".")
+    _git(folder, "commit", "-q", "-m", "course")
+    return folder
+
+
+def _shim(tmp_path: pathlib.Path, echo: str) -> pathlib.Path:
+    """A Python that runs everything but JupyterLab, and instead of it echoes ``echo``."""
+    shim = tmp_path / "python"
+    shim.write_text(f'#!/bin/sh\nif [ "$2" = "jupyterhub.singleuser" ]; then echo "{echo}"; '
+                    f'exit 0; fi\nexec {sys.executable} "$@"\n')
+    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    return shim
+
+
+def _start_server(home: pathlib.Path, repo: pathlib.Path, shim: pathlib.Path, **env: str) -> str:
     """Run deploy/one-machine/singleuser as the hub does, with a Python that
     pulls the lessons for real but only pretends to start JupyterLab."""
     environment = dict(os.environ, HOME=str(home), SPLINEKIT_PYTHON=str(shim),
-                       SPLINEKIT_LESSONS_REPO=repo.as_uri(), SPLINEKIT_LESSONS_BRANCH="main")
+                       SPLINEKIT_LESSONS_REPO=repo.as_uri(), SPLINEKIT_LESSONS_BRANCH="main",
+                       **env)
     done = subprocess.run([str(ONE_MACHINE / "singleuser"), "--port=1"], env=environment,
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
@@ -154,16 +175,9 @@ def _start_server(home: pathlib.Path, repo: pathlib.Path, shim: pathlib.Path) ->
 
 
 def test_a_student_keeps_their_work_when_the_lessons_are_updated(tmp_path):
-    upstream = tmp_path / "course"
-    (upstream / "lessons").mkdir(parents=True)
-    (upstream / "lessons" / "05_bspline.ipynb").write_text("line 1\nline 2\nline 3\n")
-    _git(upstream, "init", "-q", "-b", "main")
-    _git(upstream, "add", ".")
-    _git(upstream, "commit", "-q", "-m", "lesson 05")
-    shim = tmp_path / "python"
-    shim.write_text(f'#!/bin/sh\nif [ "$2" = "jupyterhub.singleuser" ]; then echo "lab $3"; '
-                    f'exit 0; fi\nexec {sys.executable} "$@"\n')
-    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    upstream = _repository(tmp_path / "course",
+                           {"lessons/05_bspline.ipynb": "line 1\nline 2\nline 3\n"})
+    shim = _shim(tmp_path, "lab $3")
     home = tmp_path / "home"
     home.mkdir()
 
@@ -451,27 +465,15 @@ def test_a_teachers_server_may_frame_its_own_formgrader_students_keep_the_hubs_r
 
 @pytest.mark.parametrize("role", ["teacher", "student"])
 def test_a_teacher_gets_a_course_directory_from_the_lessons_a_student_does_not(tmp_path, role):
-    upstream = tmp_path / "course-repo"
-    (upstream / "assignments" / "source" / "sheet05").mkdir(parents=True)
-    (upstream / "assignments" / "nbgrader_config.py").write_text("c = get_config()\n")
-    (upstream / "assignments" / "source" / "sheet05" / "sheet05_bspline.ipynb").write_text("{}\n")
-    _git(upstream, "init", "-q", "-b", "main")
-    _git(upstream, "add", ".")
-    _git(upstream, "commit", "-q", "-m", "sheets")
-    shim = tmp_path / "python"
-    shim.write_text(f'#!/bin/sh\nif [ "$2" = "jupyterhub.singleuser" ]; then echo "PATH=$PATH"; '
-                    f'exit 0; fi\nexec {sys.executable} "$@"\n')
-    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    notebook = "assignments/source/sheet05/sheet05_bspline.ipynb"
+    upstream = _repository(tmp_path / "course-repo", {
+        "assignments/nbgrader_config.py": "c = get_config()\n", notebook: "{}\n"})
+    shim = _shim(tmp_path, "PATH=$PATH")
     home = tmp_path / "home"
     home.mkdir()
-    environment = dict(os.environ, HOME=str(home), SPLINEKIT_PYTHON=str(shim),
-                       SPLINEKIT_LESSONS_REPO=upstream.as_uri(), SPLINEKIT_LESSONS_BRANCH="main",
-                       SPLINEKIT_ROLE=role)
-    done = subprocess.run([str(ONE_MACHINE / "singleuser")], env=environment,
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
+    printed = _start_server(home, upstream, shim, SPLINEKIT_ROLE=role)
     # the hub's venv first on the PATH (nbgrader runs alembic by name)
-    assert done.stdout.strip().startswith(f"PATH={tmp_path}{os.pathsep}")
+    assert printed.strip().startswith(f"PATH={tmp_path}{os.pathsep}")
     course = home / "course"
     if role == "student":
         assert not course.exists()
@@ -480,8 +482,7 @@ def test_a_teacher_gets_a_course_directory_from_the_lessons_a_student_does_not(t
     assert (course / "nbgrader_config.py").exists()
     # later starts leave the teacher's course directory as it is
     (course / "source" / "sheet05" / "sheet05_bspline.ipynb").write_text("edited\n")
-    subprocess.run([str(ONE_MACHINE / "singleuser")], env=environment, check=True,
-                   capture_output=True, timeout=120)
+    _start_server(home, upstream, shim, SPLINEKIT_ROLE=role)
     assert (course / "source" / "sheet05" / "sheet05_bspline.ipynb").read_text() == "edited\n"
 
 

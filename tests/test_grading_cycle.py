@@ -281,20 +281,13 @@ def test_a_sheet_released_answered_submitted_graded_and_fed_back(tmp_path):
                 errors = [e for e in pages[who]["errors"] if not e.startswith(KNOWN_ERRORS)]
                 assert errors == [], (who, errors)
             clock = step("browser: formgrader and assignment list pages", clock)
-        left = hub.processes()
+        started = hub.processes()  # the hub, the proxy, three servers and their kernels
     print("\ngrading cycle, sheet 05, two students (s):")
     for name, seconds in times.items():
         print(f"  {name:48s} {seconds:6.1f}")
-    assert left, "the hub ran"
-    assert not [g for g in hub.groups if _alive(g)], "process groups left running"
-
-
-def _alive(group: int) -> bool:
-    try:
-        os.killpg(group, 0)
-        return True
-    except (ProcessLookupError, PermissionError):
-        return False
+    assert len(started) >= 5
+    running = [p for p in started if p.is_running() and p.status() != "zombie"]
+    assert not running, f"left running after the hub stopped: {running}"
 
 
 def browser_present() -> bool:
