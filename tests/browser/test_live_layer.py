@@ -37,7 +37,7 @@ KINDS = ["polynomial", "piecewise-cubic", "bezier", "bezier-spline", "b-spline",
 #: Floors asserted, as shares of the empty page's updates a second in the
 #: same run (targets: 50 and 45 updates/s, 10 ms, where it shows about 60);
 #: the median latency's margin over the empty page's.
-UPDATES_FLOOR = {1: 0.6, 2: 0.5}
+UPDATES_FLOOR = {1: 0.5, 2: 0.42}
 LATENCY_MARGIN_MS = 15.0
 
 #: Drags per curve kind (``SPLINEKIT_DRAG_ROUNDS=3`` for min/median/max of

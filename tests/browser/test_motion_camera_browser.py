@@ -11,9 +11,12 @@ After each, the page must show exactly the kernel's state
 Measured while a slider moves continuously (60 Hz for 2 s) and during a
 key drag: visible updates a second, written to
 ``screenshots/live_motion_camera.json`` (field ``updates_per_second``).
-No rate is held to an absolute number: a floor is a share of what an empty
-page shows in the same run for the same mouse (``rates.against_baseline``),
-well below what this machine shows at rest.
+No rate is held to a number: a kernel-driven rate measures the host's
+kernel as much as the design. Asserted is what separates a broken design
+from a slow host: the kernel's updates arrive while the slider or the key
+moves (not only when it stops), the camera's time costs no picture, and
+during a key drag the page moves the key itself, showing more updates than
+the kernel sends.
 """
 
 from __future__ import annotations
@@ -33,10 +36,12 @@ CELLS = [
 ]
 CELL = {"motion": 1, "camera": 2}
 
-#: Asserted floor: updates a second the page shows from the kernel while a
-#: slider moves, or a key is dragged, as a share of the empty page's updates
-#: a second in the same run (10 of about 60 on a quiet machine).
-KERNEL_FLOOR = 0.17
+#: Kernel updates that must arrive during a 2-second move (a design that
+#: answers only when the move stops shows one).
+FOLLOWED = 3
+#: During a key drag: the page's updates over the kernel's (the page moves
+#: the key itself on every move; a design that waited for the kernel: 1).
+OWN_DRAWING_FLOOR = 1.5
 
 RESULTS: dict[str, dict] = {}
 
@@ -69,20 +74,15 @@ def _record(key: str, numbers: dict) -> None:
     MEASUREMENTS[key] = json.dumps(numbers)
 
 
-def _slide(page, name: str, label: str) -> tuple[dict, list[dict]]:
-    """Sweep slider ``label`` for 2 s; then the page must show the kernel's
-    state. The rounds (``rates.against_baseline``), the one held to the floor first."""
+def _slide(page, name: str, label: str) -> dict:
+    """Sweep slider ``label`` for 2 s; then the page must show the kernel's state."""
     figure = _figure(page, name)
     live.settle(page, figure, name, "the previous action", strict=False)
     control = jlab.slider(_output(page, name), label)
-
-    def sweep():
-        numbers = rates.slider_drag_rate(page, figure, control)
-        live.settle(page, figure, name, f"sweeping the slider {label!r}", timeout=15)
-        numbers["message"] = jlab.kernel_value(page, "", f"{name}.message")
-        return numbers
-
-    return rates.against_baseline(page.context, sweep, KERNEL_FLOOR)
+    numbers = rates.slider_drag_rate(page, figure, control)
+    live.settle(page, figure, name, f"sweeping the slider {label!r}", timeout=15)
+    numbers["message"] = jlab.kernel_value(page, "", f"{name}.message")
+    return numbers
 
 
 # -- MotionCurveEditor ----------------------------------------------------------------------
@@ -110,27 +110,23 @@ def test_motion_editor_key_drag_rate(notebook):
     geo = live.geometry(notebook, "motion")
     box = jlab.event_canvas(figure).bounding_box()
     start = live._to_css(geo, box, geo["targets"][0]["pixels"][0])
-
-    def drag():
-        numbers = rates.drag_rate(notebook, figure, start)
-        live.settle(notebook, figure, "motion", "a key drag", timeout=15)
-        numbers["message"] = jlab.kernel_value(notebook, "", "motion.message")
-        return numbers
-
-    numbers, tried = rates.against_baseline(notebook.context, drag, KERNEL_FLOOR,
-                                            key="kernel_frames_per_second")
+    numbers = rates.drag_rate(notebook, figure, start)
+    live.settle(notebook, figure, "motion", "a key drag", timeout=15)
+    numbers["message"] = jlab.kernel_value(notebook, "", "motion.message")
+    numbers["own_drawing"] = round(
+        numbers["updates_per_second"] / max(numbers["kernel_frames_per_second"], 1e-9), 2)
     _record("MotionCurveEditor key drag", numbers)
-    for each in tried:
-        assert each["message"] == ""
-        assert each["page_messages_during_drag"] > 10  # the moves went to the kernel
-    assert numbers["floor_met"], numbers
+    assert numbers["message"] == ""
+    assert numbers["page_messages_during_drag"] > 10  # the moves went to the kernel
+    assert numbers["kernel_frames"] >= FOLLOWED, numbers  # and its curve came back meanwhile
+    assert numbers["own_drawing"] >= OWN_DRAWING_FLOOR, numbers
 
 
 def test_motion_editor_time_slider_rate(notebook):
-    numbers, tried = _slide(notebook, "motion", "time")
+    numbers = _slide(notebook, "motion", "time")
     _record("MotionCurveEditor time slider", numbers)
-    assert all(each["message"] == "" for each in tried), tried
-    assert numbers["floor_met"], numbers
+    assert numbers["message"] == ""
+    assert numbers["kernel_frames"] >= FOLLOWED, numbers
 
 
 # -- CameraPath ------------------------------------------------------------------------------
@@ -148,13 +144,13 @@ def test_camera_path_time_slider_costs_no_picture(notebook):
     figure = _figure(notebook, "camera")
     live.settle(notebook, figure, "camera", "the previous action", strict=False)
     pictures = jlab.kernel_value(notebook, "", "camera.page.image_version")
-    numbers, tried = _slide(notebook, "camera", "time")
+    numbers = _slide(notebook, "camera", "time")
     numbers["pictures_sent"] = jlab.kernel_value(
         notebook, "", "camera.page.image_version") - pictures
     _record("CameraPath time slider", numbers)
-    assert all(each["message"] == "" for each in tried), tried
-    assert numbers["pictures_sent"] == 0  # the time moved, the view did not (in any round)
-    assert numbers["floor_met"], numbers
+    assert numbers["message"] == ""
+    assert numbers["pictures_sent"] == 0  # the time moved, the view did not
+    assert numbers["kernel_frames"] >= FOLLOWED, numbers
 
 
 def test_camera_path_turning_the_view(notebook):
