@@ -8,10 +8,10 @@ curve; see ``rates.py``), written to ``screenshots/live_drag_dpr{1,2}.json``
 at ratio 2, median latency <= 10 ms, on a quiet machine. No rate is held to
 an absolute number (a busy host slows every page): the floor is a share of
 what an empty page shows in the same run for the same input
-(``rates.against_baseline``), well below the targets' share but above what
-a design that waits for the kernel on each move reaches (about 33 of an
-empty page's 58 updates/s here), with a median latency at most 15 ms above
-the empty page's.
+(``rates.against_baseline``): half of it at ratio 1, 0.42 at ratio 2 (the
+shares that 30 and 25 updates/s are of an empty page's 60 at rest), far
+above a design that sends a picture per frame (ipympl: 13 of 60), with a
+median latency at most 15 ms above the empty page's.
 
 After every release the page must show exactly the kernel's state, proven
 as data (``live.live_difference``: the picture pixel for pixel, the points,
