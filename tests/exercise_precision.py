@@ -4,7 +4,10 @@ Used by every tests/test_exercises_lessonNN.py: for each numeric exercise it
 gives the exact answer (computed in the test, not taken from the check) and a
 typical wrong answer, and :func:`assert_precision_rule` checks
 
-- the exact answer passes, and so does it rounded to the stated precision;
+- the exact answer passes, and so does it rounded or cut to the stated
+  precision, and any answer just inside half a unit of the last asked digit
+  (on either side, every entry); just outside it fails, on every entry or on
+  one alone;
 - rounded one decimal (or digit) too far, or further as long as the
   largest entry keeps its first digit, it gets "right, but give k
   decimals" and no method hint (where rounding further changes the answer
@@ -14,9 +17,43 @@ typical wrong answer, and :func:`assert_precision_rule` checks
 
 from __future__ import annotations
 
+from decimal import ROUND_DOWN, Decimal
+
 import numpy as np
 
-from splinekit.exercises import Precision
+from splinekit.exercises import Precision, accepts
+
+
+def cut(exact: np.ndarray, places: int) -> np.ndarray:
+    """Every entry with the decimals after the ``places``-th cut off (towards
+    zero), done in decimal arithmetic on the shortest repr of each float."""
+    quantum = Decimal(1).scaleb(-places)
+    return np.vectorize(
+        lambda v: float(Decimal(repr(float(v))).quantize(quantum, rounding=ROUND_DOWN)))(exact)
+
+
+def assert_border(check, exact: np.ndarray, places: int) -> None:
+    """Just inside half a unit of the ``places``-th decimal passes, just
+    outside does not; the cut value passes."""
+    unit = 10.0**-places
+    away = np.where(exact < 0, -1.0, 1.0)       # away from zero: never the cut value
+    for inside in (exact + 0.49 * unit * away, exact - 0.49 * unit * away):
+        result = check(inside)
+        assert result.ok, (inside, result.message)
+        assert accepts(inside, exact, check.precision)
+    cut_value = cut(exact, places)
+    assert check(cut_value).ok, (cut_value, check(cut_value).message)
+    outside = exact + 0.51 * unit * away
+    result = check(outside)
+    assert not result.ok and result.message.startswith("✗"), (outside, result.message)
+    assert not accepts(outside, exact, check.precision)
+    toward_zero = exact - 0.51 * unit * away
+    if not np.allclose(toward_zero, cut_value, rtol=0, atol=1e-3 * unit):
+        assert not check(toward_zero).ok, (toward_zero, check(toward_zero).message)
+    for entry in range(exact.size):             # each entry on its own
+        one = exact.copy()
+        one.flat[entry] += 0.51 * unit * away.flat[entry]
+        assert not check(one).ok, (one, check(one).message)
 
 
 def too_rounded(exact: np.ndarray, places: int, whole: bool) -> np.ndarray | None:
@@ -50,6 +87,7 @@ def assert_precision_rule(check, exact, wrong, *, rounds: bool = True) -> None:
     for k in (places, places + 1, places + 3):
         result = check(np.round(exact, k))
         assert result.ok, (k, result.message)
+    assert_border(check, exact, places)
 
     far = too_rounded(exact, places, whole=precision.digits is None)
     if rounds:

@@ -4,13 +4,16 @@ A check never raises into the notebook: it prints a clear ✓ when the answer
 is right, and a hint otherwise (including when the answer cannot even be
 evaluated, e.g. it has the wrong shape or raises).
 
-One rule for numbers (:class:`Precision`): every numeric exercise declares
-the precision it wants, ``k`` decimals (or ``k`` significant digits), and
-its check
+One rule for numbers (:data:`RULE`, :func:`accepts`): every numeric exercise
+declares the precision it wants, ``k`` decimals (or ``k`` significant
+digits), and its check
 
-- accepts an answer within one unit of the ``k``-th decimal of the exact
-  value: the exact value rounded (or cut) to ``k`` decimals passes, and so
-  does any more precise answer;
+- accepts an answer by this rule: the exact value rounded or cut to the
+  precision asked for passes, and so does any answer no further from the
+  exact value than half a unit of the last digit asked for. With 3 decimals
+  and the exact value 0.12867: 0.129 (rounded), 0.128 (cut), 0.1287 and
+  anything from 0.12817 to 0.12917 pass; 0.127 and 0.1293 do not. A vector
+  or matrix is judged entry by entry (:func:`accepted_entries`);
 - answers "right, but give k decimals" when the answer is the exact value
   correctly rounded to fewer decimals (keeping at least its first
   significant digit), never a hint about the method;
@@ -26,6 +29,9 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "RULE",
+    "accepts",
+    "accepted_entries",
     "Precision",
     "Result",
     "report",
@@ -39,6 +45,12 @@ __all__ = [
 #: Relative slack on the bounds below: answers computed in floating point
 #: land a few ulps beside the decimal they mean.
 _SLACK = 1e-9
+
+#: The rule of every numeric self-check, in the words lesson 00 uses.
+RULE = (
+    "the exact value rounded or cut to the precision asked for passes, and so does any "
+    "answer no further from the exact value than half a unit of the last digit asked for"
+)
 
 
 @dataclass(frozen=True)
@@ -82,15 +94,12 @@ class Precision:
     def grade(self, answer: Any, expected: Any) -> str:
         """``"ok"``, ``"rounded"`` (right, but to fewer decimals) or ``"wrong"``,
         entry by entry: all ok is ok; ok or rounded is rounded."""
-        try:
-            a = np.asarray(answer, dtype=float)
-            x = np.asarray(expected, dtype=float)
-        except (TypeError, ValueError):
+        read = _read(answer, expected)
+        if read is None:
             return "wrong"
-        if a.shape != x.shape or not np.all(np.isfinite(a)):
-            return "wrong"
+        a, x = read
         k = self.places(x)
-        ok = np.abs(a - x) <= 10.0**-k * (1 + _SLACK)
+        ok = accepted_entries(a, x, self)
         if np.all(ok):
             return "ok"
         # with decimals asked, fewer decimals means down to a whole number; with
@@ -110,6 +119,114 @@ class Precision:
         return self.grade(answer, expected) != "wrong"
 
 
+def _precision(precision: Precision | int) -> Precision:
+    if isinstance(precision, Precision):
+        return precision
+    if isinstance(precision, (int, np.integer)) and not isinstance(precision, bool):
+        return Precision(decimals=int(precision))
+    raise TypeError(
+        "precision must be a Precision (e.g. Precision(decimals=3)) or a number of decimals, "
+        f"got {type(precision).__name__}"
+    )
+
+
+def _read(answer: Any, exact: Any) -> tuple[np.ndarray, np.ndarray] | None:
+    """Answer and exact value as float arrays of the same shape, the answer
+    finite; None when the answer is not such an array."""
+    x = np.asarray(exact, dtype=float)
+    try:
+        a = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if a.shape != x.shape or not np.all(np.isfinite(a)):
+        return None
+    return a, x
+
+
+def _cut(x: np.ndarray, k: int) -> np.ndarray:
+    """``x`` cut (truncated towards zero) after the ``k``-th decimal. The
+    nudge keeps an exact value that floating point writes a hair below its
+    decimal (0.29 is 0.28999...) from losing that decimal."""
+    scaled = np.asarray(x, dtype=float) * 10.0**k
+    return np.trunc(scaled + np.sign(scaled) * _SLACK * np.maximum(1.0, np.abs(scaled))) / 10.0**k
+
+
+def _within(a: np.ndarray, x: np.ndarray, k: int) -> np.ndarray:
+    """The rule, entry by entry, at ``k`` decimals: ``a`` is no further from
+    ``x`` than half a unit of the ``k``-th decimal, or ``a`` is ``x`` cut to
+    ``k`` decimals."""
+    unit = 10.0**-k
+    near = np.abs(a - x) <= 0.5 * unit * (1 + _SLACK)
+    cut = np.abs(a - _cut(x, k)) <= _SLACK * unit
+    return near | cut
+
+
+def accepted_entries(answer: Any, exact: Any, precision: Precision | int) -> np.ndarray:
+    """Which entries of ``answer`` the self-checks' rule accepts.
+
+    The rule (:data:`RULE`): the exact value rounded or cut to the precision
+    asked for passes, and so does any answer no further from the exact
+    value than half a unit of the last digit asked for. For ``k`` decimals
+    that is ``|answer - exact| <= 0.5 * 10**-k``, or ``answer`` equal to
+    ``exact`` with every decimal after the ``k``-th cut off. With
+    significant digits, ``k`` is counted on the largest entry of ``exact``
+    (:meth:`Precision.places`) and holds for every entry.
+
+    Parameters
+    ----------
+    answer : array_like
+        The answer, of the shape of ``exact``.
+    exact : array_like
+        The exact value.
+    precision : Precision or int
+        The precision asked for; an int is a number of decimals.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape of ``exact``
+        True where the entry is accepted: the per-entry form, for partial
+        credit. An answer that is not a finite array of that shape accepts
+        no entry; a non-finite entry is not accepted.
+
+    Examples
+    --------
+    >>> accepted_entries([0.129, 0.127], [0.12867, 0.12867], 3)
+    array([ True, False])
+    """
+    precision = _precision(precision)
+    x = np.asarray(exact, dtype=float)
+    if not np.all(np.isfinite(x)):
+        raise ValueError("exact must be finite numbers")
+    try:
+        a = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return np.zeros(x.shape, dtype=bool)
+    if a.shape != x.shape:
+        return np.zeros(x.shape, dtype=bool)
+    finite = np.isfinite(a)
+    return finite & _within(np.where(finite, a, 0.0), x, precision.places(x))
+
+
+def accepts(answer: Any, exact: Any, precision: Precision | int) -> bool:
+    """True when the self-checks' rule accepts every entry of ``answer``.
+
+    The rule (:data:`RULE`): the exact value rounded or cut to the precision
+    asked for passes, and so does any answer no further from the exact
+    value than half a unit of the last digit asked for (see
+    :func:`accepted_entries`, its per-entry form). This is the test behind
+    the ✓ of every numeric self-check; "right, but give k decimals" is
+    not accepted.
+
+    Examples
+    --------
+    >>> accepts(0.128, 0.12867, Precision(decimals=3))   # cut
+    True
+    >>> accepts(0.13, 0.128, Precision(digits=2)), accepts(0.137, 0.128, Precision(digits=2))
+    (True, False)
+    """
+    return bool(np.all(accepted_entries(answer, exact, precision)))
+
+
 def _rounded(answer: float, exact: float, k: int, whole: bool, scale: float) -> bool:
     """``answer`` is ``exact`` correctly rounded to ``j < k`` decimals, with
     at least the first significant digit of ``scale`` (the largest entry of
@@ -120,7 +237,8 @@ def _rounded(answer: float, exact: float, k: int, whole: bool, scale: float) -> 
     first = -int(np.floor(np.log10(scale)))  # decimal place of the first digit
     lowest = max(first, 0) if whole else first
     # some j in lowest .. k-1 writes the answer and rounds the exact value to it
-    # (0.0 is written at every j: the rounding of a small entry to zero)
+    # (0.0 is written at every j: the rounding of a small entry to zero); a
+    # value cut to fewer decimals is not "right, but": 1 for 1.89 is no answer
     return any(
         abs(answer - round(answer, j)) <= _SLACK * 10.0**-j
         and abs(answer - exact) <= 0.5 * 10.0**-j * (1 + _SLACK)
