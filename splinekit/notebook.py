@@ -1,9 +1,10 @@
 """Showing figures in the lessons as plain images.
 
-A lesson shows a static picture beside every live widget, so that it reads
-on GitHub and nbviewer where no kernel runs. :func:`static` renders a
-figure to PNG, displays it as an image (not as an interactive canvas, even
-under ``%matplotlib widget``) and closes it.
+Where no kernel runs (GitHub, nbviewer), a live widget shows as the still
+picture its cell output carries; every other figure of a lesson is shown
+with :func:`static`, so the lesson reads there too. :func:`static` renders
+a figure to PNG, displays it as an image (not as an interactive canvas,
+even under ``%matplotlib widget``) and closes it.
 """
 
 from __future__ import annotations
