@@ -100,7 +100,8 @@ def repeated_figures(notebook: nbformat.NotebookNode) -> list[str]:
             above -= 1
         for other, png in statics:
             if difference(shown[0], png) < SAME:
-                problems.append(f"cell {other}: the same picture as the live figure of cell {index}")
+                problems.append(
+                    f"cell {other}: the same picture as the live figure of cell {index}")
     return problems
 
 
