@@ -175,6 +175,11 @@ def test_a_sheet_released_answered_submitted_graded_and_fed_back(tmp_path):
         clock = step("log in, three servers started", clock)
         course = homes / "teacher" / "course"
         assert (course / "source" / SHEET / f"{NOTEBOOK}.ipynb").exists()
+        assert not (homes / "ada" / "course").exists()
+        # the formgrader's frame: allowed on the teacher's server only
+        policy = {p.name: p.get("lab").headers["Content-Security-Policy"]
+                  for p in (teacher, ada)}
+        assert policy == {"teacher": "frame-ancestors 'self'", "ada": "frame-ancestors 'none'"}
 
         # 1. the teacher generates and releases the sheet
         teacher.nbgrader(f"assignment/{SHEET}/assign")
