@@ -11,8 +11,8 @@ the test cell. The rule is the one of the lessons' self-checks
   segment number and a local parameter), ``split`` credits each part on its
   own: each part the precision rule accepts earns its share of the points.
 
-The precision rule for one part is :func:`accepted`, the only place here
-that knows how :class:`splinekit.exercises.Precision` judges numbers.
+The precision rule for one part is the self-checks' own, entry by entry
+(:func:`splinekit.exercises.accepted_entries`).
 """
 
 from __future__ import annotations
@@ -22,35 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from .exercises import Precision
+from .exercises import accepted_entries
 
-__all__ = ["accepted", "score"]
-
-
-def accepted(answer: Any, exact: Any, precision: Precision) -> np.ndarray:
-    """Entry by entry, whether ``answer`` is ``exact`` at ``precision``.
-
-    Parameters
-    ----------
-    answer, exact : array_like
-        Numbers of the same shape; ``exact`` is the exact answer.
-    precision : Precision
-        The precision the exercise asks for. With significant digits, the
-        decimal place that must be right is counted on the largest entry of
-        the whole of ``exact``, as the self-check counts it.
-
-    Returns
-    -------
-    numpy.ndarray
-        Booleans of the shape of ``exact``.
-    """
-    exact = np.asarray(exact, dtype=float)
-    answer = np.asarray(answer, dtype=float)
-    if answer.shape != exact.shape:
-        raise ValueError(f"answer has shape {answer.shape}, expected {exact.shape}")
-    place = Precision(decimals=precision.places(exact))
-    flags = [place.grade(a, x) == "ok" for a, x in zip(answer.ravel(), exact.ravel(), strict=True)]
-    return np.array(flags, dtype=bool).reshape(exact.shape)
+__all__ = ["score"]
 
 
 def score(check: Callable[[Any], Any], answer: Any, points: float, *,
@@ -103,6 +77,6 @@ def score(check: Callable[[Any], Any], answer: Any, points: float, *,
         return 0.0
     if array.size != exact.size or not np.all(np.isfinite(array)):
         return 0.0
-    right = accepted(array.reshape(exact.shape), exact, check.precision)
+    right = accepted_entries(array.reshape(exact.shape), exact, check.precision)
     parts = np.moveaxis(right, split, 0).reshape(exact.shape[split], -1).all(axis=1)
     return points * float(parts.sum()) / parts.size

@@ -14,8 +14,16 @@ from hypothesis import strategies as st
 
 import splinekit as sk
 from assignments.sheets import SHEETS
-from splinekit.exercises import lesson01, lesson02, lesson05, lesson07, lesson08, lesson09
-from splinekit.grading import accepted, score
+from splinekit.exercises import (
+    accepted_entries,
+    lesson01,
+    lesson02,
+    lesson05,
+    lesson07,
+    lesson08,
+    lesson09,
+)
+from splinekit.grading import score
 from splinekit.rotation import frame_from_points
 
 
@@ -86,7 +94,7 @@ def test_full_points_exactly_when_the_self_check_says_right(case, data):
     expected = 1.0 if check(answer).ok else 0.0
     assert score(check, answer, 1) == expected
     # entry by entry, the rule is the check's: all entries accepted is ✓
-    assert bool(accepted(answer, exact, check.precision).all()) == check(answer).ok
+    assert bool(accepted_entries(answer, exact, check.precision).all()) == check(answer).ok
 
 
 def test_a_point_and_a_tangent_are_credited_on_their_own():
@@ -144,5 +152,3 @@ def test_bad_arguments_are_refused_by_name():
         score(lesson05.exercise_1, [[3, 4], [6, 0]], 2, exact=[[3, 4], [3, 0]], split=2)
     with pytest.raises(ValueError, match="precision"):
         score(lesson05.exercise_3, [5, 6], 1, exact=[2, 3, 4, 5], split=0)
-    with pytest.raises(ValueError, match="shape"):
-        accepted([1.0, 2.0], [1.0, 2.0, 3.0], lesson05.DECIMALS)
