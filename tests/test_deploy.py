@@ -99,7 +99,8 @@ def test_dummy_login_only_on_the_loopback_interface(tmp_path):
 
 
 def test_unknown_settings_are_refused_by_name(tmp_path):
-    for name, value in [("SPLINEKIT_HUB_AUTH", "ldap"), ("SPLINEKIT_HUB_SPAWNER", "docker")]:
+    for name, value in [("SPLINEKIT_HUB_AUTH", "ldap"), ("SPLINEKIT_HUB_SPAWNER", "docker"),
+                        ("SPLINEKIT_GRADED_SHEETS", "maybe")]:
         settings = {"SPLINEKIT_HUB_AUTH": "dummy", "SPLINEKIT_HUB_IP": "127.0.0.1", name: value}
         done = load_one_machine(tmp_path, **settings)
         assert done.returncode != 0
@@ -347,22 +348,28 @@ _ROLES = textwrap.dedent("""
 """)
 
 
-def test_teachers_get_the_formgrader_settings_students_the_assignment_list(tmp_path):
+def _roles(tmp_path: pathlib.Path, **env: str) -> dict:
+    """The environment the hub gives the servers of ada (a student) and grace
+    (a teacher), with the role hooks of its configuration called."""
     students, teachers = tmp_path / "students.txt", tmp_path / "teachers.txt"
     students.write_text("ada\n")
     teachers.write_text("Grace\n")
     environment = {k: v for k, v in os.environ.items() if not k.startswith("SPLINEKIT_")}
     environment.update(SPLINEKIT_HUB_STATE=str(tmp_path / "state"), SPLINEKIT_HUB_SPAWNER="local",
                        SPLINEKIT_STUDENTS=str(students), SPLINEKIT_TEACHERS=str(teachers),
-                       PATH=f"{tmp_path / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}")
-    (tmp_path / "bin").mkdir()
+                       PATH=f"{tmp_path / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}", **env)
+    (tmp_path / "bin").mkdir(exist_ok=True)
     (tmp_path / "bin" / "configurable-http-proxy").write_text("#!/bin/sh\nexit 1\n")
     (tmp_path / "bin" / "configurable-http-proxy").chmod(0o755)
     done = subprocess.run([sys.executable, "-c", _ROLES, str(ONE_MACHINE / "jupyterhub_config.py"),
                            "ada", "grace"], env=environment, capture_output=True, text=True,
                           timeout=60)
     assert done.returncode == 0, done.stderr
-    roles = json.loads(done.stdout)
+    return json.loads(done.stdout)
+
+
+def test_teachers_get_the_formgrader_settings_students_the_assignment_list(tmp_path):
+    roles = _roles(tmp_path)
     assert roles["grace"]["SPLINEKIT_ROLE"] == "teacher"
     assert roles["ada"]["SPLINEKIT_ROLE"] == "student"
     assert roles["grace"]["JUPYTER_CONFIG_PATH"] == str(GRADING / "teacher")
@@ -373,6 +380,20 @@ def test_teachers_get_the_formgrader_settings_students_the_assignment_list(tmp_p
     assert exchange.is_dir() and stat.S_IMODE(exchange.stat().st_mode) == 0o777
     assert exchange == (tmp_path / "state" / "exchange").resolve()
     assert roles["ada"]["SPLINEKIT_COURSE"] == "splinekit"
+
+
+def test_a_class_without_graded_sheets_leaves_nbgrader_off_for_students(tmp_path):
+    roles = _roles(tmp_path, SPLINEKIT_GRADED_SHEETS="no")
+    assert roles["ada"]["JUPYTER_CONFIG_PATH"] == str(GRADING / "off")
+    assert roles["grace"]["JUPYTER_CONFIG_PATH"] == str(GRADING / "teacher")
+    page = json.loads((GRADING / "off" / "labconfig" / "page_config.json").read_text())
+    assert page["disabledExtensions"] == {"@jupyter/nbgrader": True,
+                                          "@jupyter-notebook/lab-extension": True}
+    server = json.loads((GRADING / "off" / "jupyter_server_config.json").read_text())
+    extensions = server["ServerApp"]["jpserver_extensions"]
+    assert {name: on for name, on in extensions.items() if name.startswith("nbgrader")} == {
+        f"nbgrader.server_extensions.{name}": False
+        for name in ("formgrader", "course_list", "validate_assignment", "assignment_list")}
 
 
 def test_a_students_jupyterlab_has_no_grading_ui_they_do_not_need():
@@ -398,8 +419,9 @@ def test_the_lab_extensions_a_student_loses_are_nbgraders_own_plugin_names():
     labextensions = pathlib.Path(sys.prefix) / "share" / "jupyter" / "labextensions"
     code = "".join(path.read_text(errors="replace")
                    for path in (labextensions / "@jupyter" / "nbgrader" / "static").glob("*.js"))
-    page = json.loads((GRADING / "student" / "labconfig" / "page_config.json").read_text())
-    for name in page["disabledExtensions"]:
+    names = [name for role in ("student", "off") for name in json.loads(
+        (GRADING / role / "labconfig" / "page_config.json").read_text())["disabledExtensions"]]
+    for name in names:
         if name.startswith("@jupyter/nbgrader:"):
             assert f'id:"{name}"' in code or f'"{name}"' in code, name
         else:

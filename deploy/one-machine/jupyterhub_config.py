@@ -24,10 +24,14 @@
 #                                          are released and submitted (default:
 #                                          the state folder's exchange/)
 #   SPLINEKIT_COURSE                       nbgrader's course id (splinekit)
+#   SPLINEKIT_GRADED_SHEETS                yes (default): students get nbgrader's
+#                                          assignment list; no: nbgrader is left
+#                                          off in the students' servers
 #
 # Graded sheets (nbgrader): teachers get the formgrader and the course
 # directory ~/course, students the assignment list only (the settings per
-# role are in grading/teacher and grading/student).
+# role are in grading/teacher, grading/student, and grading/off for
+# students when the class uses no graded sheets).
 #
 # Lessons: at every start of a student's server, nbgitpuller pulls the
 # repository into ~/splinekit. The first start clones it; later starts merge
@@ -134,11 +138,22 @@ exchange.mkdir(parents=True, exist_ok=True)
 if exchange.stat().st_uid == os.geteuid():
     exchange.chmod(0o777)
 course_id = setting("SPLINEKIT_COURSE", "splinekit")
+graded_sheets = setting("SPLINEKIT_GRADED_SHEETS", "yes")
+if graded_sheets not in ("yes", "no"):
+    sys.exit(f"SPLINEKIT_GRADED_SHEETS must be yes or no, got {graded_sheets!r}")
 
 
 def role(spawner):
-    """teacher (teachers.txt) or student: which nbgrader settings a server gets."""
+    """teacher (teachers.txt) or student."""
     return "teacher" if spawner.user.name in teachers else "student"
+
+
+def grading_settings(spawner):
+    """The folder of nbgrader settings a server gets: the teacher's, the
+    student's (the assignment list), or none of nbgrader (off)."""
+    if role(spawner) == "student" and graded_sheets == "no":
+        return str(HERE / "grading" / "off")
+    return str(HERE / "grading" / role(spawner))
 
 
 # -- each student's server ------------------------------------------------------
@@ -198,7 +213,7 @@ c.Spawner.environment = {
     "GIT_CONFIG_VALUE_0": "*",
     # nbgrader: the settings of the role (formgrader or assignment list only)
     "SPLINEKIT_ROLE": role,
-    "JUPYTER_CONFIG_PATH": lambda spawner: str(HERE / "grading" / role(spawner)),
+    "JUPYTER_CONFIG_PATH": grading_settings,
     "SPLINEKIT_EXCHANGE": str(exchange),
     "SPLINEKIT_COURSE": course_id,
 }
