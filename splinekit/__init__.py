@@ -28,7 +28,7 @@ from .curve import Curve
 from .hermite import CatmullRom, Hermite, KochanekBartels
 from .keyfile import load_keys, save_keys
 from .keyframes import INTERPOLATIONS, KeyframeAnimation, direction_path, key_path
-from .kinds import KINDS, make_curve
+from .kinds import KINDS, kind_weights, make_curve
 from .linear import LinearSpline
 from .motion import MotionCurve
 from .natural import NaturalSpline
@@ -97,6 +97,7 @@ __all__ = [
     "frame_from_points",
     "interpolation_matrix",
     "key_path",
+    "kind_weights",
     "linear_weights",
     "load_keys",
     "look_at_frame",

@@ -42,8 +42,9 @@ from .linear import LinearSpline
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
 from .segments import PiecewisePolynomial
+from .weights import curve_weights
 
-__all__ = ["KINDS", "CurveKind", "curve_kind", "make_curve"]
+__all__ = ["KINDS", "CurveKind", "curve_kind", "kind_weights", "make_curve"]
 
 PER_POINT, SPAN, NONE = "per point", "span", "none"
 
@@ -131,3 +132,18 @@ def make_curve(kind: str, points: Any, times: Any = None, *, check: bool = True,
     """
     entry = curve_kind(kind) if check else KINDS[kind]
     return entry.make(points, times, check=check, **options)
+
+
+def kind_weights(kind: str, count: int, t: Any, derivative: int = 0, **options: Any) -> np.ndarray:
+    """``W`` with ``make_curve(kind, P, **options)(t, derivative) == W @ P``
+    for every ``P`` of ``count`` points: the basis functions of the kind at
+    the parameters ``t`` (:func:`splinekit.weights.curve_weights`).
+
+    Examples
+    --------
+    >>> W = kind_weights("bezier", 4, [0.25])     # the Bernstein polynomials
+    >>> np.allclose(W, sk.bernstein(3, 0.25))     # at t = 0.25
+    True
+    """
+    entry = curve_kind(kind)
+    return curve_weights(lambda points: entry.make(points, **options), count, t, derivative)

@@ -16,8 +16,7 @@ from fakepage import FakePage  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
 from splinekit.weights import curve_weights, is_linear, linear_weights  # noqa: E402
-from splinekit.widgets.curve_editor import make_curve  # noqa: E402
-from splinekit.widgets.curve_kinds import KINDS, MAX_POINTS, CurveKind  # noqa: E402
+from splinekit.widgets.editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind  # noqa: E402
 from splinekit.widgets.layers import style_of, vertices_of  # noqa: E402
 
 RNG = np.random.default_rng(2026)
@@ -73,7 +72,7 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
         assert sources[layer] == "weights", (layer, sources[layer])
     t = editor.state["t"]
     for points in (editor.points, 10 * RNG.normal(size=editor.points.shape)):
-        curve = make_curve(kind, points)
+        curve = sk.make_curve(kind, points)
         samples = plot.curve_samples(curve, editor.curve.per_segment)
         _close(W["curve"] @ points, curve(samples))
         _close(W["marker"] @ points, curve([t]))
@@ -82,7 +81,7 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
         knots = np.asarray(curve.knots)
         _close(W["joints"] @ points, curve(knots[1:-1]).reshape(-1, 2))
         # the derivative itself, as the library computes W for it
-        build = KINDS[kind].build
+        build = EDITOR_KINDS[kind].make
         _close(curve_weights(build, len(points), samples, derivative=1) @ points,
                curve(samples, derivative=1))
     # and what the page draws is what the kernel's artists hold
@@ -127,7 +126,7 @@ def chord_times(points):
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
 
 
-CHORDAL = CurveKind("Catmull-Rom, chord-length keys",
+CHORDAL = EditorKind("Catmull-Rom, chord-length keys",
                     lambda p, *_: sk.CatmullRom(p, times=chord_times(p)), linear=False)
 
 
@@ -157,7 +156,7 @@ def test_a_w_that_does_not_reproduce_the_curve_is_never_used(caplog):
     """A kind wrongly declared linear (a shifted curve: affine, not linear):
     its W (from unit points) does not give the curve drawn, so the page gets
     the kernel's data instead."""
-    wrong = CurveKind("shifted, declared linear", lambda p, *_: sk.CatmullRom(p + 1.0),
+    wrong = EditorKind("shifted, declared linear", lambda p, *_: sk.CatmullRom(p + 1.0),
                       linear=True)
     live = widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
     with caplog.at_level(logging.WARNING, logger="splinekit.widgets"):

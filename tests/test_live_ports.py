@@ -20,7 +20,6 @@ from matplotlib import colors as mcolors  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
 from splinekit.widgets.blending_explorer import BASES, HANDLE, SEGMENT_SAMPLES  # noqa: E402
-from splinekit.widgets.curve_kinds import make_curve  # noqa: E402
 from splinekit.widgets.layers import PageLayer, style_of, vertices_of  # noqa: E402
 
 RNG = np.random.default_rng(1911)
@@ -186,7 +185,7 @@ def test_sampling_comparison_linear_layers_are_w_times_p(comparison, kind):
     assert sources["samples-1"] == sources["samples-2"] == "data"
     assert scene["move_interval_ms"] == 0  # the arc-length samples come from the kernel
     for points in (comparison.state["points"], 5 * RNG.normal(size=(6, 2))):
-        curve = make_curve(kind, points)
+        curve = sk.make_curve(kind, points)
         start, end = curve.domain
         for k in range(3):
             _close(W[f"curve-{k}"] @ points, curve(plot.curve_samples(curve, 48)))
@@ -195,7 +194,7 @@ def test_sampling_comparison_linear_layers_are_w_times_p(comparison, kind):
         _close(W["dot-0"] @ points, curve([start + 0.37 * (end - start)]))
     _drawn_as_weights_match_the_artists(comparison, W)
     # the kernel's layers: the arc-length samples, as the library samples
-    curve = make_curve(kind, comparison.state["points"])
+    curve = sk.make_curve(kind, comparison.state["points"])
     _close(frame["data"]["samples-1"], sk.sample(curve, 11, by="arc-length"), 1e-9)
     _close(frame["data"]["samples-2"],
            sk.sample(curve, 11, by="arc-length", motion=sk.motion.smoothstep), 1e-9)
@@ -210,7 +209,7 @@ def test_sampling_comparison_drag_moves_go_to_the_kernel(comparison):
         page.say({"type": "move", "target": "points", "index": 3, "xy": xy})
         frame = comparison.page.frame
         assert frame["seq"] == page.seq and frame["points"]["points"][3] == xy
-        curve = make_curve("catmull-rom", comparison.state["points"])
+        curve = sk.make_curve("catmull-rom", comparison.state["points"])
         _close(frame["data"]["samples-1"], sk.sample(curve, 15, by="arc-length"), 1e-9)
     assert comparison.message == ""
 
@@ -236,7 +235,7 @@ def test_arc_length_explorer_linear_layers_are_w_times_p(arclength, kind):
     sources, scene, frame, W = _sources(arclength)
     assert {k for k, v in sources.items() if v == "weights"} == {"polygon", "curve", "rows"}
     for points in (arclength.state["points"], 10 * RNG.normal(size=(4, 2))):
-        curve = make_curve(kind, points)
+        curve = sk.make_curve(kind, points)
         # the table's rows: parameters at 5 steps per segment, whatever the points
         rows = sk.ArcLengthTable(curve, 5).t
         _close(W["rows"] @ points, curve(rows))
@@ -254,7 +253,7 @@ def test_arc_length_explorer_kernel_layers_are_the_lookup(arclength):
     _close(data["visited"], np.column_stack([table.t[list(lookup.visited)],
                                              table.s[list(lookup.visited)]]))
     _close(data["answer"], [[lookup.t, lookup.s]])
-    curve = make_curve("catmull-rom", arclength.state["points"])
+    curve = sk.make_curve("catmull-rom", arclength.state["points"])
     _close(data["found"], curve([lookup.t]))
     _close(data["exact"], sk.ConstantSpeed(curve)([0.55]), 1e-9)
     styles = {layer["id"]: layer["style"] for layer in scene["layers"]}

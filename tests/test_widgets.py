@@ -18,7 +18,6 @@ from PIL import Image  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
 from splinekit.widgets.controls import shown_value  # noqa: E402
-from splinekit.widgets.curve_editor import make_curve  # noqa: E402
 
 # -- driving a figure like a mouse does ---------------------------------------
 
@@ -127,7 +126,7 @@ def test_curve_editor_slider_fallback_moves_selected_point(editor):
 def test_curve_editor_every_kind_draws_its_curve(editor, kind):
     editor.controls["kind"].value = kind
     assert editor.message == ""
-    expected = make_curve(kind, editor.points)
+    expected = sk.make_curve(kind, editor.points)
     t = sk.plot.curve_samples(expected, editor.curve.per_segment)
     np.testing.assert_allclose(line_xy(editor.curve.line), expected(t), atol=1e-12)
     start, end = expected.domain
@@ -542,7 +541,7 @@ def test_the_page_is_an_anywidget_with_one_es_module(editor):
 
 
 def test_sampling_comparison_three_strategies(comparison):
-    curve = make_curve("catmull-rom", comparison.state["points"])
+    curve = sk.make_curve("catmull-rom", comparison.state["points"])
     n = comparison.state["n"]
     uniform, by_length, eased = comparison.samples().values()
     start, end = curve.domain
@@ -559,7 +558,7 @@ def test_sampling_comparison_three_strategies(comparison):
 
 def test_sampling_comparison_time_moves_the_three_dots(comparison):
     comparison.controls["time"].value = 0.62
-    curve = make_curve("catmull-rom", comparison.state["points"])
+    curve = sk.make_curve("catmull-rom", comparison.state["points"])
     start, end = curve.domain
     expected = [curve(start + 0.62 * (end - start)), sk.ConstantSpeed(curve)(0.62),
                 sk.ConstantSpeed(curve, sk.motion.smoothstep)(0.62)]
@@ -573,7 +572,7 @@ def test_sampling_comparison_n_and_motion(comparison):
     assert len(comparison.ticks[2].ticks.get_segments()) == 7
     comparison.controls["motion"].value = "sine"
     assert "sine" in comparison.axes[2].get_title()
-    curve = make_curve("catmull-rom", comparison.state["points"])
+    curve = sk.make_curve("catmull-rom", comparison.state["points"])
     np.testing.assert_allclose(comparison.samples()["arc length + motion curve"],
                                sk.sample(curve, 7, by="arc-length", motion=sk.motion.sine),
                                atol=1e-9)
@@ -647,7 +646,7 @@ def test_arc_length_explorer_distance_slider(arclength):
     lookup = arclength.lookup
     assert lookup.s == pytest.approx(s)
     assert lookup.t == pytest.approx(table.parameter(s))
-    curve = make_curve("catmull-rom", arclength.state["points"])
+    curve = sk.make_curve("catmull-rom", arclength.state["points"])
     np.testing.assert_allclose(line_xy(arclength.found)[0], curve(lookup.t))
     np.testing.assert_allclose(arclength.drop.get_xdata(), [lookup.t, lookup.t])
     np.testing.assert_allclose(arclength.level.get_ydata(), [s, s])
@@ -666,7 +665,7 @@ def test_arc_length_explorer_steps_and_method(arclength):
     assert len(arclength.graph.line.get_xdata()) == 7
     arclength.controls["method"].value = "chord"
     assert arclength.table.method == "chord"
-    exact = sk.arc_length(make_curve("catmull-rom", arclength.state["points"]))
+    exact = sk.arc_length(sk.make_curve("catmull-rom", arclength.state["points"]))
     assert arclength.table.length < exact  # chords are shorter than the arcs
 
 

@@ -27,15 +27,22 @@ The modules of the live layer, one job each (how to build a widget on it:
   coordinates;
 - ``controls``: sliders and menus bound to the state;
 - ``figure``: the matplotlib figure, kept out of pyplot;
-- ``curve_kinds``: the curve types of the editor (linear or not, point
-  count rules).
+- ``editor_kinds``: the curve kinds of the editor, the registry's
+  (:mod:`splinekit.kinds`) with what an editor must know of each (linear or
+  not, point count rules): :class:`EditorKind`, :data:`CURVE_KINDS`.
+
+``CurveKind`` still imports from here as another name of :class:`EditorKind`,
+with a ``DeprecationWarning``: the one ``CurveKind`` is
+:class:`splinekit.kinds.CurveKind`.
 """
+
+import warnings
 
 from .arclength_explorer import ArcLengthExplorer
 from .blending_explorer import BASES, BlendingExplorer
 from .camera_path import METHODS, CameraPath
 from .curve_editor import CurveEditor
-from .curve_kinds import CURVE_KINDS, CurveKind
+from .editor_kinds import CURVE_KINDS, EditorKind
 from .live import LiveFigure
 from .motion_editor import MotionCurveEditor
 from .sampling_comparison import MOTIONS, SamplingComparison
@@ -47,10 +54,19 @@ __all__ = [
     "CURVE_KINDS",
     "CameraPath",
     "CurveEditor",
-    "CurveKind",
+    "EditorKind",
     "LiveFigure",
     "METHODS",
     "MOTIONS",
     "MotionCurveEditor",
     "SamplingComparison",
 ]
+
+
+def __getattr__(name: str):
+    if name == "CurveKind":
+        warnings.warn("splinekit.widgets.CurveKind is splinekit.widgets.EditorKind now (the "
+                      "one CurveKind is splinekit.kinds.CurveKind)", DeprecationWarning,
+                      stacklevel=2)
+        return EditorKind
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

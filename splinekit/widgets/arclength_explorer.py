@@ -23,7 +23,7 @@ from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
 from ..weights import curve_weights
 from .controls import dropdown, nice_step, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
+from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -100,7 +100,7 @@ class ArcLengthExplorer(LiveFigure):
         style: str | None = None,
     ):
         points = as_points(DEFAULT_POINTS if points is None else points, "points", dims=(2,))
-        curve = make_curve(kind, points)
+        curve = editor_kind(kind).make(points)
         table = ArcLengthTable(curve, steps, method=method)
         fraction = 0.4 if s is None else as_real(s, "s") / max(table.length, 1e-300)
         super().__init__(figsize=(9.0, 3.6), canvas=canvas, style=style)
@@ -182,11 +182,11 @@ class ArcLengthExplorer(LiveFigure):
     def _weights(frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
         """``W`` of the curve at ``parameters`` (None: the points themselves)."""
         count = len(frame["points"])
-        if not KINDS[frame["kind"]].linear:
+        if not EDITOR_KINDS[frame["kind"]].linear:
             return None
         if parameters is None:
             return np.eye(count)
-        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
+        return curve_weights(EDITOR_KINDS[frame["kind"]].make, count, parameters)
 
     # -- public ---------------------------------------------------------------------
     def set_distance(self, s: float) -> bool:

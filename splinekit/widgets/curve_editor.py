@@ -23,11 +23,11 @@ from ..continuity import continuity
 from ..segments import PiecewisePolynomial
 from ..weights import linear_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, KINDS, MAX_POINTS, CurveKind, make_curve
+from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
-__all__ = ["CurveEditor", "CURVE_KINDS", "CurveKind", "make_curve", "continuity_order"]
+__all__ = ["CurveEditor", "continuity_order"]
 
 #: Seven points (3k + 1 with k = 2, so every curve type accepts them).
 DEFAULT_POINTS = np.array(
@@ -143,8 +143,8 @@ class CurveEditor(LiveFigure):
     overlays : iterable of str, optional
         Among "polygon", "hull", "joints", "readout", "construction";
         default all but "hull".
-    kinds : dict of CurveKind, optional
-        More curve types for the dropdown, ``{key: CurveKind(...)}``.
+    kinds : dict of EditorKind, optional
+        More curve types for the dropdown, ``{key: EditorKind(...)}``.
     canvas : None or "agg"
         Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
@@ -170,19 +170,18 @@ class CurveEditor(LiveFigure):
         bias: float = 0.0,
         t: float | None = None,
         overlays: Any = ("polygon", "joints", "readout", "construction"),
-        kinds: dict[str, CurveKind] | None = None,
+        kinds: dict[str, EditorKind] | None = None,
         canvas: str | None = None,
         style: str | None = None,
     ):
-        self.kinds = dict(KINDS)
+        self.kinds = dict(EDITOR_KINDS)
         for key, extra in (kinds or {}).items():
-            if not isinstance(extra, CurveKind):
-                raise TypeError(f"kinds[{key!r}] must be a CurveKind, got {type(extra).__name__}")
+            if not isinstance(extra, EditorKind):
+                raise TypeError(f"kinds[{key!r}] must be an EditorKind, got {type(extra).__name__}")
             self.kinds[str(key)] = extra
         points = as_points(DEFAULT_POINTS if points is None else points, "points",
                            min_count=2, dims=(2,))
-        if kind not in self.kinds:
-            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
+        editor_kind(kind, self.kinds)
         shown = set(overlays)
         unknown = shown - set(self.OVERLAYS)
         if unknown:
@@ -310,20 +309,9 @@ class CurveEditor(LiveFigure):
             self._page_layer(f"skeleton-{k}", line, key=key, weights=level(k))
         self._page_layer("skeleton-point", self.skeleton.point, key=key, weights=level(None))
 
-    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0), check: bool = True):
-        if kind not in self.kinds:
-            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
-        entry = self.kinds[kind]
-        build = entry.build if check or entry.trusted is None else entry.trusted
-        return build(points, *tcb)
-
-    def _trusted(self, kind: str, points: np.ndarray, tcb: tuple) -> bool:
-        """The last frame's curve was built from points of this kind, count and
-        T/C/B, and moved points were checked on the way in (``_check_move``):
-        the curve may be built on the registry's trusted path."""
-        last = self._frame
-        return (last is not None and last["kind"] == kind and last["tcb"] == tcb
-                and len(last["points"]) == len(points))
+    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0)):
+        """The curve of ``kind`` on ``points``, checked."""
+        return editor_kind(kind, self.kinds).make(points, tcb)
 
     def _weights(self, frame: dict, construction: Any) -> np.ndarray | None:
         """``W`` of a construction on the frame's curve type (None when that
@@ -332,7 +320,7 @@ class CurveEditor(LiveFigure):
         if not kind.linear:
             return None
         tcb = frame["tcb"]
-        return linear_weights(lambda P: construction(P, kind.build(P, *tcb)),
+        return linear_weights(lambda P: construction(P, kind.make(P, tcb)),
                               len(frame["points"]))
 
     # -- public actions ---------------------------------------------------------
@@ -480,8 +468,8 @@ class CurveEditor(LiveFigure):
         kind = state["kind"]
         points = state["points"]
         tcb = (state["tension"], state["continuity"], state["bias"])
-        checked = not self._trusted(kind, points, tcb)
-        curve = self._build(kind, points, tcb, check=checked)
+        # moved points were checked on the way in (_check_move)
+        curve = remake_curve(kind, points, self._frame, tcb, self.kinds)
         start, end = curve.domain
         t = float(np.clip(state["t"], start, end))
         knots = np.asarray(curve.knots, dtype=float)

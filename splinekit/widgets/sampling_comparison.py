@@ -24,7 +24,7 @@ from ..curve import Curve
 from ..speed import ConstantSpeed
 from ..weights import curve_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
+from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -106,11 +106,11 @@ class SamplingComparison(LiveFigure):
             points = as_points(DEFAULT_POINTS if points is None else points, "points",
                                dims=(2,))
             self._fixed_curve = None
-            make_curve(kind, points)  # bad kind or point count raises here
+            editor_kind(kind).make(points)  # bad kind or point count raises here
         super().__init__(figsize=(9.0, 2.45), canvas=canvas, style=style)
         self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
         self.axes = []
-        first = make_curve(kind, points) if curve is None else curve
+        first = editor_kind(kind).make(points) if curve is None else curve
         outline = first(plot.curve_samples(first, 32))
         colors = [self.color(c) for c in ("tab:blue", "tab:green", "tab:purple")]
         self.curves, self.polygons, self.ticks, self.dots = [], [], [], []
@@ -169,11 +169,11 @@ class SamplingComparison(LiveFigure):
         """``W`` of the curve at ``parameters`` (None: the points
         themselves), None for a given curve (its points do not move)."""
         count = len(frame["points"])
-        if self._fixed_curve is not None or not KINDS[frame["kind"]].linear:
+        if self._fixed_curve is not None or not EDITOR_KINDS[frame["kind"]].linear:
             return None
         if parameters is None:
             return np.eye(count)
-        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
+        return curve_weights(EDITOR_KINDS[frame["kind"]].make, count, parameters)
 
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:

@@ -46,11 +46,11 @@ ROUNDS = int(os.environ.get("SPLINEKIT_DRAG_ROUNDS", "1"))
 
 CELLS = [
     "import numpy as np\nimport splinekit as sk\n"
-    "from splinekit.widgets import CurveEditor, CurveKind\n"
+    "from splinekit.widgets import CurveEditor, EditorKind\n"
     "from splinekit.widgets.curve_editor import DEFAULT_POINTS\n"
     "def chord_times(p):\n"
     "    return np.concatenate([[0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])\n"
-    "CHORDAL = CurveKind('Catmull-Rom, chord-length keys',\n"
+    "CHORDAL = EditorKind('Catmull-Rom, chord-length keys',\n"
     "                    lambda p, *_: sk.CatmullRom(p, times=chord_times(p)), linear=False)",
     "editor = CurveEditor(kinds={'chordal': CHORDAL})\neditor.widget",
 ]
