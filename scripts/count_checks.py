@@ -1,14 +1,15 @@
 """Count the input checks (``splinekit._validation``) of one CurveEditor
-mouse-move frame, and of the same frame done on the trusted path.
+update for a drag move, and of the same update done on the trusted path.
 
     python scripts/count_checks.py [kind ...]
 
-First the real widget: a drag is started, then one ``motion_notify_event``
-is delivered and every call of a ``splinekit._validation`` function during
-it is counted (nested calls too: ``as_points`` calls ``as_finite_array``).
-Then the same frame's work the way the widget layer does it on the trusted
-path: the two checks of the pointer's input (``as_index``, ``as_xy``), and
-everything after them with ``check=False``. A count, not a timing.
+First the real widget: a drag is started, then one move arrives as the
+page sends it (``pointer.move``) and every call of a
+``splinekit._validation`` function during it is counted (nested calls too:
+``as_points`` calls ``as_finite_array``). Then the same update's work the
+way the widget layer does it on the trusted path: the two checks of the
+pointer's input (``as_index``, ``as_xy``), and everything after them with
+``check=False``. A count, not a timing.
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
-from matplotlib.backend_bases import MouseEvent  # noqa: E402
 
 from splinekit import _validation, kinds, widgets  # noqa: E402
 
@@ -50,13 +50,7 @@ def count_checks() -> None:
                     setattr(module, name, wrapped[name])
 
 
-def send(editor, name, xy):
-    px, py = editor.ax.transData.transform(np.asarray(xy, dtype=float))
-    event = MouseEvent(name, editor.figure.canvas, px, py, button=1)
-    editor.figure.canvas.callbacks.process(name, event)
-
-
-def trusted_frame(editor, index, xy):
+def trusted_update(editor, index, xy):
     """One move of point ``index`` to ``xy`` on the trusted path."""
     index = _validation.as_index(index, "index", len(editor.points))
     xy = _validation.as_xy(xy)
@@ -83,16 +77,16 @@ def main(argv: list[str]) -> int:
     for kind in argv or ["catmull-rom", "bezier", "b-spline", "natural", "kochanek-bartels"]:
         editor = widgets.CurveEditor(kind=kind)
         start = editor.points[3]
-        send(editor, "button_press_event", start)
-        send(editor, "motion_notify_event", start + 0.2)
+        editor.pointer.press("points", 3)
+        editor.pointer.move("points", 3, start + 0.2)
         COUNTS.clear()
-        send(editor, "motion_notify_event", start + 0.4)
+        editor.pointer.move("points", 3, start + 0.4)
         widget = dict(COUNTS)
-        send(editor, "button_release_event", start + 0.4)
+        editor.pointer.release("points", 3, start + 0.4)
         COUNTS.clear()
-        trusted_frame(editor, 3, start + 0.6)
+        trusted_update(editor, 3, start + 0.6)
         trusted = dict(COUNTS)
-        for label, counts in (("widget frame", widget), ("trusted path", trusted)):
+        for label, counts in (("widget update", widget), ("trusted path", trusted)):
             listed = ", ".join(f"{name} {n}" for name, n in sorted(counts.items()))
             print(f"{kind:17s} {label}: {sum(counts.values()):3d} checks ({listed})")
     return 0

@@ -413,9 +413,6 @@ class TableLookup:
         )
         return lines
 
-    #: The former name of :meth:`sentences`.
-    steps = sentences
-
     def __str__(self) -> str:
         return "\n".join(self.sentences())
 

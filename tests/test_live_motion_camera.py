@@ -92,7 +92,6 @@ def test_camera_path_moves_in_the_page(camera):
     assert set(sources) == {"camera", "sight", "camera-x", "camera-y", "camera-z",
                             "error-cursor", "error-dot"}
     assert set(sources.values()) == {"data"}
-    assert not camera._kernel_animated  # no whole frames any more
 
 
 def test_a_time_step_sends_3d_points_and_no_picture(camera):
@@ -181,7 +180,6 @@ def test_the_keys_are_the_pages_points_and_the_rest_comes_from_the_kernel(motion
                                                                          motion.motion(grid)]))
     np.testing.assert_allclose(frame["data"]["speed"],
                                np.column_stack([grid, motion.motion(grid, derivative=1)]))
-    assert not motion._kernel_animated
 
 
 def test_a_drag_from_the_page_brings_the_kernels_curve(motion):

@@ -274,7 +274,6 @@ def test_background_and_page_layers_make_the_whole_picture(cls):
     layers (scatters and texts included); the static picture (no frontend)
     is all of it, drawn by Agg."""
     live = cls()
-    assert not live._kernel_animated  # no whole frames any more
     background, without, whole = pictures_without_layers(live)
     np.testing.assert_array_equal(background, without)
     assert (np.any(whole != without, axis=2)).mean() > 0.005  # the layers do draw

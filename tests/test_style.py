@@ -221,8 +221,6 @@ def test_every_widget_takes_the_projector_style(cls):
 
 
 def test_a_projector_editor_drags_as_the_default_one():
-    from matplotlib.backend_bases import MouseEvent
-
     default, live = widgets.CurveEditor(), widgets.CurveEditor(style="projector")
     try:
         page = FakePage(live)
@@ -230,12 +228,13 @@ def test_a_projector_editor_drags_as_the_default_one():
         page.say({"type": "release", "target": "points", "index": 3, "xy": [5.5, 3.0]})
         np.testing.assert_array_equal(live.points[3], (5.5, 3.0))
         assert live.message == ""
-        # the pick radius is in points too: 17 px off a point picks it only here
+        # the pick radius is in points too: the page (at device pixel ratio 1)
+        # picks a point 17 px off only here
+        FakePage(default)
         for editor, picks in ((default, False), (live, True)):
-            x, y = editor.ax.transData.transform(editor.points[2])
-            event = MouseEvent("button_press_event", editor.figure.canvas, x + 17, y, button=1)
-            editor.figure.canvas.callbacks.process("button_press_event", event)
-            assert (editor.state["selected"] == 2) is picks
+            page = editor.page
+            radius = page.scene["pick_radius"] * page.image_meta["pixels_per_point"]
+            assert (radius >= 17) is picks, radius
     finally:
         default.close()
         live.close()

@@ -1,5 +1,5 @@
-"""splinekit.widgets driven without a browser: slider values, matplotlib mouse
-events on the canvas, a seeded random-move fuzz, and the static image."""
+"""splinekit.widgets driven without a browser: slider values, pointer input
+in data coordinates, a seeded random-move fuzz, and the static image."""
 
 import matplotlib
 
@@ -12,33 +12,50 @@ import ipywidgets  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from fakepage import FakePage, pictures_without_layers, pixels  # noqa: E402
-from matplotlib.backend_bases import MouseEvent  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
 from splinekit.widgets.controls import shown_value  # noqa: E402
+from splinekit.widgets.pointer import PICK_RADIUS  # noqa: E402
 
-# -- driving a figure like a mouse does ---------------------------------------
-
-
-def send(figure, name, ax, xy, button=1):
-    """Deliver a matplotlib mouse event at data point ``xy`` of ``ax``."""
-    px, py = ax.transData.transform(np.asarray(xy, dtype=float))
-    event = MouseEvent(name, figure.canvas, px, py, button=button)
-    figure.canvas.callbacks.process(name, event)
-    return event
+# -- driving a figure like the page does ---------------------------------------
 
 
-def drag(figure, ax, start, path):
-    send(figure, "button_press_event", ax, start)
+def held(ax, xy):
+    """``xy`` held inside the limits of ``ax``, as the page holds a drag."""
+    (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+    return np.array([min(max(xy[0], x0), x1), min(max(xy[1], y0), y1)])
+
+
+def pick(live, ax, xy):
+    """The draggable point of ``ax`` a press at data point ``xy`` picks, as
+    the page picks: the nearest within the pick radius (in points), or None."""
+    radius = PICK_RADIUS * live.figure.dpi / 72.0
+    best = None
+    for name, target_ax, points in live._targets():
+        if target_ax is not ax or len(points) == 0:
+            continue
+        pixels = ax.transData.transform(np.asarray(points, dtype=float))
+        distance = np.linalg.norm(pixels - ax.transData.transform(xy), axis=1)
+        index = int(np.argmin(distance))
+        if distance[index] <= radius and (best is None or distance[index] < best[0]):
+            best = (distance[index], name, index, points[index])
+    return None if best is None else best[1:]
+
+
+def drag(live, ax, start, path):
+    """A drag as the page makes one, in data coordinates of ``ax``: a press
+    at ``start`` picks a point (or nothing), which follows ``path`` and is
+    let go at its end."""
+    picked = pick(live, ax, np.asarray(start, dtype=float))
+    if picked is None:
+        return
+    name, index, where = picked
+    live.pointer.press(name, index)
     for xy in path:
-        send(figure, "motion_notify_event", ax, xy)
-    send(figure, "button_release_event", ax, path[-1] if len(path) else start)
-
-
-# matplotlib rounds event positions to whole pixels: about 0.02 data units here
-PIXEL = 0.03
+        live.pointer.move(name, index, held(ax, xy))
+    live.pointer.release(name, index, held(ax, path[-1]) if len(path) else where)
 
 
 def line_xy(line):
@@ -77,9 +94,9 @@ def test_curve_editor_drag_moves_point_curve_and_sliders(editor):
     ax = editor.ax
     start = editor.points[2]
     target = np.array([5.0, 5.5])
-    drag(editor.figure, ax, start, [start + 0.3, (start + target) / 2, target])
+    drag(editor, ax, start, [start + 0.3, (start + target) / 2, target])
     moved = editor.points[2]
-    np.testing.assert_allclose(moved, target, atol=PIXEL)
+    np.testing.assert_array_equal(moved, target)
     np.testing.assert_allclose(line_xy(editor.polygon.line)[2], moved)
     # Catmull-Rom interpolates: the curve line passes through the moved point
     curve_line = line_xy(editor.curve.line)
@@ -94,24 +111,6 @@ def test_curve_editor_drag_moves_point_curve_and_sliders(editor):
         assert abs(control.value - moved[axis]) <= control.step / 2 + 1e-12
         assert f"{control.value:.2f}" == f"{moved[axis]:.2f}"
     np.testing.assert_allclose(line_xy(editor.selected)[0], moved)
-
-
-def test_curve_editor_press_far_from_points_does_nothing(editor):
-    before = editor.points
-    far = np.array([editor.ax.get_xlim()[1] - 0.01, editor.ax.get_ylim()[0] + 0.01])
-    drag(editor.figure, editor.ax, far, [far - 1])
-    np.testing.assert_array_equal(editor.points, before)
-
-
-def test_curve_editor_drag_outside_the_axes_is_held_at_the_limits(editor):
-    ax = editor.ax
-    start = editor.points[0]
-    send(editor.figure, "button_press_event", ax, start)
-    x1, y1 = ax.get_xlim()[1], ax.get_ylim()[1]
-    send(editor.figure, "motion_notify_event", ax, (x1 + 50, y1 + 50))
-    send(editor.figure, "button_release_event", ax, (x1 + 50, y1 + 50))
-    np.testing.assert_allclose(editor.points[0], (x1, y1), atol=PIXEL)
-    assert editor.points[0][0] <= x1 and editor.points[0][1] <= y1
 
 
 def test_curve_editor_slider_fallback_moves_selected_point(editor):
@@ -200,7 +199,7 @@ def test_curve_editor_callback_error_becomes_a_message(editor, monkeypatch):
 
     before = editor.points
     monkeypatch.setattr(editor, "_compute", broken)
-    drag(editor.figure, editor.ax, before[3], [before[3] + 0.5])  # must not raise
+    drag(editor, editor.ax, before[3], [before[3] + 0.5])  # must not raise
     assert editor.message == "RuntimeError: boom"
     np.testing.assert_array_equal(editor.points, before)
 
@@ -231,7 +230,7 @@ def test_curve_editor_fuzz():
         choice = rng.integers(6)
         if choice < 3:  # a drag from a control point
             start = live.points[rng.integers(len(live.points))]
-            drag(live.figure, ax, start, random_points_in(ax, rng, int(rng.integers(1, 4))))
+            drag(live, ax, start, random_points_in(ax, rng, int(rng.integers(1, 4))))
         elif choice == 3:
             live.controls["kind"].value = kinds[rng.integers(len(kinds))]
         elif choice == 4:
@@ -240,7 +239,7 @@ def test_curve_editor_fuzz():
             control.value = float(rng.uniform(control.min, control.max))
         else:  # presses and moves anywhere, including far from every point
             xy = random_points_in(ax, rng, 2)
-            drag(live.figure, ax, xy[0], xy[1:])
+            drag(live, ax, xy[0], xy[1:])
         assert live.message == "", (step, live.message)
     assert np.all(np.isfinite(line_xy(live.curve.line)))
     assert_drawable(live)
@@ -282,9 +281,9 @@ def test_hermite_on_bezier_handles_draws_the_same_segment(explorer):
 def test_blending_explorer_drag_a_point(explorer):
     ax = explorer.axes[1]
     start = explorer.state["points"][1]
-    drag(explorer.figure, ax, start, [(2.0, 4.0)])
+    drag(explorer, ax, start, [(2.0, 4.0)])
     moved = explorer.state["points"][1]
-    np.testing.assert_allclose(moved, (2.0, 4.0), atol=PIXEL)
+    np.testing.assert_allclose(moved, (2.0, 4.0))
     np.testing.assert_allclose(explorer.weights.get_offsets()[1], moved)
 
 
@@ -312,7 +311,7 @@ def test_blending_explorer_fuzz():
         choice = rng.integers(4)
         if choice < 2:
             start = live.state["points"][rng.integers(4)]
-            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+            drag(live, ax, start, random_points_in(ax, rng, 2))
         elif choice == 2:
             live.controls["t"].value = float(rng.uniform(0, 1))
         else:
@@ -406,17 +405,13 @@ def test_a_drag_in_the_page_costs_the_kernel_no_picture(editor):
     assert frame["selected"]["points"] == 3
 
 
-class KernelFrames(widgets.live.LiveFigure):
-    """A widget the kernel draws alone: its moving line (a wave shifted by
-    the slider's ``t``) goes to the page in a whole frame per update."""
+class NewBackgrounds(widgets.live.LiveFigure):
+    """A widget whose every update is a new background: its title, a static
+    artist, shows the slider's ``t``."""
 
     def __init__(self):
         super().__init__(figsize=(4.0, 3.0))
-        ax = self.figure.add_axes((0.1, 0.1, 0.85, 0.85))
-        ax.set_xlim(0, 1)
-        ax.set_ylim(-1.2, 1.2)
-        (self.line,) = ax.plot([], [], linewidth=2)
-        self._animate(self.line)
+        self.ax = self.figure.add_axes((0.1, 0.1, 0.85, 0.8))
         self._bind("t", widgets.controls.slider("t", 0.3, 0.0, 1.0, 0.01))
         self._start({"t": 0.3})
 
@@ -427,21 +422,20 @@ class KernelFrames(widgets.live.LiveFigure):
         t = float(state["t"])
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
-        x = np.linspace(0.0, 1.0, 60)
-        return np.column_stack([x, np.sin(2 * np.pi * (x + t))])
+        return {"t": t}
 
-    def _show(self, frame):
-        self.line.set_data(frame[:, 0], frame[:, 1])
+    def _show(self, computed):
+        self._set_static(self.ax.title, f"t = {computed['t']:.2f}")
 
 
 def test_pictures_are_paced_by_the_page():
-    """A widget the kernel draws alone: each update is a whole frame; at most
-    FramePacer.IN_FLIGHT are unanswered, changes meanwhile go as one frame
-    (the newest state) when an answer comes."""
-    live = KernelFrames()
+    """Each update is a new picture; at most FramePacer.IN_FLIGHT are
+    unanswered, changes meanwhile go as one picture (the newest state) when
+    an answer comes."""
+    live = NewBackgrounds()
     page = FakePage(live)
     pacer = live.page.pacer
-    assert len(page.images) == 1 and page.images[-1]["frame"]
+    assert len(page.images) == 1
     for k in range(5):
         live.set_t(0.1 + 0.1 * k)
     assert len(page.images) == pacer.IN_FLIGHT and pacer.stale
@@ -451,16 +445,14 @@ def test_pictures_are_paced_by_the_page():
     for _ in range(3):
         page.ack_image()
     assert len(page.images) == pacer.IN_FLIGHT + 1  # nothing new to send
-    # ... and that last frame is the last state: the same pixels as the
-    # background drawn afresh with the moving artists on top (no blitting)
-    live.painter._saved = None
-    fresh = live.painter.render(1.0, live._kernel_animated)
-    np.testing.assert_array_equal(newest, pixels(fresh.png))
+    # ... and that last picture is the last state's
+    assert live.ax.get_title() == "t = 0.50"
+    np.testing.assert_array_equal(newest, pixels(live.painter.render(1.0).png))
     live.close()
 
 
 def test_pictures_to_a_page_that_went_away_are_not_waited_for():
-    live = KernelFrames()
+    live = NewBackgrounds()
     page = FakePage(live)
     for k in range(4):
         live.set_t(0.1 + 0.1 * k)
@@ -477,21 +469,20 @@ def test_pictures_to_a_page_that_went_away_are_not_waited_for():
     live.close()
 
 
-@pytest.mark.parametrize("make", [KernelFrames, widgets.BlendingExplorer],
-                         ids=["kernel frame", "new background"])
+@pytest.mark.parametrize("make", [NewBackgrounds, widgets.BlendingExplorer],
+                         ids=["new title", "new basis"])
 def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch, make):
-    """A picture that cannot be drawn: a whole frame of a widget the kernel
-    draws, or the new background of a page-drawn one (BlendingExplorer's
-    blending functions of another basis)."""
+    """A picture that cannot be drawn: the new background of a static title,
+    or of BlendingExplorer's blending functions of another basis."""
     live = make()
     page = FakePage(live)
     page.ack_image()
 
-    def broken(scale, animated=None):
+    def broken(scale):
         raise RuntimeError("renderer gone")
 
     monkeypatch.setattr(live.painter, "render", broken)
-    if make is KernelFrames:
+    if make is NewBackgrounds:
         live.set_t(0.6)
     else:
         live.controls["basis"].value = "M_S"
@@ -504,21 +495,21 @@ def test_a_failing_picture_is_a_message_not_a_loop(monkeypatch, make):
 
 
 def test_controls_follow_a_drag_at_most_every_interval(editor):
-    ax, control = editor.ax, editor.controls["x"]
+    pointer, control = editor.pointer, editor.controls["x"]
     editor._sync.INTERVAL = 60.0  # so that this test does not depend on its speed
     start = editor.points[3]
-    send(editor.figure, "button_press_event", ax, start)  # picks point 3: x shows it
+    pointer.press("points", 3)  # picks point 3: x shows it
     picked = control.value
     assert picked == shown_value(control, start[0])
-    send(editor.figure, "motion_notify_event", ax, start + (0.5, 0.0))  # within the interval
+    pointer.move("points", 3, start + (0.5, 0.0))  # within the interval
     assert control.value == picked
-    assert editor.points[3, 0] == pytest.approx(start[0] + 0.5, abs=PIXEL)
+    assert editor.points[3, 0] == start[0] + 0.5
     editor._sync.synced_at -= editor._sync.INTERVAL  # the interval has passed
-    send(editor.figure, "motion_notify_event", ax, start + (1.0, 0.0))
+    pointer.move("points", 3, start + (1.0, 0.0))
     assert control.value == shown_value(control, editor.points[3, 0])
-    send(editor.figure, "motion_notify_event", ax, start + (1.5, 0.0))  # within the next one
+    pointer.move("points", 3, start + (1.5, 0.0))  # within the next one
     assert control.value != shown_value(control, editor.points[3, 0])
-    send(editor.figure, "button_release_event", ax, start + (1.5, 0.0))  # release: final values
+    pointer.release("points", 3, start + (1.5, 0.0))  # release: final values
     assert control.value == shown_value(control, editor.points[3, 0])
 
 
@@ -532,8 +523,8 @@ def test_the_page_is_an_anywidget_with_one_es_module(editor):
     bundle = editor.widget._repr_mimebundle_()
     assert bundle["image/png"]
     start = editor.points[5]
-    drag(editor.figure, editor.ax, start, [(8.0, 4.0)])
-    np.testing.assert_allclose(editor.points[5], (8.0, 4.0), atol=PIXEL)
+    drag(editor, editor.ax, start, [(8.0, 4.0)])
+    np.testing.assert_allclose(editor.points[5], (8.0, 4.0))
 
 
 # -- SamplingComparison ---------------------------------------------------------
@@ -581,9 +572,9 @@ def test_sampling_comparison_n_and_motion(comparison):
 def test_sampling_comparison_drag_moves_all_panels(comparison):
     ax = comparison.axes[1]
     start = comparison.state["points"][2]
-    drag(comparison.figure, ax, start, [start + (0.5, -0.5)])
+    drag(comparison, ax, start, [start + (0.5, -0.5)])
     moved = comparison.state["points"][2]
-    np.testing.assert_allclose(moved, start + (0.5, -0.5), atol=PIXEL)
+    np.testing.assert_allclose(moved, start + (0.5, -0.5))
     for polygon in comparison.polygons:
         np.testing.assert_allclose(line_xy(polygon.line)[2], moved)
 
@@ -612,7 +603,7 @@ def test_sampling_comparison_fuzz():
             k = int(rng.integers(3))
             ax = live.axes[k]
             start = live.state["points"][rng.integers(len(live.state["points"]))]
-            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+            drag(live, ax, start, random_points_in(ax, rng, 2))
         elif choice == 2:
             live.controls["time"].value = float(rng.uniform(0, 1))
         elif choice == 3:
@@ -674,7 +665,7 @@ def test_arc_length_explorer_drag_rebuilds_table(arclength):
     fraction = arclength.state["fraction"]
     ax = arclength.axes[0]
     start = arclength.state["points"][3]
-    drag(arclength.figure, ax, start, [start + (0.0, 2.0)])
+    drag(arclength, ax, start, [start + (0.0, 2.0)])
     assert arclength.table.length != pytest.approx(length)
     assert arclength.controls["s"].max == pytest.approx(arclength.table.length)
     assert arclength.state["fraction"] == pytest.approx(fraction)  # same share of the length
@@ -695,7 +686,7 @@ def test_arc_length_explorer_fuzz():
         choice = rng.integers(5)
         if choice < 2:
             start = live.state["points"][rng.integers(4)]
-            drag(live.figure, ax, start, random_points_in(ax, rng, 2))
+            drag(live, ax, start, random_points_in(ax, rng, 2))
         elif choice == 2:
             control = live.controls["s"]
             control.value = float(rng.uniform(0, control.max))
@@ -723,7 +714,7 @@ def motion_editor():
 
 def test_motion_editor_drag_a_key(motion_editor):
     ax = motion_editor.axes[0]
-    drag(motion_editor.figure, ax, motion_editor.keys[0], [(0.2, 0.3)])
+    drag(motion_editor, ax, motion_editor.keys[0], [(0.2, 0.3)])
     keys = motion_editor.keys
     np.testing.assert_allclose(keys[0], (0.2, 0.3), atol=0.01)
     # eased at the ends by default
@@ -782,7 +773,7 @@ def test_motion_editor_refuses_non_monotone_and_stacked_keys(motion_editor):
     assert "on top of each other" in motion_editor.message
     # the same refusal by mouse: drag key 0 past key 1 in time
     ax = motion_editor.axes[0]
-    drag(motion_editor.figure, ax, before_keys[0], [(0.9, 0.2)])
+    drag(motion_editor, ax, before_keys[0], [(0.9, 0.2)])
     assert motion_editor.message
     np.testing.assert_array_equal(motion_editor.keys, before_keys)
 
@@ -803,7 +794,7 @@ def test_motion_editor_fuzz():
         choice = rng.integers(5)
         if choice < 3:
             start = live.keys[rng.integers(len(live.keys))]
-            drag(live.figure, ax, start, np.column_stack([rng.uniform(0, 1, 2),
+            drag(live, ax, start, np.column_stack([rng.uniform(0, 1, 2),
                                                           rng.uniform(0, 1, 2)]))
         elif choice == 3:
             live.controls["time"].value = float(rng.uniform(0, 1))
@@ -886,10 +877,11 @@ def test_camera_path_fuzz():
             live.controls["method"].value = list(widgets.METHODS)[rng.integers(3)]
         else:
             live.controls["interpolation"].value = list(sk.INTERPOLATIONS)[rng.integers(5)]
-        # presses on a 3-D axes must not start a drag or raise
-        xy = (rng.uniform(0, 1), rng.uniform(0, 1))
-        send(live.figure, "button_press_event", live.errors, xy)
-        send(live.figure, "button_release_event", live.errors, xy)
+        # presses away from every point go to matplotlib: they must not raise
+        x, y = live.errors.transData.transform((rng.uniform(0, 4), rng.uniform(0, 90)))
+        live.pointer.forward("press", x, y)
+        live.pointer.forward("release", x, y)
+        assert live.message == ""
     assert_drawable(live)
     live.close()
 
@@ -927,13 +919,14 @@ def test_a_failing_draw_becomes_a_message(editor, monkeypatch):
     assert "renderer gone" in editor.message
 
 
-def test_widgets_leave_the_backend_alone_and_refuse_ipympl():
+def test_widgets_leave_the_backend_alone_and_take_no_canvas():
     backend = matplotlib.get_backend()
     widgets.BlendingExplorer().close()
     assert matplotlib.get_backend() == backend
     assert not isinstance(widgets.BlendingExplorer().figure.canvas, ipywidgets.DOMWidget)
-    with pytest.raises(ValueError, match="ipympl is not used"):
-        widgets.CurveEditor(canvas="ipympl")
+    for cls in ALL_WIDGETS:
+        with pytest.raises(TypeError, match=f"{cls.__name__} takes no canvas argument"):
+            cls(canvas="agg")
 
 
 # -- slider values between the kernel and the browser --------------------------------
@@ -1012,7 +1005,7 @@ def test_arc_length_explorer_shows_and_keeps_the_distance_asked_for():
 def test_curve_editor_coordinates_coming_back_rounded_do_not_move_the_point(editor):
     ax = editor.ax
     start = editor.points[3]
-    drag(editor.figure, ax, start, [start + (0.3137, -0.2719)])
+    drag(editor, ax, start, [start + (0.3137, -0.2719)])
     moved = editor.points
     for axis, name in enumerate("xy"):
         control = editor.controls[name]
@@ -1056,7 +1049,7 @@ def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
         if targets and choice < 0.45:
             _, ax, points = targets[rng.integers(len(targets))]
             index = int(rng.integers(len(points)))
-            drag(live.figure, ax, points[index], random_points_in(ax, rng, 3))
+            drag(live, ax, points[index], random_points_in(ax, rng, 3))
             after = "a drag"
         elif menus and choice < 0.55:
             menu = menus[rng.integers(len(menus))]
@@ -1083,7 +1076,7 @@ def test_a_new_range_goes_to_the_browser_before_the_value(monkeypatch):
     messages = []
     monkeypatch.setattr(control, "_send", lambda msg, buffers=None: messages.append(msg))
     start = live.state["points"][2]
-    drag(live.figure, live.axes[0], start, [start + (1.0, -2.0)])
+    drag(live, live.axes[0], start, [start + (1.0, -2.0)])
     updates = [list(m["state"]) for m in messages if m.get("method") == "update"]
     assert any("max" in keys and "value" in keys for keys in updates), updates
     for keys in updates:
@@ -1100,7 +1093,7 @@ def test_curve_editor_moves_take_the_trusted_path_and_kind_changes_are_checked(m
     the kind refuses is still a message."""
     from splinekit import kinds as registry
 
-    editor = widgets.CurveEditor(canvas="agg")
+    editor = widgets.CurveEditor()
     calls = []
     original = registry.make_curve
 
@@ -1118,7 +1111,7 @@ def test_curve_editor_moves_take_the_trusted_path_and_kind_changes_are_checked(m
     assert editor.remove_point(0)  # a new count: checked again
     assert calls and calls[0] == ("b-spline", True)
     six = editor.points[:6]
-    refused = widgets.CurveEditor(points=six, kind="catmull-rom", canvas="agg")
+    refused = widgets.CurveEditor(points=six, kind="catmull-rom")
     assert not refused.set_kind("bezier-spline")
     assert "3k+1" in refused.message or "points" in refused.message
     assert refused.state["kind"] == "catmull-rom"

@@ -21,7 +21,7 @@ The modules of the live layer, one job each (how to build a widget on it:
   what the page gets (scene, frame, ``W``);
 - ``layers``: the artists the page draws, their styles and vertices;
 - ``background``: the Agg picture at the page's resolution, with the data
-  -> pixel transforms; whole frames for kernel-drawn widgets;
+  -> pixel transforms;
 - ``page`` (+ ``page.js``): the anywidget and the pacing of pictures;
 - ``pointer``: pointer and keyboard input as plain methods in data
   coordinates;

@@ -50,7 +50,7 @@ def _lookup_html(lookup: Any) -> str:
         styles[row] = "background:#ffd27a;font-weight:bold"
         notes[row] = (notes[row] + ", " if row in notes else "") + name
     table = lookup.table.to_html(styles=styles, notes=notes)
-    steps = "<br>".join(html.escape(line) for line in lookup.steps())
+    steps = "<br>".join(html.escape(line) for line in lookup.sentences())
     return (
         "<div style='display:flex;flex-flow:row wrap;gap:0.5em 1.5em;align-items:flex-start;"
         "font-size:12px;line-height:1.2'>"
@@ -82,8 +82,6 @@ class ArcLengthExplorer(LiveFigure):
         Distance to look up, default 40% of the length.
     method : {"quadrature", "chord"}
         How the table measures each piece.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -96,14 +94,13 @@ class ArcLengthExplorer(LiveFigure):
         steps: int = 8,
         s: float | None = None,
         method: str = "quadrature",
-        canvas: str | None = None,
         style: str | None = None,
     ):
         points = as_points(DEFAULT_POINTS if points is None else points, "points", dims=(2,))
         curve = editor_kind(kind).make(points)
         table = ArcLengthTable(curve, steps, method=method)
         fraction = 0.4 if s is None else as_real(s, "s") / max(table.length, 1e-300)
-        super().__init__(figsize=(9.0, 3.6), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 3.6), style=style)
         self._cache: tuple | None = None
         left = self.figure.add_axes((0.01, 0.03, 0.47, 0.94))
         right = self.figure.add_axes((0.58, 0.13, 0.4, 0.84))

@@ -8,11 +8,6 @@ transform (an affine map, ``[a, b, c, d, e, f]`` as the canvas'
 ``setTransform`` takes it, origin top left) and the clip box, and the
 points -> pixels factor, so the page draws exactly where Agg would.
 
-Widgets that do not draw in the page yet (their moving artists are
-*kernel-animated*) get whole frames instead: the background once per view,
-then per update the moving artists drawn on top of a copy of it (as
-matplotlib's own blitting does) and sent as one picture.
-
 A background depends on :meth:`Picture.key`: the scale, the figure size,
 every axes' view (limits; for 3-D axes also the viewing angles) and a
 counter of changes to static artists (:meth:`Painter.static_changed`).
@@ -52,14 +47,13 @@ class Picture:
     scale: float
     axes: list[dict]
     key: tuple
-    frame: bool  # a whole frame (kernel-animated artists drawn in), not a background
     dpi: float = DPI  # of the figure at scale 1 (a figure pixel is a CSS pixel)
 
     def meta(self, version: int) -> dict:
         return {
             "version": version, "width": self.width, "height": self.height,
             "scale": self.scale, "pixels_per_point": self.scale * self.dpi / 72.0,
-            "axes": self.axes, "frame": self.frame,
+            "axes": self.axes,
         }
 
 
@@ -83,13 +77,12 @@ def _projection_geometry(ax: Any, height: int) -> dict:
 
 
 class Painter:
-    """Renders a figure's background (and whole frames) with Agg."""
+    """Renders a figure's background with Agg."""
 
     def __init__(self, figure: Any):
         self.figure = figure
         self.dpi = float(figure.dpi)  # at scale 1: 100, more in a style with larger points
         self.static_version = 0
-        self._saved: tuple[tuple, Any] | None = None  # (key, BufferRegion) of the background
 
     def static_changed(self) -> None:
         """A static artist changed (a readout's text): the background is stale."""
@@ -105,33 +98,22 @@ class Painter:
         size = tuple(float(v) for v in self.figure.get_size_inches())
         return (round(float(scale), 6), size, tuple(views), self.static_version)
 
-    def render(self, scale: float, animated: list | None = None) -> Picture:
-        """The background at ``scale`` device pixels per CSS pixel; with
-        ``animated`` artists, a whole frame with them drawn on top."""
+    def render(self, scale: float) -> Picture:
+        """The background at ``scale`` device pixels per CSS pixel: every
+        artist but the page's layers (animated artists are left out of a draw)."""
         figure = self.figure
-        canvas = figure.canvas
         key = self.key(scale)
         dpi = figure.dpi
         try:
             figure.dpi = self.dpi * scale
-            if self._saved is not None and self._saved[0] == key and animated:
-                renderer = canvas.get_renderer()
-                canvas.restore_region(self._saved[1])
-            else:
-                canvas.draw()  # animated artists are left out of a draw
-                renderer = canvas.get_renderer()
-                self._saved = (key, canvas.copy_from_bbox(figure.bbox)) if animated else None
-            for artist in sorted(animated or (), key=lambda a: a.get_zorder()):
-                axes = artist.axes
-                if artist.get_visible() and (axes is None or axes.get_visible()):
-                    artist.draw(renderer)
-            pixels = np.asarray(renderer.buffer_rgba())
+            figure.canvas.draw()
+            pixels = np.asarray(figure.canvas.get_renderer().buffer_rgba())
             height, width = pixels.shape[:2]
             axes = [self._axes_geometry(ax, height) for ax in figure.axes]
             png = png_bytes(pixels)
         finally:
             figure.dpi = dpi
-        return Picture(png, width, height, float(scale), axes, key, bool(animated), self.dpi)
+        return Picture(png, width, height, float(scale), axes, key, self.dpi)
 
     @staticmethod
     def _axes_geometry(ax: Any, height: int) -> dict:

@@ -102,8 +102,6 @@ class BlendingExplorer(LiveFigure):
     t : float, default 0.35
     bases : dict, optional
         More bases: ``{"name": 4x4 matrix}``, geometry read as four points.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -115,7 +113,6 @@ class BlendingExplorer(LiveFigure):
         points: Any = None,
         t: float = 0.35,
         bases: dict | None = None,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         self.bases = dict(BASES)
@@ -133,7 +130,7 @@ class BlendingExplorer(LiveFigure):
         t = as_real(t, "t")
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
-        super().__init__(figsize=(8.4, 3.6), canvas=canvas, style=style)
+        super().__init__(figsize=(8.4, 3.6), style=style)
         left = self.figure.add_axes((0.06, 0.12, 0.36, 0.78))
         right = self.figure.add_axes((0.5, 0.06, 0.48, 0.9))
         self.axes = (left, right)

@@ -84,8 +84,6 @@ class CameraPath(LiveFigure):
         A key of :data:`METHODS`.
     time : float, optional
         Default: between the second and the third key.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -99,7 +97,6 @@ class CameraPath(LiveFigure):
         interpolation: str = "catmull-rom",
         method: str = "look-at",
         time: float | None = None,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         times = DEFAULT_TIMES if times is None else times
@@ -113,7 +110,7 @@ class CameraPath(LiveFigure):
         # default: between keys 1 and 2, where the three methods differ most
         time = (start + 0.425 * (end - start)) if time is None else as_real(time, "time")
         self._keys = (animation.times, animation.positions, animation.look_at_keys)
-        super().__init__(figsize=(9.0, 4.4), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 4.4), style=style)
         ax = self.figure.add_axes((0.0, 0.0, 0.6, 1.0), projection="3d")
         errors = self.figure.add_axes((0.68, 0.14, 0.3, 0.76))
         self.ax, self.errors = ax, errors

@@ -145,8 +145,6 @@ class CurveEditor(LiveFigure):
         default all but "hull".
     kinds : dict of EditorKind, optional
         More curve types for the dropdown, ``{key: EditorKind(...)}``.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -171,7 +169,6 @@ class CurveEditor(LiveFigure):
         t: float | None = None,
         overlays: Any = ("polygon", "joints", "readout", "construction"),
         kinds: dict[str, EditorKind] | None = None,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         self.kinds = dict(EDITOR_KINDS)
@@ -189,7 +186,7 @@ class CurveEditor(LiveFigure):
                 f"overlays must be among {', '.join(self.OVERLAYS)}; got {sorted(unknown)}"
             )
         height = _figure_height(points)
-        super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas, style=style)
+        super().__init__(figsize=(FIGURE_WIDTH, height), style=style)
         curve = self._build(kind, points, (tension, continuity, bias))
         start, end = curve.domain
         t = (start + end) / 2 if t is None else as_real(t, "t")

@@ -165,8 +165,8 @@ def remake_curve(key: str, points: np.ndarray, last: Mapping | None,
     ``"tcb"`` and ``"points"``) had the same kind, T, C, B and point count:
     then only moved points are new, and a widget checks those on their way
     in. Checked otherwise (a new kind, count or option may be refused)."""
-    entry = editor_kind(key, kinds)
     trusted = (last is not None and last.get("kind") == key
                and tuple(last.get("tcb", NO_TCB)) == tuple(tcb)
                and len(last["points"]) == len(points))
+    entry = kinds[key] if trusted else editor_kind(key, kinds)  # checked for the last one
     return entry.make(points, tcb, check=not trusted)

@@ -46,7 +46,7 @@ How to port a widget onto the layer
 -----------------------------------
 Subclass :class:`LiveFigure` and, in ``__init__``:
 
-1. ``super().__init__(figsize, canvas=canvas, style=style)`` (take a
+1. ``super().__init__(figsize, style=style)`` (take a
    ``style`` argument: ``"projector"`` draws larger points at the same
    pixels, :mod:`splinekit.style`; give colours as ``self.color("tab:red")``
    so that they turn colour-blind-safe there); make axes and artists on
@@ -55,7 +55,7 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    Every artist is *static* (part of the background, re-rendered only when
    a view, the size or a static artist changes: call ``_set_static(artist,
    text=..., visible=...)`` or set ``self._stale_background = True``)
-   unless declared moving in one of three ways:
+   unless declared moving in one of two ways:
 
    - **linear**, ``self._page_layer(id, artist, weights=w, key=k,
      target="points")``: the page draws the artist as ``W @ P`` on every
@@ -79,10 +79,6 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
      ``self._page_layer(id, artist, target=None)``: kernel-driven, but
      depending on no draggable point (a cursor at a slider's value): a
      drag need not reach the kernel for it.
-   - **kernel frames**, ``self._animate(*artists)``: drawn by the kernel
-     into a whole frame per update (background + these, one PNG; about
-     10 ms a frame at 900x400 px, see benchmarks/widgets.py), page layers
-     over it. The temporary way for what the page cannot draw yet.
 
    The page draws ``Line2D`` (line, dashes, markers of any matplotlib
    shape; vertices in data coordinates or, as ``axvline``'s y, in axes
@@ -120,7 +116,7 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
 5. Tests without a browser: drive the widget through its controls
    (``live.controls[name].value = v``), its actions (``move_point``, ...),
    ``live.pointer.press / move / release / nudge / add / remove`` (data
-   coordinates), or matplotlib mouse events on ``live.figure.canvas``; read
+   coordinates); read
    ``live.state``, ``live.message``, the artists, and :meth:`page_state`
    (``(scene, frame, W)``: what the page gets). ``tests/fakepage.py``
    attaches a page that says hello and records what the kernel sends. In
@@ -134,9 +130,7 @@ and remove points), ``blending_explorer.py`` (scatter and text layers as
 ``arclength_explorer.py`` (linear layers beside kernel-driven ones),
 ``motion_editor.py`` (keys as ``W @ P`` with ``W`` the identity; the
 motion curve, speed and path samples kernel-driven) and ``camera_path.py``
-(3-D lines kernel-driven, projected by the page). ``_animate`` (a whole
-frame from the kernel) stays for a new widget that needs what the page
-cannot draw yet.
+(3-D lines kernel-driven, projected by the page).
 """
 
 from __future__ import annotations
@@ -169,14 +163,6 @@ from .pointer import PICK_RADIUS, PointerInput
 __all__ = ["LiveFigure"]
 
 log = logging.getLogger("splinekit.widgets")
-
-
-def _check_canvas(canvas: Any) -> None:
-    if canvas not in (None, "agg"):
-        raise ValueError(
-            "canvas must be None or 'agg' (the figure is drawn with Agg and shown in the page "
-            f"by splinekit's own widget; ipympl is not used), got {canvas!r}"
-        )
 
 
 def _plain(vertices: np.ndarray) -> list:
@@ -222,9 +208,14 @@ class LiveFigure:
     #: device pixel ratio 2 (tests/browser/test_live_layer.py).
     DRAG_REPORT_MS: float | None = None
 
-    def __init__(self, figsize: tuple[float, float], canvas: str | None = None,
-                 style: str | None = None):
-        _check_canvas(canvas)
+    def __new__(cls, *args: Any, **kwargs: Any) -> LiveFigure:
+        if "canvas" in kwargs:
+            raise TypeError(
+                f"{cls.__name__} takes no canvas argument: the figure is drawn with Agg and "
+                "shown by splinekit's own page widget (ipympl is not used)")
+        return super().__new__(cls)
+
+    def __init__(self, figsize: tuple[float, float], style: str | None = None):
         #: "default" or "projector" (larger points, colour-blind-safe colours:
         #: :mod:`splinekit.style`)
         self.style = check_style(style)
@@ -239,7 +230,6 @@ class LiveFigure:
         self.painter = Painter(self.figure)
         self.pointer = PointerInput(self)
         self._layers: dict[str, PageLayer] = {}
-        self._kernel_animated: list = []
         self._page: PageCanvas | None = None
         self._panel: _Panel | None = None
         self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
@@ -304,7 +294,6 @@ class LiveFigure:
             self._panel.close()
         if self._page is not None:
             self._page.close()
-        self.pointer.disconnect()
 
     def color(self, value: Any) -> Any:
         """A colour as this figure draws it in its style (a tableau colour
@@ -371,14 +360,6 @@ class LiveFigure:
         artists were removed)."""
         for id in [i for i in self._layers if i.startswith(prefix)]:
             del self._layers[id]
-
-    def _animate(self, *artists: Any) -> None:
-        """Register artists that move but are drawn by the kernel: each update
-        is then a whole frame (background plus these), sent as a picture."""
-        for artist in artists:
-            for one in getattr(artist, "artists", (artist,)):
-                one.set_animated(True)
-                self._kernel_animated.append(one)
 
     # -- state and updates -----------------------------------------------------------------
     def _start(self, state: dict[str, Any]) -> None:
@@ -516,7 +497,7 @@ class LiveFigure:
         key = self.painter.key(page.scale)
         if self._picture_failed:
             return
-        if self._kernel_animated or key != self._offered_key:
+        if key != self._offered_key:
             self._offered_key = key
             page.offer_picture(self._picture)
 
@@ -535,7 +516,7 @@ class LiveFigure:
 
     def _picture(self, scale: float):
         try:
-            picture = self.painter.render(scale, self._kernel_animated)
+            picture = self.painter.render(scale)
         except Exception as error:  # a message, and no new try until the next update
             self._offered_key = None
             self._picture_failed = True
@@ -572,9 +553,9 @@ class LiveFigure:
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
                            "target": layer.target, "source": source,
                            "style": style_of(layer.artist)})
-        # the kernel must hear every move while it draws something that moves:
-        # a visible layer of its data, or artists it draws into whole frames
-        kernel_moves = bool(self._kernel_animated) or any(
+        # the kernel must hear every move while it draws something that
+        # moves: a visible layer of its data that depends on the points
+        kernel_moves = any(
             layer["source"] == "data" and visible[layer["id"]] and layer["target"] is not None
             for layer in layers)
         width, height = (float(v) for v in self.figure.bbox.size)

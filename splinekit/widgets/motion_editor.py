@@ -69,8 +69,6 @@ class MotionCurveEditor(LiveFigure):
         Speed 0 at ``t = 0`` and ``t = 1`` (ease in / ease out).
     ticks : int, default 15
         Equal time steps marked on the path.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -83,7 +81,6 @@ class MotionCurveEditor(LiveFigure):
         time: float = 0.35,
         keep_monotone: bool = True,
         ticks: int = 15,
-        canvas: str | None = None,
         ease_ends: bool = True,
         style: str | None = None,
     ):
@@ -98,7 +95,7 @@ class MotionCurveEditor(LiveFigure):
         self._motion_of(keys, ease_ends)  # bad keys raise here, with the reason
         self._speed = ConstantSpeed(self.path)  # the path never changes: one table
         self._ticks = int(ticks)
-        super().__init__(figsize=(9.0, 2.9), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 2.9), style=style)
         left = self.figure.add_axes((0.065, 0.15, 0.26, 0.78))
         middle = self.figure.add_axes((0.39, 0.15, 0.26, 0.78))
         right = self.figure.add_axes((0.68, 0.02, 0.31, 0.92))

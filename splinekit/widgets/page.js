@@ -1,9 +1,8 @@
 // splinekit live figure, the page's side (an anywidget front-end module).
 //
 // Two canvases, one over the other:
-//   base    the picture matplotlib rendered in the kernel (the background, or
-//           a whole frame for widgets the kernel still draws alone), at the
-//           page's device pixel ratio;
+//   base    the picture matplotlib rendered in the kernel (the background), at
+//           the page's device pixel ratio;
 //   overlay the moving artists ("layers"), drawn here in their matplotlib
 //           styles; it takes the pointer and the keyboard.
 // A layer's vertices are W @ P (W from the kernel, P the draggable points the

@@ -5,8 +5,8 @@ front end is one small ES module shipped beside this file (``page.js``, no
 build step, no dependencies), loaded by anywidget. What goes across:
 
 kernel -> page (synced traits, so a page opened later gets the current state)
-    ``image`` + ``image_meta``: the PNG matplotlib rendered (background, or a
-    whole frame) and how to draw over it (see :mod:`.background`);
+    ``image`` + ``image_meta``: the background PNG matplotlib rendered and
+    how to draw over it (see :mod:`.background`);
     ``scene``: the layers the page draws, their styles, the draggable point
     sets (targets), how often the kernel wants to hear about a drag;
     ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
@@ -95,8 +95,9 @@ class FramePacer:
         self.pump()
 
     def reset(self) -> None:
-        """A (new) page: nothing is on its way to it."""
+        """A (new) page: nothing is on its way to it; a stale picture goes now."""
         self.in_flight = 0
+        self.pump()
 
     def pump(self) -> None:
         if not self.stale or self._sending:

@@ -12,10 +12,8 @@ keyboard:
 - :meth:`PointerInput.add` / :meth:`PointerInput.remove`: a double-click on
   empty canvas or on a point (keys Insert / ``+`` and Delete / ``-``).
 
-Matplotlib mouse events on the figure's canvas reach the same methods
-(:meth:`on_press`, :meth:`on_motion`, :meth:`on_release`: pick the nearest
-point within :data:`PICK_RADIUS`), and a press the page does not use (away
-from every point) can be passed on to matplotlib as a mouse event
+The page picks within :data:`PICK_RADIUS` of a point. A press it does not
+use (away from every point) can be passed on to matplotlib as a mouse event
 (:meth:`forward`), e.g. to turn a 3-D view. A handler never raises: what
 goes wrong is shown as the widget's message.
 """
@@ -50,13 +48,6 @@ class PointerInput:
 
     def __init__(self, owner: Any):
         self.owner = owner
-        self.dragging: tuple[str, int, Any] | None = None
-        canvas = owner.figure.canvas
-        self._connections = [
-            canvas.mpl_connect("button_press_event", self.on_press),
-            canvas.mpl_connect("motion_notify_event", self.on_motion),
-            canvas.mpl_connect("button_release_event", self.on_release),
-        ]
 
     # -- what a student does, in data coordinates ------------------------------------
     def press(self, target: str, index: int) -> bool:
@@ -134,59 +125,7 @@ class PointerInput:
                 return points
         raise ValueError(f"target must be one of the draggable point sets, got {target!r}")
 
-    # -- matplotlib mouse events --------------------------------------------------------
-    def _nearest(self, event: Any) -> tuple[str, int, Any] | None:
-        radius = PICK_RADIUS * self.owner.figure.dpi / 72.0
-        best = None
-        for name, ax, points in self.owner._targets():
-            if ax is not event.inaxes or not ax.get_visible() or len(points) == 0:
-                continue
-            pixels = ax.transData.transform(np.asarray(points, dtype=float))
-            distance = np.hypot(pixels[:, 0] - event.x, pixels[:, 1] - event.y)
-            index = int(np.argmin(distance))
-            if distance[index] <= radius and (best is None or distance[index] < best[0]):
-                best = (float(distance[index]), name, index, ax)
-        return None if best is None else best[1:]
-
-    @staticmethod
-    def _event_xy(ax: Any, event: Any) -> np.ndarray:
-        """Data coordinates of the pointer in ``ax``, held inside the axis
-        limits (the pointer may leave the axes while dragging)."""
-        x, y = ax.transData.inverted().transform((event.x, event.y))
-        x0, x1 = sorted(ax.get_xlim())
-        y0, y1 = sorted(ax.get_ylim())
-        return np.array([min(max(x, x0), x1), min(max(y, y0), y1)])
-
-    def on_press(self, event: Any) -> None:
-        """``button_press_event``: pick the nearest draggable point."""
-        try:
-            if event.button != 1 or event.inaxes is None:
-                return
-            found = self._nearest(event)
-            if found is None:
-                return
-            self.dragging = found
-            name, index, _ = found
-            self.owner._picked(name, index)
-        except Exception as error:
-            self.dragging = None
-            self.owner._fail(error)
-
-    def on_motion(self, event: Any) -> None:
-        """``motion_notify_event``: move the picked point (a preview)."""
-        if self.dragging is None:
-            return
-        name, index, ax = self.dragging
-        self._drag(name, index, self._event_xy(ax, event), preview=True)
-
-    def on_release(self, event: Any) -> None:
-        """``button_release_event``: let the point go (full quality)."""
-        if self.dragging is None:
-            return
-        name, index, ax = self.dragging
-        self.dragging = None
-        self._drag(name, index, self._event_xy(ax, event), preview=False)
-
+    # -- what the page had no use for ---------------------------------------------------
     def forward(self, event: str, x: float, y: float, button: int | None = 1) -> None:
         """A mouse event of the page the page itself had no use for, at
         figure pixel ``(x, y)`` (100 dpi, origin bottom left), delivered to
@@ -199,8 +138,3 @@ class PointerInput:
                            button=None if event == "move" else button,
                            buttons={1} if event == "move" and button else None)
         canvas.callbacks.process(name, mouse)
-
-    def disconnect(self) -> None:
-        canvas = self.owner.figure.canvas
-        for cid in self._connections:
-            canvas.mpl_disconnect(cid)

@@ -72,8 +72,6 @@ class SamplingComparison(LiveFigure):
     motion : str or callable, default "smoothstep"
         A key of :data:`MOTIONS`, or any motion curve (shown as "custom").
     time : float, default 0.3
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -87,7 +85,6 @@ class SamplingComparison(LiveFigure):
         n: int = 15,
         motion: Any = "smoothstep",
         time: float = 0.3,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         self.motions = dict(MOTIONS)
@@ -107,7 +104,7 @@ class SamplingComparison(LiveFigure):
                                dims=(2,))
             self._fixed_curve = None
             editor_kind(kind).make(points)  # bad kind or point count raises here
-        super().__init__(figsize=(9.0, 2.45), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 2.45), style=style)
         self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
         self.axes = []
         first = editor_kind(kind).make(points) if curve is None else curve

@@ -381,19 +381,29 @@ def check_dropdown(page, output, name: str) -> dict:
 
 
 #: Defined in the kernel by :func:`layer_masks`: where the kernel's page
-#: layers put ink, at a scale (the full frame against the background).
+#: layers put ink, at a scale (the layers drawn over the background, against it).
 MASK_PROBE = '''
 def _browser_layer_mask(obj, scale):
     import base64, io
     import numpy as np
     from PIL import Image
-    moving = [layer.artist for layer in obj._layers.values()]
-    def pixels(png):
-        return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA")).astype(int)
-    background = pixels(obj.painter.render(scale).png)
-    frame = pixels(obj.painter.render(scale, moving).png)
-    obj.painter._saved = None
-    mask = np.any(np.abs(frame - background) > 40, axis=2)
+    from splinekit.widgets.layers import drawn
+    moving = sorted((layer.artist for layer in obj._layers.values()), key=lambda a: a.get_zorder())
+    background = np.asarray(Image.open(io.BytesIO(obj.painter.render(scale).png))
+                            .convert("RGBA")).astype(int)
+    figure = obj.figure
+    dpi = figure.dpi
+    try:  # the background, then the layers on top of it, as the page draws them
+        figure.dpi = obj.painter.dpi * scale
+        figure.canvas.draw()
+        renderer = figure.canvas.get_renderer()
+        for artist in moving:
+            if drawn(artist):
+                artist.draw(renderer)
+        whole = np.asarray(renderer.buffer_rgba()).astype(int)
+    finally:
+        figure.dpi = dpi
+    mask = np.any(np.abs(whole - background) > 40, axis=2)
     buffer = io.BytesIO()
     Image.fromarray((mask * 255).astype(np.uint8)).save(buffer, format="png")
     return base64.b64encode(buffer.getvalue()).decode("ascii")
