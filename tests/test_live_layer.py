@@ -66,7 +66,7 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
     assert editor.set_kind(kind) and editor.message == ""
     editor.controls["t"].value = editor.controls["t"].min + 0.37 * (
         editor.controls["t"].max - editor.controls["t"].min)
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     for layer in ("curve", "joints", "marker", "tangent", "tangent-tip", "polygon"):
         assert sources[layer] == "weights", (layer, sources[layer])
@@ -94,26 +94,26 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
 def test_de_casteljau_skeleton_is_drawn_as_w_times_p(editor, kind):
     editor.set_kind(kind)
     editor.controls["t"].value = 0.4 if kind == "bezier" else 1.4
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     points = editor.points
     group, local = (points, 0.4) if kind == "bezier" else (points[3:7], 0.4)
     levels = sk.Bezier(group).de_casteljau(local)[1:]
     for k in range(len(levels) - 1):
         _close(W[f"skeleton-{k}"] @ points, levels[k])
     _close(W["skeleton-point"] @ points, levels[-1])
-    assert all(frame["visible"][f"skeleton-{k}"] for k in range(len(levels) - 1))
+    assert all(update["visible"][f"skeleton-{k}"] for k in range(len(levels) - 1))
 
 
 def test_the_selected_ring_and_the_hull_are_not_weights(editor):
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     assert sources["selected"] == "selected" and sources["hull"] == "data"
-    assert "hull" not in frame["data"]  # hidden: nothing sent
+    assert "hull" not in update["data"]  # hidden: nothing sent
     assert scene["move_interval_ms"] is None  # a drag costs the kernel nothing
     editor.controls["overlays"].value = ("hull", "polygon")
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     hull = plot.convex_hull_vertices(editor.points)
-    _close(frame["data"]["hull"], np.vstack([hull, hull[:1]]))  # the polygon, closed
+    _close(update["data"]["hull"], np.vstack([hull, hull[:1]]))  # the polygon, closed
     assert scene["move_interval_ms"] == 0  # the hull moves: every move goes to the kernel
 
 
@@ -134,7 +134,7 @@ def test_a_kind_that_is_not_linear_is_drawn_from_the_kernel():
     points = widgets.curve_editor.DEFAULT_POINTS
     assert not is_linear(lambda p: CHORDAL.build(p)(np.linspace(0, 1, 5) * 3), points)
     live = widgets.CurveEditor(kind="chordal", kinds={"chordal": CHORDAL})
-    scene, frame, W = live.page_state()
+    scene, update, W = live.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     for layer in ("curve", "joints", "marker", "tangent"):
         assert sources[layer] == "data" and layer not in W
@@ -144,11 +144,11 @@ def test_a_kind_that_is_not_linear_is_drawn_from_the_kernel():
     page.say({"type": "press", "target": "points", "index": 2})
     for k in range(3):
         page.say({"type": "move", "target": "points", "index": 2, "xy": [4.0, 5.0 - 0.3 * k]})
-        frame = live.page.frame
+        update = live.page.update
         moved = live.points
         curve = CHORDAL.build(moved)
-        _close(frame["data"]["curve"], curve(plot.curve_samples(curve, 64)))
-        assert frame["seq"] == page.seq
+        _close(update["data"]["curve"], curve(plot.curve_samples(curve, 64)))
+        assert update["seq"] == page.seq
     live.close()
 
 
@@ -160,11 +160,11 @@ def test_a_w_that_does_not_reproduce_the_curve_is_never_used(caplog):
                       linear=True)
     live = widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
     with caplog.at_level(logging.WARNING, logger="splinekit.widgets"):
-        scene, frame, W = live.page_state()
+        scene, update, W = live.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     assert sources["curve"] == "data" and "curve" not in W
     assert "W @ P differs" in caplog.text
-    _close(frame["data"]["curve"], vertices_of(live.curve.line))
+    _close(update["data"]["curve"], vertices_of(live.curve.line))
     live.close()
 
 
@@ -252,7 +252,7 @@ def test_adding_stops_at_the_most_points(editor):
     assert f"at most {MAX_POINTS}" in editor.message
     assert len(editor.points) == MAX_POINTS
     # the page's W follows the point count
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     assert W["curve"].shape[1] == MAX_POINTS
 
 
@@ -261,7 +261,7 @@ def test_points_added_to_a_bezier_curve_grow_its_skeleton(editor):
     for _ in range(4):
         assert editor.add_point((5.0, 3.0)), editor.message
     assert len(editor.skeleton.levels) >= len(editor.points) - 2
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     levels = sk.Bezier(editor.points).de_casteljau(editor.state["t"])[1:]
     _close(W[f"skeleton-{len(levels) - 2}"] @ editor.points, levels[-2])
     assert editor.message == ""
@@ -270,8 +270,8 @@ def test_points_added_to_a_bezier_curve_grow_its_skeleton(editor):
 def test_add_and_remove_arrive_from_the_page(editor):
     page = FakePage(editor)
     page.say({"type": "add", "target": "points", "xy": [7.4, 1.2]})
-    assert len(editor.points) == 8 and editor.page.frame["seq"] == page.seq
-    assert len(editor.page.frame["points"]["points"]) == 8
+    assert len(editor.points) == 8 and editor.page.update["seq"] == page.seq
+    assert len(editor.page.update["points"]["points"]) == 8
     assert editor.page.weights_index["layers"]["curve"][2] == 8  # a new W went with them
     page.say({"type": "remove", "target": "points", "index": 5})
     assert len(editor.points) == 7

@@ -79,7 +79,7 @@ def test_a_3d_page_layer_is_a_line_from_the_kernel():
     with pytest.raises(TypeError, match="Line3D"):
         PageLayer("surface", surface)
     with pytest.raises(ValueError, match="no weights"):
-        PageLayer("line", line, weights=lambda frame: np.eye(2))
+        PageLayer("line", line, weights=lambda update: np.eye(2))
     assert PageLayer("line", line).source(None, None) == "data"
 
 
@@ -100,15 +100,15 @@ def test_a_time_step_sends_3d_points_and_no_picture(camera):
     pictures = len(page.images)
     for t in (0.4, 1.7, 2.9, 3.6):
         camera.controls["time"].value = t
-        frame = camera.page.frame
+        update = camera.page.update
         animation = camera.animation
-        np.testing.assert_allclose(frame["data"]["camera"], [animation.position(t)], atol=1e-12)
-        np.testing.assert_allclose(frame["data"]["sight"],
+        np.testing.assert_allclose(update["data"]["camera"], [animation.position(t)], atol=1e-12)
+        np.testing.assert_allclose(update["data"]["sight"],
                                    [animation.position(t), animation.look_at(t)], atol=1e-12)
-        z = np.asarray(frame["data"]["camera-z"])
+        z = np.asarray(update["data"]["camera-z"])
         direction = (z[1] - z[0]) / np.linalg.norm(z[1] - z[0])
         np.testing.assert_allclose(direction, animation.frame(t)[:, 2], atol=1e-12)
-        np.testing.assert_allclose(frame["data"]["error-cursor"][0], [t, 0.0])
+        np.testing.assert_allclose(update["data"]["error-cursor"][0], [t, 0.0])
     assert len(page.images) == pictures  # the view did not change: no new picture
 
 
@@ -122,14 +122,14 @@ def test_the_page_projects_onto_the_picture_it_shows(camera):
     axes = meta["axes"][0]
     M = np.asarray(axes["projection"]).reshape(4, 4)
     a, b, c, d, e, f = axes["transform"]
-    frame = camera.page.frame
+    update = camera.page.update
     figure = camera.figure
     figure.savefig(io.BytesIO(), format="png", dpi=200.0)  # Agg draws every line at 2x
     figure.dpi = 200.0  # as the painter drew the picture
     try:
         figure.canvas.draw()  # the axes where they are at 2x (the layers are not drawn)
         for layer in ("camera", "sight", "camera-x", "camera-z"):
-            flat = project_3d(np.asarray(frame["data"][layer], dtype=float), M,
+            flat = project_3d(np.asarray(update["data"][layer], dtype=float), M,
                               axes["perspective"])
             page_px = np.column_stack([a * flat[:, 0] + c * flat[:, 1] + e,
                                        b * flat[:, 0] + d * flat[:, 1] + f])
@@ -145,7 +145,7 @@ def test_turning_the_view_sends_a_background_with_its_projection(camera):
     page = FakePage(camera)
     page.ack_image()
     before = np.asarray(camera.page.image_meta["axes"][0]["projection"])
-    data = camera.page.frame["data"]
+    data = camera.page.update["data"]
     ax = camera.ax
     x, y = ax.bbox.x0 + 0.5 * ax.bbox.width, ax.bbox.y0 + 0.5 * ax.bbox.height
     page.say({"type": "mouse", "event": "press", "x": x, "y": y, "button": 1})
@@ -154,7 +154,7 @@ def test_turning_the_view_sends_a_background_with_its_projection(camera):
     after = np.asarray(camera.page.image_meta["axes"][0]["projection"])
     assert not np.allclose(before, after)
     np.testing.assert_allclose(after, ax.get_proj().reshape(-1))
-    assert camera.page.frame["data"] == data  # the 3-D points stay; the page reprojects
+    assert camera.page.update["data"] == data  # the 3-D points stay; the page reprojects
 
 
 def test_camera_path_background_and_layers_make_the_whole_picture(camera):
@@ -167,18 +167,18 @@ def test_camera_path_background_and_layers_make_the_whole_picture(camera):
 
 
 def test_the_keys_are_the_pages_points_and_the_rest_comes_from_the_kernel(motion):
-    scene, frame, W = motion.page_state()
+    scene, update, W = motion.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     assert sources.pop("keys") == "weights"
     assert set(sources.values()) == {"data"}
     np.testing.assert_array_equal(W["keys"], np.eye(len(motion.keys)))
-    np.testing.assert_array_equal(frame["points"]["keys"], motion.keys)
+    np.testing.assert_array_equal(update["points"]["keys"], motion.keys)
     assert scene["move_interval_ms"] == 0  # the curve comes from the kernel: every move goes
     assert scene["targets"] == [{"name": "keys", "axes": 0, "local": True, "addable": False}]
     grid = motion.motion_curve.samples
-    np.testing.assert_allclose(frame["data"]["motion"], np.column_stack([grid,
+    np.testing.assert_allclose(update["data"]["motion"], np.column_stack([grid,
                                                                          motion.motion(grid)]))
-    np.testing.assert_allclose(frame["data"]["speed"],
+    np.testing.assert_allclose(update["data"]["speed"],
                                np.column_stack([grid, motion.motion(grid, derivative=1)]))
 
 
@@ -192,15 +192,15 @@ def test_a_drag_from_the_page_brings_the_kernels_curve(motion):
         keys = motion.keys
         expected = sk.MotionCurve(keys[:, 0], keys[:, 1], start_speed=0, end_speed=0)
         grid = motion.motion_curve.samples
-        data = motion.page.frame["data"]
+        data = motion.page.update["data"]
         np.testing.assert_allclose(np.asarray(data["motion"])[:, 1], expected(grid))
         time = motion.state["time"]
         path_point = sk.ConstantSpeed(motion.path, expected)(time)
         np.testing.assert_allclose(data["dot"], [path_point], atol=1e-9)
-        assert motion.page.frame["seq"] == page.seq
+        assert motion.page.update["seq"] == page.seq
     seq = page.say({"type": "release", "target": "keys", "index": 1, "xy": [0.72, 0.6]})
     np.testing.assert_array_equal(motion.keys[1], (0.72, 0.6))
-    assert motion.page.frame["points"]["keys"][1] == [0.72, 0.6]
+    assert motion.page.update["points"]["keys"][1] == [0.72, 0.6]
     assert page.acks == list(range(1, seq + 1))
     assert len(page.images) == pictures  # the speed stayed in its axes: no new background
 
@@ -210,12 +210,12 @@ def test_a_key_held_between_its_neighbours_is_drawn_where_the_kernel_holds_it(mo
     (monotone), the keys come as the kernel's data until a move is free again."""
     assert motion.move_key(0, (0.5, 0.95), preview=True)
     assert "monotone" in motion.message
-    scene, frame, W = motion.page_state()
+    scene, update, W = motion.page_state()
     assert {layer["id"]: layer["source"] for layer in scene["layers"]}["keys"] == "data"
-    np.testing.assert_allclose(frame["data"]["keys"], motion.keys)
+    np.testing.assert_allclose(update["data"]["keys"], motion.keys)
     assert motion.keys[0, 1] <= motion.keys[1, 1]
     assert motion.move_key(0, (0.4, 0.5), preview=True) and motion.message == ""
-    scene, frame, W = motion.page_state()
+    scene, update, W = motion.page_state()
     assert {layer["id"]: layer["source"] for layer in scene["layers"]}["keys"] == "weights"
 
 

@@ -38,8 +38,8 @@ def _close(got, expected, tolerance=1e-12):
 
 
 def _sources(live):
-    scene, frame, W = live.page_state()
-    return {layer["id"]: layer["source"] for layer in scene["layers"]}, scene, frame, W
+    scene, update, W = live.page_state()
+    return {layer["id"]: layer["source"] for layer in scene["layers"]}, scene, update, W
 
 
 def _drawn_as_weights_match_the_artists(live, W):
@@ -69,7 +69,7 @@ def _geometry(key, points):
 def test_blending_explorer_layers_are_w_times_p(explorer, key):
     explorer.controls["basis"].value = key
     explorer.set_t(0.63)
-    sources, scene, frame, W = _sources(explorer)
+    sources, scene, update, W = _sources(explorer)
     linear = ["segment", "polygon", "weights", "handles", "point"] + [
         f"spoke-{i}" for i in range(4)] + [f"label-{i}" for i in range(4)]
     assert all(sources[layer] == "weights" for layer in linear), sources
@@ -112,7 +112,7 @@ def test_blending_explorer_dots_and_labels_follow_t_and_the_basis(explorer):
     weight) and the labels' names and colours are style, from the kernel."""
     explorer.controls["basis"].value = "M_CR"
     explorer.set_t(0.1)  # b_3(0.1) < 0 for Catmull-Rom
-    scene, frame, W = explorer.page_state()
+    scene, update, W = explorer.page_state()
     styles = {layer["id"]: layer["style"] for layer in scene["layers"]}
     weights = sk.blending(sk.M_CR, 0.1)
     dots = styles["weights"]
@@ -140,23 +140,23 @@ def test_blending_explorer_cursor_is_in_data_coordinates_and_needs_no_drag(explo
     height; it and the dots on the blending functions depend on t only, so a
     drag of a point costs the kernel nothing until the release."""
     explorer.set_t(0.42)
-    scene, frame, _ = explorer.page_state()
+    scene, update, _ = explorer.page_state()
     low, high = explorer.axes[0].get_ylim()
-    _close(frame["data"]["cursor"], [[0.42, low], [0.42, high]])
-    _close(frame["data"]["blending-dots"],
+    _close(update["data"]["cursor"], [[0.42, low], [0.42, high]])
+    _close(update["data"]["blending-dots"],
            np.column_stack([np.full(4, 0.42), sk.blending(sk.M_B, 0.42)]))
     assert scene["move_interval_ms"] is None
     page = FakePage(explorer)
     page.ack_image()
     page.say({"type": "press", "target": "points", "index": 2})
-    frames = []
-    explorer.page.observe(lambda change: frames.append(change["new"]), names="frame")
+    updates = []
+    explorer.page.observe(lambda change: updates.append(change["new"]), names="update")
     for k in range(4):
         page.say({"type": "move", "target": "points", "index": 2, "xy": [3.5, 2.0 + 0.2 * k]})
-    assert frames == []  # the page drew the moves itself
+    assert updates == []  # the page drew the moves itself
     page.say({"type": "release", "target": "points", "index": 2, "xy": [3.5, 2.9]})
-    assert frames and frames[-1]["points"]["points"][2] == [3.5, 2.9]
-    assert frames[-1]["seq"] == page.seq
+    assert updates and updates[-1]["points"]["points"][2] == [3.5, 2.9]
+    assert updates[-1]["seq"] == page.seq
 
 
 def test_blending_explorer_a_new_basis_is_a_new_background(explorer):
@@ -177,7 +177,7 @@ def test_sampling_comparison_linear_layers_are_w_times_p(comparison, kind):
     comparison.controls["kind"].value = kind
     comparison.controls["n"].value = 11
     comparison.controls["time"].value = 0.37
-    sources, scene, frame, W = _sources(comparison)
+    sources, scene, update, W = _sources(comparison)
     for k in range(3):
         assert sources[f"curve-{k}"] == sources[f"polygon-{k}"] == "weights"
         assert sources[f"ticks-{k}"] == "data"
@@ -195,8 +195,8 @@ def test_sampling_comparison_linear_layers_are_w_times_p(comparison, kind):
     _drawn_as_weights_match_the_artists(comparison, W)
     # the kernel's layers: the arc-length samples, as the library samples
     curve = sk.make_curve(kind, comparison.state["points"])
-    _close(frame["data"]["samples-1"], sk.sample(curve, 11, by="arc-length"), 1e-9)
-    _close(frame["data"]["samples-2"],
+    _close(update["data"]["samples-1"], sk.sample(curve, 11, by="arc-length"), 1e-9)
+    _close(update["data"]["samples-2"],
            sk.sample(curve, 11, by="arc-length", motion=sk.motion.smoothstep), 1e-9)
 
 
@@ -207,21 +207,21 @@ def test_sampling_comparison_drag_moves_go_to_the_kernel(comparison):
     for k in range(3):
         xy = [4.0 + 0.3 * k, 2.5]
         page.say({"type": "move", "target": "points", "index": 3, "xy": xy})
-        frame = comparison.page.frame
-        assert frame["seq"] == page.seq and frame["points"]["points"][3] == xy
+        update = comparison.page.update
+        assert update["seq"] == page.seq and update["points"]["points"][3] == xy
         curve = sk.make_curve("catmull-rom", comparison.state["points"])
-        _close(frame["data"]["samples-1"], sk.sample(curve, 15, by="arc-length"), 1e-9)
+        _close(update["data"]["samples-1"], sk.sample(curve, 15, by="arc-length"), 1e-9)
     assert comparison.message == ""
 
 
 def test_sampling_comparison_of_a_given_curve_is_all_data():
     curve = sk.BSpline([[0, 0], [1, 3], [2, 0], [3, 3], [4, 0]])
     live = widgets.SamplingComparison(curve=curve, n=6)
-    sources, scene, frame, W = _sources(live)
+    sources, scene, update, W = _sources(live)
     assert set(sources.values()) == {"data"} and W == {}
     assert scene["targets"] == []
-    _close(frame["data"]["samples-0"], curve(np.linspace(*curve.domain, 6)))
-    assert not frame["visible"]["polygon-0"]
+    _close(update["data"]["samples-0"], curve(np.linspace(*curve.domain, 6)))
+    assert not update["visible"]["polygon-0"]
     live.close()
 
 
@@ -232,7 +232,7 @@ def test_sampling_comparison_of_a_given_curve_is_all_data():
 def test_arc_length_explorer_linear_layers_are_w_times_p(arclength, kind):
     arclength.controls["kind"].value = kind
     arclength.controls["steps"].value = 5
-    sources, scene, frame, W = _sources(arclength)
+    sources, scene, update, W = _sources(arclength)
     assert {k for k, v in sources.items() if v == "weights"} == {"polygon", "curve", "rows"}
     for points in (arclength.state["points"], 10 * RNG.normal(size=(4, 2))):
         curve = sk.make_curve(kind, points)
@@ -246,9 +246,9 @@ def test_arc_length_explorer_linear_layers_are_w_times_p(arclength, kind):
 
 def test_arc_length_explorer_kernel_layers_are_the_lookup(arclength):
     arclength.set_distance(0.55 * arclength.table.length)
-    scene, frame, _ = arclength.page_state()
+    scene, update, _ = arclength.page_state()
     table, lookup = arclength.table, arclength.lookup
-    data = frame["data"]
+    data = update["data"]
     _close(data["graph"], np.column_stack([table.t, table.s]))
     _close(data["visited"], np.column_stack([table.t[list(lookup.visited)],
                                              table.s[list(lookup.visited)]]))
@@ -304,14 +304,14 @@ def test_a_bad_move_from_the_page_is_a_message_and_keeps_the_last_good_state(cls
     page = FakePage(live)
     page.ack_image()
     good_state = live.state
-    good_frame = live.page.frame
+    good = live.page.update
     for content, words in BAD_MOVES[cls.__name__]:
         page.say(content)
         assert words in live.message, (content, live.message)
         for key, value in good_state.items():
             np.testing.assert_array_equal(live.state[key], value)
-        frame = live.page.frame
-        assert frame["points"] == good_frame["points"] and frame["data"] == good_frame["data"]
+        update = live.page.update
+        assert update["points"] == good["points"] and update["data"] == good["data"]
     assert page.acks == list(range(1, page.seq + 1))  # every message answered
     # and the next good move works
     page.say({"type": "release", "target": "points", "index": 0, "xy": [0.25, 0.5]})
@@ -343,7 +343,7 @@ def test_a_slider_moved_in_the_page_arrives_through_the_live_figure(cls, name, v
     page.say({"type": "control", "name": name, "value": value})
     assert control.value == value and live.message == ""
     assert not [m for m in sent if "value" in m.get("state", {})]
-    assert live.page.frame["seq"] == page.seq
+    assert live.page.update["seq"] == page.seq
     if name == "n":
         assert len(live.samples()["uniform parameter"]) == 23
     elif name == "s":
@@ -438,7 +438,7 @@ def test_a_slider_moving_fast_updates_the_table_ten_times_a_second(monkeypatch):
     for k in range(12):
         page.say({"type": "control", "name": "s", "value": 5.0 + 0.5 * k})
     assert live.lookup.s == pytest.approx(10.5)
-    assert live.page.frame["seq"] == page.seq  # the figure followed every move
+    assert live.page.update["seq"] == page.seq  # the figure followed every move
     assert len(changes) == 1 and len(loop.timers) == 1  # the table: the first move, so far
     assert live.table_view.value != _lookup_html(live.lookup)
     loop.timers.pop(0)()  # the interval has passed

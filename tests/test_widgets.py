@@ -381,7 +381,7 @@ def test_nothing_goes_to_the_page_before_it_says_hello(editor):
     assert Image.open(io.BytesIO(canvas.image)).size == (1280, 738)
     assert meta["pixels_per_point"] == pytest.approx(200 / 72)
     assert {layer["id"] for layer in canvas.scene["layers"]} >= {"curve", "polygon", "hull"}
-    np.testing.assert_array_equal(canvas.frame["points"]["points"], editor.points)
+    np.testing.assert_array_equal(canvas.update["points"]["points"], editor.points)
     assert canvas.weights_index["layers"]["curve"][2] == len(editor.points)
 
 
@@ -398,11 +398,11 @@ def test_a_drag_in_the_page_costs_the_kernel_no_picture(editor):
     seq = page.say({"type": "release", "target": "points", "index": 3, "xy": [6.5, 4.2]})
     assert len(page.images) == pictures  # view, size and statics unchanged: no new picture
     assert page.acks == list(range(1, seq + 1))
-    frame = editor.page.frame
-    assert frame["seq"] == seq
-    assert frame["points"]["points"][3] == [6.5, 4.2]
+    update = editor.page.update
+    assert update["seq"] == seq
+    assert update["points"]["points"][3] == [6.5, 4.2]
     np.testing.assert_array_equal(editor.points[3], (6.5, 4.2))
-    assert frame["selected"]["points"] == 3
+    assert update["selected"]["points"] == 3
 
 
 class NewBackgrounds(widgets.live.LiveFigure):

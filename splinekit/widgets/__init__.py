@@ -18,7 +18,7 @@ The modules of the live layer, one job each (how to build a widget on it:
 
 - ``live``: :class:`LiveFigure`, state -> compute -> show, errors and the
   last good state, the message line, the panel and its static picture,
-  what the page gets (scene, frame, ``W``);
+  what the page gets (scene, update, ``W``);
 - ``layers``: the artists the page draws, their styles and vertices;
 - ``background``: the Agg picture at the page's resolution, with the data
   -> pixel transforms;

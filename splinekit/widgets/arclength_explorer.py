@@ -176,21 +176,21 @@ class ArcLengthExplorer(LiveFigure):
             self._page_layer(id, artist)
 
     @staticmethod
-    def _weights(frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
+    def _weights(computed: dict[str, Any], parameters: Any) -> np.ndarray | None:
         """``W`` of the curve at ``parameters`` (None: the points themselves)."""
-        count = len(frame["points"])
-        if not EDITOR_KINDS[frame["kind"]].linear:
+        count = len(computed["points"])
+        if not EDITOR_KINDS[computed["kind"]].linear:
             return None
         if parameters is None:
             return np.eye(count)
-        return curve_weights(EDITOR_KINDS[frame["kind"]].make, count, parameters)
+        return curve_weights(EDITOR_KINDS[computed["kind"]].make, count, parameters)
 
     # -- public ---------------------------------------------------------------------
     def set_distance(self, s: float) -> bool:
         """Look up the arc length ``s`` (in ``[0, length]``)."""
         try:
             value = as_real(s, "s")
-            length = self._frame["table"].length
+            length = self._computed["table"].length
             if not 0 <= value <= length:
                 raise ValueError(f"s must lie in [0, {length:.4g}] (the length), got {value:g}")
         except (TypeError, ValueError) as error:
@@ -205,12 +205,12 @@ class ArcLengthExplorer(LiveFigure):
     @property
     def table(self) -> ArcLengthTable:
         """The table currently shown."""
-        return self._frame["table"]
+        return self._computed["table"]
 
     @property
     def lookup(self):
         """The current lookup (:class:`splinekit.arclength.TableLookup`)."""
-        return self._frame["lookup"]
+        return self._computed["lookup"]
 
     # -- state -> picture -----------------------------------------------------------
     def _tables(self, state: dict[str, Any], preview: bool) -> tuple:
@@ -218,7 +218,7 @@ class ArcLengthExplorer(LiveFigure):
         table changes (moving the distance slider reuses them)."""
         key = (state["points"].tobytes(), state["kind"], state["steps"], state["method"])
         if self._cache is None or self._cache[0] != key:
-            curve = remake_curve(state["kind"], state["points"], self._frame)
+            curve = remake_curve(state["kind"], state["points"], self._computed)
             table = ArcLengthTable(curve, state["steps"], method=state["method"])
             self._cache = (key, curve, table, None)
         if not preview and self._cache[3] is None:
@@ -242,20 +242,20 @@ class ArcLengthExplorer(LiveFigure):
             "row_tangents": curve(table.t, derivative=1, check=False),
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        table, lookup, curve = frame["table"], frame["lookup"], frame["curve"]
-        self.polygon.update(frame["points"], check=False)  # checked on the way in
+    def _show(self, computed: dict[str, Any]) -> None:
+        table, lookup, curve = computed["table"], computed["lookup"], computed["curve"]
+        self.polygon.update(computed["points"], check=False)  # checked on the way in
         self.curve.update(curve)
-        self.rows.set_points(frame["rows"], frame["row_tangents"])
-        ends = frame["rows"][[lookup.lower, lookup.upper]]
+        self.rows.set_points(computed["rows"], computed["row_tangents"])
+        ends = computed["rows"][[lookup.lower, lookup.upper]]
         self.bracket.set_data(ends[:, 0], ends[:, 1])
-        self.found.set_data([frame["found"][0]], [frame["found"][1]])
-        if frame["exact"] is not None:
-            self.exact.set_data([frame["exact"][0]], [frame["exact"][1]])
-        self.exact.set_visible(frame["exact"] is not None)
+        self.found.set_data([computed["found"][0]], [computed["found"][1]])
+        if computed["exact"] is not None:
+            self.exact.set_data([computed["exact"][0]], [computed["exact"][1]])
+        self.exact.set_visible(computed["exact"] is not None)
         self.graph.update(table)
         start, end = curve.domain
-        s = frame["s"]
+        s = computed["s"]
         self.level.set_data([start, end], [s, s])
         self.drop.set_data([lookup.t, lookup.t], [0, s])
         visited = np.array(lookup.visited, dtype=int)
@@ -266,10 +266,10 @@ class ArcLengthExplorer(LiveFigure):
                            table.s[[lookup.lower, lookup.upper]])
         self.answer.set_data([lookup.t], [s])
 
-    def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
+    def _after(self, state: dict[str, Any], computed: dict[str, Any]) -> None:
         right = self.axes[1]
-        start, end = frame["curve"].domain
-        length = frame["table"].length
+        start, end = computed["curve"].domain
+        length = computed["table"].length
         if right.get_xlim() != (start, end) or length > self._s_limit:
             # another curve type or a much longer curve: new fixed limits, full redraw
             right.set_xlim(start, end)
@@ -281,9 +281,9 @@ class ArcLengthExplorer(LiveFigure):
     def _sync_extra(self) -> None:
         # the table beside the figure follows like a control (during a drag
         # at most every CONTROLS_INTERVAL)
-        self.table_view.value = _lookup_html(self._frame["lookup"])
-        length = max(self._frame["table"].length, 1e-12)
-        self._put(self.controls["s"], self._frame["s"], max=length,
+        self.table_view.value = _lookup_html(self._computed["lookup"])
+        length = max(self._computed["table"].length, 1e-12)
+        self._put(self.controls["s"], self._computed["s"], max=length,
                   step=nice_step(length / 500))
 
     def _controls_box(self) -> widgets.Widget:

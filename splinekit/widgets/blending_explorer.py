@@ -208,12 +208,12 @@ class BlendingExplorer(LiveFigure):
     @property
     def weights_at_t(self) -> np.ndarray:
         """``b(t)`` at the current ``t``."""
-        return self._frame["weights"].copy()
+        return self._computed["weights"].copy()
 
     @property
     def curve_point(self) -> np.ndarray:
         """``r(t) = sum_i b_i(t) g_i`` at the current ``t``."""
-        return self._frame["point"].copy()
+        return self._computed["point"].copy()
 
     # -- state -> picture -------------------------------------------------------
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
@@ -231,17 +231,17 @@ class BlendingExplorer(LiveFigure):
             "weights": blending(matrix, t), "point": _curve_point(matrix, key, t, handles),
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        if self._shown_matrix is None or not np.array_equal(frame["matrix"], self._shown_matrix):
+    def _show(self, computed: dict[str, Any]) -> None:
+        if self._shown_matrix is None or not np.array_equal(computed["matrix"], self._shown_matrix):
             self._stale_background = True  # the blending functions are the background
-            self._shown_matrix = frame["matrix"]
-        self.blending.update(frame["matrix"], frame["t"])
-        handles, point = frame["handles"], frame["point"]
-        rows = _rows_on_screen(frame["key"])
-        weights = frame["weights"][rows]  # the weight of each point on screen
+            self._shown_matrix = computed["matrix"]
+        self.blending.update(computed["matrix"], computed["t"])
+        handles, point = computed["handles"], computed["point"]
+        rows = _rows_on_screen(computed["key"])
+        weights = computed["weights"][rows]  # the weight of each point on screen
         colors = [self.color(plot.BLENDING_COLORS[r]) for r in rows]
-        self.segment.set_data(frame["segment"][:, 0], frame["segment"][:, 1])
-        polygon = _polygon(frame["key"], handles)
+        self.segment.set_data(computed["segment"][:, 0], computed["segment"][:, 1])
+        polygon = _polygon(computed["key"], handles)
         self.polygon.set_data(polygon[:, 0], polygon[:, 1])
         self.handles.set_data(handles[:, 0], handles[:, 1])
         self.weights.set_offsets(handles)
@@ -254,7 +254,7 @@ class BlendingExplorer(LiveFigure):
             self.spokes, handles, weights, rows, colors, strict=True
         ):
             # a tangent is weighted as a vector, not as a point: no spoke
-            is_point = frame["names"][row].startswith(("p", "g"))
+            is_point = computed["names"][row].startswith(("p", "g"))
             spoke.set_data([point[0], handle[0]], [point[1], handle[1]])
             spoke.set_color(color)
             spoke.set_alpha(float(min(1.0, 0.15 + abs(w))))
@@ -262,12 +262,12 @@ class BlendingExplorer(LiveFigure):
         self.point.set_data([point[0]], [point[1]])
         for label, handle, row, color in zip(self.labels, handles, rows, colors, strict=True):
             label.set_position((handle[0], handle[1]))
-            label.set_text(frame["names"][row])
+            label.set_text(computed["names"][row])
             label.set_color(color)
         self.readout.value = (
-            f"t = {frame['t']:.2f}: b(t) = ("
-            + ", ".join(f"{w:.3f}" for w in frame["weights"])
-            + f"), sum {frame['weights'].sum():.3f}"
+            f"t = {computed['t']:.2f}: b(t) = ("
+            + ", ".join(f"{w:.3f}" for w in computed["weights"])
+            + f"), sum {computed['weights'].sum():.3f}"
         )
 
     def _controls_box(self) -> widgets.Widget:

@@ -61,7 +61,7 @@ class CameraPath(LiveFigure):
     Left, in 3-D: the camera keys and their look-at points, the
     interpolated camera path and look-at path, the view frames along the way
     (x red, y green, z blue) and the camera at ``time`` with its line of
-    sight. Switch how the frame is interpolated:
+    sight. Switch how the computed is interpolated:
 
     - ``"look-at"`` (the lecture's method): interpolate the look-at point
       like a position and rebuild the frame from camera and look-at point;
@@ -181,15 +181,15 @@ class CameraPath(LiveFigure):
     @property
     def animation(self) -> KeyframeAnimation:
         """The keyframe animation shown."""
-        return self._frame["animation"]
+        return self._computed["animation"]
 
     def view(self, time: float | None = None) -> dict[str, np.ndarray]:
         """Camera position, view direction (raw for ``"z-alone"``) and frame
         at ``time`` (default: the slider's) with the current method."""
-        frame = self._frame if time is None else self._compute({**self._state, "time": time},
+        computed = self._computed if time is None else self._compute({**self._state, "time": time},
                                                                False)
-        return {"position": frame["position"].copy(), "direction": frame["direction"].copy(),
-                "frame": None if frame["axes"] is None else frame["axes"].copy()}
+        return {"position": computed["position"].copy(), "direction": computed["direction"].copy(),
+                "frame": None if computed["axes"] is None else computed["axes"].copy()}
 
     # -- state -> picture -----------------------------------------------------------
     def _animation(self, interpolation: str) -> KeyframeAnimation:
@@ -219,62 +219,62 @@ class CameraPath(LiveFigure):
         time = as_real(state["time"], "time")
         if not start <= time <= end:
             raise ValueError(f"time must lie in [{start:g}, {end:g}], got {time:g}")
-        frame = {"animation": animation, "method": method, "time": time}
-        frame["position"] = animation.position(time)
-        frame["target"] = animation.look_at(time)
+        computed = {"animation": animation, "method": method, "time": time}
+        computed["position"] = animation.position(time)
+        computed["target"] = animation.look_at(time)
         axes, direction = self._orientation(animation, method, time)
-        frame["axes"], frame["direction"] = axes, direction
+        computed["axes"], computed["direction"] = axes, direction
         cache_key = (state["interpolation"], method)
-        if self._frame is not None and self._frame.get("cache_key") == cache_key:
-            frame.update({k: self._frame[k] for k in ("path", "target_path", "along",
+        if self._computed is not None and self._computed.get("cache_key") == cache_key:
+            computed.update({k: self._computed[k] for k in ("path", "target_path", "along",
                                                       "errors", "grid")})
         else:
             grid = np.linspace(start, end, 241)
-            frame["grid"] = grid
-            frame["path"] = animation.position(grid)
-            frame["target_path"] = animation.look_at(grid)
+            computed["grid"] = grid
+            computed["path"] = animation.position(grid)
+            computed["target_path"] = animation.look_at(grid)
             along = np.linspace(start, end, FRAME_COUNT)
-            frame["along"] = (animation.position(along),) + self._orientation(
+            computed["along"] = (animation.position(along),) + self._orientation(
                 animation, method, along)
-            to_target = frame["target_path"] - frame["path"]
-            frame["errors"] = {key: _angle_to_target(self._orientation(animation, key, grid)[1],
+            to_target = computed["target_path"] - computed["path"]
+            computed["errors"] = {key: _angle_to_target(self._orientation(animation, key, grid)[1],
                                                      to_target) for key in METHODS}
-        frame["cache_key"] = cache_key
-        frame["error_now"] = float(_angle_to_target(direction, frame["target"] -
-                                                    frame["position"]))
-        return frame
+        computed["cache_key"] = cache_key
+        computed["error_now"] = float(_angle_to_target(direction, computed["target"] -
+                                                    computed["position"]))
+        return computed
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        self.path.set_data_3d(*frame["path"].T)
-        self.target_path.set_data_3d(*frame["target_path"].T)
-        origins, frames, directions = frame["along"]
+    def _show(self, computed: dict[str, Any]) -> None:
+        self.path.set_data_3d(*computed["path"].T)
+        self.target_path.set_data_3d(*computed["target_path"].T)
+        origins, frames, directions = computed["along"]
         for k, line in enumerate(self.frame_axes):
             if frames is None:  # z alone: only the raw directions exist
                 vectors = directions if k == 2 else np.full_like(directions, np.nan)
             else:
                 vectors = frames[:, :, k]
             line.set_data_3d(*_segments(origins, origins + self._axis_length * vectors).T)
-        position, target = frame["position"], frame["target"]
+        position, target = computed["position"], computed["target"]
         self.camera.set_data_3d([position[0]], [position[1]], [position[2]])
         self.sight.set_data_3d(*np.array([position, target]).T)
         for k, line in enumerate(self.current_axes):
-            if frame["axes"] is None and k != 2:  # z alone: no x and y axes
+            if computed["axes"] is None and k != 2:  # z alone: no x and y axes
                 line.set_data_3d(*np.full((3, 2), np.nan))
                 continue
-            vector = frame["direction"] if frame["axes"] is None else frame["axes"][:, k]
+            vector = computed["direction"] if computed["axes"] is None else computed["axes"][:, k]
             line.set_data_3d(*np.array([position, position + 1.6 * self._axis_length * vector]).T)
-        top = max(float(np.max(errors)) for errors in frame["errors"].values())
+        top = max(float(np.max(errors)) for errors in computed["errors"].values())
         top = max(10.0, 10.0 * np.ceil(1.15 * top / 10.0))
         if self.errors.get_ylim() != (0, top):  # another interpolation: new fixed limits
             self.errors.set_ylim(0, top)
             self._stale_background = True
         for key, line in self.error_lines.items():
-            line.set_data(frame["grid"], frame["errors"][key])
-            line.set_linewidth(2.5 if key == frame["method"] else 1.0)
-            line.set_alpha(1.0 if key == frame["method"] else 0.45)
-        time = frame["time"]
+            line.set_data(computed["grid"], computed["errors"][key])
+            line.set_linewidth(2.5 if key == computed["method"] else 1.0)
+            line.set_alpha(1.0 if key == computed["method"] else 0.45)
+        time = computed["time"]
         self.error_cursor.set_data([time, time], [0, top])
-        self.error_dot.set_data([time], [min(frame["error_now"], top)])
+        self.error_dot.set_data([time], [min(computed["error_now"], top)])
 
 
 def _segments(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:

@@ -310,15 +310,15 @@ class CurveEditor(LiveFigure):
         """The curve of ``kind`` on ``points``, checked."""
         return editor_kind(kind, self.kinds).make(points, tcb)
 
-    def _weights(self, frame: dict, construction: Any) -> np.ndarray | None:
-        """``W`` of a construction on the frame's curve type (None when that
+    def _weights(self, computed: dict, construction: Any) -> np.ndarray | None:
+        """``W`` of a construction on the computed curve type (None when that
         type is not linear in its points: the page then gets the kernel's data)."""
-        kind = self.kinds[frame["kind"]]
+        kind = self.kinds[computed["kind"]]
         if not kind.linear:
             return None
-        tcb = frame["tcb"]
+        tcb = computed["tcb"]
         return linear_weights(lambda P: construction(P, kind.make(P, tcb)),
-                              len(frame["points"]))
+                              len(computed["points"]))
 
     # -- public actions ---------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -408,18 +408,18 @@ class CurveEditor(LiveFigure):
         return self._apply(points=new, selected=selected, t=self._same_fraction(len(new)))
 
     def _piece_near(self, xy: np.ndarray, after: int | None) -> tuple[int, float]:
-        curve = self._frame["curve"]
+        curve = self._computed["curve"]
         if after is not None:
             return min(as_index(after, "after", len(self._state["points"])) // 3,
                        curve.segments - 1), 0.5
-        samples = self._frame["samples"]
+        samples = self._computed["samples"]
         nearest = int(np.argmin(np.linalg.norm(curve(samples) - xy, axis=1)))
         piece, local = curve.locate(samples[nearest])
         return int(piece), float(np.clip(local, 0.1, 0.9))
 
     def _same_fraction(self, count: int) -> float:
         """``t`` at the same fraction of the domain for ``count`` points."""
-        start, end = self._frame["domain"]
+        start, end = self._computed["domain"]
         fraction = (self._state["t"] - start) / (end - start)
         try:
             dummy = np.column_stack([np.arange(float(count)), np.zeros(count)])
@@ -455,7 +455,7 @@ class CurveEditor(LiveFigure):
     @property
     def current_curve(self):
         """The curve currently drawn."""
-        return self._frame["curve"]
+        return self._computed["curve"]
 
     def _check_move(self, index: Any, xy: Any) -> tuple[int, np.ndarray]:
         return as_index(index, "index", len(self._state["points"])), as_xy(xy)
@@ -466,58 +466,58 @@ class CurveEditor(LiveFigure):
         points = state["points"]
         tcb = (state["tension"], state["continuity"], state["bias"])
         # moved points were checked on the way in (_check_move)
-        curve = remake_curve(kind, points, self._frame, tcb, self.kinds)
+        curve = remake_curve(kind, points, self._computed, tcb, self.kinds)
         start, end = curve.domain
         t = float(np.clip(state["t"], start, end))
         knots = np.asarray(curve.knots, dtype=float)
-        frame: dict[str, Any] = {
+        computed: dict[str, Any] = {
             "curve": curve, "kind": kind, "tcb": tcb, "t": t, "domain": (start, end),
             "points": points, "knots": knots,
             "samples": plot.curve_samples(curve, self.curve.per_segment),
             "selected": min(state["selected"], len(points) - 1), "shown": state["overlays"],
             "point": curve(t, check=False),  # t is held in the domain above
         }
-        frame["joints"] = (curve(knots[1:-1], check=False) if len(knots) > 2
+        computed["joints"] = (curve(knots[1:-1], check=False) if len(knots) > 2
                            else np.empty((0, 2)))
         # while dragging, the continuity class keeps its last value (computed on release)
-        last = self._frame
-        frame["readout"] = last["readout"] if preview and last else _readout(curve)
-        frame["skeleton"] = frame["piece"] = frame["local"] = None
+        last = self._computed
+        computed["readout"] = last["readout"] if preview and last else _readout(curve)
+        computed["skeleton"] = computed["piece"] = computed["local"] = None
         if kind == "bezier":
-            frame["skeleton"], frame["local"] = points, t
+            computed["skeleton"], computed["local"] = points, t
         elif kind == "bezier-spline":
             piece = min(int(t), curve.segments - 1)
-            frame["skeleton"], frame["local"] = points[3 * piece : 3 * piece + 4], t - piece
-            frame["piece"] = piece
-        return frame
+            computed["skeleton"], computed["local"] = points[3 * piece : 3 * piece + 4], t - piece
+            computed["piece"] = piece
+        return computed
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        points, shown, curve = frame["points"], frame["shown"], frame["curve"]
+    def _show(self, computed: dict[str, Any]) -> None:
+        points, shown, curve = computed["points"], computed["shown"], computed["curve"]
         self._skeleton_for(len(points))
         self.curve.update(curve)
         self.polygon.update(points, check=False)  # the state's points, checked on the way in
         self.hull.update(points, check=False)
-        self.joints.set_data(frame["joints"][:, 0], frame["joints"][:, 1])
-        selected = frame["selected"]
+        self.joints.set_data(computed["joints"][:, 0], computed["joints"][:, 1])
+        selected = computed["selected"]
         self.selected.set_data([points[selected, 0]], [points[selected, 1]])
-        self.tangent.update(curve, [frame["t"]], check=False)  # t held in the domain
-        self.marker.set_data([frame["point"][0]], [frame["point"][1]])
-        if frame["skeleton"] is not None:
-            self.skeleton.update(frame["skeleton"], frame["local"], check=False)
-        self._set_static(self.text, frame["readout"], "readout" in shown)
+        self.tangent.update(curve, [computed["t"]], check=False)  # t held in the domain
+        self.marker.set_data([computed["point"][0]], [computed["point"][1]])
+        if computed["skeleton"] is not None:
+            self.skeleton.update(computed["skeleton"], computed["local"], check=False)
+        self._set_static(self.text, computed["readout"], "readout" in shown)
         self.polygon.set_visible("polygon" in shown)
         self.hull.set_visible("hull" in shown)
         self.joints.set_visible("joints" in shown)
         construction = "construction" in shown
         self.tangent.set_visible(construction)
         self.marker.set_visible(construction)
-        self.skeleton.set_visible(construction and frame["skeleton"] is not None)
+        self.skeleton.set_visible(construction and computed["skeleton"] is not None)
 
     def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
         kind = changes.get("kind", self._state.get("kind"))
-        if self._frame is not None and kind != self._state["kind"] and "t" not in changes:
+        if self._computed is not None and kind != self._state["kind"] and "t" not in changes:
             # keep the marked point at the same fraction of the new domain
-            old_start, old_end = self._frame["domain"]
+            old_start, old_end = self._computed["domain"]
             fraction = (self._state["t"] - old_start) / (old_end - old_start)
             try:
                 start, end = self._build(kind, self._state["points"]).domain
@@ -527,15 +527,15 @@ class CurveEditor(LiveFigure):
         return super()._apply(preview=preview, full=full, **changes)
 
     def _sync_extra(self) -> None:
-        state, frame = self._state, self._frame
-        start, end = frame["domain"]
-        self._put(self.controls["t"], frame["t"], min=start, max=end)
+        state, computed = self._state, self._computed
+        start, end = computed["domain"]
+        self._put(self.controls["t"], computed["t"], min=start, max=end)
         kb = state["kind"] == "kochanek-bartels"
         for name in ("tension", "continuity", "bias"):
             self.controls[name].disabled = not kb
         points = state["points"]
-        self._put(self.controls["selected"], frame["selected"], max=len(points) - 1)
-        index = frame["selected"]
+        self._put(self.controls["selected"], computed["selected"], max=len(points) - 1)
+        index = computed["selected"]
         self._put(self.controls["x"], float(points[index, 0]))
         self._put(self.controls["y"], float(points[index, 1]))
 
@@ -550,7 +550,7 @@ class CurveEditor(LiveFigure):
         return [("points", self.ax, self._state["points"])]
 
     def _selected(self, name: str) -> int | None:
-        return self._frame["selected"] if self._frame is not None else None
+        return self._computed["selected"] if self._computed is not None else None
 
     def _key_step(self) -> tuple[float, float]:
         return (10 * COORDINATE_STEP, 10 * COORDINATE_STEP)

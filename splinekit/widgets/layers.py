@@ -72,11 +72,11 @@ class PageLayer:
         for a layer the kernel computes from other inputs only (a cursor at
         a slider's value): a drag then need not reach the kernel for it.
     weights : callable, optional
-        ``weights(frame) -> W`` of shape ``(m, len(P))``, or None when this
+        ``weights(computed) -> W`` of shape ``(m, len(P))``, or None when this
         frame's vertices are not linear in ``P`` (then they are sent as data).
         Leave out for a layer the kernel always computes.
     key : callable, optional
-        ``key(frame)``: what ``W`` depends on besides ``P``; ``W`` is computed
+        ``key(computed)``: what ``W`` depends on besides ``P``; ``W`` is computed
         again only when it changes.
     selected : bool
         The layer shows ``P[selected]`` of its target.
@@ -117,17 +117,17 @@ class PageLayer:
     def axes(self) -> Any:
         return self.artist.axes
 
-    def matrix(self, frame: Any, points: np.ndarray) -> np.ndarray | None:
+    def matrix(self, computed: Any, points: np.ndarray) -> np.ndarray | None:
         """``W`` for ``frame`` (None: not linear now), checked once per new
         ``W`` against the artist's data: a ``W`` that does not reproduce what
         the kernel drew is never used (the layer is then sent as data)."""
         if self.weights is None or self.selected:
             return None
-        key = (len(points), self.key(frame) if self.key is not None else None)
+        key = (len(points), self.key(computed) if self.key is not None else None)
         if self._matrix is None or key != self._key:
             self._key = key
             try:
-                self._matrix = self.weights(frame)
+                self._matrix = self.weights(computed)
             except (ValueError, ArithmeticError) as error:  # e.g. points that must differ
                 log.warning("layer %r: no W (%s); sent as data", self.id, error)
                 self._matrix = None
@@ -142,10 +142,10 @@ class PageLayer:
                             self.id)
         return matrix if self._checked else None
 
-    def source(self, frame: Any, points: np.ndarray | None) -> str:
+    def source(self, computed: Any, points: np.ndarray | None) -> str:
         if self.selected:
             return "selected"
-        if points is not None and self.matrix(frame, points) is not None:
+        if points is not None and self.matrix(computed, points) is not None:
             return "weights"
         return "data"
 
@@ -166,7 +166,7 @@ def _reproduces(matrix: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> bo
 def vertices_of(artist: Any) -> np.ndarray:
     """The artist's vertices in data coordinates, shape ``(m, 2)``; segments
     of a ``LineCollection`` are separated by a row of NaN. A line in 3-D
-    axes: its points projected into the axes' 2-D frame, as matplotlib
+    axes: its points projected into the axes' 2-D computed, as matplotlib
     draws them (:func:`project_3d`)."""
     if _in_3d(artist):
         return project_3d(_vertices_3d(artist), *projection_of(artist.axes))
@@ -365,11 +365,11 @@ def _fractions(line: Line2D) -> tuple[bool, bool]:
     """Which coordinates of ``line`` are axes fractions (x, y)."""
     axes = line.axes
     transform = line.get_transform()
-    for fractions, frame in (((False, False), axes.transData),
+    for fractions, placed in (((False, False), axes.transData),
                              ((False, True), axes.get_xaxis_transform()),
                              ((True, False), axes.get_yaxis_transform()),
                              ((True, True), axes.transAxes)):
-        if transform == frame:
+        if transform == placed:
             return fractions
     raise TypeError("a page line has its vertices in data coordinates or axes fractions")
 

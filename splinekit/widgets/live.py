@@ -4,7 +4,7 @@ How a live figure works
 -----------------------
 - **State -> compute -> show.** The inputs of a figure are one dict, its
   *state*. :meth:`LiveFigure._apply` makes a new state, ``_compute(state,
-  preview)`` turns it into a *frame* (pure: it may raise), ``_show(frame)``
+  preview)`` computes what it shows (pure: it may raise), ``_show(computed)``
   moves the matplotlib artists (``set_data``; nothing is re-created). An
   error anywhere becomes the widget's message and the figure keeps its last
   good state; a handler never raises.
@@ -37,7 +37,7 @@ How a live figure works
   hears the widget's sliders itself and passes their moves on, paced as
   the pointer's (an ipywidgets slider sends its next value only after the
   kernel has answered the last: about 20 a second here, where a slider the
-  kernel answers with a new frame of data reaches about 25).
+  kernel answers with new data for the page reaches about 25).
 - **Static picture**: the display bundle of ``.widget`` carries an
   ``image/png`` of the whole figure (:meth:`LiveFigure.to_png`), what a
   notebook shows where no widget frontend runs (GitHub, nbviewer, nbval).
@@ -59,14 +59,14 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
 
    - **linear**, ``self._page_layer(id, artist, weights=w, key=k,
      target="points")``: the page draws the artist as ``W @ P`` on every
-     pointer move. ``w(frame)`` returns ``W``, shape ``(vertices,
-     len(P))``, such that the artist's data after ``_show(frame)`` is
+     pointer move. ``w(computed)`` returns ``W``, shape ``(vertices,
+     len(P))``, such that the artist's data after ``_show(computed)`` is
      ``W @ P`` for the target's points ``P``; build it with
      :func:`splinekit.weights.linear_weights` on the *same* construction
      ``_show`` uses, e.g. ``lambda f: linear_weights(lambda P:
      make_curve(f["kind"], P)(f["samples"]), len(f["points"]))``; return
-     None for a frame that is not linear (the layer is then kernel-driven
-     for that frame). ``k(frame)``: what ``W`` depends on besides the point
+     None where it is not linear (the layer is then kernel-driven
+     for that state). ``k(computed)``: what ``W`` depends on besides the point
      count (``W`` is computed again only when it changes). Every new ``W``
      is checked once against the artist's data; one that does not reproduce
      it is never used (logged; the layer is then sent as data).
@@ -100,9 +100,9 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    :mod:`.controls`); ``self._listen(control, handler)`` for a control that
    is no plain copy of a state entry, and ``self._put(control, value,
    min=..., max=...)`` in ``_sync_extra()`` to show the state in it.
-3. Implement ``_compute(state, preview) -> frame`` (pure; may raise: the
+3. Implement ``_compute(state, preview) -> computed`` (pure; may raise: the
    widget shows the message and keeps its last good state) and
-   ``_show(frame)``; call ``self._start(initial_state)`` last.
+   ``_show(computed)``; call ``self._start(initial_state)`` last.
 4. Input: ``_targets()`` lists the draggable point sets ``(name, axes,
    points)``; ``_drag_to(name, index, xy, preview)`` moves one (usually
    ``self._move_state_point``); ``_picked(name, index)`` and
@@ -118,7 +118,7 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    ``live.pointer.press / move / release / nudge / add / remove`` (data
    coordinates); read
    ``live.state``, ``live.message``, the artists, and :meth:`page_state`
-   (``(scene, frame, W)``: what the page gets). ``tests/fakepage.py``
+   (``(scene, update, W)``: what the page gets). ``tests/fakepage.py``
    attaches a page that says hello and records what the kernel sends. In
    the browser, ``tests/browser/live.py`` checks that the page shows the
    kernel's state (``kernel_picture``: the picture pixel for pixel, the
@@ -222,7 +222,7 @@ class LiveFigure:
         self.figure = new_figure(figsize, self.style)
         self.last_error: BaseException | None = None
         self._state: dict[str, Any] = {}
-        self._frame: Any = None
+        self._computed: Any = None
         self._sync = ControlSync(lambda: self._state, self._apply, self._fail,
                                  lambda: self._sync_extra())
         self._sync.INTERVAL = self.CONTROLS_INTERVAL
@@ -304,7 +304,7 @@ class LiveFigure:
     def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
         raise NotImplementedError
 
-    def _show(self, frame: Any) -> None:  # pragma: no cover
+    def _show(self, computed: Any) -> None:  # pragma: no cover
         raise NotImplementedError
 
     def _controls_box(self) -> widgets.Widget:
@@ -312,7 +312,7 @@ class LiveFigure:
             list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap")
         )
 
-    def _after(self, state: dict[str, Any], frame: Any) -> None:
+    def _after(self, state: dict[str, Any], computed: Any) -> None:
         """Called after a successful update, e.g. to adjust control ranges."""
 
     def _targets(self) -> list[tuple[str, Any, np.ndarray]]:
@@ -363,13 +363,13 @@ class LiveFigure:
 
     # -- state and updates -----------------------------------------------------------------
     def _start(self, state: dict[str, Any]) -> None:
-        """First frame: must succeed (bad constructor arguments raise here)."""
-        frame = self._compute(state, False)
-        self._show(frame)
+        """The first update: must succeed (bad constructor arguments raise here)."""
+        computed = self._compute(state, False)
+        self._show(computed)
         if self.style != "default":  # larger points: margins for the labels
             keep_inside(self.figure)
-        self._state, self._frame = dict(state), frame
-        self._after(self._state, frame)
+        self._state, self._computed = dict(state), computed
+        self._after(self._state, computed)
         self._sync.sync()
         self._refresh(full=True)
 
@@ -380,13 +380,13 @@ class LiveFigure:
         """
         state = {**self._state, **changes}
         try:
-            frame = self._compute(state, preview)
-            self._show(frame)
-            self._after(state, frame)
+            computed = self._compute(state, preview)
+            self._show(computed)
+            self._after(state, computed)
         except Exception as error:  # a callback must never throw into the void
             self._fail(error)
             return False
-        self._state, self._frame = state, frame
+        self._state, self._computed = state, computed
         self.last_error = None
         self._set_message("")
         try:
@@ -424,12 +424,12 @@ class LiveFigure:
         log.debug("update refused", exc_info=error)
         self.last_error = error
         self._set_message(short_message(error), error=True)
-        if self._frame is not None:
+        if self._computed is not None:
             try:  # put back the artists of the last good state
-                self._show(self._frame)
-                self._after(self._state, self._frame)
-            except Exception as again:  # pragma: no cover - the last frame was drawn before
-                log.debug("could not restore the last frame", exc_info=again)
+                self._show(self._computed)
+                self._after(self._state, self._computed)
+            except Exception as again:  # pragma: no cover - the last state was drawn before
+                log.debug("could not restore the last state", exc_info=again)
         self._sync.sync()
         try:
             self._refresh()
@@ -487,13 +487,13 @@ class LiveFigure:
         page = self._page
         if page is None or not page.attached:
             return
-        scene, frame, matrices = self.page_state()
+        scene, update, matrices = self.page_state()
         local = {t["name"] for t in scene["targets"] if t["local"]}
         # a drag the page draws itself, with nothing from the kernel moving:
-        # no frame for it until the release (each one costs the page time)
+        # no update for it until the release (each one costs the page time)
         quiet = self._page_dragging in local and scene["move_interval_ms"] != 0
         if not quiet:
-            self._publish(page, scene, frame, matrices)
+            self._publish(page, scene, update, matrices)
         key = self.painter.key(page.scale)
         if self._picture_failed:
             return
@@ -501,12 +501,12 @@ class LiveFigure:
             self._offered_key = key
             page.offer_picture(self._picture)
 
-    def _publish(self, page: PageCanvas, scene: dict, frame: dict, matrices: dict) -> None:
-        """Scene, frame and (when changed) ``W`` to the page, in one message."""
+    def _publish(self, page: PageCanvas, scene: dict, update: dict, matrices: dict) -> None:
+        """Scene, update and (when changed) ``W`` to the page, in one message."""
         weights_key = tuple((k, m.shape, m.tobytes()) for k, m in matrices.items())
         with page.hold_sync():
             page.scene = scene
-            page.frame = frame
+            page.update = update
             if weights_key != self._sent_weights:
                 data, index = pack_weights(matrices)
                 self._weights_version += 1
@@ -529,10 +529,10 @@ class LiveFigure:
         return picture
 
     def page_state(self) -> tuple[dict, dict, dict[str, np.ndarray]]:
-        """What the page gets for the current state: ``(scene, frame, W)``.
+        """What the page gets for the current state: ``(scene, update, W)``.
 
         ``scene``: layers (id, axes, target, source, style), targets, drag
-        pacing; ``frame``: points, selection, visibility, kernel-computed
+        pacing; ``update``: points, selection, visibility, kernel-computed
         vertices; ``W``: the matrix of every layer drawn as ``W @ P``.
         """
         axes = list(self.figure.axes)
@@ -543,11 +543,11 @@ class LiveFigure:
         layers, visible, data, matrices = [], {}, {}, {}
         for layer in self._layers.values():
             points = targets.get(layer.target, (None, None))[1]
-            source = layer.source(self._frame, points)
+            source = layer.source(self._computed, points)
             shown = drawn(layer.artist)
             visible[layer.id] = shown
             if source == "weights":
-                matrices[layer.id] = layer.matrix(self._frame, points)
+                matrices[layer.id] = layer.matrix(self._computed, points)
             elif source == "data" and shown:
                 data[layer.id] = _plain(page_vertices(layer.artist))
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
@@ -570,13 +570,13 @@ class LiveFigure:
             "forward_mouse": any(ax.name == "3d" for ax in axes),
         }
         selected = {name: self._selected(name) for name in targets}
-        frame = {
+        update = {
             "seq": self._page_seq,
             "points": {name: points.tolist() for name, (_, points) in targets.items()},
             "selected": {name: int(i) for name, i in selected.items() if i is not None},
             "visible": visible, "data": data,
         }
-        return scene, frame, matrices
+        return scene, update, matrices
 
     def _page_message(self, content: dict) -> None:
         """A message of the page: input (see :mod:`.pointer`)."""

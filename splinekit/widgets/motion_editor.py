@@ -159,7 +159,7 @@ class MotionCurveEditor(LiveFigure):
     @property
     def motion(self) -> MotionCurve:
         """The current motion curve."""
-        return self._frame["motion"]
+        return self._computed["motion"]
 
     @property
     def keys(self) -> np.ndarray:
@@ -239,17 +239,17 @@ class MotionCurveEditor(LiveFigure):
             "dot": self.path(parameters[-1:], check=False)[0],
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        self.motion_curve.update(frame["motion"], frame["keys"][1:-1])
-        time = frame["time"]
-        self.cursor.set_data([time], [frame["distance"]])
-        self.speed_line.set_data(self.motion_curve.samples, frame["speed"])
-        self.speed_cursor.set_data([time], [frame["speed_now"]])
-        self.path_ticks.set_points(frame["ticks"], frame["tick_tangents"])
-        self.dot.set_data([frame["dot"][0]], [frame["dot"][1]])
+    def _show(self, computed: dict[str, Any]) -> None:
+        self.motion_curve.update(computed["motion"], computed["keys"][1:-1])
+        time = computed["time"]
+        self.cursor.set_data([time], [computed["distance"]])
+        self.speed_line.set_data(self.motion_curve.samples, computed["speed"])
+        self.speed_cursor.set_data([time], [computed["speed_now"]])
+        self.path_ticks.set_points(computed["ticks"], computed["tick_tangents"])
+        self.dot.set_data([computed["dot"][0]], [computed["dot"][1]])
 
-    def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
-        top = float(np.max(frame["speed"]))
+    def _after(self, state: dict[str, Any], computed: dict[str, Any]) -> None:
+        top = float(np.max(computed["speed"]))
         if top > self._speed_limit:  # a steep key: widen the speed axis once, full redraw
             self._speed_limit = float(np.ceil(top * 1.25))
             self.axes[1].set_ylim(0, self._speed_limit)

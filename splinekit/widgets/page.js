@@ -141,7 +141,7 @@ function render({ model, el }) {
   let meta = null; // of the picture on the base canvas
   let shownVersion = -1;
   let newestVersion = -1;
-  let frameSeq = 0;
+  let updateSeq = 0;
   const points = {}; // target -> [[x, y], ...]
   const selected = {}; // target -> index
   let kernelSelects = new Set(); // the targets whose selection the kernel keeps
@@ -156,7 +156,7 @@ function render({ model, el }) {
   let focusTarget = null;
   const out = { queue: [], inFlight: 0, sentAt: 0, seq: 0, lastMove: 0, timer: null,
                 pointSeq: 0 };
-  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, frames: 0 };
+  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
 
   function sizeCanvases(width, height, cssWidth, cssHeight) {
     for (const canvas of [base, over]) {
@@ -193,25 +193,25 @@ function render({ model, el }) {
     return out.queue.some((m) => m.type !== "view" && m.type !== "image-ack");
   }
 
-  function takeFrame() {
-    const frame = model.get("frame") || {};
-    stats.frames += 1;
-    frameSeq = frame.seq || 0;
-    visible = frame.visible || {};
+  function takeUpdate() {
+    const update = model.get("update") || {};
+    stats.updates += 1;
+    updateSeq = update.seq || 0;
+    visible = update.visible || {};
     // vertices as JSON (2-D, or 3-D for a line in 3-D axes): a break of a
     // line (NaN) comes as null
     data = {};
-    for (const [id, V] of Object.entries(frame.data || {})) {
+    for (const [id, V] of Object.entries(update.data || {})) {
       data[id] = V.map((row) => row.map((c) => (c === null ? NaN : c)));
     }
     // the kernel's points and selection, unless the page is ahead of them
     // (a drag, or moves not yet answered): at rest it shows exactly the kernel's
-    const current = !drag && !unsentPointChange() && frameSeq >= out.pointSeq;
-    for (const [name, list] of Object.entries(frame.points || {})) {
+    const current = !drag && !unsentPointChange() && updateSeq >= out.pointSeq;
+    for (const [name, list] of Object.entries(update.points || {})) {
       if (current || !(name in points)) points[name] = list.map((p) => p.slice());
     }
-    kernelSelects = new Set(Object.keys(frame.selected || {}));
-    for (const [name, index] of Object.entries(frame.selected || {})) {
+    kernelSelects = new Set(Object.keys(update.selected || {}));
+    for (const [name, index] of Object.entries(update.selected || {})) {
       if (current || !(name in selected)) selected[name] = index;
     }
   }
@@ -693,10 +693,10 @@ function render({ model, el }) {
   }
   const onScene = () => { takeScene(); requestDraw(); };
   const onWeights = () => { takeWeights(); requestDraw(); };
-  const onFrame = () => { takeFrame(); requestDraw(); };
+  const onUpdate = () => { takeUpdate(); requestDraw(); };
   const events = [
     ["msg:custom", onCustom], ["change:scene", onScene], ["change:weights", onWeights],
-    ["change:weights_index", onWeights], ["change:frame", onFrame],
+    ["change:weights_index", onWeights], ["change:update", onUpdate],
     ["change:image", takeImage], ["change:image_meta", takeImage],
   ];
   for (const [name, handler] of events) model.on(name, handler);
@@ -717,7 +717,7 @@ function render({ model, el }) {
 
   takeScene();
   takeWeights();
-  takeFrame();
+  takeUpdate();
   takeImage();
   reportView();
   watchControls();
@@ -728,7 +728,7 @@ function render({ model, el }) {
     snapshot() {
       return {
         image_version: shownVersion,
-        frame_seq: frameSeq,
+        update_seq: updateSeq,
         dragging: !!drag,
         unsent: out.queue.length,
         in_flight: out.inFlight,

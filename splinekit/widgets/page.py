@@ -10,7 +10,7 @@ kernel -> page (synced traits, so a page opened later gets the current state)
     ``scene``: the layers the page draws, their styles, the draggable point
     sets (targets), how often the kernel wants to hear about a drag;
     ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
-    float64, one buffer; ``frame``: the points, selection, visibility and
+    float64, one buffer; ``update``: the points, selection, visibility and
     the kernel-computed vertices of the current state, and the number of the
     last page message it answers; ``controls``: the widget's sliders (name ->
     model id), which the page hears itself (see below).
@@ -148,7 +148,7 @@ class PageCanvas(anywidget.AnyWidget):
     image = traitlets.Bytes(b"").tag(sync=True)
     image_meta = traitlets.Dict().tag(sync=True)
     scene = traitlets.Dict().tag(sync=True)
-    frame = traitlets.Dict().tag(sync=True)
+    update = traitlets.Dict().tag(sync=True)
     weights = traitlets.Bytes(b"").tag(sync=True)
     weights_index = traitlets.Dict().tag(sync=True)
     controls = traitlets.Dict().tag(sync=True)

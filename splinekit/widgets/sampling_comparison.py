@@ -162,15 +162,15 @@ class SamplingComparison(LiveFigure):
             self._page_layer(f"samples-{k}", self.ticks[k].dots)
             self._page_layer(f"dot-{k}", self.dots[k])
 
-    def _weights(self, frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
+    def _weights(self, computed: dict[str, Any], parameters: Any) -> np.ndarray | None:
         """``W`` of the curve at ``parameters`` (None: the points
         themselves), None for a given curve (its points do not move)."""
-        count = len(frame["points"])
-        if self._fixed_curve is not None or not EDITOR_KINDS[frame["kind"]].linear:
+        count = len(computed["points"])
+        if self._fixed_curve is not None or not EDITOR_KINDS[computed["kind"]].linear:
             return None
         if parameters is None:
             return np.eye(count)
-        return curve_weights(EDITOR_KINDS[frame["kind"]].make, count, parameters)
+        return curve_weights(EDITOR_KINDS[computed["kind"]].make, count, parameters)
 
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -182,11 +182,11 @@ class SamplingComparison(LiveFigure):
 
     def samples(self) -> dict[str, np.ndarray]:
         """The sample points of each panel, by panel title."""
-        return {title: self._frame["samples"][k].copy() for k, title in enumerate(PANELS)}
+        return {title: self._computed["samples"][k].copy() for k, title in enumerate(PANELS)}
 
     def dot_positions(self) -> np.ndarray:
         """The three moving dots, shape (3, 2)."""
-        return self._frame["dots"].copy()
+        return self._computed["dots"].copy()
 
     # -- state -> picture ---------------------------------------------------------
     def _speed(self, curve: Curve, points: np.ndarray, kind: str, preview: bool):
@@ -202,7 +202,7 @@ class SamplingComparison(LiveFigure):
 
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
         points, kind = state["points"], state["kind"]
-        curve = self._fixed_curve or remake_curve(kind, points, self._frame)
+        curve = self._fixed_curve or remake_curve(kind, points, self._computed)
         n = int(state["n"])
         if n < 2:
             raise ValueError(f"n must be at least 2 samples, got {n}")
@@ -231,14 +231,14 @@ class SamplingComparison(LiveFigure):
             "dots": np.array([v[-1] for v in values]), "motion": state["motion"],
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
+    def _show(self, computed: dict[str, Any]) -> None:
         for k in range(3):
-            self.curves[k].update(frame["curve"])
-            self.polygons[k].update(frame["points"], check=False)  # checked on the way in
-            self.ticks[k].set_points(frame["samples"][k], frame["derivatives"][k])
-            dot = frame["dots"][k]
+            self.curves[k].update(computed["curve"])
+            self.polygons[k].update(computed["points"], check=False)  # checked on the way in
+            self.ticks[k].set_points(computed["samples"][k], computed["derivatives"][k])
+            dot = computed["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
-        label = self.motions[frame["motion"]][0].split(" (")[0]
+        label = self.motions[computed["motion"]][0].split(" (")[0]
         self._set_static(self.axes[2].title, f"motion curve: {label}")
 
     def _targets(self):

@@ -102,7 +102,7 @@ def _browser_live(obj):
         weights = np.arange(1, words.size + 1, dtype=np.uint64)
         h = int((words * weights).sum(dtype=np.uint64) % np.uint64(2**32))
         _browser_fingerprints[(id(obj), version)] = f"{width}x{height}:{h}"
-    scene, frame, _ = obj.page_state()
+    scene, update, _ = obj.page_state()
     layers = {}
     for layer in obj._layers.values():
         vertices = vertices_of(layer.artist)
@@ -112,7 +112,7 @@ def _browser_live(obj):
                          for row in vertices]}
     return {"image_version": version, "image": _browser_fingerprints[(id(obj), version)],
             "due": bool(page.pacer.stale or page.pacer.in_flight),
-            "points": frame["points"], "selected": frame["selected"], "layers": layers}
+            "points": update["points"], "selected": update["selected"], "layers": layers}
 '''
 
 #: Preferred controls per widget class: the slider whose change always shows
@@ -259,7 +259,7 @@ def settle(page, figure, name: str, after: str, timeout: float = 10,
         label = f"{name}_{after}".replace(" ", "_").replace("'", "")
         raise AssertionError(
             f"{name}: {timeout:g} s after {after} the browser does not show the kernel's "
-            f"last frame: {difference(page, figure, name, label)}")
+            f"last update: {difference(page, figure, name, label)}")
     return fingerprint
 
 

@@ -124,7 +124,7 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     sent_before = figure.evaluate("(root) => root.__splinekit.stats.sent")
     drawn_before = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
                                    "root.__splinekit.stats.draw_ms, "
-                                   "root.__splinekit.stats.frames]")
+                                   "root.__splinekit.stats.updates]")
     started = figure.evaluate("(root) => root.__rate.start()")
     count = int(duration * 60)
     path = [(x0 + radius * math.sin(2 * math.pi * (k + 1) / count),
@@ -132,11 +132,11 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
     moves = mouse_moves(page, path)
     seen = figure.evaluate("(root) => root.__rate.stop()")
     sent = figure.evaluate("(root) => root.__splinekit.stats.sent") - sent_before
-    draws, draw_ms, frames_in = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
+    draws, draw_ms, updates_in = figure.evaluate("(root) => [root.__splinekit.stats.draws, "
                                                 "root.__splinekit.stats.draw_ms, "
-                                                "root.__splinekit.stats.frames]")
+                                                "root.__splinekit.stats.updates]")
     draws, draw_ms = draws - drawn_before[0], draw_ms - drawn_before[1]
-    frames_in -= drawn_before[2]
+    updates_in -= drawn_before[2]
     page.mouse.move(x0, y0)
     page.mouse.up()
     seconds = (seen["now"] - started) / 1000.0
@@ -155,13 +155,13 @@ def drag_rate(page, figure, start_css: tuple[float, float], duration: float = 2.
         "page_draw_ms_mean": round(draw_ms / draws, 2) if draws else None,
         # states the kernel sent during the drag (the curve of a kind the
         # page cannot compute comes with them)
-        "kernel_frames": frames_in,
-        "kernel_frames_per_second": round(frames_in / seconds, 1) if seconds else 0.0,
+        "kernel_updates": updates_in,
+        "kernel_updates_per_second": round(updates_in / seconds, 1) if seconds else 0.0,
     }
 
 
-#: The page's own counters: kernel frames taken, pictures shown, messages sent.
-_STATS = ("(root) => [root.__splinekit.stats.frames, root.__splinekit.stats.images, "
+#: The page's own counters: kernel updates taken, pictures shown, messages sent.
+_STATS = ("(root) => [root.__splinekit.stats.updates, root.__splinekit.stats.images, "
           "root.__splinekit.stats.sent]")
 
 
@@ -209,14 +209,14 @@ def _slider_numbers(started, seen, before, after, **inputs) -> dict:
     (``started``, ``seen``) and the page's counters before and after."""
     seconds = (seen["now"] - started) / 1000.0
     frames = len(seen["frames"])
-    (frames_before, images_before, sent_before), (frames_in, images_in, sent) = before, after
+    (updates_before, images_before, sent_before), (updates_in, images_in, sent) = before, after
     return {
         "seconds": round(seconds, 3),
         **inputs,
         "browser_updates": frames,
         "updates_per_second": round(frames / seconds, 1) if seconds else 0.0,
-        "kernel_frames": frames_in - frames_before,
-        "kernel_frames_per_second": round((frames_in - frames_before) / seconds, 1)
+        "kernel_updates": updates_in - updates_before,
+        "kernel_updates_per_second": round((updates_in - updates_before) / seconds, 1)
         if seconds else 0.0,
         "pictures": images_in - images_before,
         # the slider's moves the page passed on itself (besides the slider's own)

@@ -187,10 +187,10 @@ def test_a_curve_not_linear_in_its_points_follows_the_kernel(editor_page, screen
     (screenshots / f"live_drag_kernel_curve_dpr{dpr}.json").write_text(
         json.dumps(numbers, indent=1))
     MEASUREMENTS[f"CurveEditor, curve from the kernel, DPR {dpr}"] = json.dumps(
-        {k: numbers[k] for k in ("kernel_frames_per_second", "updates_per_second",
+        {k: numbers[k] for k in ("kernel_updates_per_second", "updates_per_second",
                                  "page_messages_during_drag")})
     assert numbers["page_messages_during_drag"] > 10  # the moves went to the kernel
-    assert numbers["kernel_frames"] >= 3  # and the curve came back while dragging
+    assert numbers["kernel_updates"] >= 3  # and the curve came back while dragging
     assert numbers["page_shows_kernel_state"], numbers["difference"]
     jlab.kernel_value(page, RESET, "1")
 

@@ -192,14 +192,14 @@ def test_a_two_second_drag(ports, name):
     RESULTS[f"{name} drag"] = numbers
     MEASUREMENTS[f"live port {name}: 2 s drag"] = json.dumps(
         {k: numbers[k] for k in ("updates_per_second", "latency_ms_median",
-                                 "kernel_frames_per_second", "page_messages_during_drag",
+                                 "kernel_updates_per_second", "page_messages_during_drag",
                                  "ratio")})
     for each in tried:
         assert each["message"] == ""
         if name == "explorer":  # all of it linear in the points: the kernel hears nothing
             assert each["page_messages_during_drag"] <= 1, each
         else:  # the kernel's layers came back while dragging
-            assert each["kernel_frames"] >= 5, each
+            assert each["kernel_updates"] >= 5, each
     assert numbers["floor_met"], numbers
 
 

@@ -118,7 +118,7 @@ def test_motion_editor_key_drag_rate(notebook):
         return numbers
 
     numbers, tried = rates.against_baseline(notebook.context, drag, KERNEL_FLOOR,
-                                            key="kernel_frames_per_second")
+                                            key="kernel_updates_per_second")
     _record("MotionCurveEditor key drag", numbers)
     for each in tried:
         assert each["message"] == ""
