@@ -570,11 +570,16 @@ class TangentArtists(Artists):
         if check:
             _check_curve(curve)
             t = None if t is None else np.atleast_1d(as_parameter(t, curve.domain))
-        values = curve.knots if t is None else np.atleast_1d(t)
-        start = curve(values, check=False)
-        end = start + self.scale * curve(values, 1, check=False)
+        start, end = self.ends(curve, curve.knots if t is None else t)
         self.segments.set_segments(np.stack([start, end], axis=1))
         self.tips.set_data(end[:, 0], end[:, 1])
+
+    def ends(self, curve: Curve, t: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Where the tangents at ``t`` (a float array inside the domain) start,
+        ``r(t)``, and end, ``r(t) + scale · r'(t)``: rows, as drawn."""
+        values = np.atleast_1d(t)
+        start = curve(values, check=False)
+        return start, start + self.scale * curve(values, 1, check=False)
 
 
 def tangents(
@@ -618,10 +623,15 @@ class SampleTicks(Artists):
         self.set_points(curve(values, check=False), curve(values, 1, check=False))
 
     def set_points(self, points: np.ndarray, derivatives: np.ndarray) -> None:
-        """Place the ticks at given points with given tangent directions."""
+        """Place the dots and ticks at given points with given tangent directions."""
+        points = np.asarray(points, dtype=float)
+        self.dots.set_data(points[:, 0], points[:, 1])
+        self.set_ticks(points, derivatives)
+
+    def set_ticks(self, points: np.ndarray, derivatives: np.ndarray) -> None:
+        """Place the ticks alone (the dots are placed elsewhere)."""
         points = np.asarray(points, dtype=float)
         normals = _unit_normals(np.asarray(derivatives, dtype=float)) * (self.length / 2)
-        self.dots.set_data(points[:, 0], points[:, 1])
         self.ticks.set_segments(np.stack([points - normals, points + normals], axis=1))
 
 

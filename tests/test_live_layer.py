@@ -17,7 +17,7 @@ import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
 from splinekit.weights import curve_weights, is_linear, linear_weights  # noqa: E402
 from splinekit.widgets.editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind  # noqa: E402
-from splinekit.widgets.layers import style_of, vertices_of  # noqa: E402
+from splinekit.widgets.layers import LayerMismatch, style_of, vertices_of  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 
@@ -152,19 +152,28 @@ def test_a_kind_that_is_not_linear_is_drawn_from_the_kernel():
     live.close()
 
 
-def test_a_w_that_does_not_reproduce_the_curve_is_never_used(caplog):
+def test_a_w_that_does_not_reproduce_the_curve_is_never_silent(caplog):
     """A kind wrongly declared linear (a shifted curve: affine, not linear):
-    its W (from unit points) does not give the curve drawn, so the page gets
-    the kernel's data instead."""
+    its W (from unit points) does not give the curve drawn. That is an
+    error, never a quiet fallback: the constructor raises, and on a live
+    figure the kind is refused with the message, the last good state kept."""
     wrong = EditorKind("shifted, declared linear", lambda p, *_: sk.CatmullRom(p + 1.0),
-                      linear=True)
-    live = widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
-    with caplog.at_level(logging.WARNING, logger="splinekit.widgets"):
-        scene, update, W = live.page_state()
-    sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
-    assert sources["curve"] == "data" and "curve" not in W
-    assert "W @ P differs" in caplog.text
-    _close(update["data"]["curve"], vertices_of(live.curve.line))
+                       linear=True)
+    with caplog.at_level(logging.DEBUG, logger="splinekit.widgets"):
+        with pytest.raises(LayerMismatch, match="page layer 'curve': W @ P differs"):
+            widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
+        live = widgets.CurveEditor(kinds={"wrong": wrong})
+        page = FakePage(live)
+        good = live.page.update
+        assert live.set_kind("wrong") is False
+    assert "W @ P differs" in live.message and "not linear" in live.message
+    assert live.state["kind"] == "catmull-rom"
+    scene, update, W = live.page_state()
+    assert {layer["id"]: layer["source"] for layer in scene["layers"]}["curve"] == "weights"
+    _close(W["curve"] @ live.points, vertices_of(live.curve.line))  # the last good curve
+    assert update["points"] == good["points"]
+    assert not [r for r in caplog.records if r.levelno >= logging.WARNING]
+    assert page.acks == []
     live.close()
 
 

@@ -78,9 +78,9 @@ def test_a_3d_page_layer_is_a_line_from_the_kernel():
     surface = ax.plot_surface(*np.meshgrid([0.0, 1.0], [0.0, 1.0]), np.zeros((2, 2)))
     with pytest.raises(TypeError, match="Line3D"):
         PageLayer("surface", surface)
-    with pytest.raises(ValueError, match="no weights"):
-        PageLayer("line", line, weights=lambda update: np.eye(2))
-    assert PageLayer("line", line).source(None, None) == "data"
+    with pytest.raises(ValueError, match="no vertices"):
+        PageLayer("line", line, vertices=lambda computed, P: P)
+    assert PageLayer("line", line).source == "data"
 
 
 # -- CameraPath ----------------------------------------------------------------------------

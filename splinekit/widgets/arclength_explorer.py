@@ -21,7 +21,6 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ..weights import curve_weights
 from .controls import dropdown, nice_step, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -161,12 +160,13 @@ class ArcLengthExplorer(LiveFigure):
 
     def _declare_layers(self) -> None:
         """Curve, polygon and the rows' points as ``W @ P``; the rest from the kernel."""
-        self._page_layer("polygon", self.polygon.line, weights=lambda f: self._weights(f, None))
-        self._page_layer("curve", self.curve.line, key=lambda f: f["kind"], weights=lambda f:
-                         self._weights(f, plot.curve_samples(f["curve"], self.curve.per_segment)))
+        samples = lambda c: plot.curve_samples(c["curve"], self.curve.per_segment)  # noqa: E731
+        self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
+        self._page_layer("curve", self.curve.line, key=lambda c: c["kind"],
+                         vertices=lambda c, P: self._curve(c, P)(samples(c), check=False))
         self._page_layer("rows", self.rows.dots,
-                         key=lambda f: (f["kind"], f["table"].t.tobytes()),
-                         weights=lambda f: self._weights(f, f["table"].t))
+                         key=lambda c: (c["kind"], c["table"].t.tobytes()),
+                         vertices=lambda c, P: self._curve(c, P)(c["table"].t, check=False))
         from_kernel = {
             "ticks": self.rows.ticks, "bracket": self.bracket, "found": self.found,
             "exact": self.exact, "graph": self.graph.line, "level": self.level,
@@ -176,14 +176,12 @@ class ArcLengthExplorer(LiveFigure):
             self._page_layer(id, artist)
 
     @staticmethod
-    def _weights(computed: dict[str, Any], parameters: Any) -> np.ndarray | None:
-        """``W`` of the curve at ``parameters`` (None: the points themselves)."""
-        count = len(computed["points"])
-        if not EDITOR_KINDS[computed["kind"]].linear:
-            return None
-        if parameters is None:
-            return np.eye(count)
-        return curve_weights(EDITOR_KINDS[computed["kind"]].make, count, parameters)
+    def _curve(computed: dict[str, Any], points: np.ndarray):
+        """The curve shown for the state's points, else (unit points, for
+        ``W``) the same kind's on ``points``, on the trusted path."""
+        if points is computed["points"]:
+            return computed["curve"]
+        return EDITOR_KINDS[computed["kind"]].make(points, check=False)
 
     # -- public ---------------------------------------------------------------------
     def set_distance(self, s: float) -> bool:
@@ -244,9 +242,7 @@ class ArcLengthExplorer(LiveFigure):
 
     def _show(self, computed: dict[str, Any]) -> None:
         table, lookup, curve = computed["table"], computed["lookup"], computed["curve"]
-        self.polygon.update(computed["points"], check=False)  # checked on the way in
-        self.curve.update(curve)
-        self.rows.set_points(computed["rows"], computed["row_tangents"])
+        self.rows.set_ticks(computed["rows"], computed["row_tangents"])
         ends = computed["rows"][[lookup.lower, lookup.upper]]
         self.bracket.set_data(ends[:, 0], ends[:, 1])
         self.found.set_data([computed["found"][0]], [computed["found"][1]])

@@ -22,7 +22,6 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from ..weights import linear_weights
 from .controls import dropdown, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -171,30 +170,27 @@ class BlendingExplorer(LiveFigure):
         self._start({"basis": basis, "t": t, "points": points})
 
     def _declare_layers(self) -> None:
-        """What the page draws: the right side as ``W @ P`` (``W`` from the
-        constructions ``_compute`` and ``_show`` use), the cursor and the
-        dots on the blending functions from the kernel (they follow ``t``,
-        not the points)."""
-        def weights(construction):
-            return lambda f: linear_weights(lambda P: construction(f, P), 4)
-
-        basis = lambda f: f["key"]  # noqa: E731
-        at_t = lambda f: (f["key"], f["t"])  # noqa: E731
-        point = lambda f, P: _curve_point(f["matrix"], f["key"], f["t"], P)  # noqa: E731
+        """What the page draws: the right side as ``W @ P``, each from its
+        construction on the four points; the cursor and the dots on the
+        blending functions from the kernel (they follow ``t``, not the
+        points)."""
+        basis = lambda c: c["key"]  # noqa: E731
+        at_t = lambda c: (c["key"], c["t"])  # noqa: E731
+        point = lambda c, P: _curve_point(c["matrix"], c["key"], c["t"], P)  # noqa: E731
         self._page_layer("cursor", self.blending.cursor, target=None)
         self._page_layer("blending-dots", self.blending.dots, target=None)
         self._page_layer("segment", self.segment, key=basis,
-                         weights=weights(lambda f, P: _segment(f["matrix"], f["key"], P)))
+                         vertices=lambda c, P: _segment(c["matrix"], c["key"], P))
         self._page_layer("polygon", self.polygon, key=basis,
-                         weights=weights(lambda f, P: _polygon(f["key"], P)))
+                         vertices=lambda c, P: _polygon(c["key"], P))
         for i, spoke in enumerate(self.spokes):
-            self._page_layer(f"spoke-{i}", spoke, key=at_t, weights=weights(
-                lambda f, P, i=i: np.vstack([point(f, P), P[i]])))
-        self._page_layer("weights", self.weights, weights=weights(lambda f, P: P))
-        self._page_layer("handles", self.handles, weights=weights(lambda f, P: P))
-        self._page_layer("point", self.point, key=at_t, weights=weights(point))
+            self._page_layer(f"spoke-{i}", spoke, key=at_t,
+                             vertices=lambda c, P, i=i: np.vstack([point(c, P), P[i]]))
+        self._page_layer("weights", self.weights, vertices=lambda c, P: P)
+        self._page_layer("handles", self.handles, vertices=lambda c, P: P)
+        self._page_layer("point", self.point, key=at_t, vertices=point)
         for i, label in enumerate(self.labels):
-            self._page_layer(f"label-{i}", label, weights=weights(lambda f, P, i=i: P[i]))
+            self._page_layer(f"label-{i}", label, vertices=lambda c, P, i=i: P[i])
 
     # -- public actions -------------------------------------------------------
     def set_t(self, t: float) -> bool:
@@ -227,7 +223,6 @@ class BlendingExplorer(LiveFigure):
         handles = state["points"]
         return {
             "matrix": matrix, "t": t, "names": names, "handles": handles, "key": key,
-            "segment": _segment(matrix, key, handles),
             "weights": blending(matrix, t), "point": _curve_point(matrix, key, t, handles),
         }
 
@@ -236,32 +231,23 @@ class BlendingExplorer(LiveFigure):
             self._stale_background = True  # the blending functions are the background
             self._shown_matrix = computed["matrix"]
         self.blending.update(computed["matrix"], computed["t"])
-        handles, point = computed["handles"], computed["point"]
+        # the page layers' vertices follow from their declarations: here their
+        # style (sizes, colours, names), which depends on t and the basis
         rows = _rows_on_screen(computed["key"])
         weights = computed["weights"][rows]  # the weight of each point on screen
         colors = [self.color(plot.BLENDING_COLORS[r]) for r in rows]
-        self.segment.set_data(computed["segment"][:, 0], computed["segment"][:, 1])
-        polygon = _polygon(computed["key"], handles)
-        self.polygon.set_data(polygon[:, 0], polygon[:, 1])
-        self.handles.set_data(handles[:, 0], handles[:, 1])
-        self.weights.set_offsets(handles)
         self.weights.set_sizes(30.0 + 600.0 * np.abs(weights))
         self.weights.set_edgecolors(colors)
         self.weights.set_facecolors(
             [c if w >= 0 else "none" for c, w in zip(colors, weights, strict=True)]
         )
-        for spoke, handle, w, row, color in zip(
-            self.spokes, handles, weights, rows, colors, strict=True
-        ):
+        for spoke, w, row, color in zip(self.spokes, weights, rows, colors, strict=True):
             # a tangent is weighted as a vector, not as a point: no spoke
             is_point = computed["names"][row].startswith(("p", "g"))
-            spoke.set_data([point[0], handle[0]], [point[1], handle[1]])
             spoke.set_color(color)
             spoke.set_alpha(float(min(1.0, 0.15 + abs(w))))
             spoke.set_visible(is_point)
-        self.point.set_data([point[0]], [point[1]])
-        for label, handle, row, color in zip(self.labels, handles, rows, colors, strict=True):
-            label.set_position((handle[0], handle[1]))
+        for label, row, color in zip(self.labels, rows, colors, strict=True):
             label.set_text(computed["names"][row])
             label.set_color(color)
         self.readout.value = (

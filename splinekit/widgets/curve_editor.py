@@ -21,7 +21,6 @@ from .._validation import as_index, as_points, as_real, as_xy
 from ..bezier import Bezier
 from ..continuity import continuity
 from ..segments import PiecewisePolynomial
-from ..weights import linear_weights
 from .controls import dropdown, slider
 from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -263,62 +262,68 @@ class CurveEditor(LiveFigure):
 
     def _declare_layers(self) -> None:
         """Every moving artist, drawn by the page: linear in the points (as
-        ``W @ P``, ``W`` from the same constructions ``_show`` draws), the
-        selected ring, and the hull from the kernel."""
-        curve_key = lambda f: (f["kind"], f["tcb"])  # noqa: E731
-        at_t = lambda f: (f["kind"], f["tcb"], f["t"])  # noqa: E731
-        scale = self.tangent.scale
+        ``W @ P``, each from the construction that builds it), the selected
+        ring, and the hull from the kernel."""
+        curve_key = lambda c: (c["kind"], c["tcb"])  # noqa: E731
+        at_t = lambda c: (c["kind"], c["tcb"], c["t"])  # noqa: E731
+        linear = lambda c: c["linear"]  # noqa: E731
+        on = self._on_curve
+        tangent = self.tangent.ends
         self._page_layer("hull", self.hull.patch)
-        self._page_layer("polygon", self.polygon.line,
-                         weights=lambda f: linear_weights(lambda P: P, len(f["points"])))
-        self._page_layer("curve", self.curve.line, key=curve_key,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["samples"])))
-        self._page_layer("joints", self.joints, key=curve_key,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["knots"][1:-1])))
+        self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
+        self._page_layer("curve", self.curve.line, key=curve_key, linear=linear,
+                         vertices=lambda c, P: on(c, P, c["samples"]))
+        self._page_layer("joints", self.joints, key=curve_key, linear=linear,
+                         vertices=lambda c, P: on(c, P, c["knots"][1:-1]))
         self._page_layer("selected", self.selected, selected=True)
-        self._page_layer("tangent", self.tangent.segments, key=at_t, weights=lambda f:
-                         self._weights(f, lambda P, c: np.vstack(_tangent(c, f["t"], scale))))
-        self._page_layer("tangent-tip", self.tangent.tips, key=at_t, weights=lambda f:
-                         self._weights(f, lambda P, c: _tangent(c, f["t"], scale)[1]))
-        self._page_layer("marker", self.marker, key=at_t,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["t"])[None]))
+        self._page_layer("tangent", self.tangent.segments, key=at_t, linear=linear,
+                         vertices=lambda c, P: np.vstack(tangent(self._curve(c, P), [c["t"]])))
+        self._page_layer("tangent-tip", self.tangent.tips, key=at_t, linear=linear,
+                         vertices=lambda c, P: tangent(self._curve(c, P), [c["t"]])[1])
+        self._page_layer("marker", self.marker, key=at_t, linear=linear,
+                         vertices=lambda c, P: on(c, P, [c["t"]]))
         self._skeleton_layers()
 
     def _skeleton_layers(self) -> None:
-        def level(k: int):
-            def weights(f):
-                if f["skeleton"] is None:
-                    return None
-                piece = f["piece"]
+        """De Casteljau's levels at ``t`` (Bézier kinds: of the piece at
+        ``t``), and the point they end in."""
+        def level(k: int | None):
+            def vertices(c, P):
+                if c["local"] is None:  # no Bézier kind: nothing
+                    return np.empty((0, P.shape[1]))
+                piece = c["piece"]
+                group = P if piece is None else P[3 * piece : 3 * piece + 4]
+                stages = Bezier._checked(group)._de_casteljau(c["local"])[1:]
+                if k is None:
+                    return stages[-1]
+                return stages[k] if k < len(stages) - 1 else np.empty((0, P.shape[1]))
+            return vertices
 
-                def construction(P):
-                    group = P if piece is None else P[3 * piece : 3 * piece + 4]
-                    stages = Bezier(group).de_casteljau(f["local"])[1:]
-                    if k is None:
-                        return stages[-1]
-                    return stages[k] if k < len(stages) - 1 else np.empty((0, P.shape[1]))
-
-                return linear_weights(construction, len(f["points"]))
-            return weights
-
-        key = lambda f: (f["kind"], f["t"], f["piece"])  # noqa: E731
+        key = lambda c: (c["kind"], c["t"], c["piece"])  # noqa: E731
+        bezier = lambda c: c["local"] is not None  # noqa: E731
         for k, line in enumerate(self.skeleton.levels):
-            self._page_layer(f"skeleton-{k}", line, key=key, weights=level(k))
-        self._page_layer("skeleton-point", self.skeleton.point, key=key, weights=level(None))
+            self._page_layer(f"skeleton-{k}", line, key=key, linear=bezier, vertices=level(k))
+        self._page_layer("skeleton-point", self.skeleton.point, key=key, linear=bezier,
+                         vertices=level(None))
 
     def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0)):
         """The curve of ``kind`` on ``points``, checked."""
         return editor_kind(kind, self.kinds).make(points, tcb)
 
-    def _weights(self, computed: dict, construction: Any) -> np.ndarray | None:
-        """``W`` of a construction on the computed curve type (None when that
-        type is not linear in its points: the page then gets the kernel's data)."""
-        kind = self.kinds[computed["kind"]]
-        if not kind.linear:
-            return None
-        tcb = computed["tcb"]
-        return linear_weights(lambda P: construction(P, kind.make(P, tcb)),
-                              len(computed["points"]))
+    def _curve(self, computed: dict, points: np.ndarray):
+        """The curve of the computed kind and T, C, B on ``points``: the one
+        computed for the state's points, else built on the trusted path
+        (unit points, for ``W``)."""
+        if points is computed["points"]:
+            return computed["curve"]
+        return self.kinds[computed["kind"]].make(points, computed["tcb"], check=False)
+
+    def _on_curve(self, computed: dict, points: np.ndarray, t: Any) -> np.ndarray:
+        """That curve at the parameters ``t`` (inside its domain), rows."""
+        t = np.asarray(t, dtype=float)
+        if t.size == 0:
+            return np.empty((0, points.shape[1]))
+        return self._curve(computed, points)(t, check=False)
 
     # -- public actions ---------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -471,39 +476,29 @@ class CurveEditor(LiveFigure):
         t = float(np.clip(state["t"], start, end))
         knots = np.asarray(curve.knots, dtype=float)
         computed: dict[str, Any] = {
-            "curve": curve, "kind": kind, "tcb": tcb, "t": t, "domain": (start, end),
-            "points": points, "knots": knots,
+            "curve": curve, "kind": kind, "tcb": tcb, "t": t,  # t: held in the domain
+            "domain": (start, end), "points": points, "knots": knots,
+            "linear": self.kinds[kind].linear,
             "samples": plot.curve_samples(curve, self.curve.per_segment),
             "selected": min(state["selected"], len(points) - 1), "shown": state["overlays"],
-            "point": curve(t, check=False),  # t is held in the domain above
         }
-        computed["joints"] = (curve(knots[1:-1], check=False) if len(knots) > 2
-                           else np.empty((0, 2)))
         # while dragging, the continuity class keeps its last value (computed on release)
         last = self._computed
         computed["readout"] = last["readout"] if preview and last else _readout(curve)
-        computed["skeleton"] = computed["piece"] = computed["local"] = None
+        computed["piece"] = computed["local"] = None  # de Casteljau: piece, local t
         if kind == "bezier":
-            computed["skeleton"], computed["local"] = points, t
+            computed["local"] = t
         elif kind == "bezier-spline":
-            piece = min(int(t), curve.segments - 1)
-            computed["skeleton"], computed["local"] = points[3 * piece : 3 * piece + 4], t - piece
-            computed["piece"] = piece
+            computed["piece"] = min(int(t), curve.segments - 1)
+            computed["local"] = t - computed["piece"]
         return computed
 
     def _show(self, computed: dict[str, Any]) -> None:
-        points, shown, curve = computed["points"], computed["shown"], computed["curve"]
+        """The hull, the readout and what is shown; the page layers' data
+        follow from their declarations (``_declare_layers``)."""
+        points, shown = computed["points"], computed["shown"]
         self._skeleton_for(len(points))
-        self.curve.update(curve)
-        self.polygon.update(points, check=False)  # the state's points, checked on the way in
-        self.hull.update(points, check=False)
-        self.joints.set_data(computed["joints"][:, 0], computed["joints"][:, 1])
-        selected = computed["selected"]
-        self.selected.set_data([points[selected, 0]], [points[selected, 1]])
-        self.tangent.update(curve, [computed["t"]], check=False)  # t held in the domain
-        self.marker.set_data([computed["point"][0]], [computed["point"][1]])
-        if computed["skeleton"] is not None:
-            self.skeleton.update(computed["skeleton"], computed["local"], check=False)
+        self.hull.update(points, check=False)  # the state's points, checked on the way in
         self._set_static(self.text, computed["readout"], "readout" in shown)
         self.polygon.set_visible("polygon" in shown)
         self.hull.set_visible("hull" in shown)
@@ -511,7 +506,7 @@ class CurveEditor(LiveFigure):
         construction = "construction" in shown
         self.tangent.set_visible(construction)
         self.marker.set_visible(construction)
-        self.skeleton.set_visible(construction and computed["skeleton"] is not None)
+        self.skeleton.set_visible(construction and computed["local"] is not None)
 
     def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
         kind = changes.get("kind", self._state.get("kind"))
@@ -574,9 +569,3 @@ class CurveEditor(LiveFigure):
         return widgets.HBox([left, middle, c["overlays"]],
                             layout=widgets.Layout(flex_flow="row wrap"))
 
-
-def _tangent(curve: Any, t: float, scale: float) -> tuple[np.ndarray, np.ndarray]:
-    """Start ``r(t)`` and end ``r(t) + scale r'(t)`` of the tangent drawn at
-    ``t`` (rows), as :class:`splinekit.plot.TangentArtists` draws it."""
-    start = curve(np.array([t]))
-    return start, start + scale * curve(np.array([t]), derivative=1)

@@ -6,10 +6,15 @@ page draws on its canvas over the background picture, in the artist's own
 style. Its vertices (data coordinates: a line's points, a scatter's offsets,
 a text's anchor) come from one of three *sources*:
 
-- ``"weights"``: linear in a draggable point set ``P`` (a target): the page
-  computes the vertices as ``W @ P`` on every pointer move, with ``W`` from
-  the library (:func:`splinekit.weights.linear_weights`), sent once per
-  change of what ``W`` depends on;
+- ``"weights"``: linear in a draggable point set ``P`` (a target). Such a
+  layer is declared once, by the function that builds its vertices from the
+  points, ``vertices(computed, P)``: the figure sets the artist's data from
+  it (:meth:`PageLayer.place`), and ``W`` from the same function run on unit
+  points (:func:`splinekit.weights.linear_weights`), so the page computes
+  ``W @ P`` on every pointer move with nothing described twice. ``W`` is
+  made again when what it depends on changes (``key``), and checked
+  against the vertices on every update: a function that is not linear
+  raises :class:`LayerMismatch`;
 - ``"selected"``: the selected point of a target (``P[i]``), e.g. a ring;
 - ``"data"``: computed by the kernel, sent after each update (a convex
   hull, anything not linear in the points).
@@ -33,7 +38,6 @@ at rest is compared with these as data (see tests/browser).
 
 from __future__ import annotations
 
-import logging
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
@@ -45,9 +49,10 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 from matplotlib.text import Text
 
-__all__ = ["PageLayer", "page_vertices", "project_3d", "style_of", "vertices_of"]
+from ..weights import linear_weights
 
-log = logging.getLogger("splinekit.widgets")
+__all__ = ["LayerMismatch", "PageLayer", "page_vertices", "project_3d", "set_vertices",
+           "style_of", "vertices_of"]
 
 _CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
 _JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
@@ -55,6 +60,15 @@ _NO_STYLE = ("none", "None", " ", "")
 
 #: The artists the page draws.
 DRAWABLE = (Line2D, LineCollection, Polygon, PathCollection, Text)
+
+#: How far ``W @ P`` may be from a layer's vertices, relative to their size.
+TOLERANCE = 1e-9
+
+
+class LayerMismatch(ValueError):
+    """A layer's ``W @ P`` is not its vertices: the function that builds them
+    is not linear in the points (the page would draw something else than the
+    kernel)."""
 
 
 @dataclass(eq=False)
@@ -66,18 +80,23 @@ class PageLayer:
     id : str
         Unique within the widget.
     artist : Line2D, LineCollection, Polygon, PathCollection or Text
-        In 3-D axes a ``Line3D`` (kernel-driven, no ``weights``).
+        In 3-D axes a ``Line3D`` (kernel-driven: no ``vertices``).
     target : str or None
         Name of the draggable point set ``P`` the vertices depend on; None
         for a layer the kernel computes from other inputs only (a cursor at
         a slider's value): a drag then need not reach the kernel for it.
-    weights : callable, optional
-        ``weights(computed) -> W`` of shape ``(m, len(P))``, or None when this
-        frame's vertices are not linear in ``P`` (then they are sent as data).
-        Leave out for a layer the kernel always computes.
+    vertices : callable, optional
+        ``vertices(computed, P) -> (m, dim)``: the artist's vertices for the
+        widget's computed values and the target's points ``P`` (``None``
+        when the figure has no such target), coordinate by coordinate; for
+        ``P`` of unit points it gives ``W``. Leave out for a layer whose
+        data ``_show`` sets (the kernel's, sent as data).
     key : callable, optional
-        ``key(computed)``: what ``W`` depends on besides ``P``; ``W`` is computed
-        again only when it changes.
+        ``key(computed)``: what ``W`` depends on besides the point count;
+        ``W`` is made again only when it changes.
+    linear : callable, optional
+        ``linear(computed)``: whether the vertices are linear in ``P`` for
+        these values (default: always); where not, the page gets them as data.
     selected : bool
         The layer shows ``P[selected]`` of its target.
     """
@@ -85,12 +104,12 @@ class PageLayer:
     id: str
     artist: Any
     target: str | None = "points"
-    weights: Callable[[Any], np.ndarray | None] | None = None
+    vertices: Callable[[Any, np.ndarray | None], Any] | None = None
     key: Callable[[Any], Hashable] | None = None
+    linear: Callable[[Any], bool] | None = None
     selected: bool = False
-    _key: Any = field(default=None, repr=False)
-    _matrix: np.ndarray | None = field(default=None, repr=False)
-    _checked: Any = field(default=None, repr=False)
+    weights: np.ndarray | None = field(default=None, init=False, repr=False)
+    _made: tuple[Any, np.ndarray] | None = field(default=None, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._check_3d()
@@ -100,6 +119,13 @@ class PageLayer:
                 f"(PathCollection) or a Text, got {type(self.artist).__name__}"
             )
         _check_placement(self.artist)
+        if self.vertices is not None:
+            if self.selected:
+                raise ValueError("a layer shows the selected point or its vertices, not both")
+            if isinstance(self.artist, Line2D) and self.artist.axes is not None \
+                    and any(_fractions(self.artist)):
+                raise TypeError("a line with vertices from a function has them in data "
+                                "coordinates (not in axes fractions)")
         self.artist.set_animated(True)  # left out of the background
 
     def _check_3d(self) -> None:
@@ -110,56 +136,91 @@ class PageLayer:
         if not _in_3d(self.artist):
             raise TypeError("in 3-D axes a page layer draws a line (Line3D, from ax.plot), "
                             f"got {type(self.artist).__name__}")
-        if self.weights is not None or self.selected:
-            raise ValueError("a line in 3-D axes is drawn from the kernel's data: no weights")
+        if self.vertices is not None or self.selected:
+            raise ValueError("a line in 3-D axes is drawn from the kernel's data: no vertices")
 
     @property
     def axes(self) -> Any:
         return self.artist.axes
 
-    def matrix(self, computed: Any, points: np.ndarray) -> np.ndarray | None:
-        """``W`` for ``frame`` (None: not linear now), checked once per new
-        ``W`` against the artist's data: a ``W`` that does not reproduce what
-        the kernel drew is never used (the layer is then sent as data)."""
-        if self.weights is None or self.selected:
-            return None
-        key = (len(points), self.key(computed) if self.key is not None else None)
-        if self._matrix is None or key != self._key:
-            self._key = key
-            try:
-                self._matrix = self.weights(computed)
-            except (ValueError, ArithmeticError) as error:  # e.g. points that must differ
-                log.warning("layer %r: no W (%s); sent as data", self.id, error)
-                self._matrix = None
-            self._checked = None
-        matrix = self._matrix
-        if matrix is None:
-            return None
-        if self._checked is None:
-            self._checked = _reproduces(matrix, points, vertices_of(self.artist))
-            if not self._checked:
-                log.warning("layer %r: W @ P differs from the artist's data; sent as data",
-                            self.id)
-        return matrix if self._checked else None
-
-    def source(self, computed: Any, points: np.ndarray | None) -> str:
+    @property
+    def source(self) -> str:
+        """Where the page takes the vertices from now (after :meth:`place`)."""
         if self.selected:
             return "selected"
-        if points is not None and self.matrix(computed, points) is not None:
-            return "weights"
-        return "data"
+        return "weights" if self.weights is not None else "data"
+
+    def place(self, computed: Any, points: np.ndarray | None, selected: int | None) -> None:
+        """Set the artist's data for ``computed`` and the target's ``points``
+        (``P[selected]`` for a selection ring; nothing for a layer whose
+        data ``_show`` sets), and its ``W`` where the vertices are linear in
+        ``P``: made from ``vertices`` on unit points when its key changed,
+        checked against the vertices. Raises :class:`LayerMismatch` when
+        ``W @ P`` is not them."""
+        self.weights = None
+        if self.selected:
+            if points is not None and selected is not None:
+                set_vertices(self.artist, points[[selected]])
+            return
+        if self.vertices is None:
+            return
+        drawn_now = np.atleast_2d(np.asarray(self.vertices(computed, points), dtype=float))
+        set_vertices(self.artist, drawn_now)
+        if points is None or (self.linear is not None and not self.linear(computed)):
+            return
+        key = (len(points), self.key(computed) if self.key is not None else None)
+        if self._made is None or self._made[0] != key:
+            try:
+                made = linear_weights(lambda unit: self.vertices(computed, unit), len(points))
+            except (ValueError, ArithmeticError) as error:
+                raise LayerMismatch(f"page layer {self.id!r}: no W from unit points "
+                                    f"({error})") from error
+            self._made = (key, made)
+        weights = self._made[1]
+        worst = _mismatch(weights, points, drawn_now)
+        if worst > TOLERANCE:
+            raise LayerMismatch(
+                f"page layer {self.id!r}: W @ P differs from its vertices by {worst:.3g} "
+                "of their size: they are not linear in the points (declare them not linear)")
+        self.weights = weights
 
 
-def _reproduces(matrix: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> bool:
-    if matrix.shape != (len(drawn), len(points)):
-        return False
+def _mismatch(weights: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> float:
+    """How far ``W @ P`` is from ``drawn``, relative to its size (inf when
+    the shapes or the breaks differ)."""
+    if weights.shape != (len(drawn), len(points)):
+        return np.inf
     with np.errstate(invalid="ignore"):
-        got = matrix @ points
+        got = weights @ points
     gaps = np.isnan(drawn)
-    if not np.array_equal(gaps, np.isnan(got)):
-        return False
+    if got.shape != drawn.shape or not np.array_equal(gaps, np.isnan(got)):
+        return np.inf
     scale = max(1.0, float(np.max(np.abs(np.where(gaps, 0.0, drawn)), initial=0.0)))
-    return bool(np.all(np.abs(np.where(gaps, 0.0, got - drawn)) <= 1e-9 * scale))
+    return float(np.max(np.abs(np.where(gaps, 0.0, got - drawn)), initial=0.0)) / scale
+
+
+def set_vertices(artist: Any, vertices: np.ndarray) -> None:
+    """Put ``vertices`` (data coordinates, ``(m, 2)``) into the artist, as
+    :func:`vertices_of` reads them back: a line's points, a collection's
+    segments (split at rows of NaN), a polygon's corners, a scatter's
+    offsets, a text's anchor (the first row)."""
+    vertices = np.asarray(vertices, dtype=float).reshape(-1, 2)
+    if isinstance(artist, Line2D):
+        artist.set_data(vertices[:, 0], vertices[:, 1])
+    elif isinstance(artist, LineCollection):
+        breaks = np.flatnonzero(np.all(np.isnan(vertices), axis=1))
+        pieces = np.split(vertices, breaks)
+        artist.set_segments([piece[~np.all(np.isnan(piece), axis=1)] for piece in pieces
+                             if np.any(~np.all(np.isnan(piece), axis=1))])
+    elif isinstance(artist, Polygon):
+        artist.set_xy(vertices)
+    elif isinstance(artist, PathCollection):
+        artist.set_offsets(vertices)
+    elif isinstance(artist, Text):
+        if len(vertices):
+            artist.set_position((float(vertices[0, 0]), float(vertices[0, 1])))
+    else:  # pragma: no cover - DRAWABLE is checked on declaration
+        raise TypeError(f"no vertices for {type(artist).__name__}")
 
 
 # -- vertices ---------------------------------------------------------------------

@@ -57,25 +57,29 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    text=..., visible=...)`` or set ``self._stale_background = True``)
    unless declared moving in one of two ways:
 
-   - **linear**, ``self._page_layer(id, artist, weights=w, key=k,
-     target="points")``: the page draws the artist as ``W @ P`` on every
-     pointer move. ``w(computed)`` returns ``W``, shape ``(vertices,
-     len(P))``, such that the artist's data after ``_show(computed)`` is
-     ``W @ P`` for the target's points ``P``; build it with
-     :func:`splinekit.weights.linear_weights` on the *same* construction
-     ``_show`` uses, e.g. ``lambda f: linear_weights(lambda P:
-     make_curve(f["kind"], P)(f["samples"]), len(f["points"]))``; return
-     None where it is not linear (the layer is then kernel-driven
-     for that state). ``k(computed)``: what ``W`` depends on besides the point
-     count (``W`` is computed again only when it changes). Every new ``W``
-     is checked once against the artist's data; one that does not reproduce
-     it is never used (logged; the layer is then sent as data).
-   - **kernel-driven**, ``self._page_layer(id, artist)`` (no ``weights``):
+   - **linear**, ``self._page_layer(id, artist, vertices=v, key=k,
+     target="points")``, declared once by the function that builds the
+     artist's vertices: ``v(computed, P)`` returns them, shape
+     ``(vertices, dim)``, for the target's points ``P``, coordinate by
+     coordinate, e.g. ``lambda c, P: make_curve(c["kind"], P)(c["samples"])``.
+     The figure sets the artist's data from it after ``_show(computed)``
+     (``_show`` leaves such an artist's data alone) and makes ``W`` by
+     running it on unit points (:func:`splinekit.weights.linear_weights`):
+     the page draws the artist as ``W @ P`` on every pointer move.
+     ``k(computed)``: what ``W`` depends on besides the point count (``W``
+     is made again only when it changes); ``linear=lambda c: ...`` says for
+     which values the vertices are linear in ``P`` at all (elsewhere they go
+     to the page as data). ``W @ P`` is checked against the vertices on
+     every update: a function that is not linear raises
+     :class:`~.layers.LayerMismatch` (the update is refused with that
+     message; a first update raises it out of the constructor).
+   - **kernel-driven**, ``self._page_layer(id, artist)`` (no ``vertices``):
      drawn by the page from the vertices the kernel sends after each update
      (a convex hull, arc-length samples, a motion curve). While such a layer
      is visible, every move of a drag goes to the kernel, two at a time.
      ``self._page_layer(id, artist, selected=True)`` draws ``P[selected]``
-     (a selection ring; the page moves it itself).
+     (a selection ring; the page moves it itself, the figure sets its data
+     from ``_selected``).
      ``self._page_layer(id, artist, target=None)``: kernel-driven, but
      depending on no draggable point (a cursor at a slider's value): a
      drag need not reach the kernel for it.
@@ -345,12 +349,13 @@ class LiveFigure:
         """Controls that are not a plain copy of one state entry."""
 
     # -- declaring what moves ------------------------------------------------------------
-    def _page_layer(self, id: str, artist: Any, weights: Any = None, key: Any = None,
-                    target: str | None = "points", selected: bool = False) -> PageLayer:
+    def _page_layer(self, id: str, artist: Any, vertices: Any = None, key: Any = None,
+                    linear: Any = None, target: str | None = "points",
+                    selected: bool = False) -> PageLayer:
         """Register ``artist`` as drawn by the page (see the module's documentation)."""
         if id in self._layers:
             raise ValueError(f"a page layer {id!r} exists already")
-        layer = PageLayer(id, artist, target=target, weights=weights, key=key,
+        layer = PageLayer(id, artist, target=target, vertices=vertices, key=key, linear=linear,
                           selected=selected)
         self._layers[id] = layer
         return layer
@@ -365,10 +370,10 @@ class LiveFigure:
     def _start(self, state: dict[str, Any]) -> None:
         """The first update: must succeed (bad constructor arguments raise here)."""
         computed = self._compute(state, False)
-        self._show(computed)
+        self._state, self._computed = dict(state), computed
+        self._draw(computed)
         if self.style != "default":  # larger points: margins for the labels
             keep_inside(self.figure)
-        self._state, self._computed = dict(state), computed
         self._after(self._state, computed)
         self._sync.sync()
         self._refresh(full=True)
@@ -379,14 +384,16 @@ class LiveFigure:
         Returns True when the change was made.
         """
         state = {**self._state, **changes}
+        last = self._state, self._computed
         try:
             computed = self._compute(state, preview)
-            self._show(computed)
+            self._state, self._computed = state, computed
+            self._draw(computed)
             self._after(state, computed)
         except Exception as error:  # a callback must never throw into the void
+            self._state, self._computed = last
             self._fail(error)
             return False
-        self._state, self._computed = state, computed
         self.last_error = None
         self._set_message("")
         try:
@@ -426,7 +433,7 @@ class LiveFigure:
         self._set_message(short_message(error), error=True)
         if self._computed is not None:
             try:  # put back the artists of the last good state
-                self._show(self._computed)
+                self._draw(self._computed)
                 self._after(self._state, self._computed)
             except Exception as again:  # pragma: no cover - the last state was drawn before
                 log.debug("could not restore the last state", exc_info=again)
@@ -435,6 +442,19 @@ class LiveFigure:
             self._refresh()
         except Exception as again:  # pragma: no cover
             log.debug("could not redraw", exc_info=again)
+
+    def _draw(self, computed: Any) -> None:
+        """Show ``computed`` (of the current state): the widget's artists
+        (``_show``), then the page layers' data and ``W`` from their
+        declarations (raises :class:`~.layers.LayerMismatch`)."""
+        self._show(computed)
+        targets: dict[str, np.ndarray] = {}
+        for name, _ax, points in self._targets():
+            targets.setdefault(name, np.asarray(points, dtype=float))
+        for layer in self._layers.values():
+            points = targets.get(layer.target)
+            selected = self._selected(layer.target) if layer.selected else None
+            layer.place(computed, points, selected)
 
     def _set_static(self, artist: Any, text: str | None = None, visible: bool | None = None):
         """Change an artist of the background (a readout that rarely changes:
@@ -542,12 +562,11 @@ class LiveFigure:
         local = {layer.target for layer in self._layers.values()}
         layers, visible, data, matrices = [], {}, {}, {}
         for layer in self._layers.values():
-            points = targets.get(layer.target, (None, None))[1]
-            source = layer.source(self._computed, points)
+            source = layer.source
             shown = drawn(layer.artist)
             visible[layer.id] = shown
             if source == "weights":
-                matrices[layer.id] = layer.matrix(self._computed, points)
+                matrices[layer.id] = layer.weights
             elif source == "data" and shown:
                 data[layer.id] = _plain(page_vertices(layer.artist))
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),

@@ -22,7 +22,6 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ..weights import linear_weights
 from .controls import slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -135,8 +134,7 @@ class MotionCurveEditor(LiveFigure):
         # the keys as W @ P with W the identity (while a key is held between
         # its neighbours, the kernel's keys instead); the rest from the kernel
         self._page_layer("keys", self.motion_curve.keys, target="keys",
-                         key=lambda f: f["held"], weights=lambda f: None if f["held"] else
-                         linear_weights(lambda P: P, len(f["keys"]) - 2))
+                         vertices=lambda c, P: P, linear=lambda c: not c["held"])
         self._page_layer("motion", self.motion_curve.line)
         self._page_layer("cursor", self.cursor)
         self._page_layer("speed", self.speed_line)
@@ -240,7 +238,7 @@ class MotionCurveEditor(LiveFigure):
         }
 
     def _show(self, computed: dict[str, Any]) -> None:
-        self.motion_curve.update(computed["motion"], computed["keys"][1:-1])
+        self.motion_curve.update(computed["motion"])  # the keys: a page layer
         time = computed["time"]
         self.cursor.set_data([time], [computed["distance"]])
         self.speed_line.set_data(self.motion_curve.samples, computed["speed"])

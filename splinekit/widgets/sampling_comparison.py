@@ -3,11 +3,11 @@ parameter steps, constant speed (arc length), and a motion curve.
 
 Drawn by the page (see :mod:`.live`): the curves, the control polygons, the
 uniform-parameter samples and the dot at that ``time`` are linear in the
-control points (``W`` from :func:`splinekit.weights.curve_weights` at the
-same parameters), so the page moves them as ``W @ P`` on every pointer
-move; the arc-length and motion-curve samples, their dots and every tick
-across the curve (unit normals: not linear) come from the kernel after each
-update, two messages at a time.
+control points (``W``: the curve's basis functions at those parameters),
+so the page moves them as ``W @ P`` on every pointer move; the arc-length
+and motion-curve samples, their dots and every tick across the curve (unit
+normals: not linear) come from the kernel after each update, two messages
+at a time.
 """
 
 from __future__ import annotations
@@ -22,7 +22,6 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from ..weights import curve_weights
 from .controls import dropdown, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -145,32 +144,35 @@ class SamplingComparison(LiveFigure):
     def _declare_layers(self) -> None:
         """Per panel: polygon, curve, and (left panel) the uniform samples and
         their dot as ``W @ P``; the other samples, dots and all ticks from
-        the kernel."""
-        kind = lambda f: f["kind"]  # noqa: E731
+        the kernel. A given curve has no draggable points: its layers are
+        the kernel's (``P`` is None)."""
+        kind = lambda c: c["kind"]  # noqa: E731
+        on = self._on_curve
         for k in range(len(self.axes)):
+            per_segment = self.curves[k].per_segment
             self._page_layer(f"polygon-{k}", self.polygons[k].line,
-                             weights=lambda f: self._weights(f, None))
-            self._page_layer(f"curve-{k}", self.curves[k].line, key=kind,
-                             weights=lambda f, k=k: self._weights(
-                                 f, plot.curve_samples(f["curve"], self.curves[k].per_segment)))
+                             vertices=lambda c, P: c["points"] if P is None else P)
+            self._page_layer(f"curve-{k}", self.curves[k].line, key=kind, vertices=lambda c, P,
+                             n=per_segment: on(c, P, plot.curve_samples(c["curve"], n)))
             self._page_layer(f"ticks-{k}", self.ticks[k].ticks)
-        self._page_layer("samples-0", self.ticks[0].dots, key=lambda f: (f["kind"], f["n"]),
-                         weights=lambda f: self._weights(f, f["parameters"][0][:-1]))
-        self._page_layer("dot-0", self.dots[0], key=lambda f: (f["kind"], f["time"]),
-                         weights=lambda f: self._weights(f, f["parameters"][0][-1:]))
+        self._page_layer("samples-0", self.ticks[0].dots, key=lambda c: (c["kind"], c["n"]),
+                         vertices=lambda c, P: on(c, P, c["parameters"][0][:-1]))
+        self._page_layer("dot-0", self.dots[0], key=lambda c: (c["kind"], c["time"]),
+                         vertices=lambda c, P: on(c, P, c["parameters"][0][-1:]))
         for k in (1, 2):
             self._page_layer(f"samples-{k}", self.ticks[k].dots)
             self._page_layer(f"dot-{k}", self.dots[k])
 
-    def _weights(self, computed: dict[str, Any], parameters: Any) -> np.ndarray | None:
-        """``W`` of the curve at ``parameters`` (None: the points
-        themselves), None for a given curve (its points do not move)."""
-        count = len(computed["points"])
-        if self._fixed_curve is not None or not EDITOR_KINDS[computed["kind"]].linear:
-            return None
-        if parameters is None:
-            return np.eye(count)
-        return curve_weights(EDITOR_KINDS[computed["kind"]].make, count, parameters)
+    @staticmethod
+    def _on_curve(computed: dict[str, Any], points: np.ndarray | None, t: Any) -> np.ndarray:
+        """The curve at the parameters ``t`` (inside its domain): the one shown
+        for the state's points (or a given curve's), else (unit points, for
+        ``W``) the same kind's on ``points``, on the trusted path."""
+        if points is None or points is computed["points"]:
+            curve = computed["curve"]
+        else:
+            curve = EDITOR_KINDS[computed["kind"]].make(points, check=False)
+        return curve(np.asarray(t, dtype=float), check=False)
 
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -232,9 +234,8 @@ class SamplingComparison(LiveFigure):
         }
 
     def _show(self, computed: dict[str, Any]) -> None:
-        for k in range(3):
-            self.curves[k].update(computed["curve"])
-            self.polygons[k].update(computed["points"], check=False)  # checked on the way in
+        self.ticks[0].set_ticks(computed["samples"][0], computed["derivatives"][0])
+        for k in (1, 2):
             self.ticks[k].set_points(computed["samples"][k], computed["derivatives"][k])
             dot = computed["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
