@@ -1,3 +1,4 @@
+// @ts-check
 // splinekit live figure, the page's side (an anywidget front-end module).
 //
 // Two canvases, one over the other:
@@ -7,25 +8,430 @@
 //           styles; it takes the pointer and the keyboard.
 // A layer's vertices are W @ P (W from the kernel, P the draggable points the
 // page moves itself), P[selected], or data the kernel sent. Pointer moves
-// redraw the overlay at once; messages to the kernel are paced: at most two
-// unanswered, consecutive moves merged (the newest wins), none at all while
-// dragging when nothing the kernel computes moves. No build step, no
-// dependencies.
+// redraw the overlay at once; messages to the kernel are paced (the kernel
+// says how: its `pacing` trait): a few unanswered at most, consecutive moves
+// merged (the newest wins), none at all while dragging when nothing the
+// kernel computes moves. No build step, no dependencies.
+//
+// The parts, each a function or a factory with its own state, exported by
+// name for the tests (tests/js); anywidget takes the default export:
+//   geometry        data <-> device pixels, the clamp to the axes' limits,
+//                   W @ P, the projection of 3-D vertices
+//   createFigure    what the page shows: scene, points, selection, W, the
+//                   kernel's vertices, the picture's geometry; picking
+//   createOutbox    the messages to the kernel and their pacing
+//   createPainter   the layers drawn on a 2-D context
+//   createPointer   mouse, touch and pen, through a small input interface
+//   createKeyboard  Tab, the arrows, Insert and Delete, through the same
+//   watchControls   the widget's sliders, heard in the page
+//   render          anywidget's entry: the canvases, the model's traits, wiring
 
-const IN_FLIGHT = 2;
-const LOST_AFTER_MS = 2000;
-const DOUBLE_MS = 400;
+/**
+ * @typedef {number[]} Point  [x, y] (or [x, y, z] for 3-D vertices)
+ * @typedef {{transform: number[] | null, clip: number[], limits: number[] | null,
+ *            projection?: number[], perspective?: boolean}} Axes
+ *   one axes of the picture: data -> device px [a, b, c, d, e, f], clip box
+ *   [x, y, w, h] in device px, limits [x0, x1, y0, y1]
+ * @typedef {{version: number, width: number, height: number, scale: number,
+ *            fit?: number, pixels_per_point: number, axes: Axes[]}} PictureMeta
+ * @typedef {{id: string, axes: number, target: string | null, source: string,
+ *            style: any}} Layer
+ * @typedef {{name: string, axes: number, local: boolean, addable: boolean}} Target
+ * @typedef {{width?: number, height?: number, pick_radius?: number, layers?: Layer[],
+ *            targets?: Target[], move_interval_ms?: number | null, key_step?: number[],
+ *            forward_mouse?: boolean}} Scene
+ * @typedef {{seq?: number, points?: Object<string, Point[]>,
+ *            selected?: Object<string, number>, visible?: Object<string, boolean>,
+ *            data?: Object<string, (number | null)[][]>}} Update
+ * @typedef {{rows: number, cols: number, values: Float64Array}} Weights
+ * @typedef {{in_flight: number, lost_after_ms: number}} Pacing
+ * @typedef {{type: string, seq?: number, [key: string]: any}} Message
+ * @typedef {{target: string, axes: number, index: number, distance: number}} Hit
+ */
+
+const DOUBLE_MS = 400; // two presses this close in time and place: a double-click
 const DOUBLE_CSS_PX = 8;
 
+// -- geometry ---------------------------------------------------------------------
+
+/**
+ * The device pixel of data point (x, y) in axes of affine map `transform`.
+ * @param {number[]} transform  [a, b, c, d, e, f] as the canvas' setTransform
+ * @param {number} x
+ * @param {number} y
+ * @returns {number[]}
+ */
+export function toPixel(transform, x, y) {
+  const [a, b, c, d, e, f] = transform;
+  return [a * x + c * y + e, b * x + d * y + f];
+}
+
+/**
+ * Data vertices -> device pixels.
+ * @param {number[]} transform
+ * @param {Point[]} V
+ * @returns {number[][]}
+ */
+export function toPixels(transform, V) {
+  return V.map(([x, y]) => toPixel(transform, x, y));
+}
+
+/**
+ * `xy` held inside `limits` [x0, x1, y0, y1] (either order); none: as it is.
+ * @param {number[] | null | undefined} limits
+ * @param {number[]} xy
+ * @returns {number[]}
+ */
+export function clampToLimits(limits, xy) {
+  if (!limits) return xy;
+  const hold = (/** @type {number} */ v, /** @type {number} */ a, /** @type {number} */ b) =>
+    Math.min(Math.max(v, Math.min(a, b)), Math.max(a, b));
+  return [hold(xy[0], limits[0], limits[1]), hold(xy[1], limits[2], limits[3])];
+}
+
+/**
+ * Device pixel (x, y) -> data coordinates of `axes` (held inside its limits
+ * with `clamp`: a drag may leave the axes).
+ * @param {Axes} axes
+ * @param {number} x
+ * @param {number} y
+ * @param {boolean} clamp
+ * @returns {number[]}
+ */
+export function toData(axes, x, y, clamp) {
+  const [a, b, c, d, e, f] = /** @type {number[]} */ (axes.transform);
+  const det = a * d - b * c;
+  const xy = [(d * (x - e) - c * (y - f)) / det, (-b * (x - e) + a * (y - f)) / det];
+  return clamp ? clampToLimits(axes.limits, xy) : xy;
+}
+
+/**
+ * W @ P for 2-D points: the vertices of a layer the page computes.
+ * @param {Weights} W
+ * @param {Point[]} P
+ * @returns {number[][]}
+ */
+export function weighted(W, P) {
+  const V = new Array(W.rows);
+  const w = W.values;
+  for (let r = 0; r < W.rows; r++) {
+    let x = 0;
+    let y = 0;
+    const row = r * W.cols;
+    for (let j = 0; j < W.cols; j++) {
+      x += w[row + j] * P[j][0];
+      y += w[row + j] * P[j][1];
+    }
+    V[r] = [x, y];
+  }
+  return V;
+}
+
+/**
+ * 3-D vertices projected with the matrix M (4x4, rows) of the picture shown,
+ * as matplotlib projects a line: (x', y', z', w) = M (x, y, z, 1) -> (x'/w,
+ * y'/w), left out (a break) when a perspective M puts it outside the view.
+ * 2-D vertices, or axes without a projection: as they are.
+ * @param {Point[] | null} V
+ * @param {Axes | null | undefined} axes
+ * @returns {Point[] | null}
+ */
+export function project(V, axes) {
+  const M = axes && axes.projection;
+  if (!M || !V || !axes) return V;
+  return V.map((p) => {
+    if (p.length < 3) return p;
+    const [x, y, z] = p;
+    if (![x, y, z].every(Number.isFinite)) return [NaN, NaN];
+    const w = M[12] * x + M[13] * y + M[14] * z + M[15];
+    const u = (M[0] * x + M[1] * y + M[2] * z + M[3]) / w;
+    const v = (M[4] * x + M[5] * y + M[6] * z + M[7]) / w;
+    const depth = (M[8] * x + M[9] * y + M[10] * z + M[11]) / w;
+    if (axes.perspective && !(Math.abs(u) <= 1 && Math.abs(v) <= 1 && depth <= 0)) {
+      return [NaN, NaN];
+    }
+    return [u, v];
+  });
+}
+
+/**
+ * Little-endian float64 numbers of a byte view (copied: a buffer from the
+ * socket need not be 8-byte aligned).
+ * @param {DataView | ArrayBufferView | null | undefined} view
+ * @returns {Float64Array}
+ */
+export function floats(view) {
+  if (!view || !view.byteLength) return new Float64Array(0);
+  const bytes = new Uint8Array(view.buffer, view.byteOffset, view.byteLength);
+  return new Float64Array(bytes.slice().buffer);
+}
+
+// -- what the page shows ------------------------------------------------------------
+
+/**
+ * The figure as the page shows it: what the kernel sent (scene, W, update,
+ * the picture's geometry) and the points the page moves itself. No DOM and
+ * no model: whatever feeds it (the kernel's traits, a saved state) calls
+ * the take* methods.
+ */
+export function createFigure() {
+  /** @type {Scene} */
+  let scene = {};
+  /** @type {Layer[]} */
+  let layers = [];
+  /** @type {PictureMeta | null} */
+  let meta = null;
+  /** @type {Object<string, Point[]>} */
+  const points = {};
+  /** @type {Object<string, number>} */
+  const selected = {};
+  let kernelSelects = new Set(); // the targets whose selection the kernel keeps
+  /** @type {Object<string, boolean>} */
+  let visible = {};
+  /** @type {Object<string, Point[]>} */
+  let data = {};
+  /** @type {Object<string, Weights>} */
+  let weights = {};
+  let updateSeq = 0;
+  /** @type {string | null} */
+  let focus = null; // the target the keyboard moves
+
+  /** @param {string | null} name @returns {Target | null} */
+  function target(name) {
+    return (scene.targets || []).find((t) => t.name === name) || null;
+  }
+
+  /** @param {Layer} layer @returns {Point[] | null} its vertices now (null: not yet) */
+  function vertices(layer) {
+    const P = layer.target === null ? undefined : points[layer.target];
+    if (layer.source === "selected") {
+      const i = layer.target === null ? undefined : selected[layer.target];
+      return P && i !== undefined && i < P.length ? [P[i]] : [];
+    }
+    if (layer.source === "weights") {
+      const W = weights[layer.id];
+      return W && P && W.cols === P.length ? weighted(W, P) : null; // not in step: skip
+    }
+    return data[layer.id] || [];
+  }
+
+  return {
+    get scene() { return scene; },
+    get meta() { return meta; },
+    get layers() { return layers; },
+    get updateSeq() { return updateSeq; },
+    get focus() { return focus; },
+    set focus(name) { focus = name; },
+    points, selected, target, vertices,
+    /** @param {Scene} next */
+    takeScene(next) {
+      scene = next || {};
+      layers = (scene.layers || []).slice().sort((a, b) => a.style.zorder - b.style.zorder);
+    },
+    /** @param {{layers?: Object<string, number[]>}} index @param {Float64Array} values */
+    takeWeights(index, values) {
+      weights = {};
+      for (const [id, [offset, rows, cols]] of Object.entries(index.layers || {})) {
+        weights[id] = { rows, cols, values: values.subarray(offset, offset + rows * cols) };
+      }
+    },
+    /**
+     * The kernel's update; its points and selection replace the page's unless
+     * the page is `ahead` of them (a drag, moves not yet answered).
+     * @param {Update} update @param {(seq: number) => boolean} ahead
+     */
+    takeUpdate(update, ahead) {
+      updateSeq = update.seq || 0;
+      visible = update.visible || {};
+      data = {}; // a break of a line (NaN) comes as null
+      for (const [id, V] of Object.entries(update.data || {})) {
+        data[id] = V.map((row) => row.map((c) => (c === null ? NaN : c)));
+      }
+      const current = !ahead(updateSeq);
+      for (const [name, list] of Object.entries(update.points || {})) {
+        if (current || !(name in points)) points[name] = list.map((p) => p.slice());
+      }
+      kernelSelects = new Set(Object.keys(update.selected || {}));
+      for (const [name, index] of Object.entries(update.selected || {})) {
+        if (current || !(name in selected)) selected[name] = index;
+      }
+    },
+    /** @param {PictureMeta} next */
+    takePicture(next) { meta = next; },
+    /** @returns {{layer: Layer, axes: Axes, vertices: Point[]}[]} what to draw, in z order */
+    drawn() {
+      const shown = [];
+      for (const layer of layers) {
+        const axes = meta && meta.axes[layer.axes];
+        if (!visible[layer.id] || !axes || !axes.transform) continue;
+        const V = project(vertices(layer), axes);
+        if (V && V.length) shown.push({ layer, axes, vertices: V });
+      }
+      return shown;
+    },
+    /** The selection the kernel keeps, as the page shows it. */
+    kernelSelected() {
+      return Object.fromEntries(Object.entries(selected).filter(([n]) => kernelSelects.has(n)));
+    },
+    /** @param {Layer} layer @returns {boolean} */
+    isVisible(layer) { return !!visible[layer.id]; },
+  };
+}
+
+/** @typedef {ReturnType<typeof createFigure>} Figure */
+
+/**
+ * The draggable point nearest device pixel (x, y) within the pick radius
+ * (points; doubled for a finger), or null.
+ * @param {Figure} figure @param {number} x @param {number} y @param {boolean} touch
+ * @returns {Hit | null}
+ */
+export function pick(figure, x, y, touch) {
+  const meta = figure.meta;
+  if (!meta) return null;
+  const radius = (figure.scene.pick_radius || 10) * meta.pixels_per_point * (touch ? 2 : 1);
+  /** @type {Hit | null} */
+  let best = null;
+  for (const target of figure.scene.targets || []) {
+    const ax = meta.axes[target.axes];
+    const P = figure.points[target.name];
+    if (!ax || !ax.transform || !P || !inside(ax, x, y)) continue;
+    for (let index = 0; index < P.length; index++) {
+      const [px, py] = toPixel(ax.transform, P[index][0], P[index][1]);
+      const distance = Math.hypot(px - x, py - y);
+      if (distance <= radius && (!best || distance < best.distance)) {
+        best = { target: target.name, axes: target.axes, index, distance };
+      }
+    }
+  }
+  return best;
+}
+
+/** @param {Axes} ax @param {number} x @param {number} y */
+function inside(ax, x, y) {
+  const [x0, y0, w, h] = ax.clip;
+  return x0 <= x && x <= x0 + w && y0 <= y && y <= y0 + h;
+}
+
+/**
+ * The target that takes a new point at device pixel (x, y): one that can
+ * add points, in the axes there.
+ * @param {Figure} figure @param {number} x @param {number} y @returns {Target | null}
+ */
+export function addTarget(figure, x, y) {
+  const meta = figure.meta;
+  if (!meta) return null;
+  const axes = meta.axes.findIndex((ax) => inside(ax, x, y));
+  return (figure.scene.targets || []).find((t) => t.addable && t.axes === axes) || null;
+}
+
+// -- messages to the kernel ------------------------------------------------------------
+
+/**
+ * The page's messages to the kernel, paced: at most `pacing().in_flight`
+ * unanswered (one unanswered for `lost_after_ms` counts as lost); a move
+ * replaces the move of the same point still waiting (the newest wins), a
+ * control's value the same control's; a move of a target the page draws
+ * itself waits for `moveInterval(target)` ms since the last (null: not sent
+ * at all, the release carries it). Told there is no kernel, it keeps the
+ * newest of everything and sends nothing until there is one again.
+ * `stats.sent` and `stats.acks` count what went and what was answered.
+ * @param {{transport: (m: Message) => void, pacing: () => Pacing,
+ *          moveInterval: (target: string) => number | null, now?: () => number,
+ *          setTimer?: (f: () => void, ms: number) => any, clearTimer?: (t: any) => void,
+ *          stats?: {sent: number, acks: number}}} options
+ */
+export function createOutbox({ transport, pacing, moveInterval, now = () => performance.now(),
+                               setTimer = setTimeout, clearTimer = clearTimeout,
+                               stats = { sent: 0, acks: 0 } }) {
+  /** @type {Message[]} */
+  const queue = [];
+  let inFlight = 0;
+  let sentAt = 0;
+  let seq = 0;
+  let lastMove = 0;
+  let pointSeq = 0; // of the last message about points
+  let timer = /** @type {any} */ (null);
+  let kernel = true;
+
+  /** @param {Message} message the newest of its kind replaces the one waiting */
+  function send(message) {
+    const last = queue[queue.length - 1];
+    const same = (/** @type {Message} */ m) => m.type === "control" && m.name === message.name;
+    if (message.type === "move" && last && last.type === "move" &&
+        last.target === message.target && last.index === message.index) {
+      queue[queue.length - 1] = message;
+    } else if (message.type === "mouse" && message.event === "move" && last &&
+               last.type === "mouse" && last.event === "move") {
+      queue[queue.length - 1] = message;
+    } else if (message.type === "control" && queue.some(same)) {
+      queue[queue.findIndex(same)] = message; // where the first unsent one was
+    } else {
+      queue.push(message);
+    }
+    pump();
+  }
+
+  function pump() {
+    if (!kernel) return;
+    const time = now();
+    const { in_flight: most, lost_after_ms: lost } = pacing();
+    if (inFlight > 0 && time - sentAt > lost) inFlight = 0;
+    while (queue.length && inFlight < most) {
+      const message = queue[0];
+      if (message.type === "move") {
+        const interval = moveInterval(message.target);
+        if (interval === null) { queue.shift(); continue; } // the release carries it
+        const wait = lastMove + interval - time;
+        if (wait > 0) {
+          if (!timer) timer = setTimer(() => { timer = null; pump(); }, wait);
+          return;
+        }
+        lastMove = time;
+      }
+      queue.shift();
+      message.seq = ++seq;
+      if (message.type !== "view") pointSeq = message.seq;
+      transport(message);
+      inFlight += 1;
+      sentAt = time;
+      stats.sent += 1;
+    }
+  }
+
+  return {
+    send, pump, stats,
+    /** @param {Message} message sent at once, unnumbered (the view, a picture's ack) */
+    sendNow(message) { if (kernel) transport(message); },
+    /** The kernel answered one message. */
+    acknowledged() { inFlight = Math.max(0, inFlight - 1); stats.acks += 1; pump(); },
+    /** @param {boolean} available whether a kernel listens (none: hold everything) */
+    setKernel(available) { kernel = available; if (available) { inFlight = 0; pump(); } },
+    /** Whether a message about the points waits to be sent. */
+    unsentPointChange() { return queue.some((m) => m.type !== "view" && m.type !== "image-ack"); },
+    /** @param {number} updateSeq whether the page is ahead of the update answering it */
+    ahead(updateSeq) { return this.unsentPointChange() || updateSeq < pointSeq; },
+    get inFlight() { return inFlight; },
+    get unsent() { return queue.length; },
+    close() { if (timer) clearTimer(timer); timer = null; },
+  };
+}
+
+// -- drawing ----------------------------------------------------------------------------
+
+/** @param {number[] | null | undefined} c RGBA in 0..1 @returns {string | null} */
 function rgba(c) {
   return c ? `rgba(${Math.round(c[0] * 255)},${Math.round(c[1] * 255)},` +
              `${Math.round(c[2] * 255)},${c[3]})` : null;
 }
 
-function markerPath(marker, ppp) {
-  // matplotlib path codes: 1 MOVETO, 2 LINETO, 3 CURVE3, 4 CURVE4, 79 CLOSEPOLY;
-  // vertices in points with y up; the canvas has y down
-  const path = new Path2D();
+/**
+ * A matplotlib path (codes 1 MOVETO, 2 LINETO, 3 CURVE3, 4 CURVE4, 79
+ * CLOSEPOLY; vertices in points, y up) on a path of the canvas (y down),
+ * `ppp` pixels per point.
+ * @param {{path: number[][]}} marker @param {number} ppp @param {any} path a Path2D
+ */
+function markerPath(marker, ppp, path) {
   const v = marker.path;
   for (let i = 0; i < v.length; i++) {
     const [code, x, y] = v[i];
@@ -45,78 +451,406 @@ function markerPath(marker, ppp) {
   return path;
 }
 
-// -- scatters and texts (layers of a PathCollection or a Text) ----------------------
-const unitPaths = new WeakMap(); // style -> Path2D of its marker at size 1 pt
-
+/**
+ * @template T
+ * @param {T[] | null | undefined} list @param {number} i
+ * @returns {T | null} matplotlib repeats a collection's shorter property lists
+ */
 function perPoint(list, i) {
-  // matplotlib repeats a collection's shorter property lists
   return list && list.length ? list[i % list.length] : null;
 }
 
-function drawScatter(ctx, style, px, ppp) {
-  // one marker path scaled by sqrt(size) points per point, face then edge
-  let unit = unitPaths.get(style);
-  if (!unit) { unit = markerPath(style, 1); unitPaths.set(style, unit); }
-  const base = ctx.getTransform();
-  ctx.setLineDash([]);
-  ctx.lineJoin = style.join;
-  ctx.lineCap = style.cap;
-  for (let i = 0; i < px.length; i++) {
-    const [x, y] = px[i];
-    const k = Math.sqrt(perPoint(style.sizes, i) || 0) * ppp;
-    if (!Number.isFinite(x) || !Number.isFinite(y) || !(k > 0)) continue;
-    ctx.setTransform(k, 0, 0, k, x, y);
-    const face = perPoint(style.faces, i);
-    const edge = perPoint(style.edges, i);
-    const width = perPoint(style.widths, i) || 0;
-    if (face) { ctx.fillStyle = rgba(face); ctx.fill(unit); }
-    if (edge && width > 0) {
-      ctx.lineWidth = width * ppp / k;
-      ctx.strokeStyle = rgba(edge);
-      ctx.stroke(unit);
-    }
-  }
-  ctx.setTransform(base);
-}
-
+/** @type {Object<string, CanvasTextAlign>} matplotlib's ha -> the canvas' */
 const TEXT_ALIGN = { left: "left", center: "center", right: "right" };
+/** @type {Object<string, CanvasTextBaseline>} matplotlib's va -> the canvas' */
 const TEXT_BASELINE = { baseline: "alphabetic", center_baseline: "middle", center: "middle",
                         top: "top", bottom: "bottom" };
 
-function drawText(ctx, style, px, ppp) {
-  // at each vertex (the anchor), shifted by the offset in points (y up)
-  if (!style.text || !style.color) return;
-  const size = style.size * ppp;
-  ctx.font = `${style.style} ${style.weight} ${size}px "${style.family}", sans-serif`;
-  ctx.fillStyle = rgba(style.color);
-  ctx.textAlign = TEXT_ALIGN[style.ha] || "left";
-  ctx.textBaseline = TEXT_BASELINE[style.va] || "alphabetic";
-  const lines = String(style.text).split("\n");
-  const step = size * (style.linespacing || 1.2);
-  const spread = (lines.length - 1) * step;
-  const first = style.va === "top" ? 0 : style.va === "center" ||
-                style.va === "center_baseline" ? -spread / 2 : -spread;
-  const [dx, dy] = style.offset || [0, 0];
-  for (const [x, y] of px) {
-    if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-    ctx.save();
-    ctx.translate(x + dx * ppp, y - dy * ppp);
-    if (style.rotation) ctx.rotate(-style.rotation * Math.PI / 180);
-    lines.forEach((line, j) => ctx.fillText(line, 0, first + j * step));
-    ctx.restore();
+/**
+ * Draws layers on a 2-D context in their matplotlib styles: lines, polygons,
+ * markers, scatters, texts, clipped to their axes. It knows no model: it is
+ * given the picture's geometry and each layer's vertices.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {() => any} makePath a new Path2D
+ */
+export function createPainter(ctx, makePath = () => new Path2D()) {
+  const markers = new Map(); // layer id -> [ppp, Path2D]
+  const units = new WeakMap(); // scatter style -> Path2D of its marker at 1 pt
+
+  /** @param {{layer: Layer, axes: Axes, vertices: Point[]}[]} shown @param {number} ppp */
+  function paint(shown, ppp) {
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+    for (const { layer, axes, vertices } of shown) {
+      const px = toPixels(/** @type {number[]} */ (axes.transform), vertices);
+      const style = layer.style;
+      ctx.save();
+      if (style.clip) {
+        const [x0, y0, w, h] = axes.clip;
+        ctx.beginPath();
+        ctx.rect(x0, y0, w, h);
+        ctx.clip();
+      }
+      if (style.type === "scatter") scatter(style, px, ppp);
+      else if (style.type === "text") text(style, px, ppp);
+      else line(layer, style, px, ppp);
+      ctx.restore();
+    }
+  }
+
+  /** @param {Layer} layer @param {any} style @param {number[][]} px @param {number} ppp */
+  function line(layer, style, px, ppp) {
+    ctx.lineWidth = style.width * ppp;
+    ctx.lineCap = style.cap;
+    ctx.lineJoin = style.join;
+    ctx.setLineDash(style.dashes ? style.dashes.map((/** @type {number} */ v) => v * ppp) : []);
+    ctx.lineDashOffset = (style.dash_offset || 0) * ppp;
+    ctx.beginPath();
+    let open = false;
+    for (const [x, y] of px) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) { open = false; continue; }
+      if (open) ctx.lineTo(x, y); else { ctx.moveTo(x, y); open = true; }
+    }
+    if (style.type === "polygon") {
+      ctx.closePath();
+      if (style.face) { ctx.fillStyle = /** @type {string} */ (rgba(style.face)); ctx.fill(); }
+    }
+    if (style.color && style.width > 0) {
+      ctx.strokeStyle = /** @type {string} */ (rgba(style.color));
+      ctx.stroke();
+    }
+    if (style.marker) marks(layer, style.marker, px, ppp);
+  }
+
+  /** @param {Layer} layer @param {any} marker @param {number[][]} px @param {number} ppp */
+  function marks(layer, marker, px, ppp) {
+    let cached = markers.get(layer.id);
+    if (!cached || cached[0] !== ppp) {
+      cached = [ppp, markerPath(marker, ppp, makePath())];
+      markers.set(layer.id, cached);
+    }
+    const path = cached[1];
+    ctx.setLineDash([]);
+    ctx.lineWidth = marker.edge_width * ppp;
+    ctx.lineJoin = marker.join;
+    ctx.lineCap = marker.cap;
+    const face = rgba(marker.face);
+    const edge = rgba(marker.edge);
+    const clip = ctx.getTransform();
+    for (const [x, y] of px) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      ctx.setTransform(clip.a, clip.b, clip.c, clip.d, x, y);
+      if (face) { ctx.fillStyle = face; ctx.fill(path); }
+      if (edge && marker.edge_width > 0) { ctx.strokeStyle = edge; ctx.stroke(path); }
+    }
+    ctx.setTransform(clip);
+  }
+
+  /** One marker path scaled by sqrt(size) points per point, face then edge.
+   * @param {any} style @param {number[][]} px @param {number} ppp */
+  function scatter(style, px, ppp) {
+    let unit = units.get(style);
+    if (!unit) { unit = markerPath(style, 1, makePath()); units.set(style, unit); }
+    const base = ctx.getTransform();
+    ctx.setLineDash([]);
+    ctx.lineJoin = style.join;
+    ctx.lineCap = style.cap;
+    for (let i = 0; i < px.length; i++) {
+      const [x, y] = px[i];
+      const k = Math.sqrt(perPoint(style.sizes, i) || 0) * ppp;
+      if (!Number.isFinite(x) || !Number.isFinite(y) || !(k > 0)) continue;
+      ctx.setTransform(k, 0, 0, k, x, y);
+      const face = perPoint(style.faces, i);
+      const edge = perPoint(style.edges, i);
+      const width = perPoint(style.widths, i) || 0;
+      if (face) { ctx.fillStyle = /** @type {string} */ (rgba(face)); ctx.fill(unit); }
+      if (edge && width > 0) {
+        ctx.lineWidth = width * ppp / k;
+        ctx.strokeStyle = /** @type {string} */ (rgba(edge));
+        ctx.stroke(unit);
+      }
+    }
+    ctx.setTransform(base);
+  }
+
+  /** At each vertex (the anchor), shifted by the offset in points (y up).
+   * @param {any} style @param {number[][]} px @param {number} ppp */
+  function text(style, px, ppp) {
+    if (!style.text || !style.color) return;
+    const size = style.size * ppp;
+    ctx.font = `${style.style} ${style.weight} ${size}px "${style.family}", sans-serif`;
+    ctx.fillStyle = /** @type {string} */ (rgba(style.color));
+    ctx.textAlign = TEXT_ALIGN[style.ha] || "left";
+    ctx.textBaseline = TEXT_BASELINE[style.va] || "alphabetic";
+    const lines = String(style.text).split("\n");
+    const step = size * (style.linespacing || 1.2);
+    const spread = (lines.length - 1) * step;
+    const first = style.va === "top" ? 0 : style.va === "center" ||
+                  style.va === "center_baseline" ? -spread / 2 : -spread;
+    const [dx, dy] = style.offset || [0, 0];
+    for (const [x, y] of px) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      ctx.save();
+      ctx.translate(x + dx * ppp, y - dy * ppp);
+      if (style.rotation) ctx.rotate(-style.rotation * Math.PI / 180);
+      lines.forEach((one, j) => ctx.fillText(one, 0, first + j * step));
+      ctx.restore();
+    }
+  }
+
+  return { paint, /** Marker paths are made again (a new scene or scale). */
+           forget() { markers.clear(); } };
+}
+
+// -- input ---------------------------------------------------------------------------------
+
+/**
+ * What the pointer and the keyboard act on.
+ * @typedef {{figure: Figure, send: (m: Message) => void, draw: () => void,
+ *            surface: {point: (e: {clientX: number, clientY: number}) => number[],
+ *                      focus: () => void, blur: () => void,
+ *                      capture: (id: number) => void, release: (id: number) => void}}} Input
+ *   `surface.point(event)`: device px and CSS px of the event on the overlay
+ */
+
+/**
+ * Moves point `index` of a target the page draws itself and redraws (a
+ * target the kernel moves waits for its update).
+ * @param {Input} input @param {string} name @param {number} index @param {number[]} xy
+ */
+function moveLocal(input, name, index, xy) {
+  const info = input.figure.target(name);
+  const P = input.figure.points[name];
+  if (info && info.local && P) {
+    P[index] = xy;
+    input.draw();
   }
 }
 
-const PAINTERS = { scatter: drawScatter, text: drawText };
+/**
+ * Mouse, touch and pen on the overlay: a press picks a point (or, on 3-D
+ * axes, goes to matplotlib), a drag moves it, a double-click adds or
+ * removes one.
+ * @param {Input} input @param {() => number} now
+ */
+export function createPointer(input, now = () => performance.now()) {
+  const { figure, send, surface } = input;
+  /** @type {any} */
+  let drag = null; // {target, index, axes, pointerId, moved} or {mouse, pointerId}
+  /** @type {{time: number, x: number, y: number} | null} */
+  let lastDown = null; // of the last press, in CSS px
 
-function floats(view) {
-  if (!view || !view.byteLength) return new Float64Array(0);
-  // copy: a buffer from the socket need not be 8-byte aligned
-  const bytes = new Uint8Array(view.buffer, view.byteOffset, view.byteLength);
-  return new Float64Array(bytes.slice().buffer);
+  /** @param {number} x @param {number} y device px -> figure px at 100 dpi, y up */
+  function figurePoint(x, y) {
+    const meta = figure.meta;
+    const s = meta ? meta.scale : 1;
+    return [x / s, (meta ? meta.height / s : 0) - y / s];
+  }
+
+  /** @param {string} event @param {number} x @param {number} y */
+  function mouse(event, x, y) {
+    const [fx, fy] = figurePoint(x, y);
+    send({ type: "mouse", event, x: fx, y: fy, button: 1 });
+  }
+
+  /** @param {PointerEvent} event */
+  function down(event) {
+    if (event.pointerType === "mouse" && event.button !== 0) return;
+    if (!figure.meta) return;
+    const [x, y, cx, cy] = surface.point(event);
+    const time = now();
+    const double = lastDown !== null && time - lastDown.time < DOUBLE_MS &&
+                   Math.hypot(cx - lastDown.x, cy - lastDown.y) < DOUBLE_CSS_PX;
+    lastDown = double ? null : { time, x: cx, y: cy };
+    const hit = pick(figure, x, y, event.pointerType === "touch");
+    event.preventDefault();
+    surface.focus();
+    if (double) {
+      const target = hit ? null : addTarget(figure, x, y);
+      if (hit) send({ type: "remove", target: hit.target, index: hit.index });
+      else if (target) {
+        const axes = /** @type {PictureMeta} */ (figure.meta).axes[target.axes];
+        send({ type: "add", target: target.name, xy: toData(axes, x, y, true) });
+      }
+    } else if (hit) {
+      drag = { target: hit.target, axes: hit.axes, index: hit.index,
+               pointerId: event.pointerId, moved: false };
+      figure.selected[hit.target] = hit.index;
+      figure.focus = hit.target;
+      surface.capture(event.pointerId);
+      send({ type: "press", target: hit.target, index: hit.index });
+      input.draw();
+    } else if (figure.scene.forward_mouse) {
+      drag = { mouse: true, pointerId: event.pointerId };
+      surface.capture(event.pointerId);
+      mouse("press", x, y);
+    }
+  }
+
+  /** @param {PointerEvent} event */
+  function move(event) {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    const [x, y] = surface.point(event);
+    if (drag.mouse) { mouse("move", x, y); return; }
+    const xy = toData(/** @type {PictureMeta} */ (figure.meta).axes[drag.axes], x, y, true);
+    drag.moved = true;
+    moveLocal(input, drag.target, drag.index, xy);
+    send({ type: "move", target: drag.target, index: drag.index, xy });
+  }
+
+  /** @param {PointerEvent} event a release or a cancel */
+  function up(event) {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    const [x, y] = surface.point(event);
+    const finished = drag;
+    drag = null;
+    surface.release(event.pointerId);
+    if (finished.mouse) { mouse("release", x, y); return; }
+    let xy;
+    if (event.type === "pointercancel" || !finished.moved) {
+      xy = figure.points[finished.target][finished.index];
+    } else {
+      xy = toData(/** @type {PictureMeta} */ (figure.meta).axes[finished.axes], x, y, true);
+      moveLocal(input, finished.target, finished.index, xy);
+    }
+    send({ type: "release", target: finished.target, index: finished.index, xy });
+  }
+
+  return { down, move, up, get dragging() { return drag !== null; } };
 }
 
-function render({ model, el }) {
+const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+
+/**
+ * The keyboard on the overlay: Tab selects the next point (Shift: the one
+ * before), the arrows move it by the kernel's step (Shift: ten), Insert or
+ * + adds a point after it, Delete or - removes it, Escape leaves.
+ * @param {Input} input
+ */
+export function createKeyboard(input) {
+  const { figure, send } = input;
+  /** @type {{target: string, index: number, xy: number[]} | null} */
+  let moving = null;
+
+  function keyTarget() {
+    const targets = figure.scene.targets || [];
+    return figure.target(figure.focus) || targets[0] || null;
+  }
+
+  /** @param {KeyboardEvent} event */
+  function key(event) {
+    const target = keyTarget();
+    if (!target || !figure.points[target.name]) return;
+    if (event.key !== "Tab") event.stopPropagation();
+    const name = target.name;
+    const P = figure.points[name];
+    const index = Math.min(figure.selected[name] || 0, P.length - 1);
+    if (event.key === "Tab") {
+      const next = index + (event.shiftKey ? -1 : 1);
+      if (next < 0 || next >= P.length) return; // leave the figure
+      event.preventDefault();
+      figure.selected[name] = next;
+      send({ type: "press", target: name, index: next });
+      input.draw();
+    } else if (event.key in ARROWS) {
+      event.preventDefault();
+      const [dx, dy] = ARROWS[/** @type {keyof ARROWS} */ (event.key)];
+      const step = (figure.scene.key_step || [0.1, 0.1]).map((v) => v * (event.shiftKey ? 10 : 1));
+      const axes = figure.meta && figure.meta.axes[target.axes];
+      const xy = clampToLimits(axes && axes.limits,
+                               [P[index][0] + dx * step[0], P[index][1] + dy * step[1]]);
+      moving = { target: name, index, xy };
+      if (target.local) moveLocal(input, name, index, xy); else P[index] = xy;
+      send({ type: "move", target: name, index, xy });
+    } else if (event.key === "Delete" || event.key === "Backspace" || event.key === "-") {
+      event.preventDefault();
+      send({ type: "remove", target: name, index });
+    } else if (event.key === "Insert" || event.key === "+" || event.key === "=") {
+      event.preventDefault();
+      send({ type: "add", target: name, xy: between(P, index), after: index });
+    } else if (event.key === "Escape") {
+      input.surface.blur();
+    }
+  }
+
+  /** @param {KeyboardEvent} event the arrow's release lets the point go */
+  function keyUp(event) {
+    if (moving && event.key.startsWith("Arrow")) {
+      const { target, index, xy } = moving;
+      moving = null;
+      send({ type: "release", target, index, xy });
+    }
+  }
+
+  function focus() {
+    const target = keyTarget();
+    if (target && figure.selected[target.name] === undefined) figure.selected[target.name] = 0;
+    if (target) figure.focus = target.name;
+    input.draw();
+  }
+
+  return { key, keyUp, focus };
+}
+
+/**
+ * Where a point added after point `index` goes: halfway to the next, or
+ * beyond the last as far again as half its last edge.
+ * @param {Point[]} P @param {number} index @returns {number[]}
+ */
+function between(P, index) {
+  const a = P[index];
+  const b = index + 1 < P.length ? P[index + 1] : null;
+  const before = index > 0 ? P[index - 1] : null;
+  if (b) return [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+  if (before) return [a[0] + (a[0] - before[0]) / 2, a[1] + (a[1] - before[1]) / 2];
+  return a.slice();
+}
+
+/**
+ * The widget's sliders, heard in the page: an ipywidgets slider sends its
+ * next change only after the kernel has answered the last one; the page
+ * passes its changes on itself, paced as its own moves (where the frontend
+ * lets a widget find another one's model). Returns a function that stops it.
+ * @param {any} model the page's model (its `controls`: name -> model id)
+ * @param {(name: string, value: any) => void} moved
+ * @returns {() => void}
+ */
+export function watchControls(model, moved) {
+  /** @type {[any, () => void][]} */
+  const watched = [];
+  let closed = false;
+  const manager = model.widget_manager;
+  (async () => {
+    if (!manager || typeof manager.get_model !== "function") return;
+    for (const [name, id] of Object.entries(model.get("controls") || {})) {
+      let other;
+      try { other = await manager.get_model(id); } catch (error) { continue; }
+      if (closed) return;
+      if (!other || typeof other.on !== "function") continue;
+      const handler = () => {
+        // a value the kernel set is no move (ipywidgets applies kernel state
+        // under _state_lock)
+        const lock = other._state_lock;
+        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+        moved(name, other.get("value"));
+      };
+      other.on("change:value", handler);
+      watched.push([other, handler]);
+    }
+  })();
+  return () => {
+    closed = true;
+    for (const [other, handler] of watched) other.off("change:value", handler);
+  };
+}
+
+// -- anywidget's entry ---------------------------------------------------------------------
+
+/**
+ * The two canvases in `el`, sized to the picture (device px) and its CSS size.
+ * @param {HTMLElement} el
+ */
+function createCanvases(el) {
   const root = document.createElement("div");
   root.className = "splinekit-live";
   const base = document.createElement("canvas");
@@ -132,33 +866,8 @@ function render({ model, el }) {
     "live figure: drag a point, or Tab to a point and move it with the arrow keys");
   root.append(base, over);
   el.append(root);
-  const bctx = base.getContext("2d");
-  const octx = over.getContext("2d");
-
-  // -- what the kernel sent --------------------------------------------------
-  let scene = model.get("scene") || {};
-  let layers = [];
-  let meta = null; // of the picture on the base canvas
-  let shownVersion = -1;
-  let newestVersion = -1;
-  let updateSeq = 0;
-  const points = {}; // target -> [[x, y], ...]
-  const selected = {}; // target -> index
-  let kernelSelects = new Set(); // the targets whose selection the kernel keeps
-  let visible = {};
-  let data = {};
-  let weights = {}; // layer -> {rows, cols, values}
-  const markers = new Map(); // layer id -> [ppp, Path2D]
-
-  // -- what the page is doing -----------------------------------------------
-  let drag = null; // {target, index, axes, pointerId, moved}
-  let lastDown = null; // {time, x, y} of the last pointerdown, in CSS px
-  let focusTarget = null;
-  const out = { queue: [], inFlight: 0, sentAt: 0, seq: 0, lastMove: 0, timer: null,
-                pointSeq: 0 };
-  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
-
-  function sizeCanvases(width, height, cssWidth, cssHeight) {
+  /** @param {number} width @param {number} height @param {number} cssWidth @param {number} cssHeight */
+  function size(width, height, cssWidth, cssHeight) {
     for (const canvas of [base, over]) {
       if (canvas.width !== width) canvas.width = width;
       if (canvas.height !== height) canvas.height = height;
@@ -168,56 +877,36 @@ function render({ model, el }) {
     root.style.width = `${cssWidth}px`;
     root.style.height = `${cssHeight}px`;
   }
+  const surface = {
+    /** @param {{clientX: number, clientY: number}} event */
+    point(event) {
+      const box = over.getBoundingClientRect();
+      return [(event.clientX - box.left) * over.width / box.width,
+              (event.clientY - box.top) * over.height / box.height,
+              event.clientX - box.left, event.clientY - box.top];
+    },
+    focus() { over.focus({ preventScroll: true }); },
+    blur() { over.blur(); },
+    /** @param {number} id the drag goes on outside the figure (a made-up event has no pointer) */
+    capture(id) { try { over.setPointerCapture(id); } catch (error) { /* not capturable */ } },
+    /** @param {number} id */
+    release(id) { if (over.hasPointerCapture(id)) over.releasePointerCapture(id); },
+  };
+  return { root, base, over, size, surface,
+           baseContext: /** @type {CanvasRenderingContext2D} */ (base.getContext("2d")),
+           overContext: /** @type {CanvasRenderingContext2D} */ (over.getContext("2d")) };
+}
 
-  function takeScene() {
-    scene = model.get("scene") || {};
-    layers = (scene.layers || []).slice().sort((a, b) => a.style.zorder - b.style.zorder);
-    markers.clear();
-    if (!meta && scene.width) {
-      const dpr = window.devicePixelRatio || 1;
-      sizeCanvases(Math.round(scene.width * dpr), Math.round(scene.height * dpr),
-                   scene.width, scene.height);
-    }
-  }
-
-  function takeWeights() {
-    const index = model.get("weights_index") || {};
-    const values = floats(model.get("weights"));
-    weights = {};
-    for (const [id, [offset, rows, cols]] of Object.entries(index.layers || {})) {
-      weights[id] = { rows, cols, values: values.subarray(offset, offset + rows * cols) };
-    }
-  }
-
-  function unsentPointChange() {
-    return out.queue.some((m) => m.type !== "view" && m.type !== "image-ack");
-  }
-
-  function takeUpdate() {
-    const update = model.get("update") || {};
-    stats.updates += 1;
-    updateSeq = update.seq || 0;
-    visible = update.visible || {};
-    // vertices as JSON (2-D, or 3-D for a line in 3-D axes): a break of a
-    // line (NaN) comes as null
-    data = {};
-    for (const [id, V] of Object.entries(update.data || {})) {
-      data[id] = V.map((row) => row.map((c) => (c === null ? NaN : c)));
-    }
-    // the kernel's points and selection, unless the page is ahead of them
-    // (a drag, or moves not yet answered): at rest it shows exactly the kernel's
-    const current = !drag && !unsentPointChange() && updateSeq >= out.pointSeq;
-    for (const [name, list] of Object.entries(update.points || {})) {
-      if (current || !(name in points)) points[name] = list.map((p) => p.slice());
-    }
-    kernelSelects = new Set(Object.keys(update.selected || {}));
-    for (const [name, index] of Object.entries(update.selected || {})) {
-      if (current || !(name in selected)) selected[name] = index;
-    }
-  }
-
-  // -- the picture ------------------------------------------------------------
-  async function takeImage() {
+/**
+ * The picture the kernel rendered, onto the base canvas: decoded, shown when
+ * it is still the newest, answered (`image-ack`) either way.
+ * @param {any} model @param {ReturnType<typeof createCanvases>} canvases
+ * @param {(m: Message) => void} sendNow @param {(meta: PictureMeta) => void} shown
+ */
+function createPictures(model, canvases, sendNow, shown) {
+  let shownVersion = -1;
+  let newestVersion = -1;
+  async function take() {
     // on a change of either trait: the same picture twice changes only its meta
     const view = model.get("image");
     const next = model.get("image_meta") || {};
@@ -228,73 +917,122 @@ function render({ model, el }) {
     try {
       bitmap = await createImageBitmap(new Blob([view], { type: "image/png" }));
     } catch (error) {
-      send({ type: "image-ack", version: next.version, error: String(error) }, false);
+      sendNow({ type: "image-ack", version: next.version, error: String(error) });
       return;
     }
     if (next.version > shownVersion && next.version >= newestVersion) {
       const dpr = next.scale / (next.fit || 1);
-      sizeCanvases(next.width, next.height, next.width / dpr, next.height / dpr);
-      bctx.setTransform(1, 0, 0, 1, 0, 0);
-      bctx.clearRect(0, 0, base.width, base.height);
-      bctx.drawImage(bitmap, 0, 0);
+      canvases.size(next.width, next.height, next.width / dpr, next.height / dpr);
+      const ctx = canvases.baseContext;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, canvases.base.width, canvases.base.height);
+      ctx.drawImage(bitmap, 0, 0);
       shownVersion = next.version;
-      meta = next;
-      markers.clear();
-      stats.images += 1;
-      draw();
+      shown(next);
     }
     bitmap.close();
-    send({ type: "image-ack", version: next.version }, false);
+    sendNow({ type: "image-ack", version: next.version });
   }
+  return { take, get shownVersion() { return shownVersion; } };
+}
 
-  function vertices(layer) {
-    const P = points[layer.target];
-    if (layer.source === "selected") {
-      const i = selected[layer.target];
-      return P && i !== undefined && i < P.length ? [P[i]] : [];
-    }
-    if (layer.source === "weights") {
-      const W = weights[layer.id];
-      if (!W || !P || W.cols !== P.length) return null; // not in step yet: skip
-      const V = new Array(W.rows);
-      const w = W.values;
-      for (let r = 0; r < W.rows; r++) {
-        let x = 0;
-        let y = 0;
-        const row = r * W.cols;
-        for (let j = 0; j < W.cols; j++) {
-          x += w[row + j] * P[j][0];
-          y += w[row + j] * P[j][1];
-        }
-        V[r] = [x, y];
-      }
-      return V;
-    }
-    return data[layer.id] || [];
+/**
+ * Tells the kernel the page's device pixel ratio and how much of its natural
+ * width the figure has (once, and on a change), so that it renders the
+ * picture at the page's resolution. Returns a function that stops it.
+ * @param {HTMLElement} el @param {() => Scene} scene @param {(m: Message) => void} sendNow
+ */
+function reportView(el, scene, sendNow) {
+  let last = "";
+  function report() {
+    const dpr = window.devicePixelRatio || 1;
+    const natural = scene().width || 0;
+    const room = el.parentElement ? el.parentElement.clientWidth : 0;
+    const fit = natural && room && room < natural ? room / natural : 1;
+    const view = `${dpr} ${fit}`;
+    if (view === last) return; // a resize that changes nothing
+    last = view;
+    sendNow({ type: "view", dpr, fit });
   }
-
-  // 3-D axes: a layer's vertices come in 3-D data coordinates; they are
-  // projected with the matrix M (4x4, rows) of the picture shown, as
-  // matplotlib projects a line: (x', y', z', w) = M (x, y, z, 1) -> (x'/w, y'/w),
-  // left out (a break) when a perspective M puts it outside the view
-  function projected(V, axes) {
-    const M = axes && axes.projection;
-    if (!M || !V) return V;
-    return V.map((p) => {
-      if (p.length < 3) return p;
-      const [x, y, z] = p;
-      if (![x, y, z].every(Number.isFinite)) return [NaN, NaN];
-      const w = M[12] * x + M[13] * y + M[14] * z + M[15];
-      const u = (M[0] * x + M[1] * y + M[2] * z + M[3]) / w;
-      const v = (M[4] * x + M[5] * y + M[6] * z + M[7]) / w;
-      const depth = (M[8] * x + M[9] * y + M[10] * z + M[11]) / w;
-      if (axes.perspective && !(Math.abs(u) <= 1 && Math.abs(v) <= 1 && depth <= 0)) {
-        return [NaN, NaN];
-      }
-      return [u, v];
-    });
+  let timer = /** @type {any} */ (null);
+  const resized = new ResizeObserver(() => {
+    clearTimeout(timer);
+    timer = setTimeout(report, 150);
+  });
+  if (el.parentElement) resized.observe(el.parentElement);
+  /** @type {MediaQueryList | null} */
+  let ratio = null;
+  function watchRatio() {
+    ratio = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    ratio.addEventListener("change", onRatio, { once: true });
   }
+  function onRatio() { report(); watchRatio(); }
+  watchRatio();
+  report();
+  return () => {
+    resized.disconnect();
+    if (ratio) ratio.removeEventListener("change", onRatio);
+    clearTimeout(timer);
+  };
+}
 
+/**
+ * What a test (or the curious) reads of the page: the counters, and what it
+ * shows as data.
+ * @param {Figure} figure @param {any} outbox @param {any} pointer @param {any} pictures
+ * @param {Object<string, number>} stats
+ */
+function probe(figure, outbox, pointer, pictures, stats) {
+  return {
+    stats,
+    snapshot() {
+      const meta = figure.meta;
+      return {
+        image_version: pictures.shownVersion,
+        update_seq: figure.updateSeq,
+        dragging: pointer.dragging,
+        unsent: outbox.unsent,
+        in_flight: outbox.inFlight,
+        points: JSON.parse(JSON.stringify(figure.points)),
+        selected: figure.kernelSelected(),
+        layers: figure.layers.map((layer) => {
+          const V = project(figure.vertices(layer), meta && meta.axes[layer.axes]);
+          return { id: layer.id, source: layer.source, visible: figure.isVisible(layer),
+                   style: layer.style,
+                   vertices: V ? V.map(([x, y]) => [Number.isFinite(x) ? x : null,
+                                                    Number.isFinite(y) ? y : null]) : null };
+        }),
+      };
+    },
+  };
+}
+
+/** @param {{model: any, el: HTMLElement}} context */
+function render({ model, el }) {
+  const canvases = createCanvases(el);
+  const figure = createFigure();
+  const painter = createPainter(canvases.overContext);
+  const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
+  const outbox = createOutbox({
+    transport: (message) => model.send(message),
+    pacing: () => model.get("pacing"),
+    moveInterval(target) {
+      const info = figure.target(target);
+      if (info && !info.local) return 0;
+      const interval = figure.scene.move_interval_ms;
+      return interval === undefined ? 0 : interval;
+    },
+    stats,
+  });
+
+  function draw() {
+    const began = performance.now();
+    stats.draws += 1;
+    stats.lastDraw = began;
+    const meta = figure.meta;
+    painter.paint(meta ? figure.drawn() : [], meta ? meta.pixels_per_point : 1);
+    stats.draw_ms += performance.now() - began;
+  }
   let drawQueued = false;
   function requestDraw() {
     // changes from the kernel: drawn once in the next frame, however many came
@@ -303,458 +1041,72 @@ function render({ model, el }) {
     requestAnimationFrame(() => { drawQueued = false; draw(); });
   }
 
-  function draw() {
-    const began = performance.now();
-    octx.setTransform(1, 0, 0, 1, 0, 0);
-    octx.clearRect(0, 0, over.width, over.height);
-    stats.draws += 1;
-    stats.lastDraw = began;
-    if (!meta) return;
-    const ppp = meta.pixels_per_point;
-    for (const layer of layers) {
-      if (!visible[layer.id]) continue;
-      const axes = meta.axes[layer.axes];
-      if (!axes || !axes.transform) continue;
-      const V = projected(vertices(layer), axes);
-      if (!V || !V.length) continue;
-      const [a, b, c, d, e, f] = axes.transform;
-      const px = V.map(([x, y]) => [a * x + c * y + e, b * x + d * y + f]);
-      const style = layer.style;
-      octx.save();
-      if (style.clip) {
-        const [x0, y0, w, h] = axes.clip;
-        octx.beginPath();
-        octx.rect(x0, y0, w, h);
-        octx.clip();
-      }
-      const paint = PAINTERS[style.type];
-      if (paint) { paint(octx, style, px, ppp); octx.restore(); continue; }
-      octx.lineWidth = style.width * ppp;
-      octx.lineCap = style.cap;
-      octx.lineJoin = style.join;
-      octx.setLineDash(style.dashes ? style.dashes.map((v) => v * ppp) : []);
-      octx.lineDashOffset = (style.dash_offset || 0) * ppp;
-      octx.beginPath();
-      let open = false;
-      for (const [x, y] of px) {
-        if (!Number.isFinite(x) || !Number.isFinite(y)) { open = false; continue; }
-        if (open) octx.lineTo(x, y); else { octx.moveTo(x, y); open = true; }
-      }
-      if (style.type === "polygon") {
-        octx.closePath();
-        if (style.face) { octx.fillStyle = rgba(style.face); octx.fill(); }
-      }
-      if (style.color && style.width > 0) { octx.strokeStyle = rgba(style.color); octx.stroke(); }
-      if (style.marker) drawMarkers(layer, style.marker, px, ppp);
-      octx.restore();
-    }
-    stats.draw_ms += performance.now() - began;
-  }
-
-  function drawMarkers(layer, marker, px, ppp) {
-    let cached = markers.get(layer.id);
-    if (!cached || cached[0] !== ppp) {
-      cached = [ppp, markerPath(marker, ppp)];
-      markers.set(layer.id, cached);
-    }
-    const path = cached[1];
-    octx.setLineDash([]);
-    octx.lineWidth = marker.edge_width * ppp;
-    octx.lineJoin = marker.join;
-    octx.lineCap = marker.cap;
-    const face = rgba(marker.face);
-    const edge = rgba(marker.edge);
-    const clip = octx.getTransform();
-    for (const [x, y] of px) {
-      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-      octx.setTransform(clip.a, clip.b, clip.c, clip.d, x, y);
-      if (face) { octx.fillStyle = face; octx.fill(path); }
-      if (edge && marker.edge_width > 0) { octx.strokeStyle = edge; octx.stroke(path); }
-    }
-    octx.setTransform(clip);
-  }
-
-  // -- messages to the kernel ----------------------------------------------------
-  function send(message, paced = true) {
-    if (!paced) { model.send(message); return; }
-    const last = out.queue[out.queue.length - 1];
-    if (message.type === "move" && last && last.type === "move" &&
-        last.target === message.target && last.index === message.index) {
-      out.queue[out.queue.length - 1] = message; // the newest wins
-    } else if (message.type === "mouse" && message.event === "move" && last &&
-               last.type === "mouse" && last.event === "move") {
-      out.queue[out.queue.length - 1] = message;
-    } else if (message.type === "control" && out.queue.some((m) => m.type === "control" &&
-                                                                   m.name === message.name)) {
-      const i = out.queue.findIndex((m) => m.type === "control" && m.name === message.name);
-      out.queue[i] = message; // the newest value, where the first unsent one was
-    } else {
-      out.queue.push(message);
-    }
-    pump();
-  }
-
-  function pump() {
-    const now = performance.now();
-    if (out.inFlight > 0 && now - out.sentAt > LOST_AFTER_MS) out.inFlight = 0;
-    while (out.queue.length && out.inFlight < IN_FLIGHT) {
-      const message = out.queue[0];
-      if (message.type === "move") {
-        const interval = moveInterval(message.target);
-        if (interval === null) { out.queue.shift(); continue; } // the release carries it
-        const wait = out.lastMove + interval - now;
-        if (wait > 0) {
-          if (!out.timer) out.timer = setTimeout(() => { out.timer = null; pump(); }, wait);
-          return;
-        }
-        out.lastMove = now;
-      }
-      out.queue.shift();
-      message.seq = ++out.seq;
-      if (message.type !== "view") out.pointSeq = message.seq;
-      model.send(message);
-      out.inFlight += 1;
-      out.sentAt = now;
-      stats.sent += 1;
-    }
-  }
-
-  function moveInterval(target) {
-    const info = (scene.targets || []).find((t) => t.name === target);
-    if (info && !info.local) return 0;
-    return scene.move_interval_ms === undefined ? 0 : scene.move_interval_ms;
-  }
-
-  let lastView = "";
-  function reportView() {
-    const dpr = window.devicePixelRatio || 1;
-    const natural = scene.width || 0;
-    const room = el.parentElement ? el.parentElement.clientWidth : 0;
-    const fit = natural && room && room < natural ? room / natural : 1;
-    const view = `${dpr} ${fit}`;
-    if (view === lastView) return; // a resize that changes nothing
-    lastView = view;
-    send({ type: "view", dpr, fit }, false);
-  }
-
-  // -- where the pointer is --------------------------------------------------------
-  function devicePoint(event) {
-    const box = over.getBoundingClientRect();
-    return [(event.clientX - box.left) * over.width / box.width,
-            (event.clientY - box.top) * over.height / box.height,
-            event.clientX - box.left, event.clientY - box.top];
-  }
-
-  function axesAt(x, y) {
-    if (!meta) return -1;
-    return meta.axes.findIndex((ax) => ax.clip[0] <= x && x <= ax.clip[0] + ax.clip[2] &&
-                                       ax.clip[1] <= y && y <= ax.clip[1] + ax.clip[3]);
-  }
-
-  function toData(axes, x, y, clamp) {
-    const T = meta.axes[axes].transform;
-    const [a, b, c, d, e, f] = T;
-    const det = a * d - b * c;
-    let u = (d * (x - e) - c * (y - f)) / det;
-    let v = (-b * (x - e) + a * (y - f)) / det;
-    const lim = meta.axes[axes].limits;
-    if (clamp && lim) {
-      u = Math.min(Math.max(u, Math.min(lim[0], lim[1])), Math.max(lim[0], lim[1]));
-      v = Math.min(Math.max(v, Math.min(lim[2], lim[3])), Math.max(lim[2], lim[3]));
-    }
-    return [u, v];
-  }
-
-  function pick(x, y, touch) {
-    if (!meta) return null;
-    const radius = (scene.pick_radius || 10) * meta.pixels_per_point * (touch ? 2 : 1);
-    let best = null;
-    for (const target of scene.targets || []) {
-      const ax = meta.axes[target.axes];
-      const P = points[target.name];
-      if (!ax || !ax.transform || !P) continue;
-      const [x0, y0, w, h] = ax.clip;
-      if (x < x0 || x > x0 + w || y < y0 || y > y0 + h) continue;
-      const [a, b, c, d, e, f] = ax.transform;
-      P.forEach(([u, v], index) => {
-        const distance = Math.hypot(a * u + c * v + e - x, b * u + d * v + f - y);
-        if (distance <= radius && (!best || distance < best.distance)) {
-          best = { target: target.name, axes: target.axes, index, distance };
-        }
-      });
-    }
-    return best;
-  }
-
-  function moveLocal(target, index, xy) {
-    const info = (scene.targets || []).find((t) => t.name === target);
-    if (info && info.local && points[target]) {
-      points[target][index] = xy;
-      draw();
-    }
-  }
-
-  function figurePoint(x, y) {
-    // device px -> figure px at 100 dpi, origin bottom left (matplotlib's)
-    const s = meta ? meta.scale : 1;
-    return [x / s, (meta ? meta.height / s : 0) - y / s];
-  }
-
-  // -- pointer: mouse, touch, pen -----------------------------------------------------
-  function onDown(event) {
-    if (event.pointerType === "mouse" && event.button !== 0) return;
-    if (!meta) return;
-    const [x, y, cx, cy] = devicePoint(event);
-    const now = performance.now();
-    const double = lastDown && now - lastDown.time < DOUBLE_MS &&
-                   Math.hypot(cx - lastDown.x, cy - lastDown.y) < DOUBLE_CSS_PX;
-    lastDown = double ? null : { time: now, x: cx, y: cy };
-    const hit = pick(x, y, event.pointerType === "touch");
-    event.preventDefault();
-    over.focus({ preventScroll: true });
-    if (double) {
-      const target = hit ? hit.target : addTarget(x, y);
-      if (hit) send({ type: "remove", target: hit.target, index: hit.index });
-      else if (target) send({ type: "add", target: target.name,
-                              xy: toData(target.axes, x, y, true) });
-      return;
-    }
-    if (hit) {
-      drag = { target: hit.target, axes: hit.axes, index: hit.index,
-               pointerId: event.pointerId, moved: false };
-      selected[hit.target] = hit.index;
-      focusTarget = hit.target;
-      capture(event.pointerId);
-      send({ type: "press", target: hit.target, index: hit.index });
-      draw();
-    } else if (scene.forward_mouse) {
-      const [fx, fy] = figurePoint(x, y);
-      drag = { mouse: true, pointerId: event.pointerId };
-      capture(event.pointerId);
-      send({ type: "mouse", event: "press", x: fx, y: fy, button: 1 });
-    }
-  }
-
-  function capture(pointerId) {
-    // the drag goes on when the pointer leaves the figure; an event made up
-    // by a script has no pointer to capture
-    try { over.setPointerCapture(pointerId); } catch (error) { /* not capturable */ }
-  }
-
-  function addTarget(x, y) {
-    const axes = axesAt(x, y);
-    return (scene.targets || []).find((t) => t.addable && t.axes === axes) || null;
-  }
-
-  function onMove(event) {
-    if (!drag || event.pointerId !== drag.pointerId) return;
-    const [x, y] = devicePoint(event);
-    if (drag.mouse) {
-      const [fx, fy] = figurePoint(x, y);
-      send({ type: "mouse", event: "move", x: fx, y: fy, button: 1 });
-      return;
-    }
-    const xy = toData(drag.axes, x, y, true);
-    drag.moved = true;
-    moveLocal(drag.target, drag.index, xy);
-    send({ type: "move", target: drag.target, index: drag.index, xy });
-  }
-
-  function onUp(event) {
-    if (!drag || event.pointerId !== drag.pointerId) return;
-    const [x, y] = devicePoint(event);
-    const finished = drag;
-    drag = null;
-    if (over.hasPointerCapture(event.pointerId)) over.releasePointerCapture(event.pointerId);
-    if (finished.mouse) {
-      const [fx, fy] = figurePoint(x, y);
-      send({ type: "mouse", event: "release", x: fx, y: fy, button: 1 });
-      return;
-    }
-    let xy;
-    if (event.type === "pointercancel" || !finished.moved) {
-      xy = points[finished.target][finished.index];
-    } else {
-      xy = toData(finished.axes, x, y, true);
-      moveLocal(finished.target, finished.index, xy);
-    }
-    send({ type: "release", target: finished.target, index: finished.index, xy });
-  }
-
-  // -- keyboard ------------------------------------------------------------------------
-  function keyTarget() {
-    const targets = scene.targets || [];
-    return targets.find((t) => t.name === focusTarget) || targets[0] || null;
-  }
-
-  function onFocus() {
-    const target = keyTarget();
-    if (target && selected[target.name] === undefined) selected[target.name] = 0;
-    if (target) focusTarget = target.name;
+  /** @type {Input} */
+  const input = { figure, send: (m) => outbox.send(m), draw, surface: canvases.surface };
+  const pointer = createPointer(input);
+  const keyboard = createKeyboard(input);
+  const pictures = createPictures(model, canvases, (m) => outbox.sendNow(m), (meta) => {
+    figure.takePicture(meta);
+    painter.forget();
+    stats.images += 1;
     draw();
-  }
+  });
 
-  let keyMoving = null;
-
-  function onKey(event) {
-    const target = keyTarget();
-    if (!target || !points[target.name]) return;
-    if (event.key !== "Tab") event.stopPropagation();
-    const name = target.name;
-    const P = points[name];
-    let index = Math.min(selected[name] || 0, P.length - 1);
-    const steps = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    if (event.key === "Tab") {
-      const next = index + (event.shiftKey ? -1 : 1);
-      if (next < 0 || next >= P.length) return; // leave the figure
-      event.preventDefault();
-      selected[name] = next;
-      send({ type: "press", target: name, index: next });
-      draw();
-    } else if (event.key in steps) {
-      event.preventDefault();
-      const [dx, dy] = steps[event.key];
-      const step = (scene.key_step || [0.1, 0.1]).map((v) => v * (event.shiftKey ? 10 : 1));
-      const xy = [P[index][0] + dx * step[0], P[index][1] + dy * step[1]];
-      const lim = meta && meta.axes[target.axes] && meta.axes[target.axes].limits;
-      if (lim) {
-        xy[0] = Math.min(Math.max(xy[0], Math.min(lim[0], lim[1])), Math.max(lim[0], lim[1]));
-        xy[1] = Math.min(Math.max(xy[1], Math.min(lim[2], lim[3])), Math.max(lim[2], lim[3]));
-      }
-      keyMoving = { target: name, index, xy };
-      if (target.local) moveLocal(name, index, xy); else P[index] = xy;
-      send({ type: "move", target: name, index, xy });
-    } else if (event.key === "Delete" || event.key === "Backspace" || event.key === "-") {
-      event.preventDefault();
-      send({ type: "remove", target: name, index });
-    } else if (event.key === "Insert" || event.key === "+" || event.key === "=") {
-      event.preventDefault();
-      const a = P[index];
-      const b = index + 1 < P.length ? P[index + 1] : null;
-      const before = index > 0 ? P[index - 1] : null;
-      const xy = b ? [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2]
-        : before ? [a[0] + (a[0] - before[0]) / 2, a[1] + (a[1] - before[1]) / 2] : a.slice();
-      send({ type: "add", target: name, xy, after: index });
-    } else if (event.key === "Escape") {
-      over.blur();
+  function takeScene() {
+    figure.takeScene(model.get("scene"));
+    painter.forget();
+    const scene = figure.scene;
+    if (!figure.meta && scene.width && scene.height) {
+      const dpr = window.devicePixelRatio || 1;
+      canvases.size(Math.round(scene.width * dpr), Math.round(scene.height * dpr),
+                    scene.width, scene.height);
     }
   }
-
-  function onKeyUp(event) {
-    if (keyMoving && event.key.startsWith("Arrow")) {
-      const { target, index, xy } = keyMoving;
-      keyMoving = null;
-      send({ type: "release", target, index, xy });
-    }
+  const takeWeights = () => figure.takeWeights(model.get("weights_index") || {},
+                                               floats(model.get("weights")));
+  function takeUpdate() {
+    stats.updates += 1;
+    figure.takeUpdate(model.get("update") || {},
+                      (seq) => pointer.dragging || outbox.ahead(seq));
   }
 
-  // -- the widget's sliders ------------------------------------------------------------
-  // An ipywidgets slider sends its next change only after the kernel has
-  // answered the last one; the page hears the slider's model itself and
-  // passes its changes on, two at a time (where the frontend lets a widget
-  // find another one's model).
-  const watched = [];
-  let closed = false;
-  async function watchControls() {
-    const manager = model.widget_manager;
-    if (!manager || typeof manager.get_model !== "function") return;
-    for (const [name, id] of Object.entries(model.get("controls") || {})) {
-      let other;
-      try { other = await manager.get_model(id); } catch (error) { continue; }
-      if (closed) return;
-      if (!other || typeof other.on !== "function") continue;
-      const handler = () => {
-        // a value the kernel set is no move (ipywidgets applies kernel state
-        // under _state_lock)
-        const lock = other._state_lock;
-        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-        send({ type: "control", name, value: other.get("value") });
-      };
-      other.on("change:value", handler);
-      watched.push([other, handler]);
-    }
-  }
-
-  // -- wiring ------------------------------------------------------------------------
+  const over = canvases.over;
+  /** @type {[string, (event: any) => void][]} */
   const listeners = [
-    [over, "pointerdown", onDown], [over, "pointermove", onMove],
-    [over, "pointerup", onUp], [over, "pointercancel", onUp],
-    [over, "keydown", onKey], [over, "keyup", onKeyUp], [over, "focus", onFocus],
-    [over, "contextmenu", (event) => { if (drag) event.preventDefault(); }],
+    ["pointerdown", pointer.down], ["pointermove", pointer.move],
+    ["pointerup", pointer.up], ["pointercancel", pointer.up],
+    ["keydown", keyboard.key], ["keyup", keyboard.keyUp], ["focus", keyboard.focus],
+    ["contextmenu", (event) => { if (pointer.dragging) event.preventDefault(); }],
   ];
-  for (const [node, type, handler] of listeners) node.addEventListener(type, handler);
-
-  function onCustom(message) {
-    if (message && message.type === "ack") {
-      out.inFlight = Math.max(0, out.inFlight - 1);
-      stats.acks += 1;
-      pump();
-    }
-  }
-  const onScene = () => { takeScene(); requestDraw(); };
-  const onWeights = () => { takeWeights(); requestDraw(); };
-  const onUpdate = () => { takeUpdate(); requestDraw(); };
+  for (const [type, handler] of listeners) over.addEventListener(type, handler);
+  /** @type {[string, (message?: any) => void][]} */
   const events = [
-    ["msg:custom", onCustom], ["change:scene", onScene], ["change:weights", onWeights],
-    ["change:weights_index", onWeights], ["change:update", onUpdate],
-    ["change:image", takeImage], ["change:image_meta", takeImage],
+    ["msg:custom", (message) => { if (message && message.type === "ack") outbox.acknowledged(); }],
+    ["change:scene", () => { takeScene(); requestDraw(); }],
+    ["change:weights", () => { takeWeights(); requestDraw(); }],
+    ["change:weights_index", () => { takeWeights(); requestDraw(); }],
+    ["change:update", () => { takeUpdate(); requestDraw(); }],
+    ["change:pacing", () => outbox.pump()],
+    ["change:image", pictures.take], ["change:image_meta", pictures.take],
   ];
   for (const [name, handler] of events) model.on(name, handler);
-
-  let resizeTimer = null;
-  const resized = new ResizeObserver(() => {
-    clearTimeout(resizeTimer);
-    resizeTimer = setTimeout(reportView, 150);
-  });
-  if (el.parentElement) resized.observe(el.parentElement);
-  let ratio = null;
-  function watchRatio() {
-    ratio = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
-    ratio.addEventListener("change", onRatio, { once: true });
-  }
-  function onRatio() { reportView(); watchRatio(); }
-  watchRatio();
 
   takeScene();
   takeWeights();
   takeUpdate();
-  takeImage();
-  reportView();
-  watchControls();
-
+  pictures.take();
+  const stopView = reportView(el, () => figure.scene, (m) => outbox.sendNow(m));
+  const stopControls = watchControls(model, (name, value) =>
+    outbox.send({ type: "control", name, value }));
   // for tests and for the curious: what the page shows, as data
-  root.__splinekit = {
-    stats,
-    snapshot() {
-      return {
-        image_version: shownVersion,
-        update_seq: updateSeq,
-        dragging: !!drag,
-        unsent: out.queue.length,
-        in_flight: out.inFlight,
-        points: JSON.parse(JSON.stringify(points)),
-        selected: Object.fromEntries(Object.entries(selected)
-          .filter(([name]) => kernelSelects.has(name))),
-        layers: layers.map((layer) => {
-          const V = projected(vertices(layer), meta && meta.axes[layer.axes]);
-          return { id: layer.id, source: layer.source, visible: !!visible[layer.id],
-                   style: layer.style,
-                   vertices: V ? V.map(([x, y]) => [Number.isFinite(x) ? x : null,
-                                                    Number.isFinite(y) ? y : null]) : null };
-        }),
-      };
-    },
-  };
+  /** @type {any} */ (canvases.root).__splinekit = probe(figure, outbox, pointer, pictures, stats);
 
   return () => {
-    for (const [node, type, handler] of listeners) node.removeEventListener(type, handler);
+    for (const [type, handler] of listeners) over.removeEventListener(type, handler);
     for (const [name, handler] of events) model.off(name, handler);
-    closed = true;
-    for (const [other, handler] of watched) other.off("change:value", handler);
-    resized.disconnect();
-    if (ratio) ratio.removeEventListener("change", onRatio);
-    clearTimeout(resizeTimer);
-    if (out.timer) clearTimeout(out.timer);
+    stopControls();
+    stopView();
+    outbox.close();
   };
 }
 

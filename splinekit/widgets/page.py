@@ -1,8 +1,11 @@
 """The page's end of a live figure: one anywidget, and the pacing of what it sends.
 
 :class:`PageCanvas` is the widget the notebook shows under the controls. Its
-front end is one small ES module shipped beside this file (``page.js``, no
-build step, no dependencies), loaded by anywidget. What goes across:
+front end is one ES module shipped beside this file (``page.js``, no build
+step, no dependencies), loaded by anywidget: small parts (what the page
+shows, the outbox and its pacing, the painter, pointer and keyboard input,
+the watching of controls), exported by name for their tests (``tests/js``,
+Node's test runner). What goes across:
 
 kernel -> page (synced traits, so a page opened later gets the current state)
     ``image`` + ``image_meta``: the background PNG matplotlib rendered and
@@ -13,7 +16,9 @@ kernel -> page (synced traits, so a page opened later gets the current state)
     float64, one buffer; ``update``: the points, selection, visibility and
     the kernel-computed vertices of the current state, and the number of the
     last page message it answers; ``controls``: the widget's sliders (name ->
-    model id), which the page hears itself (see below).
+    model id), which the page hears itself (see below); ``pacing``: how many
+    messages the page may have unanswered, and after how long one counts as
+    lost (the constants below, sent so that they exist once).
 
 page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
     ``view`` (device pixel ratio and fit, once and on change),
@@ -142,7 +147,9 @@ class PageCanvas(anywidget.AnyWidget):
         Called when a page tells its device pixel ratio (and on change).
     """
 
-    _esm = (_HERE / "page.js").read_text(encoding="utf-8")
+    #: The page module as a file: anywidget reads it, and with ``ANYWIDGET_HMR=1``
+    #: watches it and reloads it in open pages while it is being edited.
+    _esm = _HERE / "page.js"
     _css = _CSS
 
     image = traitlets.Bytes(b"").tag(sync=True)
@@ -152,6 +159,11 @@ class PageCanvas(anywidget.AnyWidget):
     weights = traitlets.Bytes(b"").tag(sync=True)
     weights_index = traitlets.Dict().tag(sync=True)
     controls = traitlets.Dict().tag(sync=True)
+    #: How the page paces its messages: at most ``in_flight`` unanswered, one
+    #: unanswered for ``lost_after_ms`` counts as lost (as the pictures the
+    #: other way, :class:`FramePacer`).
+    pacing = traitlets.Dict({"in_flight": FramePacer.IN_FLIGHT,
+                             "lost_after_ms": 1000 * FramePacer.TIMEOUT}).tag(sync=True)
 
     def __init__(self, handler: Callable[[dict], Any], on_view: Callable[[], Any],
                  **kwargs: Any):
