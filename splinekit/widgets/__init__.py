@@ -19,10 +19,13 @@ The modules of the live layer, one job each (how to build a widget on it:
 - ``live``: :class:`LiveFigure`, state -> compute -> show, errors and the
   last good state, the message line, the panel and its static picture,
   what the page gets (scene, update, ``W``);
-- ``layers``: the artists the page draws, their styles and vertices;
+- ``layers``: the artists the page draws, each declared once by the
+  function that builds its vertices (``W`` from it), their styles;
 - ``background``: the Agg picture at the page's resolution, with the data
   -> pixel transforms;
 - ``page`` (+ ``page.js``): the anywidget and the pacing of pictures;
+  ``page.js`` in parts (what the page shows, outbox, painter, pointer,
+  keyboard, controls), tested with Node's test runner (``tests/js``);
 - ``pointer``: pointer and keyboard input as plain methods in data
   coordinates;
 - ``controls``: sliders and menus bound to the state;
