@@ -22,6 +22,9 @@ kochanek-bartels    :class:`~splinekit.KochanekBartels`           per point
 kinds pass ``r(times[i]) = p_i`` (or are shaped by them); "span" kinds keep
 their shape and spread their segments evenly over ``[times[0],
 times[-1]]``; a Bézier curve runs on ``[0, 1]``.
+
+Every kind is linear in its points: :func:`kind_weights` gives the matrix
+``W`` of a kind's curve at given parameters, ``r(t_k) = sum_j W_kj p_j``.
 """
 
 from __future__ import annotations
