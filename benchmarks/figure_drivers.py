@@ -193,7 +193,7 @@ class AnywidgetDrag(_Driver):
         socket.comm_openers.append(self._opened)
 
     def _takes(self, comm: str, state: dict) -> bool:
-        if "scene" not in state or "frame" not in state or "image_meta" not in state:
+        if "scene" not in state or "update" not in state or "image_meta" not in state:
             return False
         self.canvases[comm] = state.get("scene") or {}
         return True
@@ -205,7 +205,7 @@ class AnywidgetDrag(_Driver):
             state = data.get("state", {})
             if "scene" in state:
                 self.canvases[comm] = state["scene"]
-            if "frame" in state:
+            if "update" in state:
                 with self._lock:
                     self.frames += 1
             if "image_meta" in state:

@@ -73,8 +73,8 @@ class IpymplFrames:
         # a manager with no page attached: a draw pushes nothing (as ipympl's
         # with no open view)
         self.canvas.manager = types.SimpleNamespace(refresh_all=lambda: None)
-        self.moving = sorted([layer.artist for layer in live._layers.values()]
-                             + list(live._kernel_animated), key=lambda a: a.get_zorder())
+        self.moving = sorted([layer.artist for layer in live._layers.values()],
+                             key=lambda a: a.get_zorder())
         for artist in self.moving:
             artist.set_animated(True)
         self.canvas.draw()
@@ -191,15 +191,34 @@ def _editor_cases(dpr: float) -> list[Case]:
 class KernelFrames:
     """How a page-drawn widget was drawn before: every update a whole frame
     in the kernel (the background restored, the page's layers drawn by Agg
-    on top, PNG), as ``LiveFigure._animate`` still draws."""
+    on top, PNG)."""
 
     def __init__(self, live, dpr: float):
-        self.live, self.dpr = live, dpr
-        self.moving = [layer.artist for layer in live._layers.values()]
+        from splinekit.widgets.background import png_bytes
+
+        self.live, self.dpr, self.png = live, dpr, png_bytes
+        self.moving = sorted((layer.artist for layer in live._layers.values()),
+                             key=lambda a: a.get_zorder())
+        self.saved = None
         live._refresh = self.frame
 
     def frame(self, full: bool = False) -> bytes:
-        return self.live.painter.render(self.dpr, self.moving).png
+        figure = self.live.figure
+        canvas, dpi = figure.canvas, figure.dpi
+        try:
+            figure.dpi = self.live.painter.dpi * self.dpr
+            if self.saved is None or full:
+                canvas.draw()  # the page's layers are animated: left out
+                self.saved = canvas.copy_from_bbox(figure.bbox)
+            else:
+                canvas.restore_region(self.saved)
+            renderer = canvas.get_renderer()
+            for artist in self.moving:
+                if artist.get_visible():
+                    artist.draw(renderer)
+            return self.png(np.asarray(renderer.buffer_rgba()))
+        finally:
+            figure.dpi = dpi
 
 
 #: Page-drawn widgets: (case, class, what an update is). "drag" is a move the
@@ -299,8 +318,7 @@ def _kernel_frame_cases() -> list[Case]:
                 def call(live=live, control=control, cycle=cycle):
                     live.controls[control].value = next(cycle)
             calls.append(call)
-        how = ("kernel frame", "drawn by the kernel for now") if live._kernel_animated else (
-            "page layers", "ours: the kernel's vertices to the page, no picture")
+        how = ("page layers", "ours: the kernel's vertices to the page, no picture")
         cases.append(Case(f"{name}, {how[0]}, DPR 1", calls[0], calls[1], "ipympl frame",
                           TARGET, f"{_size(live)}; {how[1]}"))
     return cases

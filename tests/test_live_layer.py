@@ -16,9 +16,8 @@ from fakepage import FakePage  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
 from splinekit.weights import curve_weights, is_linear, linear_weights  # noqa: E402
-from splinekit.widgets.curve_editor import make_curve  # noqa: E402
-from splinekit.widgets.curve_kinds import KINDS, MAX_POINTS, CurveKind  # noqa: E402
-from splinekit.widgets.layers import style_of, vertices_of  # noqa: E402
+from splinekit.widgets.editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind  # noqa: E402
+from splinekit.widgets.layers import LayerMismatch, style_of, vertices_of  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 
@@ -67,13 +66,13 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
     assert editor.set_kind(kind) and editor.message == ""
     editor.controls["t"].value = editor.controls["t"].min + 0.37 * (
         editor.controls["t"].max - editor.controls["t"].min)
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     for layer in ("curve", "joints", "marker", "tangent", "tangent-tip", "polygon"):
         assert sources[layer] == "weights", (layer, sources[layer])
     t = editor.state["t"]
     for points in (editor.points, 10 * RNG.normal(size=editor.points.shape)):
-        curve = make_curve(kind, points)
+        curve = sk.make_curve(kind, points)
         samples = plot.curve_samples(curve, editor.curve.per_segment)
         _close(W["curve"] @ points, curve(samples))
         _close(W["marker"] @ points, curve([t]))
@@ -82,7 +81,7 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
         knots = np.asarray(curve.knots)
         _close(W["joints"] @ points, curve(knots[1:-1]).reshape(-1, 2))
         # the derivative itself, as the library computes W for it
-        build = KINDS[kind].build
+        build = EDITOR_KINDS[kind].make
         _close(curve_weights(build, len(points), samples, derivative=1) @ points,
                curve(samples, derivative=1))
     # and what the page draws is what the kernel's artists hold
@@ -95,26 +94,26 @@ def test_w_times_p_is_the_librarys_curve_for_every_kind(editor, kind):
 def test_de_casteljau_skeleton_is_drawn_as_w_times_p(editor, kind):
     editor.set_kind(kind)
     editor.controls["t"].value = 0.4 if kind == "bezier" else 1.4
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     points = editor.points
     group, local = (points, 0.4) if kind == "bezier" else (points[3:7], 0.4)
     levels = sk.Bezier(group).de_casteljau(local)[1:]
     for k in range(len(levels) - 1):
         _close(W[f"skeleton-{k}"] @ points, levels[k])
     _close(W["skeleton-point"] @ points, levels[-1])
-    assert all(frame["visible"][f"skeleton-{k}"] for k in range(len(levels) - 1))
+    assert all(update["visible"][f"skeleton-{k}"] for k in range(len(levels) - 1))
 
 
 def test_the_selected_ring_and_the_hull_are_not_weights(editor):
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     assert sources["selected"] == "selected" and sources["hull"] == "data"
-    assert "hull" not in frame["data"]  # hidden: nothing sent
+    assert "hull" not in update["data"]  # hidden: nothing sent
     assert scene["move_interval_ms"] is None  # a drag costs the kernel nothing
     editor.controls["overlays"].value = ("hull", "polygon")
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     hull = plot.convex_hull_vertices(editor.points)
-    _close(frame["data"]["hull"], np.vstack([hull, hull[:1]]))  # the polygon, closed
+    _close(update["data"]["hull"], np.vstack([hull, hull[:1]]))  # the polygon, closed
     assert scene["move_interval_ms"] == 0  # the hull moves: every move goes to the kernel
 
 
@@ -127,7 +126,7 @@ def chord_times(points):
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
 
 
-CHORDAL = CurveKind("Catmull-Rom, chord-length keys",
+CHORDAL = EditorKind("Catmull-Rom, chord-length keys",
                     lambda p, *_: sk.CatmullRom(p, times=chord_times(p)), linear=False)
 
 
@@ -135,7 +134,7 @@ def test_a_kind_that_is_not_linear_is_drawn_from_the_kernel():
     points = widgets.curve_editor.DEFAULT_POINTS
     assert not is_linear(lambda p: CHORDAL.build(p)(np.linspace(0, 1, 5) * 3), points)
     live = widgets.CurveEditor(kind="chordal", kinds={"chordal": CHORDAL})
-    scene, frame, W = live.page_state()
+    scene, update, W = live.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
     for layer in ("curve", "joints", "marker", "tangent"):
         assert sources[layer] == "data" and layer not in W
@@ -145,27 +144,36 @@ def test_a_kind_that_is_not_linear_is_drawn_from_the_kernel():
     page.say({"type": "press", "target": "points", "index": 2})
     for k in range(3):
         page.say({"type": "move", "target": "points", "index": 2, "xy": [4.0, 5.0 - 0.3 * k]})
-        frame = live.page.frame
+        update = live.page.update
         moved = live.points
         curve = CHORDAL.build(moved)
-        _close(frame["data"]["curve"], curve(plot.curve_samples(curve, 64)))
-        assert frame["seq"] == page.seq
+        _close(update["data"]["curve"], curve(plot.curve_samples(curve, 64)))
+        assert update["seq"] == page.seq
     live.close()
 
 
-def test_a_w_that_does_not_reproduce_the_curve_is_never_used(caplog):
+def test_a_w_that_does_not_reproduce_the_curve_is_never_silent(caplog):
     """A kind wrongly declared linear (a shifted curve: affine, not linear):
-    its W (from unit points) does not give the curve drawn, so the page gets
-    the kernel's data instead."""
-    wrong = CurveKind("shifted, declared linear", lambda p, *_: sk.CatmullRom(p + 1.0),
-                      linear=True)
-    live = widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
-    with caplog.at_level(logging.WARNING, logger="splinekit.widgets"):
-        scene, frame, W = live.page_state()
-    sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
-    assert sources["curve"] == "data" and "curve" not in W
-    assert "W @ P differs" in caplog.text
-    _close(frame["data"]["curve"], vertices_of(live.curve.line))
+    its W (from unit points) does not give the curve drawn. That is an
+    error, never a quiet fallback: the constructor raises, and on a live
+    figure the kind is refused with the message, the last good state kept."""
+    wrong = EditorKind("shifted, declared linear", lambda p, *_: sk.CatmullRom(p + 1.0),
+                       linear=True)
+    with caplog.at_level(logging.DEBUG, logger="splinekit.widgets"):
+        with pytest.raises(LayerMismatch, match="page layer 'curve': W @ P differs"):
+            widgets.CurveEditor(kind="wrong", kinds={"wrong": wrong})
+        live = widgets.CurveEditor(kinds={"wrong": wrong})
+        page = FakePage(live)
+        good = live.page.update
+        assert live.set_kind("wrong") is False
+    assert "W @ P differs" in live.message and "not linear" in live.message
+    assert live.state["kind"] == "catmull-rom"
+    scene, update, W = live.page_state()
+    assert {layer["id"]: layer["source"] for layer in scene["layers"]}["curve"] == "weights"
+    _close(W["curve"] @ live.points, vertices_of(live.curve.line))  # the last good curve
+    assert update["points"] == good["points"]
+    assert not [r for r in caplog.records if r.levelno >= logging.WARNING]
+    assert page.acks == []
     live.close()
 
 
@@ -253,7 +261,7 @@ def test_adding_stops_at_the_most_points(editor):
     assert f"at most {MAX_POINTS}" in editor.message
     assert len(editor.points) == MAX_POINTS
     # the page's W follows the point count
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     assert W["curve"].shape[1] == MAX_POINTS
 
 
@@ -262,7 +270,7 @@ def test_points_added_to_a_bezier_curve_grow_its_skeleton(editor):
     for _ in range(4):
         assert editor.add_point((5.0, 3.0)), editor.message
     assert len(editor.skeleton.levels) >= len(editor.points) - 2
-    scene, frame, W = editor.page_state()
+    scene, update, W = editor.page_state()
     levels = sk.Bezier(editor.points).de_casteljau(editor.state["t"])[1:]
     _close(W[f"skeleton-{len(levels) - 2}"] @ editor.points, levels[-2])
     assert editor.message == ""
@@ -271,8 +279,8 @@ def test_points_added_to_a_bezier_curve_grow_its_skeleton(editor):
 def test_add_and_remove_arrive_from_the_page(editor):
     page = FakePage(editor)
     page.say({"type": "add", "target": "points", "xy": [7.4, 1.2]})
-    assert len(editor.points) == 8 and editor.page.frame["seq"] == page.seq
-    assert len(editor.page.frame["points"]["points"]) == 8
+    assert len(editor.points) == 8 and editor.page.update["seq"] == page.seq
+    assert len(editor.page.update["points"]["points"]) == 8
     assert editor.page.weights_index["layers"]["curve"][2] == 8  # a new W went with them
     page.say({"type": "remove", "target": "points", "index": 5})
     assert len(editor.points) == 7

@@ -18,24 +18,34 @@ The modules of the live layer, one job each (how to build a widget on it:
 
 - ``live``: :class:`LiveFigure`, state -> compute -> show, errors and the
   last good state, the message line, the panel and its static picture,
-  what the page gets (scene, frame, ``W``);
-- ``layers``: the artists the page draws, their styles and vertices;
+  what the page gets (scene, update, ``W``);
+- ``layers``: the artists the page draws, each declared once by the
+  function that builds its vertices (``W`` from it), their styles;
 - ``background``: the Agg picture at the page's resolution, with the data
-  -> pixel transforms; whole frames for kernel-drawn widgets;
+  -> pixel transforms;
 - ``page`` (+ ``page.js``): the anywidget and the pacing of pictures;
+  ``page.js`` in parts (what the page shows, outbox, painter, pointer,
+  keyboard, controls), tested with Node's test runner (``tests/js``);
 - ``pointer``: pointer and keyboard input as plain methods in data
   coordinates;
 - ``controls``: sliders and menus bound to the state;
 - ``figure``: the matplotlib figure, kept out of pyplot;
-- ``curve_kinds``: the curve types of the editor (linear or not, point
-  count rules).
+- ``editor_kinds``: the curve kinds of the editor, the registry's
+  (:mod:`splinekit.kinds`) with what an editor must know of each (linear or
+  not, point count rules): :class:`EditorKind`, :data:`CURVE_KINDS`.
+
+``CurveKind`` still imports from here as another name of :class:`EditorKind`,
+with a ``DeprecationWarning``: the one ``CurveKind`` is
+:class:`splinekit.kinds.CurveKind`.
 """
+
+import warnings
 
 from .arclength_explorer import ArcLengthExplorer
 from .blending_explorer import BASES, BlendingExplorer
 from .camera_path import METHODS, CameraPath
 from .curve_editor import CurveEditor
-from .curve_kinds import CURVE_KINDS, CurveKind
+from .editor_kinds import CURVE_KINDS, EditorKind
 from .live import LiveFigure
 from .motion_editor import MotionCurveEditor
 from .sampling_comparison import MOTIONS, SamplingComparison
@@ -47,10 +57,19 @@ __all__ = [
     "CURVE_KINDS",
     "CameraPath",
     "CurveEditor",
-    "CurveKind",
+    "EditorKind",
     "LiveFigure",
     "METHODS",
     "MOTIONS",
     "MotionCurveEditor",
     "SamplingComparison",
 ]
+
+
+def __getattr__(name: str):
+    if name == "CurveKind":
+        warnings.warn("splinekit.widgets.CurveKind is splinekit.widgets.EditorKind now (the "
+                      "one CurveKind is splinekit.kinds.CurveKind)", DeprecationWarning,
+                      stacklevel=2)
+        return EditorKind
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -21,9 +21,8 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from ..weights import curve_weights
 from .controls import dropdown, nice_step, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
+from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -50,7 +49,7 @@ def _lookup_html(lookup: Any) -> str:
         styles[row] = "background:#ffd27a;font-weight:bold"
         notes[row] = (notes[row] + ", " if row in notes else "") + name
     table = lookup.table.to_html(styles=styles, notes=notes)
-    steps = "<br>".join(html.escape(line) for line in lookup.steps())
+    steps = "<br>".join(html.escape(line) for line in lookup.sentences())
     return (
         "<div style='display:flex;flex-flow:row wrap;gap:0.5em 1.5em;align-items:flex-start;"
         "font-size:12px;line-height:1.2'>"
@@ -82,8 +81,6 @@ class ArcLengthExplorer(LiveFigure):
         Distance to look up, default 40% of the length.
     method : {"quadrature", "chord"}
         How the table measures each piece.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -96,14 +93,13 @@ class ArcLengthExplorer(LiveFigure):
         steps: int = 8,
         s: float | None = None,
         method: str = "quadrature",
-        canvas: str | None = None,
         style: str | None = None,
     ):
         points = as_points(DEFAULT_POINTS if points is None else points, "points", dims=(2,))
-        curve = make_curve(kind, points)
+        curve = editor_kind(kind).make(points)
         table = ArcLengthTable(curve, steps, method=method)
         fraction = 0.4 if s is None else as_real(s, "s") / max(table.length, 1e-300)
-        super().__init__(figsize=(9.0, 3.6), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 3.6), style=style)
         self._cache: tuple | None = None
         left = self.figure.add_axes((0.01, 0.03, 0.47, 0.94))
         right = self.figure.add_axes((0.58, 0.13, 0.4, 0.84))
@@ -164,12 +160,13 @@ class ArcLengthExplorer(LiveFigure):
 
     def _declare_layers(self) -> None:
         """Curve, polygon and the rows' points as ``W @ P``; the rest from the kernel."""
-        self._page_layer("polygon", self.polygon.line, weights=lambda f: self._weights(f, None))
-        self._page_layer("curve", self.curve.line, key=lambda f: f["kind"], weights=lambda f:
-                         self._weights(f, plot.curve_samples(f["curve"], self.curve.per_segment)))
+        samples = lambda c: plot.curve_samples(c["curve"], self.curve.per_segment)  # noqa: E731
+        self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
+        self._page_layer("curve", self.curve.line, key=lambda c: c["kind"],
+                         vertices=lambda c, P: self._curve(c, P)(samples(c), check=False))
         self._page_layer("rows", self.rows.dots,
-                         key=lambda f: (f["kind"], f["table"].t.tobytes()),
-                         weights=lambda f: self._weights(f, f["table"].t))
+                         key=lambda c: (c["kind"], c["table"].t.tobytes()),
+                         vertices=lambda c, P: self._curve(c, P)(c["table"].t, check=False))
         from_kernel = {
             "ticks": self.rows.ticks, "bracket": self.bracket, "found": self.found,
             "exact": self.exact, "graph": self.graph.line, "level": self.level,
@@ -179,21 +176,19 @@ class ArcLengthExplorer(LiveFigure):
             self._page_layer(id, artist)
 
     @staticmethod
-    def _weights(frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
-        """``W`` of the curve at ``parameters`` (None: the points themselves)."""
-        count = len(frame["points"])
-        if not KINDS[frame["kind"]].linear:
-            return None
-        if parameters is None:
-            return np.eye(count)
-        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
+    def _curve(computed: dict[str, Any], points: np.ndarray):
+        """The curve shown for the state's points, else (unit points, for
+        ``W``) the same kind's on ``points``, on the trusted path."""
+        if points is computed["points"]:
+            return computed["curve"]
+        return EDITOR_KINDS[computed["kind"]].make(points, check=False)
 
     # -- public ---------------------------------------------------------------------
     def set_distance(self, s: float) -> bool:
         """Look up the arc length ``s`` (in ``[0, length]``)."""
         try:
             value = as_real(s, "s")
-            length = self._frame["table"].length
+            length = self._computed["table"].length
             if not 0 <= value <= length:
                 raise ValueError(f"s must lie in [0, {length:.4g}] (the length), got {value:g}")
         except (TypeError, ValueError) as error:
@@ -208,12 +203,12 @@ class ArcLengthExplorer(LiveFigure):
     @property
     def table(self) -> ArcLengthTable:
         """The table currently shown."""
-        return self._frame["table"]
+        return self._computed["table"]
 
     @property
     def lookup(self):
         """The current lookup (:class:`splinekit.arclength.TableLookup`)."""
-        return self._frame["lookup"]
+        return self._computed["lookup"]
 
     # -- state -> picture -----------------------------------------------------------
     def _tables(self, state: dict[str, Any], preview: bool) -> tuple:
@@ -221,7 +216,7 @@ class ArcLengthExplorer(LiveFigure):
         table changes (moving the distance slider reuses them)."""
         key = (state["points"].tobytes(), state["kind"], state["steps"], state["method"])
         if self._cache is None or self._cache[0] != key:
-            curve = remake_curve(state["kind"], state["points"], self._frame)
+            curve = remake_curve(state["kind"], state["points"], self._computed)
             table = ArcLengthTable(curve, state["steps"], method=state["method"])
             self._cache = (key, curve, table, None)
         if not preview and self._cache[3] is None:
@@ -245,20 +240,18 @@ class ArcLengthExplorer(LiveFigure):
             "row_tangents": curve(table.t, derivative=1, check=False),
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        table, lookup, curve = frame["table"], frame["lookup"], frame["curve"]
-        self.polygon.update(frame["points"], check=False)  # checked on the way in
-        self.curve.update(curve)
-        self.rows.set_points(frame["rows"], frame["row_tangents"])
-        ends = frame["rows"][[lookup.lower, lookup.upper]]
+    def _show(self, computed: dict[str, Any]) -> None:
+        table, lookup, curve = computed["table"], computed["lookup"], computed["curve"]
+        self.rows.set_ticks(computed["rows"], computed["row_tangents"])
+        ends = computed["rows"][[lookup.lower, lookup.upper]]
         self.bracket.set_data(ends[:, 0], ends[:, 1])
-        self.found.set_data([frame["found"][0]], [frame["found"][1]])
-        if frame["exact"] is not None:
-            self.exact.set_data([frame["exact"][0]], [frame["exact"][1]])
-        self.exact.set_visible(frame["exact"] is not None)
+        self.found.set_data([computed["found"][0]], [computed["found"][1]])
+        if computed["exact"] is not None:
+            self.exact.set_data([computed["exact"][0]], [computed["exact"][1]])
+        self.exact.set_visible(computed["exact"] is not None)
         self.graph.update(table)
         start, end = curve.domain
-        s = frame["s"]
+        s = computed["s"]
         self.level.set_data([start, end], [s, s])
         self.drop.set_data([lookup.t, lookup.t], [0, s])
         visited = np.array(lookup.visited, dtype=int)
@@ -269,10 +262,10 @@ class ArcLengthExplorer(LiveFigure):
                            table.s[[lookup.lower, lookup.upper]])
         self.answer.set_data([lookup.t], [s])
 
-    def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
+    def _after(self, state: dict[str, Any], computed: dict[str, Any]) -> None:
         right = self.axes[1]
-        start, end = frame["curve"].domain
-        length = frame["table"].length
+        start, end = computed["curve"].domain
+        length = computed["table"].length
         if right.get_xlim() != (start, end) or length > self._s_limit:
             # another curve type or a much longer curve: new fixed limits, full redraw
             right.set_xlim(start, end)
@@ -284,9 +277,9 @@ class ArcLengthExplorer(LiveFigure):
     def _sync_extra(self) -> None:
         # the table beside the figure follows like a control (during a drag
         # at most every CONTROLS_INTERVAL)
-        self.table_view.value = _lookup_html(self._frame["lookup"])
-        length = max(self._frame["table"].length, 1e-12)
-        self._put(self.controls["s"], self._frame["s"], max=length,
+        self.table_view.value = _lookup_html(self._computed["lookup"])
+        length = max(self._computed["table"].length, 1e-12)
+        self._put(self.controls["s"], self._computed["s"], max=length,
                   step=nice_step(length / 500))
 
     def _controls_box(self) -> widgets.Widget:

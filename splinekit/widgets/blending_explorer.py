@@ -22,7 +22,6 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from ..weights import linear_weights
 from .controls import dropdown, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -102,8 +101,6 @@ class BlendingExplorer(LiveFigure):
     t : float, default 0.35
     bases : dict, optional
         More bases: ``{"name": 4x4 matrix}``, geometry read as four points.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -115,7 +112,6 @@ class BlendingExplorer(LiveFigure):
         points: Any = None,
         t: float = 0.35,
         bases: dict | None = None,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         self.bases = dict(BASES)
@@ -133,7 +129,7 @@ class BlendingExplorer(LiveFigure):
         t = as_real(t, "t")
         if not 0 <= t <= 1:
             raise ValueError(f"t must lie in [0, 1], got {t:g}")
-        super().__init__(figsize=(8.4, 3.6), canvas=canvas, style=style)
+        super().__init__(figsize=(8.4, 3.6), style=style)
         left = self.figure.add_axes((0.06, 0.12, 0.36, 0.78))
         right = self.figure.add_axes((0.5, 0.06, 0.48, 0.9))
         self.axes = (left, right)
@@ -174,30 +170,27 @@ class BlendingExplorer(LiveFigure):
         self._start({"basis": basis, "t": t, "points": points})
 
     def _declare_layers(self) -> None:
-        """What the page draws: the right side as ``W @ P`` (``W`` from the
-        constructions ``_compute`` and ``_show`` use), the cursor and the
-        dots on the blending functions from the kernel (they follow ``t``,
-        not the points)."""
-        def weights(construction):
-            return lambda f: linear_weights(lambda P: construction(f, P), 4)
-
-        basis = lambda f: f["key"]  # noqa: E731
-        at_t = lambda f: (f["key"], f["t"])  # noqa: E731
-        point = lambda f, P: _curve_point(f["matrix"], f["key"], f["t"], P)  # noqa: E731
+        """What the page draws: the right side as ``W @ P``, each from its
+        construction on the four points; the cursor and the dots on the
+        blending functions from the kernel (they follow ``t``, not the
+        points)."""
+        basis = lambda c: c["key"]  # noqa: E731
+        at_t = lambda c: (c["key"], c["t"])  # noqa: E731
+        point = lambda c, P: _curve_point(c["matrix"], c["key"], c["t"], P)  # noqa: E731
         self._page_layer("cursor", self.blending.cursor, target=None)
         self._page_layer("blending-dots", self.blending.dots, target=None)
         self._page_layer("segment", self.segment, key=basis,
-                         weights=weights(lambda f, P: _segment(f["matrix"], f["key"], P)))
+                         vertices=lambda c, P: _segment(c["matrix"], c["key"], P))
         self._page_layer("polygon", self.polygon, key=basis,
-                         weights=weights(lambda f, P: _polygon(f["key"], P)))
+                         vertices=lambda c, P: _polygon(c["key"], P))
         for i, spoke in enumerate(self.spokes):
-            self._page_layer(f"spoke-{i}", spoke, key=at_t, weights=weights(
-                lambda f, P, i=i: np.vstack([point(f, P), P[i]])))
-        self._page_layer("weights", self.weights, weights=weights(lambda f, P: P))
-        self._page_layer("handles", self.handles, weights=weights(lambda f, P: P))
-        self._page_layer("point", self.point, key=at_t, weights=weights(point))
+            self._page_layer(f"spoke-{i}", spoke, key=at_t,
+                             vertices=lambda c, P, i=i: np.vstack([point(c, P), P[i]]))
+        self._page_layer("weights", self.weights, vertices=lambda c, P: P)
+        self._page_layer("handles", self.handles, vertices=lambda c, P: P)
+        self._page_layer("point", self.point, key=at_t, vertices=point)
         for i, label in enumerate(self.labels):
-            self._page_layer(f"label-{i}", label, weights=weights(lambda f, P, i=i: P[i]))
+            self._page_layer(f"label-{i}", label, vertices=lambda c, P, i=i: P[i])
 
     # -- public actions -------------------------------------------------------
     def set_t(self, t: float) -> bool:
@@ -211,12 +204,12 @@ class BlendingExplorer(LiveFigure):
     @property
     def weights_at_t(self) -> np.ndarray:
         """``b(t)`` at the current ``t``."""
-        return self._frame["weights"].copy()
+        return self._computed["weights"].copy()
 
     @property
     def curve_point(self) -> np.ndarray:
         """``r(t) = sum_i b_i(t) g_i`` at the current ``t``."""
-        return self._frame["point"].copy()
+        return self._computed["point"].copy()
 
     # -- state -> picture -------------------------------------------------------
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
@@ -230,47 +223,37 @@ class BlendingExplorer(LiveFigure):
         handles = state["points"]
         return {
             "matrix": matrix, "t": t, "names": names, "handles": handles, "key": key,
-            "segment": _segment(matrix, key, handles),
             "weights": blending(matrix, t), "point": _curve_point(matrix, key, t, handles),
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        if self._shown_matrix is None or not np.array_equal(frame["matrix"], self._shown_matrix):
+    def _show(self, computed: dict[str, Any]) -> None:
+        if self._shown_matrix is None or not np.array_equal(computed["matrix"], self._shown_matrix):
             self._stale_background = True  # the blending functions are the background
-            self._shown_matrix = frame["matrix"]
-        self.blending.update(frame["matrix"], frame["t"])
-        handles, point = frame["handles"], frame["point"]
-        rows = _rows_on_screen(frame["key"])
-        weights = frame["weights"][rows]  # the weight of each point on screen
+            self._shown_matrix = computed["matrix"]
+        self.blending.update(computed["matrix"], computed["t"])
+        # the page layers' vertices follow from their declarations: here their
+        # style (sizes, colours, names), which depends on t and the basis
+        rows = _rows_on_screen(computed["key"])
+        weights = computed["weights"][rows]  # the weight of each point on screen
         colors = [self.color(plot.BLENDING_COLORS[r]) for r in rows]
-        self.segment.set_data(frame["segment"][:, 0], frame["segment"][:, 1])
-        polygon = _polygon(frame["key"], handles)
-        self.polygon.set_data(polygon[:, 0], polygon[:, 1])
-        self.handles.set_data(handles[:, 0], handles[:, 1])
-        self.weights.set_offsets(handles)
         self.weights.set_sizes(30.0 + 600.0 * np.abs(weights))
         self.weights.set_edgecolors(colors)
         self.weights.set_facecolors(
             [c if w >= 0 else "none" for c, w in zip(colors, weights, strict=True)]
         )
-        for spoke, handle, w, row, color in zip(
-            self.spokes, handles, weights, rows, colors, strict=True
-        ):
+        for spoke, w, row, color in zip(self.spokes, weights, rows, colors, strict=True):
             # a tangent is weighted as a vector, not as a point: no spoke
-            is_point = frame["names"][row].startswith(("p", "g"))
-            spoke.set_data([point[0], handle[0]], [point[1], handle[1]])
+            is_point = computed["names"][row].startswith(("p", "g"))
             spoke.set_color(color)
             spoke.set_alpha(float(min(1.0, 0.15 + abs(w))))
             spoke.set_visible(is_point)
-        self.point.set_data([point[0]], [point[1]])
-        for label, handle, row, color in zip(self.labels, handles, rows, colors, strict=True):
-            label.set_position((handle[0], handle[1]))
-            label.set_text(frame["names"][row])
+        for label, row, color in zip(self.labels, rows, colors, strict=True):
+            label.set_text(computed["names"][row])
             label.set_color(color)
         self.readout.value = (
-            f"t = {frame['t']:.2f}: b(t) = ("
-            + ", ".join(f"{w:.3f}" for w in frame["weights"])
-            + f"), sum {frame['weights'].sum():.3f}"
+            f"t = {computed['t']:.2f}: b(t) = ("
+            + ", ".join(f"{w:.3f}" for w in computed["weights"])
+            + f"), sum {computed['weights'].sum():.3f}"
         )
 
     def _controls_box(self) -> widgets.Widget:

@@ -21,13 +21,12 @@ from .._validation import as_index, as_points, as_real, as_xy
 from ..bezier import Bezier
 from ..continuity import continuity
 from ..segments import PiecewisePolynomial
-from ..weights import linear_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, KINDS, MAX_POINTS, CurveKind, make_curve
+from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
-__all__ = ["CurveEditor", "CURVE_KINDS", "CurveKind", "make_curve", "continuity_order"]
+__all__ = ["CurveEditor", "continuity_order"]
 
 #: Seven points (3k + 1 with k = 2, so every curve type accepts them).
 DEFAULT_POINTS = np.array(
@@ -143,10 +142,8 @@ class CurveEditor(LiveFigure):
     overlays : iterable of str, optional
         Among "polygon", "hull", "joints", "readout", "construction";
         default all but "hull".
-    kinds : dict of CurveKind, optional
-        More curve types for the dropdown, ``{key: CurveKind(...)}``.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
+    kinds : dict of EditorKind, optional
+        More curve types for the dropdown, ``{key: EditorKind(...)}``.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -170,19 +167,17 @@ class CurveEditor(LiveFigure):
         bias: float = 0.0,
         t: float | None = None,
         overlays: Any = ("polygon", "joints", "readout", "construction"),
-        kinds: dict[str, CurveKind] | None = None,
-        canvas: str | None = None,
+        kinds: dict[str, EditorKind] | None = None,
         style: str | None = None,
     ):
-        self.kinds = dict(KINDS)
+        self.kinds = dict(EDITOR_KINDS)
         for key, extra in (kinds or {}).items():
-            if not isinstance(extra, CurveKind):
-                raise TypeError(f"kinds[{key!r}] must be a CurveKind, got {type(extra).__name__}")
+            if not isinstance(extra, EditorKind):
+                raise TypeError(f"kinds[{key!r}] must be an EditorKind, got {type(extra).__name__}")
             self.kinds[str(key)] = extra
         points = as_points(DEFAULT_POINTS if points is None else points, "points",
                            min_count=2, dims=(2,))
-        if kind not in self.kinds:
-            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
+        editor_kind(kind, self.kinds)
         shown = set(overlays)
         unknown = shown - set(self.OVERLAYS)
         if unknown:
@@ -190,7 +185,7 @@ class CurveEditor(LiveFigure):
                 f"overlays must be among {', '.join(self.OVERLAYS)}; got {sorted(unknown)}"
             )
         height = _figure_height(points)
-        super().__init__(figsize=(FIGURE_WIDTH, height), canvas=canvas, style=style)
+        super().__init__(figsize=(FIGURE_WIDTH, height), style=style)
         curve = self._build(kind, points, (tension, continuity, bias))
         start, end = curve.domain
         t = (start + end) / 2 if t is None else as_real(t, "t")
@@ -267,73 +262,68 @@ class CurveEditor(LiveFigure):
 
     def _declare_layers(self) -> None:
         """Every moving artist, drawn by the page: linear in the points (as
-        ``W @ P``, ``W`` from the same constructions ``_show`` draws), the
-        selected ring, and the hull from the kernel."""
-        curve_key = lambda f: (f["kind"], f["tcb"])  # noqa: E731
-        at_t = lambda f: (f["kind"], f["tcb"], f["t"])  # noqa: E731
-        scale = self.tangent.scale
+        ``W @ P``, each from the construction that builds it), the selected
+        ring, and the hull from the kernel."""
+        curve_key = lambda c: (c["kind"], c["tcb"])  # noqa: E731
+        at_t = lambda c: (c["kind"], c["tcb"], c["t"])  # noqa: E731
+        linear = lambda c: c["linear"]  # noqa: E731
+        on = self._on_curve
+        tangent = self.tangent.ends
         self._page_layer("hull", self.hull.patch)
-        self._page_layer("polygon", self.polygon.line,
-                         weights=lambda f: linear_weights(lambda P: P, len(f["points"])))
-        self._page_layer("curve", self.curve.line, key=curve_key,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["samples"])))
-        self._page_layer("joints", self.joints, key=curve_key,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["knots"][1:-1])))
+        self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
+        self._page_layer("curve", self.curve.line, key=curve_key, linear=linear,
+                         vertices=lambda c, P: on(c, P, c["samples"]))
+        self._page_layer("joints", self.joints, key=curve_key, linear=linear,
+                         vertices=lambda c, P: on(c, P, c["knots"][1:-1]))
         self._page_layer("selected", self.selected, selected=True)
-        self._page_layer("tangent", self.tangent.segments, key=at_t, weights=lambda f:
-                         self._weights(f, lambda P, c: np.vstack(_tangent(c, f["t"], scale))))
-        self._page_layer("tangent-tip", self.tangent.tips, key=at_t, weights=lambda f:
-                         self._weights(f, lambda P, c: _tangent(c, f["t"], scale)[1]))
-        self._page_layer("marker", self.marker, key=at_t,
-                         weights=lambda f: self._weights(f, lambda P, c: c(f["t"])[None]))
+        self._page_layer("tangent", self.tangent.segments, key=at_t, linear=linear,
+                         vertices=lambda c, P: np.vstack(tangent(self._curve(c, P), [c["t"]])))
+        self._page_layer("tangent-tip", self.tangent.tips, key=at_t, linear=linear,
+                         vertices=lambda c, P: tangent(self._curve(c, P), [c["t"]])[1])
+        self._page_layer("marker", self.marker, key=at_t, linear=linear,
+                         vertices=lambda c, P: on(c, P, [c["t"]]))
         self._skeleton_layers()
 
     def _skeleton_layers(self) -> None:
-        def level(k: int):
-            def weights(f):
-                if f["skeleton"] is None:
-                    return None
-                piece = f["piece"]
+        """De Casteljau's levels at ``t`` (Bézier kinds: of the piece at
+        ``t``), and the point they end in."""
+        def level(k: int | None):
+            def vertices(c, P):
+                if c["local"] is None:  # no Bézier kind: nothing
+                    return np.empty((0, P.shape[1]))
+                piece = c["piece"]
+                group = P if piece is None else P[3 * piece : 3 * piece + 4]
+                stages = Bezier._checked(group)._de_casteljau(c["local"])[1:]
+                if k is None:
+                    return stages[-1]
+                return stages[k] if k < len(stages) - 1 else np.empty((0, P.shape[1]))
+            return vertices
 
-                def construction(P):
-                    group = P if piece is None else P[3 * piece : 3 * piece + 4]
-                    stages = Bezier(group).de_casteljau(f["local"])[1:]
-                    if k is None:
-                        return stages[-1]
-                    return stages[k] if k < len(stages) - 1 else np.empty((0, P.shape[1]))
-
-                return linear_weights(construction, len(f["points"]))
-            return weights
-
-        key = lambda f: (f["kind"], f["t"], f["piece"])  # noqa: E731
+        key = lambda c: (c["kind"], c["t"], c["piece"])  # noqa: E731
+        bezier = lambda c: c["local"] is not None  # noqa: E731
         for k, line in enumerate(self.skeleton.levels):
-            self._page_layer(f"skeleton-{k}", line, key=key, weights=level(k))
-        self._page_layer("skeleton-point", self.skeleton.point, key=key, weights=level(None))
+            self._page_layer(f"skeleton-{k}", line, key=key, linear=bezier, vertices=level(k))
+        self._page_layer("skeleton-point", self.skeleton.point, key=key, linear=bezier,
+                         vertices=level(None))
 
-    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0), check: bool = True):
-        if kind not in self.kinds:
-            raise ValueError(f"kind must be one of {', '.join(self.kinds)}; got {kind!r}")
-        entry = self.kinds[kind]
-        build = entry.build if check or entry.trusted is None else entry.trusted
-        return build(points, *tcb)
+    def _build(self, kind: str, points: Any, tcb: tuple = (0.0, 0.0, 0.0)):
+        """The curve of ``kind`` on ``points``, checked."""
+        return editor_kind(kind, self.kinds).make(points, tcb)
 
-    def _trusted(self, kind: str, points: np.ndarray, tcb: tuple) -> bool:
-        """The last frame's curve was built from points of this kind, count and
-        T/C/B, and moved points were checked on the way in (``_check_move``):
-        the curve may be built on the registry's trusted path."""
-        last = self._frame
-        return (last is not None and last["kind"] == kind and last["tcb"] == tcb
-                and len(last["points"]) == len(points))
+    def _curve(self, computed: dict, points: np.ndarray):
+        """The curve of the computed kind and T, C, B on ``points``: the one
+        computed for the state's points, else built on the trusted path
+        (unit points, for ``W``)."""
+        if points is computed["points"]:
+            return computed["curve"]
+        return self.kinds[computed["kind"]].make(points, computed["tcb"], check=False)
 
-    def _weights(self, frame: dict, construction: Any) -> np.ndarray | None:
-        """``W`` of a construction on the frame's curve type (None when that
-        type is not linear in its points: the page then gets the kernel's data)."""
-        kind = self.kinds[frame["kind"]]
-        if not kind.linear:
-            return None
-        tcb = frame["tcb"]
-        return linear_weights(lambda P: construction(P, kind.build(P, *tcb)),
-                              len(frame["points"]))
+    def _on_curve(self, computed: dict, points: np.ndarray, t: Any) -> np.ndarray:
+        """That curve at the parameters ``t`` (inside its domain), rows."""
+        t = np.asarray(t, dtype=float)
+        if t.size == 0:
+            return np.empty((0, points.shape[1]))
+        return self._curve(computed, points)(t, check=False)
 
     # -- public actions ---------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -423,18 +413,18 @@ class CurveEditor(LiveFigure):
         return self._apply(points=new, selected=selected, t=self._same_fraction(len(new)))
 
     def _piece_near(self, xy: np.ndarray, after: int | None) -> tuple[int, float]:
-        curve = self._frame["curve"]
+        curve = self._computed["curve"]
         if after is not None:
             return min(as_index(after, "after", len(self._state["points"])) // 3,
                        curve.segments - 1), 0.5
-        samples = self._frame["samples"]
+        samples = self._computed["samples"]
         nearest = int(np.argmin(np.linalg.norm(curve(samples) - xy, axis=1)))
         piece, local = curve.locate(samples[nearest])
         return int(piece), float(np.clip(local, 0.1, 0.9))
 
     def _same_fraction(self, count: int) -> float:
         """``t`` at the same fraction of the domain for ``count`` points."""
-        start, end = self._frame["domain"]
+        start, end = self._computed["domain"]
         fraction = (self._state["t"] - start) / (end - start)
         try:
             dummy = np.column_stack([np.arange(float(count)), np.zeros(count)])
@@ -470,7 +460,7 @@ class CurveEditor(LiveFigure):
     @property
     def current_curve(self):
         """The curve currently drawn."""
-        return self._frame["curve"]
+        return self._computed["curve"]
 
     def _check_move(self, index: Any, xy: Any) -> tuple[int, np.ndarray]:
         return as_index(index, "index", len(self._state["points"])), as_xy(xy)
@@ -480,59 +470,49 @@ class CurveEditor(LiveFigure):
         kind = state["kind"]
         points = state["points"]
         tcb = (state["tension"], state["continuity"], state["bias"])
-        checked = not self._trusted(kind, points, tcb)
-        curve = self._build(kind, points, tcb, check=checked)
+        # moved points were checked on the way in (_check_move)
+        curve = remake_curve(kind, points, self._computed, tcb, self.kinds)
         start, end = curve.domain
         t = float(np.clip(state["t"], start, end))
         knots = np.asarray(curve.knots, dtype=float)
-        frame: dict[str, Any] = {
-            "curve": curve, "kind": kind, "tcb": tcb, "t": t, "domain": (start, end),
-            "points": points, "knots": knots,
+        computed: dict[str, Any] = {
+            "curve": curve, "kind": kind, "tcb": tcb, "t": t,  # t: held in the domain
+            "domain": (start, end), "points": points, "knots": knots,
+            "linear": self.kinds[kind].linear,
             "samples": plot.curve_samples(curve, self.curve.per_segment),
             "selected": min(state["selected"], len(points) - 1), "shown": state["overlays"],
-            "point": curve(t, check=False),  # t is held in the domain above
         }
-        frame["joints"] = (curve(knots[1:-1], check=False) if len(knots) > 2
-                           else np.empty((0, 2)))
         # while dragging, the continuity class keeps its last value (computed on release)
-        last = self._frame
-        frame["readout"] = last["readout"] if preview and last else _readout(curve)
-        frame["skeleton"] = frame["piece"] = frame["local"] = None
+        last = self._computed
+        computed["readout"] = last["readout"] if preview and last else _readout(curve)
+        computed["piece"] = computed["local"] = None  # de Casteljau: piece, local t
         if kind == "bezier":
-            frame["skeleton"], frame["local"] = points, t
+            computed["local"] = t
         elif kind == "bezier-spline":
-            piece = min(int(t), curve.segments - 1)
-            frame["skeleton"], frame["local"] = points[3 * piece : 3 * piece + 4], t - piece
-            frame["piece"] = piece
-        return frame
+            computed["piece"] = min(int(t), curve.segments - 1)
+            computed["local"] = t - computed["piece"]
+        return computed
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        points, shown, curve = frame["points"], frame["shown"], frame["curve"]
+    def _show(self, computed: dict[str, Any]) -> None:
+        """The hull, the readout and what is shown; the page layers' data
+        follow from their declarations (``_declare_layers``)."""
+        points, shown = computed["points"], computed["shown"]
         self._skeleton_for(len(points))
-        self.curve.update(curve)
-        self.polygon.update(points, check=False)  # the state's points, checked on the way in
-        self.hull.update(points, check=False)
-        self.joints.set_data(frame["joints"][:, 0], frame["joints"][:, 1])
-        selected = frame["selected"]
-        self.selected.set_data([points[selected, 0]], [points[selected, 1]])
-        self.tangent.update(curve, [frame["t"]], check=False)  # t held in the domain
-        self.marker.set_data([frame["point"][0]], [frame["point"][1]])
-        if frame["skeleton"] is not None:
-            self.skeleton.update(frame["skeleton"], frame["local"], check=False)
-        self._set_static(self.text, frame["readout"], "readout" in shown)
+        self.hull.update(points, check=False)  # the state's points, checked on the way in
+        self._set_static(self.text, computed["readout"], "readout" in shown)
         self.polygon.set_visible("polygon" in shown)
         self.hull.set_visible("hull" in shown)
         self.joints.set_visible("joints" in shown)
         construction = "construction" in shown
         self.tangent.set_visible(construction)
         self.marker.set_visible(construction)
-        self.skeleton.set_visible(construction and frame["skeleton"] is not None)
+        self.skeleton.set_visible(construction and computed["local"] is not None)
 
     def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
         kind = changes.get("kind", self._state.get("kind"))
-        if self._frame is not None and kind != self._state["kind"] and "t" not in changes:
+        if self._computed is not None and kind != self._state["kind"] and "t" not in changes:
             # keep the marked point at the same fraction of the new domain
-            old_start, old_end = self._frame["domain"]
+            old_start, old_end = self._computed["domain"]
             fraction = (self._state["t"] - old_start) / (old_end - old_start)
             try:
                 start, end = self._build(kind, self._state["points"]).domain
@@ -542,15 +522,15 @@ class CurveEditor(LiveFigure):
         return super()._apply(preview=preview, full=full, **changes)
 
     def _sync_extra(self) -> None:
-        state, frame = self._state, self._frame
-        start, end = frame["domain"]
-        self._put(self.controls["t"], frame["t"], min=start, max=end)
+        state, computed = self._state, self._computed
+        start, end = computed["domain"]
+        self._put(self.controls["t"], computed["t"], min=start, max=end)
         kb = state["kind"] == "kochanek-bartels"
         for name in ("tension", "continuity", "bias"):
             self.controls[name].disabled = not kb
         points = state["points"]
-        self._put(self.controls["selected"], frame["selected"], max=len(points) - 1)
-        index = frame["selected"]
+        self._put(self.controls["selected"], computed["selected"], max=len(points) - 1)
+        index = computed["selected"]
         self._put(self.controls["x"], float(points[index, 0]))
         self._put(self.controls["y"], float(points[index, 1]))
 
@@ -565,7 +545,7 @@ class CurveEditor(LiveFigure):
         return [("points", self.ax, self._state["points"])]
 
     def _selected(self, name: str) -> int | None:
-        return self._frame["selected"] if self._frame is not None else None
+        return self._computed["selected"] if self._computed is not None else None
 
     def _key_step(self) -> tuple[float, float]:
         return (10 * COORDINATE_STEP, 10 * COORDINATE_STEP)
@@ -589,9 +569,3 @@ class CurveEditor(LiveFigure):
         return widgets.HBox([left, middle, c["overlays"]],
                             layout=widgets.Layout(flex_flow="row wrap"))
 
-
-def _tangent(curve: Any, t: float, scale: float) -> tuple[np.ndarray, np.ndarray]:
-    """Start ``r(t)`` and end ``r(t) + scale r'(t)`` of the tangent drawn at
-    ``t`` (rows), as :class:`splinekit.plot.TangentArtists` draws it."""
-    start = curve(np.array([t]))
-    return start, start + scale * curve(np.array([t]), derivative=1)

@@ -4,7 +4,7 @@ How a live figure works
 -----------------------
 - **State -> compute -> show.** The inputs of a figure are one dict, its
   *state*. :meth:`LiveFigure._apply` makes a new state, ``_compute(state,
-  preview)`` turns it into a *frame* (pure: it may raise), ``_show(frame)``
+  preview)`` computes what it shows (pure: it may raise), ``_show(computed)``
   moves the matplotlib artists (``set_data``; nothing is re-created). An
   error anywhere becomes the widget's message and the figure keeps its last
   good state; a handler never raises.
@@ -37,7 +37,7 @@ How a live figure works
   hears the widget's sliders itself and passes their moves on, paced as
   the pointer's (an ipywidgets slider sends its next value only after the
   kernel has answered the last: about 20 a second here, where a slider the
-  kernel answers with a new frame of data reaches about 25).
+  kernel answers with new data for the page reaches about 25).
 - **Static picture**: the display bundle of ``.widget`` carries an
   ``image/png`` of the whole figure (:meth:`LiveFigure.to_png`), what a
   notebook shows where no widget frontend runs (GitHub, nbviewer, nbval).
@@ -46,7 +46,7 @@ How to port a widget onto the layer
 -----------------------------------
 Subclass :class:`LiveFigure` and, in ``__init__``:
 
-1. ``super().__init__(figsize, canvas=canvas, style=style)`` (take a
+1. ``super().__init__(figsize, style=style)`` (take a
    ``style`` argument: ``"projector"`` draws larger points at the same
    pixels, :mod:`splinekit.style`; give colours as ``self.color("tab:red")``
    so that they turn colour-blind-safe there); make axes and artists on
@@ -55,34 +55,34 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    Every artist is *static* (part of the background, re-rendered only when
    a view, the size or a static artist changes: call ``_set_static(artist,
    text=..., visible=...)`` or set ``self._stale_background = True``)
-   unless declared moving in one of three ways:
+   unless declared moving in one of two ways:
 
-   - **linear**, ``self._page_layer(id, artist, weights=w, key=k,
-     target="points")``: the page draws the artist as ``W @ P`` on every
-     pointer move. ``w(frame)`` returns ``W``, shape ``(vertices,
-     len(P))``, such that the artist's data after ``_show(frame)`` is
-     ``W @ P`` for the target's points ``P``; build it with
-     :func:`splinekit.weights.linear_weights` on the *same* construction
-     ``_show`` uses, e.g. ``lambda f: linear_weights(lambda P:
-     make_curve(f["kind"], P)(f["samples"]), len(f["points"]))``; return
-     None for a frame that is not linear (the layer is then kernel-driven
-     for that frame). ``k(frame)``: what ``W`` depends on besides the point
-     count (``W`` is computed again only when it changes). Every new ``W``
-     is checked once against the artist's data; one that does not reproduce
-     it is never used (logged; the layer is then sent as data).
-   - **kernel-driven**, ``self._page_layer(id, artist)`` (no ``weights``):
+   - **linear**, ``self._page_layer(id, artist, vertices=v, key=k,
+     target="points")``, declared once by the function that builds the
+     artist's vertices: ``v(computed, P)`` returns them, shape
+     ``(vertices, dim)``, for the target's points ``P``, coordinate by
+     coordinate, e.g. ``lambda c, P: make_curve(c["kind"], P)(c["samples"])``.
+     The figure sets the artist's data from it after ``_show(computed)``
+     (``_show`` leaves such an artist's data alone) and makes ``W`` by
+     running it on unit points (:func:`splinekit.weights.linear_weights`):
+     the page draws the artist as ``W @ P`` on every pointer move.
+     ``k(computed)``: what ``W`` depends on besides the point count (``W``
+     is made again only when it changes); ``linear=lambda c: ...`` says for
+     which values the vertices are linear in ``P`` at all (elsewhere they go
+     to the page as data). ``W @ P`` is checked against the vertices on
+     every update: a function that is not linear raises
+     :class:`~.layers.LayerMismatch` (the update is refused with that
+     message; a first update raises it out of the constructor).
+   - **kernel-driven**, ``self._page_layer(id, artist)`` (no ``vertices``):
      drawn by the page from the vertices the kernel sends after each update
      (a convex hull, arc-length samples, a motion curve). While such a layer
      is visible, every move of a drag goes to the kernel, two at a time.
      ``self._page_layer(id, artist, selected=True)`` draws ``P[selected]``
-     (a selection ring; the page moves it itself).
+     (a selection ring; the page moves it itself, the figure sets its data
+     from ``_selected``).
      ``self._page_layer(id, artist, target=None)``: kernel-driven, but
      depending on no draggable point (a cursor at a slider's value): a
      drag need not reach the kernel for it.
-   - **kernel frames**, ``self._animate(*artists)``: drawn by the kernel
-     into a whole frame per update (background + these, one PNG; about
-     10 ms a frame at 900x400 px, see benchmarks/widgets.py), page layers
-     over it. The temporary way for what the page cannot draw yet.
 
    The page draws ``Line2D`` (line, dashes, markers of any matplotlib
    shape; vertices in data coordinates or, as ``axvline``'s y, in axes
@@ -104,9 +104,9 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    :mod:`.controls`); ``self._listen(control, handler)`` for a control that
    is no plain copy of a state entry, and ``self._put(control, value,
    min=..., max=...)`` in ``_sync_extra()`` to show the state in it.
-3. Implement ``_compute(state, preview) -> frame`` (pure; may raise: the
+3. Implement ``_compute(state, preview) -> computed`` (pure; may raise: the
    widget shows the message and keeps its last good state) and
-   ``_show(frame)``; call ``self._start(initial_state)`` last.
+   ``_show(computed)``; call ``self._start(initial_state)`` last.
 4. Input: ``_targets()`` lists the draggable point sets ``(name, axes,
    points)``; ``_drag_to(name, index, xy, preview)`` moves one (usually
    ``self._move_state_point``); ``_picked(name, index)`` and
@@ -120,9 +120,9 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
 5. Tests without a browser: drive the widget through its controls
    (``live.controls[name].value = v``), its actions (``move_point``, ...),
    ``live.pointer.press / move / release / nudge / add / remove`` (data
-   coordinates), or matplotlib mouse events on ``live.figure.canvas``; read
+   coordinates); read
    ``live.state``, ``live.message``, the artists, and :meth:`page_state`
-   (``(scene, frame, W)``: what the page gets). ``tests/fakepage.py``
+   (``(scene, update, W)``: what the page gets). ``tests/fakepage.py``
    attaches a page that says hello and records what the kernel sends. In
    the browser, ``tests/browser/live.py`` checks that the page shows the
    kernel's state (``kernel_picture``: the picture pixel for pixel, the
@@ -134,9 +134,7 @@ and remove points), ``blending_explorer.py`` (scatter and text layers as
 ``arclength_explorer.py`` (linear layers beside kernel-driven ones),
 ``motion_editor.py`` (keys as ``W @ P`` with ``W`` the identity; the
 motion curve, speed and path samples kernel-driven) and ``camera_path.py``
-(3-D lines kernel-driven, projected by the page). ``_animate`` (a whole
-frame from the kernel) stays for a new widget that needs what the page
-cannot draw yet.
+(3-D lines kernel-driven, projected by the page).
 """
 
 from __future__ import annotations
@@ -169,14 +167,6 @@ from .pointer import PICK_RADIUS, PointerInput
 __all__ = ["LiveFigure"]
 
 log = logging.getLogger("splinekit.widgets")
-
-
-def _check_canvas(canvas: Any) -> None:
-    if canvas not in (None, "agg"):
-        raise ValueError(
-            "canvas must be None or 'agg' (the figure is drawn with Agg and shown in the page "
-            f"by splinekit's own widget; ipympl is not used), got {canvas!r}"
-        )
 
 
 def _plain(vertices: np.ndarray) -> list:
@@ -222,16 +212,21 @@ class LiveFigure:
     #: device pixel ratio 2 (tests/browser/test_live_layer.py).
     DRAG_REPORT_MS: float | None = None
 
-    def __init__(self, figsize: tuple[float, float], canvas: str | None = None,
-                 style: str | None = None):
-        _check_canvas(canvas)
+    def __new__(cls, *args: Any, **kwargs: Any) -> LiveFigure:
+        if "canvas" in kwargs:
+            raise TypeError(
+                f"{cls.__name__} takes no canvas argument: the figure is drawn with Agg and "
+                "shown by splinekit's own page widget (ipympl is not used)")
+        return super().__new__(cls)
+
+    def __init__(self, figsize: tuple[float, float], style: str | None = None):
         #: "default" or "projector" (larger points, colour-blind-safe colours:
         #: :mod:`splinekit.style`)
         self.style = check_style(style)
         self.figure = new_figure(figsize, self.style)
         self.last_error: BaseException | None = None
         self._state: dict[str, Any] = {}
-        self._frame: Any = None
+        self._computed: Any = None
         self._sync = ControlSync(lambda: self._state, self._apply, self._fail,
                                  lambda: self._sync_extra())
         self._sync.INTERVAL = self.CONTROLS_INTERVAL
@@ -239,7 +234,6 @@ class LiveFigure:
         self.painter = Painter(self.figure)
         self.pointer = PointerInput(self)
         self._layers: dict[str, PageLayer] = {}
-        self._kernel_animated: list = []
         self._page: PageCanvas | None = None
         self._panel: _Panel | None = None
         self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
@@ -304,7 +298,6 @@ class LiveFigure:
             self._panel.close()
         if self._page is not None:
             self._page.close()
-        self.pointer.disconnect()
 
     def color(self, value: Any) -> Any:
         """A colour as this figure draws it in its style (a tableau colour
@@ -315,7 +308,7 @@ class LiveFigure:
     def _compute(self, state: dict[str, Any], preview: bool) -> Any:  # pragma: no cover
         raise NotImplementedError
 
-    def _show(self, frame: Any) -> None:  # pragma: no cover
+    def _show(self, computed: Any) -> None:  # pragma: no cover
         raise NotImplementedError
 
     def _controls_box(self) -> widgets.Widget:
@@ -323,7 +316,7 @@ class LiveFigure:
             list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap")
         )
 
-    def _after(self, state: dict[str, Any], frame: Any) -> None:
+    def _after(self, state: dict[str, Any], computed: Any) -> None:
         """Called after a successful update, e.g. to adjust control ranges."""
 
     def _targets(self) -> list[tuple[str, Any, np.ndarray]]:
@@ -356,12 +349,13 @@ class LiveFigure:
         """Controls that are not a plain copy of one state entry."""
 
     # -- declaring what moves ------------------------------------------------------------
-    def _page_layer(self, id: str, artist: Any, weights: Any = None, key: Any = None,
-                    target: str | None = "points", selected: bool = False) -> PageLayer:
+    def _page_layer(self, id: str, artist: Any, vertices: Any = None, key: Any = None,
+                    linear: Any = None, target: str | None = "points",
+                    selected: bool = False) -> PageLayer:
         """Register ``artist`` as drawn by the page (see the module's documentation)."""
         if id in self._layers:
             raise ValueError(f"a page layer {id!r} exists already")
-        layer = PageLayer(id, artist, target=target, weights=weights, key=key,
+        layer = PageLayer(id, artist, target=target, vertices=vertices, key=key, linear=linear,
                           selected=selected)
         self._layers[id] = layer
         return layer
@@ -372,23 +366,15 @@ class LiveFigure:
         for id in [i for i in self._layers if i.startswith(prefix)]:
             del self._layers[id]
 
-    def _animate(self, *artists: Any) -> None:
-        """Register artists that move but are drawn by the kernel: each update
-        is then a whole frame (background plus these), sent as a picture."""
-        for artist in artists:
-            for one in getattr(artist, "artists", (artist,)):
-                one.set_animated(True)
-                self._kernel_animated.append(one)
-
     # -- state and updates -----------------------------------------------------------------
     def _start(self, state: dict[str, Any]) -> None:
-        """First frame: must succeed (bad constructor arguments raise here)."""
-        frame = self._compute(state, False)
-        self._show(frame)
+        """The first update: must succeed (bad constructor arguments raise here)."""
+        computed = self._compute(state, False)
+        self._state, self._computed = dict(state), computed
+        self._draw(computed)
         if self.style != "default":  # larger points: margins for the labels
             keep_inside(self.figure)
-        self._state, self._frame = dict(state), frame
-        self._after(self._state, frame)
+        self._after(self._state, computed)
         self._sync.sync()
         self._refresh(full=True)
 
@@ -398,14 +384,16 @@ class LiveFigure:
         Returns True when the change was made.
         """
         state = {**self._state, **changes}
+        last = self._state, self._computed
         try:
-            frame = self._compute(state, preview)
-            self._show(frame)
-            self._after(state, frame)
+            computed = self._compute(state, preview)
+            self._state, self._computed = state, computed
+            self._draw(computed)
+            self._after(state, computed)
         except Exception as error:  # a callback must never throw into the void
+            self._state, self._computed = last
             self._fail(error)
             return False
-        self._state, self._frame = state, frame
         self.last_error = None
         self._set_message("")
         try:
@@ -443,17 +431,30 @@ class LiveFigure:
         log.debug("update refused", exc_info=error)
         self.last_error = error
         self._set_message(short_message(error), error=True)
-        if self._frame is not None:
+        if self._computed is not None:
             try:  # put back the artists of the last good state
-                self._show(self._frame)
-                self._after(self._state, self._frame)
-            except Exception as again:  # pragma: no cover - the last frame was drawn before
-                log.debug("could not restore the last frame", exc_info=again)
+                self._draw(self._computed)
+                self._after(self._state, self._computed)
+            except Exception as again:  # pragma: no cover - the last state was drawn before
+                log.debug("could not restore the last state", exc_info=again)
         self._sync.sync()
         try:
             self._refresh()
         except Exception as again:  # pragma: no cover
             log.debug("could not redraw", exc_info=again)
+
+    def _draw(self, computed: Any) -> None:
+        """Show ``computed`` (of the current state): the widget's artists
+        (``_show``), then the page layers' data and ``W`` from their
+        declarations (raises :class:`~.layers.LayerMismatch`)."""
+        self._show(computed)
+        targets: dict[str, np.ndarray] = {}
+        for name, _ax, points in self._targets():
+            targets.setdefault(name, np.asarray(points, dtype=float))
+        for layer in self._layers.values():
+            points = targets.get(layer.target)
+            selected = self._selected(layer.target) if layer.selected else None
+            layer.place(computed, points, selected)
 
     def _set_static(self, artist: Any, text: str | None = None, visible: bool | None = None):
         """Change an artist of the background (a readout that rarely changes:
@@ -506,26 +507,26 @@ class LiveFigure:
         page = self._page
         if page is None or not page.attached:
             return
-        scene, frame, matrices = self.page_state()
+        scene, update, matrices = self.page_state()
         local = {t["name"] for t in scene["targets"] if t["local"]}
         # a drag the page draws itself, with nothing from the kernel moving:
-        # no frame for it until the release (each one costs the page time)
+        # no update for it until the release (each one costs the page time)
         quiet = self._page_dragging in local and scene["move_interval_ms"] != 0
         if not quiet:
-            self._publish(page, scene, frame, matrices)
+            self._publish(page, scene, update, matrices)
         key = self.painter.key(page.scale)
         if self._picture_failed:
             return
-        if self._kernel_animated or key != self._offered_key:
+        if key != self._offered_key:
             self._offered_key = key
             page.offer_picture(self._picture)
 
-    def _publish(self, page: PageCanvas, scene: dict, frame: dict, matrices: dict) -> None:
-        """Scene, frame and (when changed) ``W`` to the page, in one message."""
+    def _publish(self, page: PageCanvas, scene: dict, update: dict, matrices: dict) -> None:
+        """Scene, update and (when changed) ``W`` to the page, in one message."""
         weights_key = tuple((k, m.shape, m.tobytes()) for k, m in matrices.items())
         with page.hold_sync():
             page.scene = scene
-            page.frame = frame
+            page.update = update
             if weights_key != self._sent_weights:
                 data, index = pack_weights(matrices)
                 self._weights_version += 1
@@ -535,7 +536,7 @@ class LiveFigure:
 
     def _picture(self, scale: float):
         try:
-            picture = self.painter.render(scale, self._kernel_animated)
+            picture = self.painter.render(scale)
         except Exception as error:  # a message, and no new try until the next update
             self._offered_key = None
             self._picture_failed = True
@@ -548,10 +549,10 @@ class LiveFigure:
         return picture
 
     def page_state(self) -> tuple[dict, dict, dict[str, np.ndarray]]:
-        """What the page gets for the current state: ``(scene, frame, W)``.
+        """What the page gets for the current state: ``(scene, update, W)``.
 
         ``scene``: layers (id, axes, target, source, style), targets, drag
-        pacing; ``frame``: points, selection, visibility, kernel-computed
+        pacing; ``update``: points, selection, visibility, kernel-computed
         vertices; ``W``: the matrix of every layer drawn as ``W @ P``.
         """
         axes = list(self.figure.axes)
@@ -561,20 +562,19 @@ class LiveFigure:
         local = {layer.target for layer in self._layers.values()}
         layers, visible, data, matrices = [], {}, {}, {}
         for layer in self._layers.values():
-            points = targets.get(layer.target, (None, None))[1]
-            source = layer.source(self._frame, points)
+            source = layer.source
             shown = drawn(layer.artist)
             visible[layer.id] = shown
             if source == "weights":
-                matrices[layer.id] = layer.matrix(self._frame, points)
+                matrices[layer.id] = layer.weights
             elif source == "data" and shown:
                 data[layer.id] = _plain(page_vertices(layer.artist))
             layers.append({"id": layer.id, "axes": axes.index(layer.axes),
                            "target": layer.target, "source": source,
                            "style": style_of(layer.artist)})
-        # the kernel must hear every move while it draws something that moves:
-        # a visible layer of its data, or artists it draws into whole frames
-        kernel_moves = bool(self._kernel_animated) or any(
+        # the kernel must hear every move while it draws something that
+        # moves: a visible layer of its data that depends on the points
+        kernel_moves = any(
             layer["source"] == "data" and visible[layer["id"]] and layer["target"] is not None
             for layer in layers)
         width, height = (float(v) for v in self.figure.bbox.size)
@@ -589,13 +589,13 @@ class LiveFigure:
             "forward_mouse": any(ax.name == "3d" for ax in axes),
         }
         selected = {name: self._selected(name) for name in targets}
-        frame = {
+        update = {
             "seq": self._page_seq,
             "points": {name: points.tolist() for name, (_, points) in targets.items()},
             "selected": {name: int(i) for name, i in selected.items() if i is not None},
             "visible": visible, "data": data,
         }
-        return scene, frame, matrices
+        return scene, update, matrices
 
     def _page_message(self, content: dict) -> None:
         """A message of the page: input (see :mod:`.pointer`)."""

@@ -22,7 +22,6 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ..weights import linear_weights
 from .controls import slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -69,8 +68,6 @@ class MotionCurveEditor(LiveFigure):
         Speed 0 at ``t = 0`` and ``t = 1`` (ease in / ease out).
     ticks : int, default 15
         Equal time steps marked on the path.
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -83,7 +80,6 @@ class MotionCurveEditor(LiveFigure):
         time: float = 0.35,
         keep_monotone: bool = True,
         ticks: int = 15,
-        canvas: str | None = None,
         ease_ends: bool = True,
         style: str | None = None,
     ):
@@ -98,7 +94,7 @@ class MotionCurveEditor(LiveFigure):
         self._motion_of(keys, ease_ends)  # bad keys raise here, with the reason
         self._speed = ConstantSpeed(self.path)  # the path never changes: one table
         self._ticks = int(ticks)
-        super().__init__(figsize=(9.0, 2.9), canvas=canvas, style=style)
+        super().__init__(figsize=(9.0, 2.9), style=style)
         left = self.figure.add_axes((0.065, 0.15, 0.26, 0.78))
         middle = self.figure.add_axes((0.39, 0.15, 0.26, 0.78))
         right = self.figure.add_axes((0.68, 0.02, 0.31, 0.92))
@@ -138,8 +134,7 @@ class MotionCurveEditor(LiveFigure):
         # the keys as W @ P with W the identity (while a key is held between
         # its neighbours, the kernel's keys instead); the rest from the kernel
         self._page_layer("keys", self.motion_curve.keys, target="keys",
-                         key=lambda f: f["held"], weights=lambda f: None if f["held"] else
-                         linear_weights(lambda P: P, len(f["keys"]) - 2))
+                         vertices=lambda c, P: P, linear=lambda c: not c["held"])
         self._page_layer("motion", self.motion_curve.line)
         self._page_layer("cursor", self.cursor)
         self._page_layer("speed", self.speed_line)
@@ -162,7 +157,7 @@ class MotionCurveEditor(LiveFigure):
     @property
     def motion(self) -> MotionCurve:
         """The current motion curve."""
-        return self._frame["motion"]
+        return self._computed["motion"]
 
     @property
     def keys(self) -> np.ndarray:
@@ -242,17 +237,17 @@ class MotionCurveEditor(LiveFigure):
             "dot": self.path(parameters[-1:], check=False)[0],
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        self.motion_curve.update(frame["motion"], frame["keys"][1:-1])
-        time = frame["time"]
-        self.cursor.set_data([time], [frame["distance"]])
-        self.speed_line.set_data(self.motion_curve.samples, frame["speed"])
-        self.speed_cursor.set_data([time], [frame["speed_now"]])
-        self.path_ticks.set_points(frame["ticks"], frame["tick_tangents"])
-        self.dot.set_data([frame["dot"][0]], [frame["dot"][1]])
+    def _show(self, computed: dict[str, Any]) -> None:
+        self.motion_curve.update(computed["motion"])  # the keys: a page layer
+        time = computed["time"]
+        self.cursor.set_data([time], [computed["distance"]])
+        self.speed_line.set_data(self.motion_curve.samples, computed["speed"])
+        self.speed_cursor.set_data([time], [computed["speed_now"]])
+        self.path_ticks.set_points(computed["ticks"], computed["tick_tangents"])
+        self.dot.set_data([computed["dot"][0]], [computed["dot"][1]])
 
-    def _after(self, state: dict[str, Any], frame: dict[str, Any]) -> None:
-        top = float(np.max(frame["speed"]))
+    def _after(self, state: dict[str, Any], computed: dict[str, Any]) -> None:
+        top = float(np.max(computed["speed"]))
         if top > self._speed_limit:  # a steep key: widen the speed axis once, full redraw
             self._speed_limit = float(np.ceil(top * 1.25))
             self.axes[1].set_ylim(0, self._speed_limit)

@@ -1,19 +1,24 @@
 """The page's end of a live figure: one anywidget, and the pacing of what it sends.
 
 :class:`PageCanvas` is the widget the notebook shows under the controls. Its
-front end is one small ES module shipped beside this file (``page.js``, no
-build step, no dependencies), loaded by anywidget. What goes across:
+front end is one ES module shipped beside this file (``page.js``, no build
+step, no dependencies), loaded by anywidget: small parts (what the page
+shows, the outbox and its pacing, the painter, pointer and keyboard input,
+the watching of controls), exported by name for their tests (``tests/js``,
+Node's test runner). What goes across:
 
 kernel -> page (synced traits, so a page opened later gets the current state)
-    ``image`` + ``image_meta``: the PNG matplotlib rendered (background, or a
-    whole frame) and how to draw over it (see :mod:`.background`);
+    ``image`` + ``image_meta``: the background PNG matplotlib rendered and
+    how to draw over it (see :mod:`.background`);
     ``scene``: the layers the page draws, their styles, the draggable point
     sets (targets), how often the kernel wants to hear about a drag;
     ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
-    float64, one buffer; ``frame``: the points, selection, visibility and
+    float64, one buffer; ``update``: the points, selection, visibility and
     the kernel-computed vertices of the current state, and the number of the
     last page message it answers; ``controls``: the widget's sliders (name ->
-    model id), which the page hears itself (see below).
+    model id), which the page hears itself (see below); ``pacing``: how many
+    messages the page may have unanswered, and after how long one counts as
+    lost (the constants below, sent so that they exist once).
 
 page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
     ``view`` (device pixel ratio and fit, once and on change),
@@ -95,8 +100,9 @@ class FramePacer:
         self.pump()
 
     def reset(self) -> None:
-        """A (new) page: nothing is on its way to it."""
+        """A (new) page: nothing is on its way to it; a stale picture goes now."""
         self.in_flight = 0
+        self.pump()
 
     def pump(self) -> None:
         if not self.stale or self._sending:
@@ -141,16 +147,23 @@ class PageCanvas(anywidget.AnyWidget):
         Called when a page tells its device pixel ratio (and on change).
     """
 
-    _esm = (_HERE / "page.js").read_text(encoding="utf-8")
+    #: The page module as a file: anywidget reads it, and with ``ANYWIDGET_HMR=1``
+    #: watches it and reloads it in open pages while it is being edited.
+    _esm = _HERE / "page.js"
     _css = _CSS
 
     image = traitlets.Bytes(b"").tag(sync=True)
     image_meta = traitlets.Dict().tag(sync=True)
     scene = traitlets.Dict().tag(sync=True)
-    frame = traitlets.Dict().tag(sync=True)
+    update = traitlets.Dict().tag(sync=True)
     weights = traitlets.Bytes(b"").tag(sync=True)
     weights_index = traitlets.Dict().tag(sync=True)
     controls = traitlets.Dict().tag(sync=True)
+    #: How the page paces its messages: at most ``in_flight`` unanswered, one
+    #: unanswered for ``lost_after_ms`` counts as lost (as the pictures the
+    #: other way, :class:`FramePacer`).
+    pacing = traitlets.Dict({"in_flight": FramePacer.IN_FLIGHT,
+                             "lost_after_ms": 1000 * FramePacer.TIMEOUT}).tag(sync=True)
 
     def __init__(self, handler: Callable[[dict], Any], on_view: Callable[[], Any],
                  **kwargs: Any):

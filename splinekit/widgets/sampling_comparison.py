@@ -3,11 +3,11 @@ parameter steps, constant speed (arc length), and a motion curve.
 
 Drawn by the page (see :mod:`.live`): the curves, the control polygons, the
 uniform-parameter samples and the dot at that ``time`` are linear in the
-control points (``W`` from :func:`splinekit.weights.curve_weights` at the
-same parameters), so the page moves them as ``W @ P`` on every pointer
-move; the arc-length and motion-curve samples, their dots and every tick
-across the curve (unit normals: not linear) come from the kernel after each
-update, two messages at a time.
+control points (``W``: the curve's basis functions at those parameters),
+so the page moves them as ``W @ P`` on every pointer move; the arc-length
+and motion-curve samples, their dots and every tick across the curve (unit
+normals: not linear) come from the kernel after each update, two messages
+at a time.
 """
 
 from __future__ import annotations
@@ -22,9 +22,8 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from ..weights import curve_weights
 from .controls import dropdown, slider
-from .curve_kinds import CURVE_KINDS, KINDS, make_curve, remake_curve
+from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -72,8 +71,6 @@ class SamplingComparison(LiveFigure):
     motion : str or callable, default "smoothstep"
         A key of :data:`MOTIONS`, or any motion curve (shown as "custom").
     time : float, default 0.3
-    canvas : None or "agg"
-        Accepted for compatibility; the figure is always drawn with Agg.
     style : {"default", "projector"}, optional
         ``"projector"``: larger fonts, lines and markers and colour-blind-safe
         colours, for the lecture hall (:mod:`splinekit.style`).
@@ -87,7 +84,6 @@ class SamplingComparison(LiveFigure):
         n: int = 15,
         motion: Any = "smoothstep",
         time: float = 0.3,
-        canvas: str | None = None,
         style: str | None = None,
     ):
         self.motions = dict(MOTIONS)
@@ -106,11 +102,11 @@ class SamplingComparison(LiveFigure):
             points = as_points(DEFAULT_POINTS if points is None else points, "points",
                                dims=(2,))
             self._fixed_curve = None
-            make_curve(kind, points)  # bad kind or point count raises here
-        super().__init__(figsize=(9.0, 2.45), canvas=canvas, style=style)
+            editor_kind(kind).make(points)  # bad kind or point count raises here
+        super().__init__(figsize=(9.0, 2.45), style=style)
         self._speed_cache: tuple[bytes, str, ConstantSpeed] | None = None
         self.axes = []
-        first = make_curve(kind, points) if curve is None else curve
+        first = editor_kind(kind).make(points) if curve is None else curve
         outline = first(plot.curve_samples(first, 32))
         colors = [self.color(c) for c in ("tab:blue", "tab:green", "tab:purple")]
         self.curves, self.polygons, self.ticks, self.dots = [], [], [], []
@@ -148,32 +144,35 @@ class SamplingComparison(LiveFigure):
     def _declare_layers(self) -> None:
         """Per panel: polygon, curve, and (left panel) the uniform samples and
         their dot as ``W @ P``; the other samples, dots and all ticks from
-        the kernel."""
-        kind = lambda f: f["kind"]  # noqa: E731
+        the kernel. A given curve has no draggable points: its layers are
+        the kernel's (``P`` is None)."""
+        kind = lambda c: c["kind"]  # noqa: E731
+        on = self._on_curve
         for k in range(len(self.axes)):
+            per_segment = self.curves[k].per_segment
             self._page_layer(f"polygon-{k}", self.polygons[k].line,
-                             weights=lambda f: self._weights(f, None))
-            self._page_layer(f"curve-{k}", self.curves[k].line, key=kind,
-                             weights=lambda f, k=k: self._weights(
-                                 f, plot.curve_samples(f["curve"], self.curves[k].per_segment)))
+                             vertices=lambda c, P: c["points"] if P is None else P)
+            self._page_layer(f"curve-{k}", self.curves[k].line, key=kind, vertices=lambda c, P,
+                             n=per_segment: on(c, P, plot.curve_samples(c["curve"], n)))
             self._page_layer(f"ticks-{k}", self.ticks[k].ticks)
-        self._page_layer("samples-0", self.ticks[0].dots, key=lambda f: (f["kind"], f["n"]),
-                         weights=lambda f: self._weights(f, f["parameters"][0][:-1]))
-        self._page_layer("dot-0", self.dots[0], key=lambda f: (f["kind"], f["time"]),
-                         weights=lambda f: self._weights(f, f["parameters"][0][-1:]))
+        self._page_layer("samples-0", self.ticks[0].dots, key=lambda c: (c["kind"], c["n"]),
+                         vertices=lambda c, P: on(c, P, c["parameters"][0][:-1]))
+        self._page_layer("dot-0", self.dots[0], key=lambda c: (c["kind"], c["time"]),
+                         vertices=lambda c, P: on(c, P, c["parameters"][0][-1:]))
         for k in (1, 2):
             self._page_layer(f"samples-{k}", self.ticks[k].dots)
             self._page_layer(f"dot-{k}", self.dots[k])
 
-    def _weights(self, frame: dict[str, Any], parameters: Any) -> np.ndarray | None:
-        """``W`` of the curve at ``parameters`` (None: the points
-        themselves), None for a given curve (its points do not move)."""
-        count = len(frame["points"])
-        if self._fixed_curve is not None or not KINDS[frame["kind"]].linear:
-            return None
-        if parameters is None:
-            return np.eye(count)
-        return curve_weights(KINDS[frame["kind"]].build, count, parameters)
+    @staticmethod
+    def _on_curve(computed: dict[str, Any], points: np.ndarray | None, t: Any) -> np.ndarray:
+        """The curve at the parameters ``t`` (inside its domain): the one shown
+        for the state's points (or a given curve's), else (unit points, for
+        ``W``) the same kind's on ``points``, on the trusted path."""
+        if points is None or points is computed["points"]:
+            curve = computed["curve"]
+        else:
+            curve = EDITOR_KINDS[computed["kind"]].make(points, check=False)
+        return curve(np.asarray(t, dtype=float), check=False)
 
     # -- public -------------------------------------------------------------------
     def move_point(self, index: int, xy: Any, preview: bool = False) -> bool:
@@ -185,11 +184,11 @@ class SamplingComparison(LiveFigure):
 
     def samples(self) -> dict[str, np.ndarray]:
         """The sample points of each panel, by panel title."""
-        return {title: self._frame["samples"][k].copy() for k, title in enumerate(PANELS)}
+        return {title: self._computed["samples"][k].copy() for k, title in enumerate(PANELS)}
 
     def dot_positions(self) -> np.ndarray:
         """The three moving dots, shape (3, 2)."""
-        return self._frame["dots"].copy()
+        return self._computed["dots"].copy()
 
     # -- state -> picture ---------------------------------------------------------
     def _speed(self, curve: Curve, points: np.ndarray, kind: str, preview: bool):
@@ -205,7 +204,7 @@ class SamplingComparison(LiveFigure):
 
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:
         points, kind = state["points"], state["kind"]
-        curve = self._fixed_curve or remake_curve(kind, points, self._frame)
+        curve = self._fixed_curve or remake_curve(kind, points, self._computed)
         n = int(state["n"])
         if n < 2:
             raise ValueError(f"n must be at least 2 samples, got {n}")
@@ -234,14 +233,13 @@ class SamplingComparison(LiveFigure):
             "dots": np.array([v[-1] for v in values]), "motion": state["motion"],
         }
 
-    def _show(self, frame: dict[str, Any]) -> None:
-        for k in range(3):
-            self.curves[k].update(frame["curve"])
-            self.polygons[k].update(frame["points"], check=False)  # checked on the way in
-            self.ticks[k].set_points(frame["samples"][k], frame["derivatives"][k])
-            dot = frame["dots"][k]
+    def _show(self, computed: dict[str, Any]) -> None:
+        self.ticks[0].set_ticks(computed["samples"][0], computed["derivatives"][0])
+        for k in (1, 2):
+            self.ticks[k].set_points(computed["samples"][k], computed["derivatives"][k])
+            dot = computed["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
-        label = self.motions[frame["motion"]][0].split(" (")[0]
+        label = self.motions[computed["motion"]][0].split(" (")[0]
         self._set_static(self.axes[2].title, f"motion curve: {label}")
 
     def _targets(self):

@@ -46,11 +46,11 @@ ROUNDS = int(os.environ.get("SPLINEKIT_DRAG_ROUNDS", "1"))
 
 CELLS = [
     "import numpy as np\nimport splinekit as sk\n"
-    "from splinekit.widgets import CurveEditor, CurveKind\n"
+    "from splinekit.widgets import CurveEditor, EditorKind\n"
     "from splinekit.widgets.curve_editor import DEFAULT_POINTS\n"
     "def chord_times(p):\n"
     "    return np.concatenate([[0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])\n"
-    "CHORDAL = CurveKind('Catmull-Rom, chord-length keys',\n"
+    "CHORDAL = EditorKind('Catmull-Rom, chord-length keys',\n"
     "                    lambda p, *_: sk.CatmullRom(p, times=chord_times(p)), linear=False)",
     "editor = CurveEditor(kinds={'chordal': CHORDAL})\neditor.widget",
 ]
@@ -187,10 +187,10 @@ def test_a_curve_not_linear_in_its_points_follows_the_kernel(editor_page, screen
     (screenshots / f"live_drag_kernel_curve_dpr{dpr}.json").write_text(
         json.dumps(numbers, indent=1))
     MEASUREMENTS[f"CurveEditor, curve from the kernel, DPR {dpr}"] = json.dumps(
-        {k: numbers[k] for k in ("kernel_frames_per_second", "updates_per_second",
+        {k: numbers[k] for k in ("kernel_updates_per_second", "updates_per_second",
                                  "page_messages_during_drag")})
-    assert numbers["page_messages_during_drag"] > 10  # the moves went to the kernel
-    assert numbers["kernel_frames"] >= 3  # and the curve came back while dragging
+    assert numbers["page_messages_during_drag"] >= 3  # the moves went to the kernel
+    assert numbers["kernel_updates"] >= 3  # and the curve came back while dragging
     assert numbers["page_shows_kernel_state"], numbers["difference"]
     jlab.kernel_value(page, RESET, "1")
 

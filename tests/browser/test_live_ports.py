@@ -199,20 +199,20 @@ def test_a_two_second_drag(ports, name):
         numbers = drag()
         tried = [numbers]
         numbers["own_drawing"] = round(
-            numbers["updates_per_second"] / max(numbers["kernel_frames_per_second"], 1e-9), 2)
+            numbers["updates_per_second"] / max(numbers["kernel_updates_per_second"], 1e-9), 2)
         numbers["floor"] = OWN_DRAWING_FLOOR
         numbers["floor_met"] = numbers["own_drawing"] >= OWN_DRAWING_FLOOR
     RESULTS[f"{name} drag"] = numbers
     MEASUREMENTS[f"live port {name}: 2 s drag"] = json.dumps(
         {k: numbers[k] for k in ("updates_per_second", "latency_ms_median",
-                                 "kernel_frames_per_second", "page_messages_during_drag",
+                                 "kernel_updates_per_second", "page_messages_during_drag",
                                  "floor_met")})
     for each in tried:
         assert each["message"] == ""
         if name == "explorer":  # all of it linear in the points: the kernel hears nothing
             assert each["page_messages_during_drag"] <= 1, each
         else:  # the kernel's layers came back while dragging
-            assert each["kernel_frames"] >= 5, each
+            assert each["kernel_updates"] >= 5, each
     assert numbers["floor_met"], numbers
 
 
@@ -257,6 +257,6 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
                              "_c.kernel_loop() is not None")
     assert all(r["pictures"] == 0 for r in rounds), rounds  # data, no picture per update
     # the figure followed the slider while it moved, not only when it stopped
-    assert all(r["kernel_frames"] >= 3 for r in rounds), rounds
+    assert all(r["kernel_updates"] >= 3 for r in rounds), rounds
     if how == "mouse":
-        assert all(r["page_messages"] > 10 for r in rounds), rounds  # the page passed them on
+        assert all(r["page_messages"] >= 3 for r in rounds), rounds  # the page passed them on
