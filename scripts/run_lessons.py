@@ -1,9 +1,11 @@
 """Execute the lessons in place, the way they are committed.
 
-    python scripts/run_lessons.py                 # every lessons/NN_*.ipynb
+    python scripts/run_lessons.py                 # lessons/NN_*.ipynb and lessons/de/NN_*.ipynb
     python scripts/run_lessons.py lessons/04_bezier.ipynb
 
-Each notebook runs top to bottom on a fresh kernel; its outputs are kept
+Each notebook runs top to bottom on a fresh kernel started in the
+notebook's own folder, as JupyterLab and nbval start it (so a lesson in
+``lessons/de/`` runs in German: splinekit.language); its outputs are kept
 (static figures for GitHub), ``metadata.widgets`` and per-cell execution
 timestamps are dropped so the committed file is deterministic and renders
 on GitHub. Prints the run time of each lesson.
@@ -41,7 +43,8 @@ def run(path: pathlib.Path) -> float:
     }
     start = time.perf_counter()
     NotebookClient(
-        notebook, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(LESSONS)}}
+        notebook, timeout=300, kernel_name="python3",
+        resources={"metadata": {"path": str(path.resolve().parent)}},
     ).execute()
     elapsed = time.perf_counter() - start
     clean(notebook)
@@ -50,7 +53,8 @@ def run(path: pathlib.Path) -> float:
 
 
 def main(argv: list[str]) -> int:
-    paths = [pathlib.Path(a) for a in argv] or sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+    paths = [pathlib.Path(a) for a in argv] or (sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+                                                + sorted(LESSONS.glob("*/[0-9][0-9]_*.ipynb")))
     total = 0.0
     for path in paths:
         elapsed = run(path)

@@ -3,6 +3,12 @@
 Points are the rows of an ``(n, dim)`` array; the lecture's 4x4 matrices are
 used exactly as printed, so one cubic segment is ``u(t) @ M.T @ points``
 (the slides' ``r(t) = P · M · u(t)`` with points as columns).
+
+What it shows students (self-check answers, words in figures) is English or
+German: ``sk.set_language("de")``, else the environment variable
+``SPLINEKIT_LANGUAGE``, else a ``splinekit-language`` file in the working
+directory (``lessons/de/`` has one), else English; see
+:mod:`splinekit.language`.
 """
 
 import importlib
@@ -29,6 +35,7 @@ from .hermite import CatmullRom, Hermite, KochanekBartels
 from .keyfile import load_keys, save_keys
 from .keyframes import INTERPOLATIONS, KeyframeAnimation, direction_path, key_path
 from .kinds import KINDS, make_curve
+from .language import get_language, set_language
 from .linear import LinearSpline
 from .motion import MotionCurve
 from .natural import NaturalSpline
@@ -95,6 +102,7 @@ __all__ = [
     "derive_matrix",
     "direction_path",
     "frame_from_points",
+    "get_language",
     "interpolation_matrix",
     "key_path",
     "linear_weights",
@@ -109,6 +117,7 @@ __all__ = [
     "rotation_angle",
     "sample",
     "save_keys",
+    "set_language",
     "slerp",
     "slerp_matrices",
 ]

@@ -13,7 +13,8 @@
 The figures are plain :class:`matplotlib.figure.Figure` objects, not
 pyplot figures, so building an animation in a notebook shows nothing until
 it is displayed, and nothing is left in pyplot's list of open figures.
-Artists are created once and updated per frame with ``set_data``.
+Artists are created once and updated per frame with ``set_data``. The
+legends speak splinekit's language (:mod:`splinekit.language`).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from matplotlib.figure import Figure
 
 from ._validation import as_count, as_finite_array, as_real
 from .keyframes import KeyframeAnimation
+from .language import text
 from .player import self_contained
 from .rotation import rotation_2d
 
@@ -130,12 +132,14 @@ def animate_2d(
         ylim = (min(ylim[0], ground - 0.05 * size), ylim[1])
         ax.axhline(ground, color="0.4", lw=1.5)
     ax.set(xlim=xlim, ylim=ylim, xlabel="x", ylabel="y")
-    ax.plot(curve[:, 0], curve[:, 1], color="0.75", lw=1, label=f"path ({animation.interpolation})")
-    ax.plot(*animation.positions.T, "o", color="black", ms=4, label="keys")
-    trail_line = ax.plot([], [], color="tab:orange", lw=1.5, label="trail")[0] if trail else None
+    ax.plot(curve[:, 0], curve[:, 1], color="0.75", lw=1,
+            label=text("path ({interpolation})", interpolation=animation.interpolation))
+    ax.plot(*animation.positions.T, "o", color="black", ms=4, label=text("keys"))
+    trail_line = (ax.plot([], [], color="tab:orange", lw=1.5, label=text("trail"))[0]
+                  if trail else None)
     body = ax.plot([], [], color="black", lw=2, label="_object")[0]
-    x_axis = ax.plot([], [], color=AXIS_COLORS[0], lw=2, label="x axis")[0]
-    y_axis = ax.plot([], [], color=AXIS_COLORS[1], lw=2, label="y axis")[0]
+    x_axis = ax.plot([], [], color=AXIS_COLORS[0], lw=2, label=text("x axis"))[0]
+    y_axis = ax.plot([], [], color=AXIS_COLORS[1], lw=2, label=text("y axis"))[0]
     clock = ax.text(0.02, 0.96, "", transform=ax.transAxes, va="top", family="monospace")
     figure.legend(loc="outside lower center", ncol=5, fontsize="small", frameon=False)
     if title:
@@ -235,15 +239,17 @@ def animate_camera(
     ax.set(xlim=limits[0], ylim=limits[1], zlim=limits[2], xlabel="x", ylabel="y", zlabel="z")
     # equal scale on all three axes, the box shaped like the scene
     ax.set_box_aspect([b - a for a, b in limits], zoom=1.1)
-    ax.plot(*camera.T, color="0.4", lw=1, label=f"camera path ({animation.interpolation})")
-    ax.plot(*animation.positions.T, "o", color="black", ms=4, label="camera keys")
+    ax.plot(*camera.T, color="0.4", lw=1,
+            label=text("camera path ({interpolation})", interpolation=animation.interpolation))
+    ax.plot(*animation.positions.T, "o", color="black", ms=4, label=text("camera keys"))
     if has_target:
-        ax.plot(*target_path.T, "--", color="tab:purple", lw=1, label="look-at path")
-        ax.plot(*animation.look_at_keys.T, "s", color="tab:purple", ms=4, label="look-at keys")
+        ax.plot(*target_path.T, "--", color="tab:purple", lw=1, label=text("look-at path"))
+        ax.plot(*animation.look_at_keys.T, "s", color="tab:purple", ms=4,
+                label=text("look-at keys"))
     if key_cones:
         for p, frame in zip(animation.positions, animation.key_frames, strict=True):
             ax.plot(*_cone(p, frame, depth, half).T, color="0.7", lw=0.7)
-    cone = ax.plot([], [], [], color="black", lw=1.5, label="view cone")[0]
+    cone = ax.plot([], [], [], color="black", lw=1.5, label=text("view cone"))[0]
     axes = [ax.plot([], [], [], color=c, lw=2)[0] for c in AXIS_COLORS]
     sight = ax.plot([], [], [], ":", color="tab:purple", lw=1)[0]
     target_dot = ax.plot([], [], [], "o", color="tab:purple", ms=5)[0]

@@ -10,7 +10,8 @@ e.g. ``"3 decimals"``), and the exact value rounded or cut to the precision
 asked for passes, and so does any answer no further from the exact value
 than half a unit of the last digit asked for. An answer that is right but
 rounded to fewer decimals gets "right, but give 3 decimals"; any other
-answer gets a hint.
+answer gets a hint. The checks answer in splinekit's language
+(:mod:`splinekit.language`; :func:`rule` is the rule in that language).
 
 The rule itself is public, for grading with exactly the same test:
 :func:`accepts` (the whole answer) and :func:`accepted_entries` (one
@@ -21,7 +22,17 @@ boolean per entry of a vector or matrix, for partial credit)::
     accepted_entries([0.297, 0.444], [0.2963, 0.4444], 3)   # [False, True]
 """
 
-from ._core import RULE, Precision, Result, accepted_entries, accepts, close, exercise, report
+from ._core import (
+    RULE,
+    Precision,
+    Result,
+    accepted_entries,
+    accepts,
+    close,
+    exercise,
+    report,
+    rule,
+)
 
 __all__ = ["RULE", "Precision", "Result", "accepted_entries", "accepts", "close", "exercise",
-           "report"]
+           "report", "rule"]

@@ -18,23 +18,31 @@ digits), and its check
   correctly rounded to fewer decimals (keeping at least its first
   significant digit), never a hint about the method;
 - gives the exercise's hints for every other answer.
+
+Every message is written in English and shown in splinekit's language
+(:mod:`splinekit.language`): the German lessons' checks answer in German.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from ..language import sentence, text
+
 __all__ = [
     "RULE",
+    "rule",
     "accepts",
     "accepted_entries",
     "Precision",
     "Result",
     "report",
+    "shown_name",
     "close",
     "exercise",
     "as_array",
@@ -51,6 +59,12 @@ RULE = (
     "the exact value rounded or cut to the precision asked for passes, and so does any "
     "answer no further from the exact value than half a unit of the last digit asked for"
 )
+
+
+def rule() -> str:
+    """:data:`RULE` in splinekit's language (:mod:`splinekit.language`), for
+    feedback written in the language of the lesson."""
+    return text(RULE)
 
 
 @dataclass(frozen=True)
@@ -74,13 +88,23 @@ class Precision:
 
     def __str__(self) -> str:
         if self.digits is not None:
-            return f"{self.digits} significant digit{'s' if self.digits != 1 else ''}"
-        return f"{self.decimals} decimal{'s' if self.decimals != 1 else ''}"
+            if self.digits == 1:
+                return text("1 significant digit")
+            return text("{count} significant digits", count=self.digits)
+        if self.decimals == 1:
+            return text("1 decimal")
+        return text("{count} decimals", count=self.decimals)
 
     @property
     def sentence(self) -> str:
-        """The sentence a lesson puts under the exercise."""
-        return f"Give your answer to {self} (more are fine)."
+        """The sentence a lesson puts under the exercise (in splinekit's language)."""
+        return text("Give your answer to {precision} (more are fine).", precision=self)
+
+    @property
+    def phrase(self) -> str:
+        """The part of :attr:`sentence` every exercise's text holds, however
+        it words the rest: ``"to 3 decimals (more are fine)"``."""
+        return text("to {precision} (more are fine)", precision=self)
 
     def places(self, expected: Any) -> int:
         """The decimal place ``k`` that must be right, for this exact answer."""
@@ -264,11 +288,24 @@ class Result:
         return f'<span style="color:{colour};font-weight:600">{self.message}</span>'
 
 
+_NUMBERED = re.compile(r"Exercise (\d+)")
+
+
+def shown_name(name: str) -> str:
+    """An exercise's name as shown, in splinekit's language: ``"Exercise 2"``
+    is ``"Aufgabe 2"`` in German; any other name is shown as it is."""
+    numbered = _NUMBERED.fullmatch(name)
+    if numbered:
+        return text("Exercise {number}", number=numbered.group(1))
+    return name
+
+
 def report(ok: bool, name: str, hint: str) -> Result:
     """A printed ✓ or hint for exercise ``name``."""
     if ok:
-        return Result(True, f"✓ {name}: correct.")
-    return Result(False, f"✗ {name}: not yet. Hint: {hint}")
+        return Result(True, text("✓ {name}: correct.", name=shown_name(name)))
+    return Result(False, text("✗ {name}: not yet. Hint: {hint}", name=shown_name(name),
+                              hint=sentence(hint)))
 
 
 def close(answer: Any, expected: Any, *, atol: float = 1e-9, rtol: float = 1e-9) -> bool:
@@ -314,7 +351,8 @@ def exercise(
     def wrap(judge: Callable[..., Any]) -> Callable[..., Result]:
         def check(*args: Any, **kwargs: Any) -> Result:
             if args and args[0] is Ellipsis:
-                return Result(False, f"… {name}: replace the ... with your answer, then run again.")
+                return Result(False, text("… {name}: replace the ... with your answer, then run "
+                                          "again.", name=shown_name(name)))
             try:
                 if precision is None:
                     ok, hint = judge(*args, **kwargs)
@@ -329,14 +367,13 @@ def exercise(
                     if grade == "ok":
                         return report(True, name, "")
                     if grade == "rounded":
-                        return Result(False, f"≈ {name}: right, but give {precision}.")
+                        return Result(False, text("≈ {name}: right, but give {precision}.",
+                                                  name=shown_name(name), precision=precision))
                 hint = judge(*args, **kwargs)
             except Exception as error:  # the point: never a traceback for a student
-                return Result(
-                    False,
-                    f"✗ {name}: your answer could not be checked "
-                    f"({type(error).__name__}: {error}). Check its type and shape.",
-                )
+                return Result(False, text(
+                    "✗ {name}: your answer could not be checked ({error}). Check its type and "
+                    "shape.", name=shown_name(name), error=f"{type(error).__name__}: {error}"))
             return report(False, name, hint)
 
         check.__name__ = judge.__name__

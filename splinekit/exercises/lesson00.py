@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_B, M_I, M_S, power_basis
+from ..language import text
 from ._core import Precision, exercise
 
 __all__ = ["POINTS", "T", "exercise_1", "exercise_2"]
@@ -42,20 +43,23 @@ def exercise_1(answer: Any) -> str:
     u = power_basis(T)
     shape = _shape_of(answer)
     if shape != (2,):
-        return (
-            f"expected one 2-D point, an array of shape (2,), got shape {shape}. "
-            "u(t) @ M.T @ points gives exactly that for a scalar t."
+        return text(
+            "expected one 2-D point, an array of shape (2,), got shape {shape}. u(t) @ M.T @ "
+            "points gives exactly that for a scalar t.",
+            shape=shape,
         )
     close = DECIMALS.matches
     if close(answer, u @ M_S @ POINTS):
-        return "in code the matrix enters transposed: u(t) @ M.T @ points, not u @ M @ points."
+        return text(
+            "in code the matrix enters transposed: u(t) @ M.T @ points, not u @ M @ points."
+        )
     if close(answer, u @ M_S.T @ POINTS[::-1]):
-        return "the points are in reverse order; p0 is the first row."
+        return text("the points are in reverse order; p0 is the first row.")
     if close(answer, u @ M_B.T @ POINTS) or close(answer, u @ M_I.T @ POINTS):
-        return "use the B-spline matrix sk.M_S for this segment."
+        return text("use the B-spline matrix sk.M_S for this segment.")
     if close(answer, power_basis(0.5) @ M_S.T @ POINTS) or close(answer, M_S.T @ POINTS):
-        return f"evaluate at t = {T}: u = sk.power_basis({T})."
-    return "compute u = sk.power_basis(0.25), then u @ sk.M_S.T @ points."
+        return text("evaluate at t = {t}: u = sk.power_basis({t}).", t=T)
+    return text("compute u = sk.power_basis(0.25), then u @ sk.M_S.T @ points.")
 
 
 @exercise("Exercise 2")
@@ -64,13 +68,17 @@ def exercise_2(answer: Any) -> tuple[bool, str]:
     try:
         shape = tuple(int(v) for v in answer)
     except Exception:
-        return False, "give the shape as a tuple of two numbers, e.g. (rows, columns)."
+        return False, text("give the shape as a tuple of two numbers, e.g. (rows, columns).")
     if shape == (50, 3):
         return True, ""
     if shape == (3, 50):
-        return False, (
+        return False, text(
             "in code points are rows: one row per parameter value, one column per coordinate."
         )
     if len(shape) != 2:
-        return False, "an array of many 3-D points has two axes: (number of points, coordinates)."
-    return False, "one row per parameter value (how many are there?), one column per coordinate."
+        return False, text(
+            "an array of many 3-D points has two axes: (number of points, coordinates)."
+        )
+    return False, text(
+        "one row per parameter value (how many are there?), one column per coordinate."
+    )

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from ..language import text
 from ._core import Precision, exercise
 
 __all__ = [
@@ -70,20 +71,23 @@ def exercise_1(answer: Any) -> str:
     """``answer``: the linearly interpolated position at ``T = 2.5``, shape (2,)."""
     shape = _shape(answer)
     if shape != (2,):
-        return f"expected one 2-D position, an array of shape (2,), got shape {shape}."
+        return text(
+            "expected one 2-D position, an array of shape (2,), got shape {shape}.",
+            shape=shape,
+        )
     if close(answer, POSITIONS[2]) or close(answer, POSITIONS[1]):
-        return (
-            "t = 2.5 lies between two keys, so the position lies between their positions; "
-            "times are seconds, not key numbers."
+        return text(
+            "t = 2.5 lies between two keys, so the position lies between their positions; times "
+            "are seconds, not key numbers."
         )
     if close(answer, (POSITIONS[1] + POSITIONS[2]) / 2):
-        return (
-            "that is the midpoint of the two keys; t = 2.5 is 3/4 of the way from "
-            "t_1 = 1 to t_2 = 3."
+        return text(
+            "that is the midpoint of the two keys; t = 2.5 is 3/4 of the way from t_1 = 1 to t_2 "
+            "= 3."
         )
     if close(answer, 0.75 * POSITIONS[1] + 0.25 * POSITIONS[2]):
-        return "the weights are swapped: (1 - s) p_1 + s p_2 with s = (t - t_1)/(t_2 - t_1)."
-    return (
+        return text("the weights are swapped: (1 - s) p_1 + s p_2 with s = (t - t_1)/(t_2 - t_1).")
+    return text(
         "find the keys around t, s = (t - t_i)/(t_{i+1} - t_i), then (1 - s) p_i + s p_{i+1}."
     )
 
@@ -107,28 +111,29 @@ def exercise_2(answer: Any) -> str:
     expected = _frame()
     shape = _shape(answer)
     if shape != (3, 3):
-        return (
-            f"expected a 3x3 matrix with the axes x, y, z as columns, got shape {shape}; "
-            "np.column_stack([x, y, z]) builds it."
+        return text(
+            "expected a 3x3 matrix with the axes x, y, z as columns, got shape {shape}; "
+            "np.column_stack([x, y, z]) builds it.",
+            shape=shape,
         )
     M = np.asarray(answer, dtype=float)
     if close(M.T, expected):
-        return "the axes go into the columns, not the rows: np.column_stack([x, y, z])."
+        return text("the axes go into the columns, not the rows: np.column_stack([x, y, z]).")
     x, y, z = M.T
     if not close(z, expected[:, 2]):
         if close(z, B - P):
-            return "z = c - o is not a unit vector yet: divide it by its length."
-        return "the z axis is the direction from o to c, scaled to length 1."
+            return text("z = c - o is not a unit vector yet: divide it by its length.")
+        return text("the z axis is the direction from o to c, scaled to length 1.")
     if close(x, _unit(A - P)):
-        return (
-            "a - o is not perpendicular to z: subtract its z part, (w·z) z with w = a - o, "
-            "then normalize."
+        return text(
+            "a - o is not perpendicular to z: subtract its z part, (w·z) z with w = a - o, then "
+            "normalize."
         )
     if not close(x, expected[:, 0]):
-        return "x: take w = a - o, remove its z part, w - (w·z) z, and normalize it."
+        return text("x: take w = a - o, remove its z part, w - (w·z) z, and normalize it.")
     if close(y, -expected[:, 1]):
-        return "that frame is left-handed; y = z × x makes x × y = z (right-handed)."
-    return "y is the cross product z × x (np.cross(z, x))."
+        return text("that frame is left-handed; y = z × x makes x × y = z (right-handed).")
+    return text("y is the cross product z × x (np.cross(z, x)).")
 
 
 def _view_direction() -> np.ndarray:
@@ -144,21 +149,24 @@ def exercise_3(answer: Any) -> str:
     expected = _view_direction()
     shape = _shape(answer)
     if shape != (3,):
-        return f"expected one 3-D unit vector, an array of shape (3,), got shape {shape}."
+        return text(
+            "expected one 3-D unit vector, an array of shape (3,), got shape {shape}.",
+            shape=shape,
+        )
     v = np.asarray(answer, dtype=float)
     z0 = _unit(LOOK_AT[0] - CAMERA[0])
     z1 = _unit(LOOK_AT[1] - CAMERA[1])
     if close(v, _unit(z0 + z1)) or close(v, (z0 + z1) / 2):
-        return (
+        return text(
             "that interpolates the key directions z_0, z_1 alone, which the lecture forbids; "
             "interpolate the camera path and the look-at path, then point from one to the other."
         )
     norm = np.linalg.norm(v)
     if norm > 0 and close(v / norm, expected):
-        return "right direction, but z must be a unit vector: divide by its length."
+        return text("right direction, but z must be a unit vector: divide by its length.")
     if norm > 0 and close(v / norm, -expected):
-        return "z points from the camera to the look-at point, not back."
-    return (
-        "interpolate the camera position and the look-at point at t = 0.5 (linearly), "
-        "then z = (look-at - camera) / |look-at - camera|."
+        return text("z points from the camera to the look-at point, not back.")
+    return text(
+        "interpolate the camera position and the look-at point at t = 0.5 (linearly), then z = "
+        "(look-at - camera) / |look-at - camera|."
     )

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from ..basis import M_I, power_basis
+from ..language import text
 from ..polynomial import PolynomialCurve
 from ._core import Precision, as_array, exercise
 
@@ -54,15 +55,17 @@ def exercise_1(A: Any) -> str:
     expected = _conditions()
     array = as_array(A, (4, 4))
     if array is None:
-        return "A is a 4x4 array of numbers: one column u(t_k) = (1, t_k, t_k², t_k³) per t_k."
+        return text(
+            "A is a 4x4 array of numbers: one column u(t_k) = (1, t_k, t_k², t_k³) per t_k."
+        )
     if close(array, expected.T):
-        return "you wrote u(t_k) as row k. In C · A = P, column k of A is u(t_k)."
+        return text("you wrote u(t_k) as row k. In C · A = P, column k of A is u(t_k).")
     if close(array, np.linalg.inv(expected)):
-        return "that is A^-1 (the basis matrix M). The exercise asks for A itself."
+        return text("that is A^-1 (the basis matrix M). The exercise asks for A itself.")
     uniform = power_basis(np.array([0.0, 1 / 3, 2 / 3, 1.0])).T
     if close(array, uniform) or close(array, uniform.T):
-        return "that is A for the uniform t_k = 0, 1/3, 2/3, 1; use t_k = 0, 1/4, 1/2, 1."
-    return "row j of A holds the j-th powers t_k^j (j = 0..3), column k belongs to t_k."
+        return text("that is A for the uniform t_k = 0, 1/3, 2/3, 1; use t_k = 0, 1/4, 1/2, 1.")
+    return text("row j of A holds the j-th powers t_k^j (j = 0..3), column k belongs to t_k.")
 
 
 def _midpoint() -> np.ndarray:
@@ -77,18 +80,20 @@ def exercise_2(point: Any) -> str:
     u = power_basis(0.5)
     array = as_array(point, (2,))
     if array is None:
-        return "the answer is one 2-D point: an array of shape (2,), e.g. u @ M_I.T @ points."
+        return text(
+            "the answer is one 2-D point: an array of shape (2,), e.g. u @ M_I.T @ points."
+        )
     if close(array, u @ M_I @ P):
-        return (
-            "transposed: with points as rows, the slides' P · M_I · u(t) is "
-            "u(t) @ M_I.T @ points."
+        return text(
+            "transposed: with points as rows, the slides' P · M_I · u(t) is u(t) @ M_I.T @ "
+            "points."
         )
     if close(array, (P[1] + P[2]) / 2):
-        return (
+        return text(
             "that is the midpoint of p1 and p2; the cubic bends, it does not run straight "
             "between them. Evaluate u(1/2) @ M_I.T @ points."
         )
-    return "build u = (1, t, t², t³) at t = 1/2 and compute u @ M_I.T @ points."
+    return text("build u = (1, t, t², t³) at t = 1/2 and compute u @ M_I.T @ points.")
 
 
 def _far_change() -> np.ndarray:
@@ -105,15 +110,15 @@ def exercise_3(change: Any) -> str:
     ``p3`` moves up by 1 (a vector: new point minus old point)."""
     array = as_array(change, (2,))
     if array is None:
-        return "the change is a 2-D vector, shape (2,): new curve point minus old one."
+        return text("the change is a 2-D vector, shape (2,): new curve point minus old one.")
     if close(array, np.zeros(2)):
-        return (
-            "t = 0.05 is far from p3, but one polynomial has no local control. Build both "
-            "curves with sk.PolynomialCurve and subtract their points at t = 0.05."
+        return text(
+            "t = 0.05 is far from p3, but one polynomial has no local control. Build both curves "
+            "with sk.PolynomialCurve and subtract their points at t = 0.05."
         )
     if close(array, -_far_change()):
-        return "right size, wrong sign: take the moved curve minus the original curve."
-    return "evaluate sk.PolynomialCurve(moved)(0.05) - sk.PolynomialCurve(points)(0.05)."
+        return text("right size, wrong sign: take the moved curve minus the original curve.")
+    return text("evaluate sk.PolynomialCurve(moved)(0.05) - sk.PolynomialCurve(points)(0.05).")
 
 
 #: Exercise 4: 2 ms at size 100, asked at size 400 (the O(m^3) rule).
@@ -125,12 +130,14 @@ def exercise_4(seconds: Any) -> str:
     """The time of a 400x400 solve if a 100x100 solve takes 2 ms (the O(m^3) rule)."""
     value = _number(seconds)
     if value is None:
-        return "the answer is one number of seconds, e.g. 0.5."
+        return text("the answer is one number of seconds, e.g. 0.5.")
     expected = SOLVE_SECONDS * SOLVE_GROWTH**3
     if DIGITS.matches(value / 1000, expected):
-        return "that looks like milliseconds; give the answer in seconds."
+        return text("that looks like milliseconds; give the answer in seconds.")
     if DIGITS.matches(value, SOLVE_SECONDS * SOLVE_GROWTH) or DIGITS.matches(
         value, SOLVE_SECONDS * SOLVE_GROWTH**2
     ):
-        return "the cost grows faster than that: four times the size costs 4³ times the work."
-    return "the work grows like m³: four times the size means 4³ = 64 times the time."
+        return text(
+            "the cost grows faster than that: four times the size costs 4³ times the work."
+        )
+    return text("the work grows like m³: four times the size means 4³ = 64 times the time.")

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from ..bspline import BSpline
+from ..language import text
 from ._core import Precision, as_array, as_integers, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "DECIMALS"]
@@ -43,27 +44,29 @@ def exercise_1(joint: Any) -> str:
     point, tangent = _joint()
     array = as_array(joint, (2, 2))
     if array is None:
-        return "give a 2x2 array: the first row the point r_i(1), the second r_i'(1)."
+        return text("give a 2x2 array: the first row the point r_i(1), the second r_i'(1).")
     hints = []
     if close(array[0], point):
         pass
     elif close(array[0], b):
-        hints.append("a B-spline does not pass through its control points: r_i(1) != p_{i+2}")
+        hints.append(text(
+            "a B-spline does not pass through its control points: r_i(1) != p_{i+2}"
+        ))
     elif close(array[0], (a + b + c) / 3):
-        hints.append("the middle point is weighted most: weights 1, 4, 1 over 6")
+        hints.append(text("the middle point is weighted most: weights 1, 4, 1 over 6"))
     else:
-        hints.append("r_i(1) = (p_{i+1} + 4 p_{i+2} + p_{i+3}) / 6")
+        hints.append(text("r_i(1) = (p_{i+1} + 4 p_{i+2} + p_{i+3}) / 6"))
     if close(array[1], tangent):
         pass
     elif close(array[1], c - a):
-        hints.append(
-            "p_{i+1} and p_{i+3} span a parameter interval of length 2: "
-            "divide their difference by 2"
-        )
+        hints.append(text(
+            "p_{i+1} and p_{i+3} span a parameter interval of length 2: divide their difference "
+            "by 2"
+        ))
     elif close(array[1], a - c) or close(array[1], (a - c) / 2):
-        hints.append("the tangent points from p_{i+1} towards p_{i+3}")
+        hints.append(text("the tangent points from p_{i+1} towards p_{i+3}"))
     else:
-        hints.append("r_i'(1) = (p_{i+3} - p_{i+1}) / 2")
+        hints.append(text("r_i'(1) = (p_{i+3} - p_{i+1}) / 2"))
     return "; ".join(hints) + "."
 
 
@@ -77,15 +80,15 @@ def exercise_2(segment_and_local: Any) -> str:
     """Segment ``i`` and local ``t'`` of ``t = 3.25`` on a plain 9-point B-spline."""
     array = as_array(segment_and_local, (2,))
     if array is None:
-        return "give two numbers (i, t_local), e.g. (0, 0.5)."
+        return text("give two numbers (i, t_local), e.g. (0, 0.5).")
     i, _ = _floor_rule()
     if close(array[1], FLOOR_T):
-        return "t' is the local parameter in [0, 1]: subtract the start i of the segment."
+        return text("t' is the local parameter in [0, 1]: subtract the start i of the segment.")
     if array[0] != np.round(array[0]):
-        return "the segment number i is an integer: i = floor(t)."
+        return text("the segment number i is an integer: i = floor(t).")
     if array[0] != i:
-        return "segment i runs over [i, i + 1] on a plain uniform B-spline: i = floor(t)."
-    return "t' = t - i."
+        return text("segment i runs over [i, i + 1] on a plain uniform B-spline: i = floor(t).")
+    return text("t' = t - i.")
 
 
 @exercise("Exercise 3")
@@ -93,7 +96,7 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
     """Segments of a plain 10-point B-spline that change when ``p_5`` moves."""
     values = as_integers(segments)
     if values is None:
-        return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
+        return False, text("give the segment numbers as a list of integers, e.g. [0, 1].")
     chosen = set(values)
     points = np.zeros((LOCAL_COUNT, 2))
     expected = set(BSpline(points).segments_influenced()[LOCAL_MOVED])
@@ -101,17 +104,20 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
     if chosen == expected:
         return True, ""
     if chosen == set(range(LOCAL_MOVED, LOCAL_MOVED + 4)):
-        return False, (
-            "segment j uses the points p_j .. p_{j+3}, so it does not start at the moved "
-            "point: p_5 is in segment j when j <= 5 <= j + 3."
+        return False, text(
+            "segment j uses the points p_j .. p_{j+3}, so it does not start at the moved point: "
+            "p_5 is in segment j when j <= 5 <= j + 3."
         )
     if any(v < 0 or v > last for v in chosen):
-        return False, f"{LOCAL_COUNT} points give the segments 0 .. {last} only."
+        return False, text(
+            "{count} points give the segments 0 .. {last} only.",
+            count=LOCAL_COUNT, last=last,
+        )
     if chosen < expected:
-        return False, (
+        return False, text(
             "some are missing: check every segment j, whose points are p_j .. p_{j+3}."
         )
-    return False, "which segments j have p_5 among their points p_j .. p_{j+3}?"
+    return False, text("which segments j have p_5 among their points p_j .. p_{j+3}?")
 
 
 @exercise("Exercise 4", precision=DECIMALS,
@@ -121,14 +127,14 @@ def exercise_4(domain: Any) -> str:
     """The parameter domain of ``BSpline`` on 6 points with ``repeat_ends=True``."""
     array = as_array(domain, (2,))
     if array is None:
-        return "give the domain as two numbers (start, end), e.g. (0, 1)."
+        return text("give the domain as two numbers (start, end), e.g. (0, 1).")
     points = np.column_stack([np.arange(ENDS_COUNT), np.zeros(ENDS_COUNT)])
     plain = BSpline(points).domain
     if close(array, plain):
-        return "that is the plain B-spline; the tripled ends add two points at each end."
+        return text("that is the plain B-spline; the tripled ends add two points at each end.")
     if close(array, [0, ENDS_COUNT - 1]):
-        return (
-            "that is the slides' loose t in [0, n]; the library counts segments: "
-            "count the control points after tripling the ends."
+        return text(
+            "that is the slides' loose t in [0, n]; the library counts segments: count the "
+            "control points after tripling the ends."
         )
-    return "count the control points after tripling the ends; each segment has length 1."
+    return text("count the control points after tripling the ends; each segment has length 1.")

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from ..language import text
 from ._core import Precision, as_array, as_integers, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "exercise_4", "DECIMALS"]
@@ -51,14 +52,14 @@ def exercise_1(tangent: Any) -> str:
     p1, p2, p3 = KEYS[1:4]
     array = as_array(tangent, (2,))
     if array is None:
-        return "the answer is one tangent vector (x, y), an array of shape (2,)."
+        return text("the answer is one tangent vector (x, y), an array of shape (2,).")
     if close(array, p3 - p1):
-        return "p1 and p3 are two parameter steps apart: divide their difference by 2."
+        return text("p1 and p3 are two parameter steps apart: divide their difference by 2.")
     if close(array, p1 - p3) or close(array, (p1 - p3) / 2):
-        return "the tangent points along the motion, from p1 towards p3."
+        return text("the tangent points along the motion, from p1 towards p3.")
     if close(array, p3 - p2) or close(array, p2 - p1):
-        return "Catmull-Rom uses both neighbours: the chord from p1 to p3, halved."
-    return "m_2 = (p3 - p1) / 2."
+        return text("Catmull-Rom uses both neighbours: the chord from p1 to p3, halved.")
+    return text("m_2 = (p3 - p1) / 2.")
 
 
 def _biased_tangent(bias: float = BIAS) -> np.ndarray:
@@ -71,15 +72,19 @@ def exercise_2(tangent: Any) -> str:
     """The Kochanek-Bartels outgoing tangent at ``p2`` with bias 0.5 (T = C = 0)."""
     array = as_array(tangent, (2,))
     if array is None:
-        return "the answer is one tangent vector (x, y), an array of shape (2,)."
+        return text("the answer is one tangent vector (x, y), an array of shape (2,).")
     if close(array, _biased_tangent(0.0)):
-        return "that is Catmull-Rom (bias 0); with B = 0.5 the two chords are not weighted equally."
-    if close(array, _biased_tangent(-BIAS)):
-        return (
-            "weights swapped: B > 0 leans the tangent towards the chord before the key, "
-            "(1 + B)/2 (p2 - p1)."
+        return text(
+            "that is Catmull-Rom (bias 0); with B = 0.5 the two chords are not weighted equally."
         )
-    return "with T = C = 0 the outgoing tangent is (1 + B)/2 (p2 - p1) + (1 - B)/2 (p3 - p2)."
+    if close(array, _biased_tangent(-BIAS)):
+        return text(
+            "weights swapped: B > 0 leans the tangent towards the chord before the key, (1 + "
+            "B)/2 (p2 - p1)."
+        )
+    return text(
+        "with T = C = 0 the outgoing tangent is (1 + B)/2 (p2 - p1) + (1 - B)/2 (p3 - p2)."
+    )
 
 
 @exercise("Exercise 3")
@@ -87,25 +92,28 @@ def exercise_3(segments: Any) -> tuple[bool, str]:
     """Segments of a 7-key Catmull-Rom spline that change when ``p3`` moves."""
     values = as_integers(segments)
     if values is None:
-        return False, "give the segment numbers as a list of integers, e.g. [0, 1]."
+        return False, text("give the segment numbers as a list of integers, e.g. [0, 1].")
     chosen = set(values)
     last = LOCAL_COUNT - 2
     expected = set(range(max(LOCAL_MOVED - 2, 0), min(LOCAL_MOVED + 1, last) + 1))
     if chosen == expected:
         return True, ""
     if chosen == set(range(last + 1)):
-        return False, (
-            "that is the natural spline (one global system); Catmull-Rom segment j only "
-            "reads p_{j-1} .. p_{j+2}."
+        return False, text(
+            "that is the natural spline (one global system); Catmull-Rom segment j only reads "
+            "p_{j-1} .. p_{j+2}."
         )
     if chosen == {LOCAL_MOVED - 1, LOCAL_MOVED}:
-        return False, (
-            "the two segments that meet at p3 change, but so do their neighbours: p3 enters "
-            "the tangents at p2 and p4."
+        return False, text(
+            "the two segments that meet at p3 change, but so do their neighbours: p3 enters the "
+            "tangents at p2 and p4."
         )
     if any(v < 0 or v > last for v in chosen):
-        return False, f"{LOCAL_COUNT} keys give segments 0 .. {last} only."
-    return False, (
+        return False, text(
+            "{count} keys give segments 0 .. {last} only.",
+            count=LOCAL_COUNT, last=last,
+        )
+    return False, text(
         "segment j runs from p_j to p_{j+1} and reads p_{j-1} .. p_{j+2}: which contain p3?"
     )
 
@@ -135,13 +143,18 @@ def exercise_4(names: Any) -> tuple[bool, str]:
     """Which of "b-spline", "catmull-rom", "natural" interpolate their points and are C2."""
     chosen = _names(names)
     if chosen is None:
-        return False, (
-            'give a set of names from "b-spline", "catmull-rom" and "natural", e.g. {"natural"}.'
+        return False, text(
+            "give a set of names from \"b-spline\", \"catmull-rom\" and \"natural\", e.g. "
+            "{\"natural\"}."
         )
     if chosen == {"natural"}:
         return True, ""
     if "b-spline" in chosen:
-        return False, "the B-spline is C2, but it approximates: it misses its control points."
+        return False, text(
+            "the B-spline is C2, but it approximates: it misses its control points."
+        )
     if "catmull-rom" in chosen:
-        return False, "Catmull-Rom interpolates, but its second derivative jumps at the keys (C1)."
-    return False, "one of the three is both: look at the side-by-side table."
+        return False, text(
+            "Catmull-Rom interpolates, but its second derivative jumps at the keys (C1)."
+        )
+    return False, text("one of the three is both: look at the side-by-side table.")

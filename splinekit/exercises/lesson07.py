@@ -14,6 +14,7 @@ import numpy as np
 
 from ..arclength import ArcLengthTable
 from ..hermite import CatmullRom
+from ..language import text
 from ._core import Precision, as_numbers, exercise
 
 __all__ = ["exercise_1", "exercise_2", "exercise_3", "DECIMALS", "DIGITS"]
@@ -53,31 +54,31 @@ def exercise_1(answer: Any) -> str:
     """``s(0.5)`` and the parameter of half the length for ``p(u) = (3u^2, 4u^2)``."""
     values = as_numbers(answer, 2)
     if values is None:
-        return "give two numbers (s(0.5), u), e.g. (1.0, 0.5)."
+        return text("give two numbers (s(0.5), u), e.g. (1.0, 0.5).")
     speed = float(np.linalg.norm(2 * LINE_DIRECTION))
     length = speed / 2
     s_half, u_half = _half()
     hints = []
     if not close(values[0], s_half):
         if close(values[0], length / 2):
-            hints.append(
+            hints.append(text(
                 "s(0.5) is not half the length: the speed |p'(u)| = 10u grows with u, so "
                 "integrate it: s(u) = 5u^2"
-            )
+            ))
         elif close(values[0], speed * 0.5):
-            hints.append(
+            hints.append(text(
                 "that is the speed |p'(0.5)|; the arc length is its integral from 0 to 0.5"
-            )
+            ))
         else:
-            hints.append("p'(u) = (6u, 8u), so |p'(u)| = 10u; integrate from 0 to 0.5")
+            hints.append(text("p'(u) = (6u, 8u), so |p'(u)| = 10u; integrate from 0 to 0.5"))
     if not close(values[1], u_half):
         if close(values[1], 0.5):
-            hints.append(
-                "half the parameter is not half the length here; solve s(u) = 5u^2 = L/2 "
-                "with L = s(1)"
-            )
+            hints.append(text(
+                "half the parameter is not half the length here; solve s(u) = 5u^2 = L/2 with L "
+                "= s(1)"
+            ))
         else:
-            hints.append("the length is L = s(1) = 5; solve 5u^2 = L / 2 for u")
+            hints.append(text("the length is L = s(1) = 5; solve 5u^2 = L / 2 for u"))
     return "; ".join(hints) + "."
 
 
@@ -100,31 +101,33 @@ def exercise_2(answer: Any) -> str:
     """Segment and local ``u`` for the distance ``s = 20`` in the lesson's table."""
     values = as_numbers(answer, 2)
     if values is None:
-        return "give two numbers (segment, u), e.g. (0, 0.5)."
+        return text("give two numbers (segment, u), e.g. (0, 0.5).")
     table, (segment, u), lower, upper = _lookup()
     u_low = table.u[lower] if table.segment[lower] == segment else 0.0
     if close(values[1], segment + u):
-        return (
-            "that is the global parameter t = segment + u; give the segment and the local u "
-            "in [0, 1] separately."
+        return text(
+            "that is the global parameter t = segment + u; give the segment and the local u in "
+            "[0, 1] separately."
         )
     if values[0] != np.round(values[0]):
-        return "the segment is a whole number, the index in the table's Segment column."
+        return text("the segment is a whole number, the index in the table's Segment column.")
     if values[0] != segment:
-        return (
-            f"find the first row whose arc length is at least {LOOKUP_S:g}: the segment is the "
-            "one in that row."
+        return text(
+            "find the first row whose arc length is at least {lookup_s}: the segment is the one "
+            "in that row.",
+            lookup_s=f"{LOOKUP_S:g}",
         )
     if close(values[1], table.u[upper]) or close(values[1], u_low):
-        return (
-            "that is a row's u; interpolate between the two rows: w = (s - s_lower) / "
-            "(s_upper - s_lower), u = (1 - w) u_lower + w u_upper."
+        return text(
+            "that is a row's u; interpolate between the two rows: w = (s - s_lower) / (s_upper - "
+            "s_lower), u = (1 - w) u_lower + w u_upper."
         )
     if not 0 <= values[1] <= 1:
-        return "u is the local parameter on the segment, between 0 and 1."
-    return (
-        f"the bracketing rows have s just below and just above {LOOKUP_S:g}; then "
-        "u = (1 - w) u_lower + w u_upper with w = (s - s_lower) / (s_upper - s_lower)."
+        return text("u is the local parameter on the segment, between 0 and 1.")
+    return text(
+        "the bracketing rows have s just below and just above {lookup_s}; then u = (1 - w) "
+        "u_lower + w u_upper with w = (s - s_lower) / (s_upper - s_lower).",
+        lookup_s=f"{LOOKUP_S:g}",
     )
 
 
@@ -134,17 +137,17 @@ def exercise_3(answer: Any) -> str:
     """Steps per segment for a 100 times smaller table error."""
     values = as_numbers(answer, 1)
     if values is None:
-        return "give one number: the steps per segment."
+        return text("give one number: the steps per segment.")
     steps = float(values[0])
     expected = BASE_STEPS * np.sqrt(ERROR_FACTOR)  # error ~ steps^-2
     if DIGITS.matches(steps, BASE_STEPS * ERROR_FACTOR):
-        return (
-            "the error does not fall like 1/steps but like 1/steps^2 (halving the step "
-            "divides it by 4)."
+        return text(
+            "the error does not fall like 1/steps but like 1/steps^2 (halving the step divides "
+            "it by 4)."
         )
     if steps < expected:
-        return (
-            "too few: the error falls like steps^-2; by which factor must the steps grow "
-            "for steps^-2 to shrink 100 times?"
+        return text(
+            "too few: the error falls like steps^-2; by which factor must the steps grow for "
+            "steps^-2 to shrink 100 times?"
         )
-    return "more than needed: the error falls like steps^-2, faster than you assumed."
+    return text("more than needed: the error falls like steps^-2, faster than you assumed.")

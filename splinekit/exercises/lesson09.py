@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from ..language import text
 from ..rotation import (
     axis_angle,
     frame_from_points,
@@ -45,26 +46,26 @@ def exercise_1(answer: Any) -> str:
     """The Gram-Schmidt frame (columns x, y, z) of three given points."""
     frame = as_array(answer, (3, 3), reshape=True)
     if frame is None or np.ndim(answer) != 2:
-        return "give a 3x3 array whose columns are x, y and z."
+        return text("give a 3x3 array whose columns are x, y and z.")
     expected = frame_from_points(ORIGIN, X_POINT, Z_POINT)
     if close(frame.T, expected):
-        return "x, y and z are the columns of the frame, not its rows: transpose it."
+        return text("x, y and z are the columns of the frame, not its rows: transpose it.")
     z = expected[:, 2]
     if not close(frame[:, 2], z):
         if close(frame[:, 2], Z_POINT - ORIGIN):
-            return "normalize z: divide c - o by its length."
-        return "z comes first: z = (c - o) / |c - o|."
+            return text("normalize z: divide c - o by its length.")
+        return text("z comes first: z = (c - o) / |c - o|.")
     raw_x = X_POINT - ORIGIN
     if close(frame[:, 0], raw_x / np.linalg.norm(raw_x)):
-        return (
-            "a - o is not perpendicular to z: first remove its part along z, "
-            "(a - o) - ((a - o) . z) z, then normalize."
+        return text(
+            "a - o is not perpendicular to z: first remove its part along z, (a - o) - ((a - o) "
+            ". z) z, then normalize."
         )
     if not close(frame[:, 0], expected[:, 0]):
-        return "x = the part of a - o perpendicular to z, normalized."
+        return text("x = the part of a - o perpendicular to z, normalized.")
     if close(frame[:, 1], -expected[:, 1]):
-        return "y = z cross x (right-handed); you have x cross z."
-    return "y = z cross x completes the right-handed frame."
+        return text("y = z cross x (right-handed); you have x cross z.")
+    return text("y = z cross x completes the right-handed frame.")
 
 
 def _half_way_length() -> float:
@@ -80,13 +81,13 @@ def exercise_2(answer: Any) -> str:
     """Length of the half-way linear interpolation of two unit vectors at 120 degrees."""
     value = as_array(answer, (), reshape=True)
     if value is None:
-        return "give one number: the length."
+        return text("give one number: the length.")
     angle = np.radians(KEY_ANGLE)
     if close(value, 1.0):
-        return "interpolated unit vectors are not unit vectors: compute |(z0 + z1) / 2|."
+        return text("interpolated unit vectors are not unit vectors: compute |(z0 + z1) / 2|.")
     if close(value, np.cos(angle)) or close(value, abs(np.cos(angle))):
-        return "half way the length is cos of half the angle, cos(alpha / 2)."
-    return "the length half way is cos(alpha / 2) for two unit vectors at the angle alpha."
+        return text("half way the length is cos of half the angle, cos(alpha / 2).")
+    return text("the length half way is cos(alpha / 2) for two unit vectors at the angle alpha.")
 
 
 def _slerp_turn() -> float:
@@ -107,17 +108,17 @@ def exercise_3(answer: Any) -> str:
     """Turn about z at t = 0.25 when slerping to 260 degrees about z."""
     value = as_array(answer, (), reshape=True)
     if value is None:
-        return "give one number: an angle in degrees."
+        return text("give one number: an angle in degrees.")
     expected = _slerp_turn()
     long_way = TURN * HALF
     if DEGREES.matches(_same_turn(value, np.float64(long_way)), long_way):
-        return (
+        return text(
             "that is the long way round; slerp takes the shortest arc: 260 degrees one way is "
             "100 degrees the other way."
         )
     if DEGREES.matches(_same_turn(value, np.float64(-expected)), -expected):
-        return "right size, wrong sign: the short way from 0 to 260 degrees turns clockwise."
-    return (
-        "find the shorter of the two ways to turn by 260 degrees; slerp covers the fraction t "
-        "of it."
+        return text("right size, wrong sign: the short way from 0 to 260 degrees turns clockwise.")
+    return text(
+        "find the shorter of the two ways to turn by 260 degrees; slerp covers the fraction t of "
+        "it."
     )
