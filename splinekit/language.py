@@ -206,8 +206,14 @@ def _patterns(language: str) -> list[tuple[str, re.Pattern, str]]:
         parts = _FIELD.split(english)
         if len(parts) == 1:
             continue
-        regex = "".join(re.escape(part) if i % 2 == 0 else f"(?P<{part}>.+?)"
-                        for i, part in enumerate(parts))
+        seen: set[str] = set()
+        regex = ""
+        for i, part in enumerate(parts):
+            if i % 2 == 0:
+                regex += re.escape(part)
+            else:  # a field named twice matches the same text twice
+                regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
+                seen.add(part)
         found.append((english, re.compile(regex + r"\Z", re.DOTALL), translated))
     found.sort(key=lambda item: -len(_FIELD.sub("", item[0])))
     return found
