@@ -164,6 +164,31 @@ def code_sources(notebook: nbformat.NotebookNode) -> list[str]:
     return [c.source for c in notebook.cells if c.cell_type == "code"]
 
 
+def edition_differences(english: nbformat.NotebookNode, german: nbformat.NotebookNode,
+                        table: dict[str, str]) -> list[str]:
+    """How ``german`` differs from what :func:`german_notebook` makes of
+    ``english`` and ``table``: the cells' kinds and order, each code cell's
+    source (byte for byte), each text cell's German. Empty when in step."""
+    if [c.cell_type for c in english.cells] != [c.cell_type for c in german.cells]:
+        return [f"the cells differ in kind or number: English "
+                f"{[c.cell_type[0] for c in english.cells]}, German "
+                f"{[c.cell_type[0] for c in german.cells]}"]
+    problems = []
+    for i, (en, de) in enumerate(zip(english.cells, german.cells, strict=True)):
+        if en.cell_type == "code" and en.source != de.source:
+            problems.append(f"cell {i}: the German code cell differs from the English one "
+                            f"(English {_first_line(en.source)!r}, German "
+                            f"{_first_line(de.source)!r})")
+        elif en.cell_type == "markdown" and en.source.strip():
+            wanted = table.get(en.source)
+            if wanted is None:
+                problems.append(f"cell {i}: the English text has no translation")
+            elif de.source != wanted:
+                problems.append(f"cell {i}: the German text is not the catalogue's (run "
+                                "scripts/translations.py build)")
+    return problems
+
+
 def german_notebook(english: nbformat.NotebookNode, table: dict[str, str],
                     previous: nbformat.NotebookNode | None = None) -> nbformat.NotebookNode:
     """The German notebook: ``english`` with every markdown cell translated
@@ -406,7 +431,8 @@ def main(argv: list[str]) -> int:
         target = german_path(source)
         if build(source):
             stale.append(target)
-            print(f"{target.relative_to(ROOT)}: written without outputs (its code changed)")
+            print(f"{target.relative_to(ROOT)}: written without outputs (new, or its code "
+                  "changed): run it")
         else:
             print(f"{target.relative_to(ROOT)}: written")
     if args.execute and stale:

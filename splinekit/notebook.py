@@ -31,11 +31,18 @@ __all__ = ["static", "translate_figure", "figure_texts"]
 METADATA_KEY = "splinekit"
 
 
-def figure_texts(figure: FigureBase) -> Iterator[Text]:
-    """Every text a figure shows that code wrote: the figure's own texts
-    (suptitle, ``fig.text``), its legends, and per axes the three titles,
-    the axis labels, ``ax.text``/``ax.annotate`` and the legend; subfigures
-    too. Tick labels are left to their formatters."""
+def figure_texts(figure: FigureBase) -> list[Text]:
+    """Every text a figure shows that code wrote, each once: the figure's
+    own texts (suptitle, ``fig.text``), its legends, and per axes the three
+    titles, the axis labels, ``ax.text``/``ax.annotate`` and the legend;
+    subfigures too. Tick labels are left to their formatters."""
+    found: dict[int, Text] = {}
+    for text in _texts(figure):
+        found.setdefault(id(text), text)
+    return list(found.values())
+
+
+def _texts(figure: FigureBase) -> Iterator[Text]:
     yield from figure.texts
     for legend in figure.legends:
         yield legend.get_title()
@@ -52,8 +59,8 @@ def figure_texts(figure: FigureBase) -> Iterator[Text]:
         if legend is not None:
             yield legend.get_title()
             yield from legend.get_texts()
-    for sub in getattr(figure, "subfigs", ()):
-        yield from figure_texts(sub)
+    for sub in getattr(figure, "subfigs", ()):  # their axes are the figure's axes too
+        yield from _texts(sub)
 
 
 def translate_figure(figure: FigureBase, language: str | None = None) -> dict[str, list[str]]:

@@ -26,7 +26,16 @@ import numpy as np
 import pytest
 from PIL import Image, ImageFilter
 
-LESSONS = sorted((pathlib.Path(__file__).parent.parent / "lessons").glob("[0-9][0-9]_*.ipynb"))
+#: both editions: the English lessons and the German ones (lessons/de/, the same code)
+_ROOT = pathlib.Path(__file__).parent.parent / "lessons"
+LESSONS = (sorted(_ROOT.glob("[0-9][0-9]_*.ipynb"))
+           + sorted((_ROOT / "de").glob("[0-9][0-9]_*.ipynb")))
+
+
+def _id(path: pathlib.Path) -> str:
+    return path.stem if path.parent == _ROOT else f"{path.parent.name}-{path.stem}"
+
+
 WIDGET = "application/vnd.jupyter.widget-view+json"
 HEADING = re.compile(r"^#{1,6} ", re.MULTILINE)
 OWN_FIGURE = re.compile(r"\bstatic\(\s*\w+\.figure\s*\)")
@@ -105,13 +114,13 @@ def repeated_figures(notebook: nbformat.NotebookNode) -> list[str]:
     return problems
 
 
-@pytest.mark.parametrize("path", LESSONS, ids=[p.stem for p in LESSONS])
+@pytest.mark.parametrize("path", LESSONS, ids=[_id(p) for p in LESSONS])
 def test_each_figure_is_pictured_once(path):
     notebook = nbformat.read(path, as_version=4)
     assert repeated_figures(notebook) == []
 
 
-@pytest.mark.parametrize("path", LESSONS, ids=[p.stem for p in LESSONS])
+@pytest.mark.parametrize("path", LESSONS, ids=[_id(p) for p in LESSONS])
 def test_each_lesson_opens_with_its_picture(path):
     """The picture before the first section heading stays (a static figure)."""
     cells = nbformat.read(path, as_version=4).cells

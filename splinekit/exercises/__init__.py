@@ -32,7 +32,8 @@ from ._core import (
     exercise,
     report,
     rule,
+    shown_name,
 )
 
 __all__ = ["RULE", "Precision", "Result", "accepted_entries", "accepts", "close", "exercise",
-           "report", "rule"]
+           "report", "rule", "shown_name"]
