@@ -15,7 +15,7 @@ language, chosen by the first rule that applies:
 
 The strings themselves: English stays in the code, where it is used,
 written as ``text("✓ {name}: correct.", name=name)``. The English text is
-the key (gettext's ``msgid``) of ONE table of translations,
+the key (gettext's ``msgid``) of one table of translations,
 ``splinekit/locale/de.po``; a text without a German entry shows in English.
 A changed English text therefore has no entry until its German is updated,
 and the tests name every such text. Adding a language is adding a

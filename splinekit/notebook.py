@@ -133,5 +133,8 @@ def static(figure: Figure, dpi: float | None = None) -> None:
     import matplotlib.pyplot as plt
 
     plt.close(figure)
-    metadata = None if language == "en" else {METADATA_KEY: {"language": language, **record}}
-    display(Image(data=buffer.getvalue(), format="png"), metadata=metadata)
+    image = Image(data=buffer.getvalue(), format="png")
+    if language == "en":
+        display(image)
+    else:
+        display(image, metadata={METADATA_KEY: {"language": language, **record}})
