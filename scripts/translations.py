@@ -55,6 +55,13 @@ LIBRARY = ROOT / "splinekit" / "locale" / f"{LANGUAGE}.po"
 PACKAGE = ROOT / "splinekit"
 #: An old entry this similar to a new English text lends it its German, marked fuzzy.
 SIMILAR = 0.6
+#: The course site (docs/, Sphinx) builds every page under lessons/. Until its
+#: navigation links the German edition, the German pages carry Sphinx's
+#: ``orphan`` flag: built and reachable, not listed, no "not in any toctree"
+#: warning. In a notebook it is metadata; a markdown file states it as front
+#: matter (which JupyterLab's markdown viewer hides).
+ORPHAN = {"orphan": True}
+FRONT_MATTER = "---\norphan: true\n---\n\n"
 TITLE = ("German edition of {name}: msgid = one English text cell, msgstr = its German.\n"
          "Edit the msgstr; scripts/translations.py update|build (see its docstring).")
 
@@ -217,12 +224,13 @@ def german_notebook(english: nbformat.NotebookNode, table: dict[str, str],
             code_index += 1
     if keep:
         german.metadata = copy.deepcopy(previous.metadata)
+    german.metadata.update(ORPHAN)
     return german
 
 
 def german_markdown(english: str, table: dict[str, str]) -> str:
-    """A markdown file in German, block by block."""
-    return "\n\n".join(table[block] for block in markdown_blocks(english)) + "\n"
+    """A markdown file in German, block by block (after the front matter)."""
+    return FRONT_MATTER + "\n\n".join(table[block] for block in markdown_blocks(english)) + "\n"
 
 
 def build(source: pathlib.Path) -> bool:
