@@ -1,6 +1,6 @@
 """A whole class at once: the one-machine hub under N simulated students.
 
-``python -m benchmarks.classroom`` starts deploy/one-machine's hub on
+``python -m deploy.loadtest`` starts deploy/one-machine's hub on
 127.0.0.1 (dummy authenticator, local process spawner, free ports) and, for
 each class size N, lets N students at once
 
@@ -11,9 +11,9 @@ each class size N, lets N students at once
 3. drag a control point of the lesson's CurveEditor for a while, all
    students at the same time.
 
-Simulated students are pages without a browser (benchmarks/kernel_page.py):
+Simulated students are pages without a browser (:mod:`.kernel_page`):
 they send the kernel exactly the widget messages the page sends
-(benchmarks/figure_drivers.py). ``--browsers K`` makes K of them real
+(:mod:`.figure_drivers`). ``--browsers K`` makes K of them real
 headless Chromium pages instead (JupyterLab, the mouse on the figure).
 
 Measured per student: seconds from login to a running lesson (server
@@ -43,11 +43,11 @@ import traceback
 import psutil
 import requests
 
-from benchmarks.browser_student import BrowserStudent
-from benchmarks.figure_drivers import DRIVERS
-from benchmarks.hub import Hub
-from benchmarks.kernel_page import KernelSocket
-from benchmarks.student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
+from .browser_student import BrowserStudent
+from .figure_drivers import DRIVERS
+from .hub import Hub
+from .kernel_page import KernelSocket
+from .student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"
 FIGURE = "editor"  # lesson 05's CurveEditor

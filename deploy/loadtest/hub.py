@@ -26,7 +26,7 @@ import urllib.request
 
 import psutil
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEPLOY = ROOT / "deploy" / "one-machine"
 PROXY = DEPLOY / "node" / "node_modules" / ".bin" / "configurable-http-proxy"
 

@@ -8,7 +8,7 @@ checks, for the class sizes this 2-core machine carries, that every
 student logs in, gets a server, runs lesson 05 without an error and drags
 its CurveEditor with the kernel keeping up, and that every process the hub
 started is gone afterwards. The numbers themselves come from
-``python -m benchmarks.classroom``.
+``python -m deploy.loadtest``.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import os
 
 import pytest
 
-from benchmarks.classroom import (
+from deploy.loadtest.classroom import (
     USABLE_UPDATES,
     default_driver,
     run_class,

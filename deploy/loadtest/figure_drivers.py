@@ -1,7 +1,7 @@
 """What a student's page sends a live figure's kernel side during a drag.
 
 A driver is the page half of one widget protocol, for a simulated student
-(:mod:`benchmarks.kernel_page`): it recognises the figure's widget models
+(:mod:`deploy.loadtest.kernel_page`): it recognises the figure's widget models
 among the kernel's ``comm_open`` messages, answers the kernel as the page
 does, and sends the messages the page sends while a control point is
 dragged, at the page's rate. It counts what comes back.

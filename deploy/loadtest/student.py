@@ -1,6 +1,6 @@
 """What one student of a class load test measures, whatever drives the
-page (a Python stand-in, :mod:`benchmarks.classroom`, or Chromium,
-:mod:`benchmarks.browser_student`): the times from login to a running
+page (a Python stand-in, :mod:`deploy.loadtest.classroom`, or Chromium,
+:mod:`deploy.loadtest.browser_student`): the times from login to a running
 lesson, the memory of the student's server and kernel, the drag's updates
 and the CPU their processes spend on it."""
 

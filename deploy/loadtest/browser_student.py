@@ -1,6 +1,6 @@
 """A student in headless Chromium: the hub's login page, JupyterLab, the mouse.
 
-Used by :mod:`benchmarks.classroom` for a few students of each class (a
+Used by :mod:`deploy.loadtest.classroom` for a few students of each class (a
 browser costs a few hundred MB and much CPU, so on 2 cores only a few).
 Everything the student does goes through the page: the login form, the
 lesson opened by its URL, "Run All Cells" from the Run menu, the drag with
@@ -23,8 +23,8 @@ import time
 
 import requests
 
-from benchmarks.kernel_page import KernelSocket
-from benchmarks.student import DragCpu, StudentResult, measure_memory
+from .kernel_page import KernelSocket
+from .student import DragCpu, StudentResult, measure_memory
 
 CHROMIUM = os.environ.get("SPLINEKIT_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_FLAGS = [
