@@ -9,7 +9,7 @@ under a whole class at once.
 - :mod:`.hub`: the hub started as a teacher starts it, stopped with every
   process group it started;
 - :mod:`.student`: what each student measures; :mod:`.kernel_page` and
-  :mod:`.figure_drivers`: a student's page in Python (the kernel websocket,
+  :mod:`.figure_page`: a student's page in Python (the kernel websocket,
   the live figure's messages); :mod:`.browser_student`: a student in
   headless Chromium.
 """

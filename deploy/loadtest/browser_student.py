@@ -16,13 +16,13 @@ loop counts the frames in which a canvas of the figure was drawn on
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import time
 
 import requests
 
+from .figure_page import FigurePage
 from .kernel_page import KernelSocket
 from .student import DragCpu, StudentResult, measure_memory
 
@@ -32,7 +32,6 @@ CHROMIUM_FLAGS = [
     "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
     "--disable-dev-shm-usage",
 ]
-MOVE_INTERVAL = 1 / 60  # a mouse reports about 60 moves a second
 
 #: Counts animation frames in which a watched canvas was drawn on.
 _WATCH = """
@@ -83,9 +82,8 @@ _POINTER_MOVES = """
 class BrowserStudent:
     """A student working in headless Chromium (used from its own thread)."""
 
-    def __init__(self, hub, name: str, lesson: str, driver_class):
+    def __init__(self, hub, name: str, lesson: str):
         self.hub, self.name, self.lesson = hub, name, lesson
-        self.driver_class = driver_class
         self.result = StudentResult(name, kind="browser")
         self._playwright = self._browser = self.page = None
         self.kernel = None
@@ -171,8 +169,8 @@ class BrowserStudent:
 
     # -- the drag ----------------------------------------------------------------------
     def prepare_drag(self, figure: str) -> dict:
-        where = self.driver_class.css_target(self.socket, figure)
-        element = self.page.locator(self.driver_class.CANVAS_SELECTOR).nth(where["nth"])
+        where = FigurePage.css_target(self.socket, figure)
+        element = self.page.locator(FigurePage.CANVAS_SELECTOR).nth(where["nth"])
         element.scroll_into_view_if_needed()
         self.page.wait_for_timeout(500)
         element.evaluate("e => e.closest('.jp-OutputArea-output')"
@@ -189,20 +187,10 @@ class BrowserStudent:
                       "window.__splinekit.counting = true; }")
         page.mouse.down()
         start = time.monotonic()
-        if getattr(self.driver_class, "IN_PAGE_POINTER", False):
-            # 60 pointer moves a second from a timer in the page (a Python
-            # loop of mouse.move calls reaches only ~20 a second on 2 busy
-            # cores); the press and the release are the real mouse's
-            moves = page.evaluate(_POINTER_MOVES, [x0, y0, seconds,
-                                                   self.driver_class.CANVAS_SELECTOR])
-        else:
-            moves = 0
-            while time.monotonic() - start < seconds:
-                t = time.monotonic() - start
-                angle = 2 * math.pi * t / 2.0
-                page.mouse.move(x0 + 25 * math.sin(angle), y0 + 25 * (1 - math.cos(angle)))
-                moves += 1
-                page.wait_for_timeout(1000 * MOVE_INTERVAL)
+        # 60 pointer moves a second from a timer in the page (a Python loop
+        # of mouse.move calls reaches only ~20 a second on 2 busy cores);
+        # the press and the release are the real mouse's
+        moves = page.evaluate(_POINTER_MOVES, [x0, y0, seconds, FigurePage.CANVAS_SELECTOR])
         elapsed = time.monotonic() - start
         page.mouse.move(x0 + 20, y0 - 30)  # let go a little away from where it started
         page.mouse.up()

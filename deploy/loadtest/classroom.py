@@ -13,7 +13,7 @@ each class size N, lets N students at once
 
 Simulated students are pages without a browser (:mod:`.kernel_page`):
 they send the kernel exactly the widget messages the page sends
-(:mod:`.figure_drivers`). ``--browsers K`` makes K of them real
+(:mod:`.figure_page`). ``--browsers K`` makes K of them real
 headless Chromium pages instead (JupyterLab, the mouse on the figure).
 
 Measured per student: seconds from login to a running lesson (server
@@ -28,7 +28,6 @@ stopped, with every process group it started, before the next.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import os
 import pathlib
@@ -44,7 +43,7 @@ import psutil
 import requests
 
 from .browser_student import BrowserStudent
-from .figure_drivers import DRIVERS
+from .figure_page import FigurePage
 from .hub import Hub
 from .kernel_page import KernelSocket
 from .student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
@@ -64,13 +63,12 @@ USABLE_UPDATES = 10.0
 class KernelStudent:
     """A student whose page is Python (no browser)."""
 
-    def __init__(self, hub: Hub, name: str, driver: str):
+    def __init__(self, hub: Hub, name: str):
         self.hub, self.name = hub, name
         self.http = requests.Session()
         self.result = StudentResult(name)
-        self.driver_class = DRIVERS[driver]
         self.socket: KernelSocket | None = None
-        self.driver = None
+        self.figures: FigurePage | None = None
         self.kernel: psutil.Process | None = None
         self.kernel_id = ""
 
@@ -120,7 +118,7 @@ class KernelStudent:
         cookies = "; ".join(f"{c.name}={c.value}" for c in self.http.cookies)
         ws_url = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
         self.socket = KernelSocket(ws_url, cookies, self.name)
-        self.driver = self.driver_class(self.socket)
+        self.figures = FigurePage(self.socket)
         for cell in cells:
             if cell["cell_type"] != "code":
                 continue
@@ -128,7 +126,7 @@ class KernelStudent:
             reply = self.socket.execute(source, timeout=180)
             if reply.get("status") != "ok" and reply.get("ename") not in (None,):
                 self.result.cell_errors.append(f"{reply.get('ename')}: {reply.get('evalue')}")
-        self.driver.show()  # the page displays the figures
+        self.figures.show()  # the page displays the figures
         self.result.login_to_lesson = time.monotonic() - self._start
         self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
 
@@ -136,11 +134,11 @@ class KernelStudent:
         measure_memory(self)
 
     def prepare_drag(self, figure: str) -> dict:
-        return self.driver.target(figure)
+        return self.figures.target(figure)
 
     def drag(self, target: dict, seconds: float) -> None:
         with DragCpu(self):
-            self.result.drag = self.driver.drag(target, seconds)
+            self.result.drag = self.figures.drag(target, seconds)
             time.sleep(0.3)  # the release's answer
 
     def close(self) -> None:
@@ -183,16 +181,12 @@ def _lesson(student, barrier: threading.Barrier, seconds: float) -> None:
         student.result.error = f"{type(error).__name__}: {error}"
 
 
-def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
-              browsers: int = 0) -> dict:
+def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) -> dict:
     """One class of ``size`` students on a fresh hub; returns its measurements."""
     load_before = os.getloadavg()
     with Hub(work / f"class-{size}") as hub:
-        students = [KernelStudent(hub, f"student{i:02d}", driver) for i in range(size - browsers)]
-        if browsers:
-
-            students += [BrowserStudent(hub, f"browser{i:02d}", LESSON, DRIVERS[driver])
-                         for i in range(browsers)]
+        students = [KernelStudent(hub, f"student{i:02d}") for i in range(size - browsers)]
+        students += [BrowserStudent(hub, f"browser{i:02d}", LESSON) for i in range(browsers)]
         drag_window: dict = {}
 
         def dragging_starts() -> None:  # runs once, when every student is ready
@@ -334,20 +328,12 @@ def machine() -> str:
             f"{platform.python_version()}, {platform.system()} {platform.release()}")
 
 
-def default_driver() -> str:
-    """The protocol of the installed live figures: anywidget where
-    splinekit.widgets has its page layer, ipympl before it."""
-    return "anywidget" if importlib.util.find_spec("splinekit.widgets.page") else "ipympl"
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="python -m deploy.loadtest",
+                                     description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)),
                         help="class sizes, comma-separated (default 1,2,4,8,16)")
     parser.add_argument("--drag", type=float, default=10.0, help="seconds of dragging")
-    parser.add_argument("--driver", choices=sorted(DRIVERS), default=default_driver(),
-                        help="the widget protocol the simulated pages speak (default: the "
-                             "one splinekit.widgets uses)")
     parser.add_argument("--browsers", type=int, default=0,
                         help="students (of each class) that are headless Chromium pages")
     parser.add_argument("--json", type=pathlib.Path, help="also write the numbers here")
@@ -355,13 +341,13 @@ def main(argv: list[str] | None = None) -> int:
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
     print("# A class at once: deploy/one-machine under N students\n")
     print(f"machine: {machine()}")
-    print(f"widgets: {DRIVERS[args.driver].name}; drag {args.drag:.0f} s per student; "
+    print(f"widgets: {FigurePage.name}; drag {args.drag:.0f} s per student; "
           f"{args.browsers} student(s) of each class in headless Chromium, the others "
           f"simulated pages (widget messages over the kernel websocket)\n", flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="splinekit-classroom-") as work:
         for size in sizes:
-            run = run_class(size, args.drag, args.driver, pathlib.Path(work),
+            run = run_class(size, args.drag, pathlib.Path(work),
                             browsers=min(args.browsers, size))
             rows.append(summarize(run))
             print(f"N={size}: {json.dumps(rows[-1], default=str)}", flush=True)

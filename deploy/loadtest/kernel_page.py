@@ -6,8 +6,8 @@ websocket, done in Python.
 binary frames: a count, offsets, the JSON, the buffers), runs cells the way
 the notebook does (``execute_request`` on the shell channel, waiting for the
 reply and the kernel going idle), and hands every ``comm_open`` and
-``comm_msg`` of the kernel to the figure drivers, the way JupyterLab's widget
-manager hands them to the widget views.
+``comm_msg`` of the kernel to the figures' page (:mod:`.figure_page`), the
+way JupyterLab's widget manager hands them to the widget views.
 """
 
 from __future__ import annotations

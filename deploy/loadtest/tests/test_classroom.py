@@ -17,12 +17,7 @@ import os
 
 import pytest
 
-from deploy.loadtest.classroom import (
-    USABLE_UPDATES,
-    default_driver,
-    run_class,
-    summarize,
-)
+from deploy.loadtest.classroom import USABLE_UPDATES, run_class, summarize
 
 pytestmark = pytest.mark.classroom
 
@@ -43,13 +38,13 @@ def _check(run: dict, size: int) -> None:
 
 @pytest.mark.parametrize("size", [1, 4, 8])
 def test_a_class_logs_in_runs_lesson_05_and_drags(size, tmp_path):
-    run = run_class(size, seconds=5.0, driver=default_driver(), work=tmp_path)
+    run = run_class(size, seconds=5.0, work=tmp_path)
     _check(run, size)
 
 
 def test_a_student_in_chromium_among_the_class(tmp_path):
     if not os.path.exists(CHROMIUM):
         pytest.skip(f"{CHROMIUM} not found (apt-get install chromium)")
-    run = run_class(2, seconds=5.0, driver=default_driver(), work=tmp_path, browsers=1)
+    run = run_class(2, seconds=5.0, work=tmp_path, browsers=1)
     _check(run, 2)
     assert {r.kind for r in run["results"]} == {"browser", "kernel"}
