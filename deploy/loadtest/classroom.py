@@ -212,22 +212,13 @@ def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) 
         mine = me.cpu_times()
         wall = time.monotonic() - wall
         results = [s.result for s in students]
-    left = [group for group in hub.groups if _alive(group)]
     return {
-        "left_running": left,
+        "left_running": hub.left_running(),
         "drag_s": drag_s, "infra_drag_cpu_s": infra_drag_cpu,
         "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
         "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
         "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
     }
-
-
-def _alive(group: int) -> bool:
-    try:
-        os.killpg(group, 0)
-        return True
-    except (ProcessLookupError, PermissionError):
-        return False
 
 
 def _median(values) -> float:

@@ -149,7 +149,7 @@ class Hub:
         for group in sorted(self.groups):
             _kill_group(group, signal.SIGTERM)
         deadline = time.monotonic() + 10
-        while time.monotonic() < deadline and any(_group_alive(g) for g in self.groups):
+        while time.monotonic() < deadline and self.left_running():
             time.sleep(0.2)
         for group in self.groups:
             _kill_group(group, signal.SIGKILL)
@@ -157,6 +157,11 @@ class Hub:
             self._log.close()
             self._log = None
         self.process = None
+
+    def left_running(self) -> list[int]:
+        """The noted process groups that still run (none once :meth:`stop`
+        has done its work)."""
+        return sorted(group for group in self.groups if _group_alive(group))
 
     def log_tail(self, characters: int = 4000) -> str:
         try:
