@@ -1,0 +1,178 @@
+"""The load test's parts, without a hub (these run in the default run; the
+class itself is ``test_classroom.py``, ``-m classroom``): the websocket
+framing, the figure's page against a stand-in kernel, the table and the
+sizing rule, the hub's account of what still runs, the entry point."""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+from deploy.loadtest.classroom import sizing, summarize, table
+from deploy.loadtest.figure_page import FigurePage
+from deploy.loadtest.hub import Hub
+from deploy.loadtest.kernel_page import pack, unpack
+from deploy.loadtest.student import StudentResult
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+# -- the websocket's frames ------------------------------------------------------------
+def test_a_message_with_buffers_goes_as_one_binary_frame_and_back():
+    message = {"header": {"msg_type": "comm_msg"}, "content": {"data": {"x": 1}},
+               "buffers": [b"\x00\x01\x02", b"", b"abc" * 100]}
+    assert unpack(pack(message)) == message
+
+
+def test_a_text_frame_is_a_message_without_buffers():
+    assert unpack('{"content": {"a": 1}}') == {"content": {"a": 1}, "buffers": []}
+
+
+# -- the figure's page -------------------------------------------------------------------
+class StandInKernel:
+    """The kernel side of one live figure, as the page sees it over the
+    socket: it opens widget models, pushes state, and answers the page's
+    numbered messages with an ``ack`` (all of them, or only the release)."""
+
+    def __init__(self, answer: str = "all"):
+        self.comm_openers, self.comm_handlers = [], {}
+        self.answer = answer
+        self.received: list[dict] = []
+        self.most_unanswered = 0
+        self._unanswered: set[int] = set()
+
+    def open(self, comm: str, state: dict) -> bool:
+        message = {"content": {"target_name": "jupyter.widget", "comm_id": comm,
+                               "data": {"state": state}}}
+        return any(opener(message) for opener in self.comm_openers)
+
+    def push(self, comm: str, state: dict) -> None:
+        self.comm_handlers[comm]({"content": {"data": {"method": "update", "state": state}}})
+
+    def comm_send(self, comm: str, data: dict) -> None:
+        content = data["content"]
+        self.received.append(content)
+        if "seq" not in content:
+            return
+        if content["type"] == "release":
+            self._unanswered.clear()  # the page has given up on what was lost
+        self._unanswered.add(content["seq"])
+        self.most_unanswered = max(self.most_unanswered, len(self._unanswered))
+        if self.answer == "all" or content["type"] == "release":
+            self._unanswered.discard(content["seq"])
+            self.comm_handlers[comm]({"content": {"data": {
+                "method": "custom", "content": {"type": "ack", "seq": content["seq"]}}}})
+
+
+SCENE = {"targets": [{"name": "points", "local": False}], "move_interval_ms": 0}
+TARGET = {"comm": "figure", "target": "points", "index": 3, "xy": [1.0, 2.0]}
+
+
+def _page(kernel: StandInKernel, scene: dict = SCENE) -> FigurePage:
+    page = FigurePage(kernel)
+    assert not kernel.open("slider", {"_model_name": "FloatSliderModel", "value": 1.0})
+    assert kernel.open("figure", {"scene": scene, "image_meta": {"version": 0}})
+    return page
+
+
+def test_the_page_takes_the_figures_model_and_answers_each_picture():
+    kernel = StandInKernel()
+    page = _page(kernel)
+    assert list(page.canvases) == ["figure"]
+    page.show()
+    kernel.push("figure", {"image_meta": {"version": 7}})
+    assert kernel.received == [{"type": "view", "dpr": 1, "fit": 1},
+                               {"type": "image-ack", "version": 7}]
+
+
+def test_a_drag_is_press_moves_release_each_answered():
+    kernel = StandInKernel()
+    numbers = _page(kernel).drag(TARGET, seconds=0.3)
+    kinds = [m["type"] for m in kernel.received]
+    assert kinds[0] == "press" and kinds[-1] == "release"
+    assert set(kinds[1:-1]) == {"move"}
+    assert [m["seq"] for m in kernel.received] == list(range(1, len(kinds) + 1))
+    assert numbers["moves"] == len(kinds) == numbers["updates"]
+    assert math.isfinite(numbers["latency_ms"])
+    assert kernel.received[-1]["xy"] == kernel.received[-2]["xy"]  # released where it was
+
+
+def test_a_kernel_that_does_not_answer_gets_at_most_two_messages():
+    kernel = StandInKernel(answer="release")
+    page = _page(kernel)
+    page.LOST_AFTER = 0.2  # answers lost this long count as none (2 s in the page)
+    numbers = page.drag(TARGET, seconds=0.5)
+    kinds = [m["type"] for m in kernel.received]
+    assert kinds == ["press", "move", "release"]
+    assert kernel.most_unanswered == FigurePage.IN_FLIGHT
+    assert numbers["moves"] == 3 and numbers["updates"] == 1
+
+
+def test_a_target_the_page_draws_without_an_interval_sends_only_the_release():
+    kernel = StandInKernel()
+    scene = {"targets": [{"name": "points", "local": True}], "move_interval_ms": None}
+    numbers = _page(kernel, scene).drag(TARGET, seconds=0.2)
+    assert [m["type"] for m in kernel.received] == ["press", "release"]
+    assert numbers["interval_ms"] is None
+
+
+# -- the table and the rule ----------------------------------------------------------------
+def _student(name: str, updates: int, error: str = "") -> StudentResult:
+    return StudentResult(name, login_to_lesson=20.0, rss_mb=280.0, pss_mb=240.0,
+                         drag={"moves": 100, "updates": updates, "seconds": 10.0},
+                         kernel_cpu_s=2.0, server_cpu_s=1.0, error=error)
+
+
+def _run(size: int, results: list[StudentResult]) -> dict:
+    return {"size": size, "results": results, "left_running": [], "drag_s": 10.0,
+            "infra_drag_cpu_s": 1.0, "infra_mb": 200.0, "infra_cpu_s": 3.0,
+            "harness_cpu_s": 1.0, "wall_s": 60.0, "load_before": (1.0, 1.0, 1.0),
+            "load_after": (2.0, 1.5, 1.0)}
+
+
+def test_a_student_with_an_error_is_not_counted_and_is_named():
+    summary = summarize(_run(3, [_student("a", 300), _student("b", 200),
+                                 _student("c", 0, error="TimeoutError: no server")]))
+    assert summary["ok"] == 2
+    assert summary["updates_min"] == 20.0 and summary["updates_median"] == 25.0
+    assert summary["errors"] == ["c: TimeoutError: no server"]
+    assert summary["kernel_cpu_share"] == pytest.approx(0.2)
+
+
+def test_the_table_has_a_row_per_class_and_the_rule_scales_the_smallest():
+    rows = [summarize(_run(1, [_student("a", 500)])),
+            summarize(_run(2, [_student("a", 300), _student("b", 300)]))]
+    lines = table(rows).splitlines()
+    assert len(lines) == 2 + len(rows)
+    assert lines[2].startswith("| 1 | 1 |") and lines[3].startswith("| 2 | 2 |")
+    rule = sizing(rows)
+    # one student alone: kernel 20 %, server 10 %, hub + proxy 10 % of a core
+    assert rule.startswith("one student dragging costs 40 % of a core")
+    assert "a class of 30 all dragging at once: 12.0 cores" in rule
+    assert sizing([]) == "no measurements"
+
+
+# -- the hub's account of what runs ---------------------------------------------------------
+def test_the_hub_names_the_process_groups_that_still_run(tmp_path):
+    hub = Hub(tmp_path)  # not started: only its account of the groups it noted
+    process = subprocess.Popen(["sleep", "60"], start_new_session=True)
+    try:
+        hub.groups.add(process.pid)
+        assert hub.left_running() == [process.pid]
+    finally:
+        process.kill()
+        process.wait(timeout=10)
+    assert hub.left_running() == []
+
+
+def test_the_entry_point_lists_its_options():
+    completed = subprocess.run([sys.executable, "-m", "deploy.loadtest", "--help"], cwd=ROOT,
+                               capture_output=True, text=True, timeout=120)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.startswith("usage: python -m deploy.loadtest")
+    for option in ("--sizes", "--drag", "--browsers", "--json"):
+        assert option in completed.stdout
