@@ -1,5 +1,6 @@
-"""Fixtures shared by the tests: one fresh live figure of each widget, closed
-after the test (a test module may define its own under the same name)."""
+"""Fixtures shared by the tests: one fresh live figure of each widget
+(named as in :data:`tests.helpers.widgets.WIDGETS`), closed after the test
+(a test module may define its own under the same name)."""
 
 import matplotlib
 
@@ -7,22 +8,18 @@ matplotlib.use("Agg")
 
 import pytest  # noqa: E402
 
-from splinekit import widgets  # noqa: E402
+from tests.helpers.widgets import WIDGETS  # noqa: E402
 
 
-def _live_figure(name: str, cls_name: str):
+def _live_figure(name: str, cls: type):
     @pytest.fixture(name=name)
     def fixture():
-        live = getattr(widgets, cls_name)()
+        live = cls()
         yield live
         live.close()
 
     return fixture
 
 
-editor = _live_figure("editor", "CurveEditor")
-explorer = _live_figure("explorer", "BlendingExplorer")
-comparison = _live_figure("comparison", "SamplingComparison")
-arclength = _live_figure("arclength", "ArcLengthExplorer")
-motion = _live_figure("motion", "MotionCurveEditor")
-camera = _live_figure("camera", "CameraPath")
+for _name, _cls in WIDGETS:
+    globals()[_name] = _live_figure(_name, _cls)

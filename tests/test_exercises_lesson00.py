@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson00 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", 3, [1, 2, 3], np.zeros((4, 4)), [[1, 2], [3]], {"a": 1}, [np.nan, 0.0]]
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 from splinekit.exercises import lesson01 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", 3, [1, 2, 3, 4], np.zeros((4, 4)), [[1, 2], [3]], {"a": 1}, [np.nan, 0.0]]
 

@@ -3,10 +3,10 @@ garbage never raises."""
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson03 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", [1.5, 2], np.zeros((3, 3)), {"a": 1}, [np.nan], np.inf, object()]
 

@@ -3,10 +3,10 @@ mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson04 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", 3, [1, 2, 3], [[1, 2]], np.full((2, 2), np.nan), {"a": 1}, object()]
 

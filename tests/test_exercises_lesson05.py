@@ -3,10 +3,10 @@ typical mistakes get their hint, garbage gets a hint and never an exception."""
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson05 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", 3.5, [1, 2, 3], [[1, 2, 3]], [np.nan, 1], {"a": 1}, object(), [0.5, 1.5]]
 

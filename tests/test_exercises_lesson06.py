@@ -4,10 +4,10 @@ an exception."""
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.exercises import lesson06 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 GARBAGE = [None, "x", 3, [1, 2, 3], [[1, 2]], [np.inf, 0], {"a": 1}, object(), [1.5]]
 

@@ -6,11 +6,11 @@ import pathlib
 
 import numpy as np
 import pytest
-from exercise_precision import assert_precision_rule
 
 import splinekit as sk
 from splinekit.arclength import arc_length_errors
 from splinekit.exercises import lesson07 as check
+from tests.helpers.exercise_precision import assert_precision_rule
 
 CHECKS = (check.exercise_1, check.exercise_2, check.exercise_3)
 GARBAGE = [None, "x", [1, 2, 3], [[1, 2], [3, 4]], [np.nan, 1], {"a": 1}, object(), [np.inf]]

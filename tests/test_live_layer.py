@@ -11,7 +11,6 @@ import logging  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
@@ -19,6 +18,7 @@ from splinekit.weights import curve_weights, is_linear, linear_weights  # noqa: 
 from splinekit.widgets.curve_editor import make_curve  # noqa: E402
 from splinekit.widgets.curve_kinds import KINDS, MAX_POINTS, CurveKind  # noqa: E402
 from splinekit.widgets.layers import style_of, vertices_of  # noqa: E402
+from tests.helpers.fakepage import FakePage  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 

@@ -11,7 +11,6 @@ import io  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage, pictures_without_layers  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit.widgets.figure import new_figure  # noqa: E402
@@ -21,6 +20,7 @@ from splinekit.widgets.layers import (  # noqa: E402
     project_3d,
     vertices_of,
 )
+from tests.helpers.fakepage import FakePage, pictures_without_layers  # noqa: E402
 
 
 def _drawn_2d(line):

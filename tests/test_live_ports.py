@@ -14,7 +14,6 @@ import types  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage, pictures_without_layers  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
 
 import splinekit as sk  # noqa: E402
@@ -22,6 +21,7 @@ from splinekit import plot, widgets  # noqa: E402
 from splinekit.widgets.blending_explorer import BASES, HANDLE, SEGMENT_SAMPLES  # noqa: E402
 from splinekit.widgets.curve_kinds import make_curve  # noqa: E402
 from splinekit.widgets.layers import PageLayer, style_of, vertices_of  # noqa: E402
+from tests.helpers.fakepage import FakePage, pictures_without_layers  # noqa: E402
 
 RNG = np.random.default_rng(1911)
 PORTED = [widgets.BlendingExplorer, widgets.SamplingComparison, widgets.ArcLengthExplorer]

@@ -9,7 +9,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
 from matplotlib.collections import Collection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
@@ -19,14 +18,11 @@ from matplotlib.text import Text  # noqa: E402
 import splinekit as sk  # noqa: E402
 from splinekit import plot, style, widgets  # noqa: E402
 from splinekit.widgets.layers import style_of  # noqa: E402
+from tests.helpers.fakepage import FakePage  # noqa: E402
+from tests.helpers.widgets import WIDGET_CLASSES  # noqa: E402
 
 POINTS = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0]])
 SAFE = {mcolors.to_hex(c) for c in style.OKABE_ITO}
-
-#: The widgets that take ``style``: every one.
-STYLED_WIDGETS = [widgets.CurveEditor, widgets.BlendingExplorer, widgets.SamplingComparison,
-                  widgets.ArcLengthExplorer, widgets.MotionCurveEditor, widgets.CameraPath]
-
 
 def _hue(rgba) -> str | None:
     """The colour as hex, or None for a grey (black, white, greys) or an
@@ -92,7 +88,7 @@ def test_a_bad_style_name_is_a_clear_error():
         style.check_style(1.5)
     with pytest.raises(ValueError, match="style must be one of"):
         plot.subplots(style="Projector")
-    for cls in STYLED_WIDGETS:
+    for cls in WIDGET_CLASSES:
         with pytest.raises(ValueError, match="style must be one of"):
             cls(style="big")
     assert style.check_style(None) == "default"
@@ -183,7 +179,7 @@ def test_projector_basis_and_blending_functions_are_safe_colours():
 # -- widgets --------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("cls", STYLED_WIDGETS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
 def test_every_widget_takes_the_projector_style(cls):
     default, projector = cls(), cls(style="projector")
     try:

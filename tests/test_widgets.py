@@ -11,7 +11,6 @@ import io  # noqa: E402
 import ipywidgets  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage, pictures_without_layers, pixels  # noqa: E402
 from matplotlib.backend_bases import MouseEvent  # noqa: E402
 from PIL import Image  # noqa: E402
 
@@ -19,6 +18,8 @@ import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
 from splinekit.widgets.controls import shown_value  # noqa: E402
 from splinekit.widgets.curve_editor import make_curve  # noqa: E402
+from tests.helpers.fakepage import FakePage, pictures_without_layers, pixels  # noqa: E402
+from tests.helpers.widgets import WIDGET_CLASSES  # noqa: E402
 
 # -- driving a figure like a mouse does ---------------------------------------
 
@@ -897,11 +898,7 @@ def test_camera_path_fuzz():
 
 # -- every widget: no arguments, a display bundle with a PNG, a page -----------------
 
-ALL_WIDGETS = [widgets.CurveEditor, widgets.BlendingExplorer, widgets.SamplingComparison,
-               widgets.ArcLengthExplorer, widgets.MotionCurveEditor, widgets.CameraPath]
-
-
-@pytest.mark.parametrize("cls", ALL_WIDGETS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
 def test_every_widget_displays_a_static_image_and_a_page(cls):
     live = cls()
     assert live.widget.children[-1] is live.page
@@ -1032,7 +1029,7 @@ def test_curve_editor_coordinates_coming_back_rounded_do_not_move_the_point(edit
     assert editor.points[3, 0] == target and editor.points[3, 1] == moved[3, 1]
 
 
-@pytest.mark.parametrize("cls", ALL_WIDGETS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
 def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
     """Drags, slider moves (to values on the slider's grid, as a student's
     are) and dropdown choices; after each, every float slider holds a value
