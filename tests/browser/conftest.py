@@ -44,6 +44,20 @@ CHROMIUM_FLAGS = [
 ]
 
 
+#: The lessons: every ``NN_*.ipynb`` below lessons/ (an edition in another
+#: language in a folder of its own, e.g. ``de/00_start_here.ipynb``), as
+#: paths relative to lessons/.
+LESSON_NOTEBOOKS = sorted(
+    path.relative_to(LESSONS).as_posix() for path in LESSONS.rglob("[0-9][0-9]_*.ipynb")
+    if ".ipynb_checkpoints" not in path.parts
+)
+
+
+def lesson_stem(name: str) -> str:
+    """A lesson's name in file names and reports: ``04_bezier``, ``de_04_bezier``."""
+    return name.removesuffix(".ipynb").replace("/", "_")
+
+
 #: Numbers measured by the tests, printed at the end of the run.
 MEASUREMENTS: dict[str, str] = {}
 
@@ -55,6 +69,11 @@ def pytest_configure(config):
     config.addinivalue_line(
         "markers", "lesson(name): a browser test that uses the lesson notebook `name`"
     )
+    config.addinivalue_line(
+        "markers", "runs_notebook(path): the test runs the notebook at `path` top to bottom "
+        "and asserts what --nbval-lax asserts of it, so nbval does not run it again"
+    )
+    config.pluginmanager.register(_NotebooksRunOnce(), "splinekit-notebooks-run-once")
 
 
 def pytest_collection_modifyitems(config, items):
@@ -76,6 +95,57 @@ def pytest_collection_modifyitems(config, items):
     ordered = [items[p] for p in sorted(ours, key=key)]
     for position, item in zip(ours, ordered, strict=True):
         items[position] = item
+
+
+class _NotebooksRunOnce:
+    """Each notebook executed once per run: nbval's cells of a notebook that
+    a selected browser test runs (marker ``runs_notebook``) are deselected,
+    after ``-m`` and ``-k`` have chosen (so ``-m "not browser"`` keeps nbval
+    for every lesson), and only where the browser tests can run (without
+    Chromium they skip, and nbval keeps the lessons)."""
+
+    def __init__(self):
+        self.handed_over: list[str] = []
+
+    @pytest.hookimpl(trylast=True)
+    def pytest_collection_modifyitems(self, config, items):
+        if not (config.getoption("nbval_lax", False) or config.getoption("nbval", False)):
+            return
+        if not _browser_can_run():
+            return
+        run = {pathlib.Path(marker.args[0]).resolve()
+               for item in items for marker in item.iter_markers("runs_notebook")}
+        if not run:
+            return
+        from nbval.plugin import IPyNbCell
+
+        kept, dropped = [], []
+        for item in items:
+            is_run = isinstance(item, IPyNbCell) and pathlib.Path(item.path).resolve() in run
+            (dropped if is_run else kept).append(item)
+        if dropped:
+            config.hook.pytest_deselected(items=dropped)
+            items[:] = kept
+            self.handed_over = sorted({pathlib.Path(i.path).relative_to(ROOT).as_posix()
+                                       for i in dropped})
+
+    def pytest_terminal_summary(self, terminalreporter):
+        if self.handed_over:
+            terminalreporter.write_line(
+                f"nbval: {len(self.handed_over)} notebook(s) executed by the browser tests "
+                "instead (tests/browser/test_lessons.py holds them to nbval-lax's rules)")
+
+
+def _browser_can_run() -> bool:
+    """Whether the browser tests will run rather than skip (with
+    ``SPLINEKIT_REQUIRE_BROWSER=1`` they run or fail)."""
+    if os.environ.get("SPLINEKIT_REQUIRE_BROWSER") == "1":
+        return True
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        return False
+    return pathlib.Path(CHROMIUM).exists()
 
 
 def pytest_terminal_summary(terminalreporter):
@@ -250,11 +320,13 @@ def new_page(browser):
 
 
 class LessonRun:
-    """One lesson opened in its own page, all cells run."""
+    """One lesson opened in its own page, all cells run; ``notebook`` is the
+    notebook as the run left it (before any test touched it)."""
 
-    def __init__(self, name, context, page, seconds, errors, unexecuted):
+    def __init__(self, name, context, page, seconds, errors, unexecuted, notebook):
         self.name, self.context, self.page = name, context, page
         self.seconds, self.errors, self.unexecuted = seconds, errors, unexecuted
+        self.notebook = notebook
         self.touched = False  # a test has dragged or clicked in it
         self.opened = 0.0  # seconds from goto to an idle kernel
 
@@ -275,7 +347,7 @@ class Lessons:
     def get(self, name: str, fresh: bool = False) -> LessonRun:
         """The lesson ``name`` (a file in lessons/), opened and run; ``fresh``
         runs it again if a test has already clicked in it."""
-        from .jlab import cell_errors, open_notebook, run_all, unexecuted_cells
+        from .jlab import cell_errors, notebook_content, open_notebook, run_all, unexecuted_cells
 
         current = self.current
         if current is not None and current.name == name and not (fresh and current.touched):
@@ -288,7 +360,7 @@ class Lessons:
             opened = time.monotonic() - start
             seconds = run_all(page)
             run = LessonRun(name, context, page, seconds, cell_errors(page),
-                            unexecuted_cells(page))
+                            unexecuted_cells(page), notebook_content(page))
             run.opened = opened
         except BaseException:
             context.close()

@@ -15,6 +15,8 @@ import re
 import time
 from dataclasses import dataclass
 
+import nbformat
+
 ERROR_MARKERS = ("Error displaying widget", "model not found")
 
 #: The colour of a widget's error message line (splinekit.widgets._base).
@@ -149,6 +151,16 @@ def unexecuted_cells(page) -> list[int]:
                  .filter(([type, count]) => type === 'code' && !count)
                  .map(([, , i]) => i)"""
     )
+
+
+def notebook_content(page):
+    """The open notebook as JupyterLab holds it now (every cell's source and
+    outputs), read as nbformat reads a file."""
+    content = page.evaluate("() => window.jupyterapp.shell.currentWidget.content.model.toJSON()")
+    for cell in content["cells"]:  # fields JupyterLab leaves unset (attachments: null)
+        for key in [key for key, value in cell.items() if value is None]:
+            del cell[key]
+    return nbformat.reads(json.dumps(content), as_version=4)
 
 
 def cell_errors(page) -> list[str]:

@@ -23,15 +23,15 @@ import pathlib
 import pytest
 
 from . import jlab, live, rates
-from .conftest import LESSONS, MEASUREMENTS, new_page
+from .conftest import LESSON_NOTEBOOKS, LESSONS, MEASUREMENTS, lesson_stem, new_page
 
 DISPLAYS = [
-    (path.name, display)
-    for path in sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
-    for display in jlab.widget_displays(path)
+    (name, display)
+    for name in LESSON_NOTEBOOKS
+    for display in jlab.widget_displays(LESSONS / name)
 ]
 CASES = [
-    pytest.param(lesson, display, id=f"{pathlib.Path(lesson).stem}-{display.name}",
+    pytest.param(lesson, display, id=f"{lesson.removesuffix('.ipynb')}-{display.name}",
                  marks=pytest.mark.lesson(lesson))
     for lesson, display in DISPLAYS
 ]
@@ -75,9 +75,9 @@ def test_lesson_widget(lesson, display, action, lessons, screenshots):
     try:
         seen = ACTIONS[action](page, output, display.name)
     finally:  # what the widget looks like now (also when the check failed)
-        _screenshot(output, screenshots / f"widget_{pathlib.Path(lesson).stem}_"
+        _screenshot(output, screenshots / f"widget_{lesson_stem(lesson)}_"
                     f"{display.name}_{action}.png")
-    MEASUREMENTS[f"{pathlib.Path(lesson).stem} {display.name} {action}"] = json.dumps(
+    MEASUREMENTS[f"{lesson_stem(lesson)} {display.name} {action}"] = json.dumps(
         seen, ensure_ascii=False)
     assert not jlab.widget_messages(output)
     assert not jlab.cell_errors(page)
