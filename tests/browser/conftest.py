@@ -291,17 +291,6 @@ def browser(lab, chromium):
     return chromium
 
 
-@pytest.fixture
-def page(browser):
-    context = browser.new_context(viewport={"width": 1280, "height": 1000})
-    page = context.new_page()
-    page.set_default_timeout(60_000)
-    try:
-        yield page
-    finally:
-        context.close()
-
-
 @pytest.fixture(scope="session")
 def screenshots() -> pathlib.Path:
     SCREENSHOTS.mkdir(exist_ok=True)
@@ -320,58 +309,69 @@ def new_page(browser):
 
 
 class LessonRun:
-    """One lesson opened in its own page, all cells run; ``notebook`` is the
-    notebook as the run left it (before any test touched it)."""
+    """One lesson opened and all its cells run; ``notebook`` is the notebook
+    as the run left it (before any test touched it)."""
 
-    def __init__(self, name, context, page, seconds, errors, unexecuted, notebook):
-        self.name, self.context, self.page = name, context, page
+    def __init__(self, name, page, seconds, errors, unexecuted, notebook):
+        self.name, self.page = name, page
         self.seconds, self.errors, self.unexecuted = seconds, errors, unexecuted
         self.notebook = notebook
         self.touched = False  # a test has dragged or clicked in it
-        self.opened = 0.0  # seconds from goto to an idle kernel
-
-    def close(self):
-        from .jlab import shutdown_kernel
-
-        shutdown_kernel(self.page)
-        self.context.close()
+        self.opened = 0.0  # seconds from opening to an idle kernel
 
 
 class Lessons:
-    """The lesson pages of the session: one open at a time, each run once."""
+    """The lessons of the session, in one JupyterLab page as a student opens
+    them one after the other: one open at a time, each run once."""
 
     def __init__(self, browser, lab):
         self.browser, self.lab = browser, lab
+        self.context = self.page = None
         self.current: LessonRun | None = None
 
     def get(self, name: str, fresh: bool = False) -> LessonRun:
-        """The lesson ``name`` (a file in lessons/), opened and run; ``fresh``
-        runs it again if a test has already clicked in it."""
+        """The lesson ``name`` (a path below lessons/), opened and run;
+        ``fresh`` runs it again if a test has already clicked in it."""
         from .jlab import cell_errors, notebook_content, open_notebook, run_all, unexecuted_cells
 
         current = self.current
         if current is not None and current.name == name and not (fresh and current.touched):
             return current
-        self.close()
-        context, page = new_page(self.browser)
+        self.close_lesson()
+        if self.page is None:
+            self.context, self.page = new_page(self.browser)
+        page = self.page
+        page.errors.clear()  # the page's own errors, reported per lesson
+        start = time.monotonic()
         try:
-            start = time.monotonic()
             open_notebook(page, self.lab, f"lessons/{name}")
             opened = time.monotonic() - start
             seconds = run_all(page)
-            run = LessonRun(name, context, page, seconds, cell_errors(page),
-                            unexecuted_cells(page), notebook_content(page))
-            run.opened = opened
+            run = LessonRun(name, page, seconds, cell_errors(page), unexecuted_cells(page),
+                            notebook_content(page))
         except BaseException:
-            context.close()
+            self.close()  # the next lesson starts from a fresh page
             raise
+        run.opened = opened
         self.current = run
         return run
 
-    def close(self):
+    def close_lesson(self):
+        """Close the open lesson (its kernel stopped), keeping the page."""
+        from .jlab import close_notebook
+
         if self.current is not None:
-            current, self.current = self.current, None
-            current.close()
+            self.current = None
+            try:
+                close_notebook(self.page)
+            except Exception:  # a page a failed test left unusable: start afresh
+                self.close()
+
+    def close(self):
+        self.close_lesson()
+        if self.context is not None:
+            context, self.context, self.page = self.context, None, None
+            context.close()
 
 
 @pytest.fixture(scope="session")

@@ -70,17 +70,22 @@ def write_notebook(path: pathlib.Path, cells: list[str]) -> None:
 
 # -- the lab -----------------------------------------------------------------------
 def open_notebook(page, lab, path: str) -> None:
-    """Open ``path`` (relative to the server root) and wait for an idle kernel."""
-    page.goto(lab.lab_url(path))
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell", timeout=90_000)
-    page.wait_for_selector(".jp-NotebookPanel .jp-Cell", timeout=90_000)
-    # a notebook without kernel metadata asks which kernel to start: take the default
-    dialog = page.locator(".jp-Dialog .jp-mod-accept")
-    try:
-        dialog.wait_for(timeout=1500)
-        dialog.click()
-    except Exception:  # no dialog: the usual case
-        pass
+    """Open ``path`` (relative to the server root) and wait for an idle
+    kernel. A page that already shows this JupyterLab opens it there, as a
+    student opens the next lesson (close the last one first:
+    :func:`close_notebook`); any other page loads JupyterLab first."""
+    if page.url.startswith(lab.url) and page.evaluate("() => !!window.jupyterapp"):
+        page.evaluate("""(path) => window.jupyterapp.commands.execute(
+                             'docmanager:open', {path, factory: 'Notebook'})""", path)
+    else:
+        page.goto(lab.lab_url(path))
+        page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell",
+                               timeout=90_000)
+    page.wait_for_function(
+        """(path) => { const w = window.jupyterapp.shell.currentWidget;
+                       return w && w.context && w.context.path === path
+                              && w.node.querySelector('.jp-Cell') !== null; }""",
+        arg=path, timeout=90_000)
     wait_for_kernel(page, timeout=90)
     # more room for the notebook: fold the file browser away
     page.evaluate(
@@ -88,6 +93,14 @@ def open_notebook(page, lab, path: str) -> None:
                    if (!shell.leftCollapsed) shell.collapseLeft(); }"""
     )
     mark_cells(page)
+
+
+def close_notebook(page) -> None:
+    """Stop the open notebook's kernel and close it, unsaved (the page stays
+    on JupyterLab, ready for :func:`open_notebook`)."""
+    shutdown_kernel(page)
+    page.evaluate("""() => { const w = window.jupyterapp.shell.currentWidget;
+                             if (w) w.dispose(); }""")
 
 
 def mark_cells(page) -> int:
@@ -116,29 +129,29 @@ def _kernel_status(page) -> str:
 
 
 def wait_for_kernel(page, timeout: float = 90) -> None:
+    """Wait until the open notebook's kernel is idle; a notebook without
+    kernel metadata asks which kernel to start: the default is taken."""
     deadline = time.monotonic() + timeout
+    accept = page.locator(".jp-Dialog .jp-mod-accept")
     while _kernel_status(page) != "idle":
         if time.monotonic() > deadline:
             raise AssertionError(f"kernel not idle after {timeout} s ({_kernel_status(page)})")
+        if accept.count():
+            accept.first.click()
         time.sleep(0.2)
 
 
 def run_all(page, timeout: float = 180) -> float:
-    """Run all cells; wait until none is pending and the kernel is idle."""
+    """Run all cells; wait until every cell has run and the kernel is idle."""
     start = time.monotonic()
-    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
-    deadline = start + timeout
-    time.sleep(0.5)
-    while True:
-        pending = page.evaluate(
-            """() => Array.from(document.querySelectorAll('.jp-InputArea-prompt'))
-                     .filter(e => e.textContent.includes('*')).length"""
-        )
-        if pending == 0 and _kernel_status(page) == "idle":
-            break
-        if time.monotonic() > deadline:
-            raise AssertionError(f"cells still running after {timeout} s")
-        time.sleep(0.3)
+    done = page.evaluate(
+        """(ms) => Promise.race([
+               window.jupyterapp.commands.execute('notebook:run-all-cells').then(() => true),
+               new Promise((resolve) => setTimeout(() => resolve(false), ms))])""",
+        1000 * timeout)
+    if not done:
+        raise AssertionError(f"cells still running after {timeout} s")
+    wait_for_kernel(page, timeout=max(10.0, timeout - (time.monotonic() - start)))
     page.wait_for_timeout(800)  # let widget views render
     return time.monotonic() - start
 

@@ -462,11 +462,15 @@ def test_lite_lesson_opens_and_asks_the_internet_only_for_pyodide(site, site_bro
         page.on("response", lambda r: loaded.append(r.url) if r.ok else None)
         lesson = LESSON_FILES[min(4, len(LESSON_FILES) - 1)]
         page.goto(f"{http_site}/lite/lab/index.html?path={lesson.name}")
-        page.wait_for_selector(".jp-Notebook .jp-CodeCell")
+        # the cell's editor fills in after the cell itself appears (later on a busy host)
+        page.wait_for_function("""() => {
+            const cell = document.querySelector('.jp-Notebook .jp-CodeCell .cm-content');
+            return cell !== null && cell.innerText.trim().length > 0; }""")
         first_code = page.locator(".jp-Notebook .jp-CodeCell").first.inner_text()
         assert "%pip install" in first_code and "splinekit" in first_code
-        page.wait_for_function("document.querySelector('.jp-Notebook .jp-Cell') !== null")
-        page.wait_for_timeout(3000)  # the kernel starts and asks for Pyodide
+        deadline = time.monotonic() + 30  # the kernel starts and asks for Pyodide
+        while not outside and time.monotonic() < deadline:
+            page.wait_for_timeout(100)
         SCREENSHOTS.mkdir(exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / "site_lite_lesson_1280.png"))
     finally:
