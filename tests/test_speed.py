@@ -9,6 +9,7 @@ from hypothesis.extra.numpy import arrays
 from scipy.integrate import quad
 
 import splinekit as sk
+from splinekit._validation import MAX_COUNT
 
 RNG = np.random.default_rng(11)
 POINTS = RNG.normal(size=(8, 2)) * 5
@@ -178,7 +179,11 @@ def test_sample_bad_input():
 GARBAGE = st.one_of(
     st.none(),
     st.booleans(),
-    st.integers(-(10**30), 10**30),
+    # counts a student might type, and counts beyond what the library takes;
+    # not the valid ones in between (a table of 10**6 steps per segment is
+    # legitimate work of seconds and gigabytes, not bad input)
+    st.integers(-(10**30), 10**4),
+    st.integers(MAX_COUNT + 1, 10**30),
     st.floats(allow_nan=True, allow_infinity=True),
     st.complex_numbers(),
     st.text(max_size=5),
