@@ -8,8 +8,9 @@ under a whole class at once.
   its table and sizing rule;
 - :mod:`.hub`: the hub started as a teacher starts it, stopped with every
   process group it started;
-- :mod:`.student`: what each student measures; :mod:`.kernel_page` and
-  :mod:`.figure_page`: a student's page in Python (the kernel websocket,
-  the live figure's messages); :mod:`.browser_student`: a student in
-  headless Chromium.
+- :mod:`.student`: what each student measures;
+- :mod:`.kernel_student`: a student whose page is Python, on
+  :mod:`.kernel_page` (the kernel's websocket) and :mod:`.figure_page`
+  (what the live figure's page sends);
+- :mod:`.browser_student`: a student in headless Chromium.
 """

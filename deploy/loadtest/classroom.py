@@ -11,7 +11,7 @@ each class size N, lets N students at once
 3. drag a control point of the lesson's CurveEditor for a while, all
    students at the same time.
 
-Simulated students are pages without a browser (:mod:`.kernel_page`):
+Simulated students are pages without a browser (:mod:`.kernel_student`):
 they send the kernel exactly the widget messages the page sends
 (:mod:`.figure_page`). ``--browsers K`` makes K of them real
 headless Chromium pages instead (JupyterLab, the mouse on the figure).
@@ -40,13 +40,12 @@ import time
 import traceback
 
 import psutil
-import requests
 
 from .browser_student import BrowserStudent
 from .figure_page import FigurePage
 from .hub import Hub
-from .kernel_page import KernelSocket
-from .student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
+from .kernel_student import KernelStudent
+from .student import cpu_seconds, rss_bytes
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"
 FIGURE = "editor"  # lesson 05's CurveEditor
@@ -58,92 +57,6 @@ SIZES = (1, 2, 4, 8, 16)
 #: hull and the readout, follows each answer; below ~10 a second it
 #: visibly trails the pointer)
 USABLE_UPDATES = 10.0
-
-
-class KernelStudent:
-    """A student whose page is Python (no browser)."""
-
-    def __init__(self, hub: Hub, name: str):
-        self.hub, self.name = hub, name
-        self.http = requests.Session()
-        self.result = StudentResult(name)
-        self.socket: KernelSocket | None = None
-        self.figures: FigurePage | None = None
-        self.kernel: psutil.Process | None = None
-        self.kernel_id = ""
-
-    def _xsrf(self) -> dict:
-        token = self.http.cookies.get("_xsrf", path=f"/user/{self.name}/")
-        return {"X-XSRFToken": token} if token else {}
-
-    def log_in(self, timeout: float = 240.0) -> None:
-        url = self.hub.url
-        start = time.monotonic()
-        self.http.get(f"{url}/hub/login", timeout=30)
-        self.http.post(f"{url}/hub/login", timeout=60, data={
-            "username": self.name, "password": "class", "_xsrf": self.http.cookies.get("_xsrf"),
-        })
-        deadline = start + timeout
-        while True:
-            # the hub answers 424 while the server is not up; the server itself
-            # answers (403 without its own login, 200 with it) once it is
-            answer = self.http.get(f"{url}/user/{self.name}/api/status", timeout=30)
-            if answer.status_code in (200, 403) and answer.url.startswith(
-                    f"{url}/user/{self.name}/"):
-                break
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"{self.name}: no server after {timeout:.0f} s "
-                                   f"({answer.status_code})")
-            time.sleep(0.5)
-        # the lab page, as a browser opens it: the server's OAuth login with the
-        # hub (redirects), then the page, which sets the server's _xsrf cookie
-        page = self.http.get(f"{url}/user/{self.name}/lab/tree/{LESSON}", timeout=60)
-        page.raise_for_status()
-        self.http.get(f"{url}/user/{self.name}/api/status", timeout=30).raise_for_status()
-        self.result.login_to_server = time.monotonic() - start
-        self._start = start
-
-    def run_lesson(self) -> None:
-        base = f"{self.hub.url}/user/{self.name}"
-        notebook = self.http.get(f"{base}/api/contents/{LESSON}", timeout=60,
-                                 params={"content": "1"})
-        notebook.raise_for_status()
-        cells = notebook.json()["content"]["cells"]
-        session = self.http.post(f"{base}/api/sessions", headers=self._xsrf(), timeout=60, json={
-            "path": LESSON, "name": LESSON.rsplit("/", 1)[-1], "type": "notebook",
-            "kernel": {"name": "python3"},
-        })
-        session.raise_for_status()
-        self.kernel_id = session.json()["kernel"]["id"]
-        cookies = "; ".join(f"{c.name}={c.value}" for c in self.http.cookies)
-        ws_url = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
-        self.socket = KernelSocket(ws_url, cookies, self.name)
-        self.figures = FigurePage(self.socket)
-        for cell in cells:
-            if cell["cell_type"] != "code":
-                continue
-            source = cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"])
-            reply = self.socket.execute(source, timeout=180)
-            if reply.get("status") != "ok" and reply.get("ename") not in (None,):
-                self.result.cell_errors.append(f"{reply.get('ename')}: {reply.get('evalue')}")
-        self.figures.show()  # the page displays the figures
-        self.result.login_to_lesson = time.monotonic() - self._start
-        self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
-
-    def measure_memory(self) -> None:
-        measure_memory(self)
-
-    def prepare_drag(self, figure: str) -> dict:
-        return self.figures.target(figure)
-
-    def drag(self, target: dict, seconds: float) -> None:
-        with DragCpu(self):
-            self.result.drag = self.figures.drag(target, seconds)
-            time.sleep(0.3)  # the release's answer
-
-    def close(self) -> None:
-        if self.socket is not None:
-            self.socket.close()
 
 
 def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
@@ -185,7 +98,8 @@ def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) 
     """One class of ``size`` students on a fresh hub; returns its measurements."""
     load_before = os.getloadavg()
     with Hub(work / f"class-{size}") as hub:
-        students = [KernelStudent(hub, f"student{i:02d}") for i in range(size - browsers)]
+        students = [KernelStudent(hub, f"student{i:02d}", LESSON)
+                    for i in range(size - browsers)]
         students += [BrowserStudent(hub, f"browser{i:02d}", LESSON) for i in range(browsers)]
         drag_window: dict = {}
 
