@@ -1,7 +1,9 @@
 """The library's modules import only downward: no module imports a module
 that imports it back, directly or through others, and library imports sit
 at the top of a module (an import inside a function hides a circle, or is
-one that breaks none and belongs at the top)."""
+one that breaks none and belongs at the top). The repository's other
+packages (benchmarks, the load test, the site build) have no circles
+either."""
 
 from __future__ import annotations
 
@@ -10,14 +12,19 @@ import pathlib
 
 import pytest
 
-PACKAGE = pathlib.Path(__file__).resolve().parent.parent / "splinekit"
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+PACKAGE = ROOT / "splinekit"
+#: the other Python packages of the repository: the same rule holds there
+TOOLS = [ROOT / "benchmarks", ROOT / "deploy" / "loadtest", ROOT / "docs"]
 
 
-def module_names(package: pathlib.Path) -> dict[str, pathlib.Path]:
-    """Dotted name -> file of every module below ``package``."""
+def module_names(package: pathlib.Path,
+                 root: pathlib.Path | None = None) -> dict[str, pathlib.Path]:
+    """Dotted name (from ``root``, default the package's folder) -> file of
+    every module below ``package``."""
     names = {}
     for path in package.rglob("*.py"):
-        parts = path.relative_to(package.parent).with_suffix("").parts
+        parts = path.relative_to(root or package.parent).with_suffix("").parts
         names[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
     return names
 
@@ -67,8 +74,8 @@ def circles(graph: dict[str, set[str]]) -> list[list[str]]:
     return loops
 
 
-def library_graph(package: pathlib.Path) -> tuple[dict, dict]:
-    modules = module_names(package)
+def library_graph(package: pathlib.Path, root: pathlib.Path | None = None) -> tuple[dict, dict]:
+    modules = module_names(package, root)
     found = {name: imports_of(name, path, modules) for name, path in modules.items()}
     # an __init__ only hands names on: a package importing its own modules,
     # and a module importing its package's face, are no circle of modules
@@ -105,6 +112,15 @@ def test_a_circle_is_found(tmp_path):
 
 def test_no_module_imports_a_module_that_imports_it_back():
     loops = circles(GRAPH)
+    assert not loops, "import circles: " + "; ".join(" -> ".join(loop) for loop in loops)
+
+
+@pytest.mark.parametrize("package", TOOLS, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_the_tools_have_no_import_circles_either(package):
+    graph, _ = library_graph(package, ROOT)
+    # read, under their dotted names from the repository's root, imports and all
+    assert len(graph) > 2 and any(graph.values())
+    loops = circles(graph)
     assert not loops, "import circles: " + "; ".join(" -> ".join(loop) for loop in loops)
 
 
