@@ -139,13 +139,18 @@ class _NotebooksRunOnce:
 def _browser_can_run() -> bool:
     """Whether the browser tests will run rather than skip (with
     ``SPLINEKIT_REQUIRE_BROWSER=1`` they run or fail)."""
-    if os.environ.get("SPLINEKIT_REQUIRE_BROWSER") == "1":
-        return True
+    return os.environ.get("SPLINEKIT_REQUIRE_BROWSER") == "1" or _no_browser() is None
+
+
+def _no_browser() -> str | None:
+    """Why the browser tests cannot run here, or None."""
+    if not pathlib.Path(CHROMIUM).exists():
+        return f"{CHROMIUM} not found (apt-get install chromium)"
     try:
         import playwright  # noqa: F401
     except ImportError:
-        return False
-    return pathlib.Path(CHROMIUM).exists()
+        return "playwright (Python) is not installed"
+    return None
 
 
 def pytest_terminal_summary(terminalreporter):
@@ -196,12 +201,8 @@ def _write_settings(settings: pathlib.Path) -> None:
 
 @pytest.fixture(scope="session")
 def lab(tmp_path_factory):
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        import playwright  # noqa: F401
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
+    if (missing := _no_browser()) is not None:
+        _missing_browser(missing)
     base = tmp_path_factory.mktemp("lab")
     root = base / "root"
     shutil.copytree(LESSONS, root / "lessons", ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
@@ -276,12 +277,8 @@ def launched_chromium():
 def chromium():
     """One Chromium for the whole session (Playwright's sync API allows one
     instance per thread): the JupyterLab, player and site tests share it."""
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        import playwright  # noqa: F401
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
+    if (missing := _no_browser()) is not None:
+        _missing_browser(missing)
     with launched_chromium() as browser:
         yield browser
 
