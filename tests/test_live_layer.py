@@ -11,13 +11,13 @@ import logging  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from fakepage import FakePage  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import plot, widgets  # noqa: E402
 from splinekit.weights import curve_weights, is_linear, linear_weights  # noqa: E402
 from splinekit.widgets.editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind  # noqa: E402
 from splinekit.widgets.layers import LayerMismatch, style_of, vertices_of  # noqa: E402
+from tests.helpers.fakepage import FakePage  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 

@@ -44,6 +44,20 @@ CHROMIUM_FLAGS = [
 ]
 
 
+#: The lessons: every ``NN_*.ipynb`` below lessons/ (an edition in another
+#: language in a folder of its own, e.g. ``de/00_start_here.ipynb``), as
+#: paths relative to lessons/.
+LESSON_NOTEBOOKS = sorted(
+    path.relative_to(LESSONS).as_posix() for path in LESSONS.rglob("[0-9][0-9]_*.ipynb")
+    if ".ipynb_checkpoints" not in path.parts
+)
+
+
+def lesson_stem(name: str) -> str:
+    """A lesson's name in file names and reports: ``04_bezier``, ``de_04_bezier``."""
+    return name.removesuffix(".ipynb").replace("/", "_")
+
+
 #: Numbers measured by the tests, printed at the end of the run.
 MEASUREMENTS: dict[str, str] = {}
 
@@ -55,6 +69,11 @@ def pytest_configure(config):
     config.addinivalue_line(
         "markers", "lesson(name): a browser test that uses the lesson notebook `name`"
     )
+    config.addinivalue_line(
+        "markers", "runs_notebook(path): the test runs the notebook at `path` top to bottom "
+        "and asserts what --nbval-lax asserts of it, so nbval does not run it again"
+    )
+    config.pluginmanager.register(_NotebooksRunOnce(), "splinekit-notebooks-run-once")
 
 
 def pytest_collection_modifyitems(config, items):
@@ -76,6 +95,62 @@ def pytest_collection_modifyitems(config, items):
     ordered = [items[p] for p in sorted(ours, key=key)]
     for position, item in zip(ours, ordered, strict=True):
         items[position] = item
+
+
+class _NotebooksRunOnce:
+    """Each notebook executed once per run: nbval's cells of a notebook that
+    a selected browser test runs (marker ``runs_notebook``) are deselected,
+    after ``-m`` and ``-k`` have chosen (so ``-m "not browser"`` keeps nbval
+    for every lesson), and only where the browser tests can run (without
+    Chromium they skip, and nbval keeps the lessons)."""
+
+    def __init__(self):
+        self.handed_over: list[str] = []
+
+    @pytest.hookimpl(trylast=True)
+    def pytest_collection_modifyitems(self, config, items):
+        if not (config.getoption("nbval_lax", False) or config.getoption("nbval", False)):
+            return
+        if not _browser_can_run():
+            return
+        run = {pathlib.Path(marker.args[0]).resolve()
+               for item in items for marker in item.iter_markers("runs_notebook")}
+        if not run:
+            return
+        from nbval.plugin import IPyNbCell
+
+        kept, dropped = [], []
+        for item in items:
+            is_run = isinstance(item, IPyNbCell) and pathlib.Path(item.path).resolve() in run
+            (dropped if is_run else kept).append(item)
+        if dropped:
+            config.hook.pytest_deselected(items=dropped)
+            items[:] = kept
+            self.handed_over = sorted({pathlib.Path(i.path).relative_to(ROOT).as_posix()
+                                       for i in dropped})
+
+    def pytest_terminal_summary(self, terminalreporter):
+        if self.handed_over:
+            terminalreporter.write_line(
+                f"nbval: {len(self.handed_over)} notebook(s) executed by the browser tests "
+                "instead (tests/browser/test_lessons.py holds them to nbval-lax's rules)")
+
+
+def _browser_can_run() -> bool:
+    """Whether the browser tests will run rather than skip (with
+    ``SPLINEKIT_REQUIRE_BROWSER=1`` they run or fail)."""
+    return os.environ.get("SPLINEKIT_REQUIRE_BROWSER") == "1" or _no_browser() is None
+
+
+def _no_browser() -> str | None:
+    """Why the browser tests cannot run here, or None."""
+    if not pathlib.Path(CHROMIUM).exists():
+        return f"{CHROMIUM} not found (apt-get install chromium)"
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        return "playwright (Python) is not installed"
+    return None
 
 
 def pytest_terminal_summary(terminalreporter):
@@ -126,12 +201,8 @@ def _write_settings(settings: pathlib.Path) -> None:
 
 @pytest.fixture(scope="session")
 def lab(tmp_path_factory):
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        import playwright  # noqa: F401
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
+    if (missing := _no_browser()) is not None:
+        _missing_browser(missing)
     base = tmp_path_factory.mktemp("lab")
     root = base / "root"
     shutil.copytree(LESSONS, root / "lessons", ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
@@ -206,12 +277,8 @@ def launched_chromium():
 def chromium():
     """One Chromium for the whole session (Playwright's sync API allows one
     instance per thread): the JupyterLab, player and site tests share it."""
-    if not pathlib.Path(CHROMIUM).exists():
-        _missing_browser(f"{CHROMIUM} not found (apt-get install chromium)")
-    try:
-        import playwright  # noqa: F401
-    except ImportError:
-        _missing_browser("playwright (Python) is not installed")
+    if (missing := _no_browser()) is not None:
+        _missing_browser(missing)
     with launched_chromium() as browser:
         yield browser
 
@@ -219,17 +286,6 @@ def chromium():
 @pytest.fixture(scope="session")
 def browser(lab, chromium):
     return chromium
-
-
-@pytest.fixture
-def page(browser):
-    context = browser.new_context(viewport={"width": 1280, "height": 1000})
-    page = context.new_page()
-    page.set_default_timeout(60_000)
-    try:
-        yield page
-    finally:
-        context.close()
 
 
 @pytest.fixture(scope="session")
@@ -250,56 +306,69 @@ def new_page(browser):
 
 
 class LessonRun:
-    """One lesson opened in its own page, all cells run."""
+    """One lesson opened and all its cells run; ``notebook`` is the notebook
+    as the run left it (before any test touched it)."""
 
-    def __init__(self, name, context, page, seconds, errors, unexecuted):
-        self.name, self.context, self.page = name, context, page
+    def __init__(self, name, page, seconds, errors, unexecuted, notebook):
+        self.name, self.page = name, page
         self.seconds, self.errors, self.unexecuted = seconds, errors, unexecuted
+        self.notebook = notebook
         self.touched = False  # a test has dragged or clicked in it
-        self.opened = 0.0  # seconds from goto to an idle kernel
-
-    def close(self):
-        from .jlab import shutdown_kernel
-
-        shutdown_kernel(self.page)
-        self.context.close()
+        self.opened = 0.0  # seconds from opening to an idle kernel
 
 
 class Lessons:
-    """The lesson pages of the session: one open at a time, each run once."""
+    """The lessons of the session, in one JupyterLab page as a student opens
+    them one after the other: one open at a time, each run once."""
 
     def __init__(self, browser, lab):
         self.browser, self.lab = browser, lab
+        self.context = self.page = None
         self.current: LessonRun | None = None
 
     def get(self, name: str, fresh: bool = False) -> LessonRun:
-        """The lesson ``name`` (a file in lessons/), opened and run; ``fresh``
-        runs it again if a test has already clicked in it."""
-        from .jlab import cell_errors, open_notebook, run_all, unexecuted_cells
+        """The lesson ``name`` (a path below lessons/), opened and run;
+        ``fresh`` runs it again if a test has already clicked in it."""
+        from .jlab import cell_errors, notebook_content, open_notebook, run_all, unexecuted_cells
 
         current = self.current
         if current is not None and current.name == name and not (fresh and current.touched):
             return current
-        self.close()
-        context, page = new_page(self.browser)
+        self.close_lesson()
+        if self.page is None:
+            self.context, self.page = new_page(self.browser)
+        page = self.page
+        page.errors.clear()  # the page's own errors, reported per lesson
+        start = time.monotonic()
         try:
-            start = time.monotonic()
             open_notebook(page, self.lab, f"lessons/{name}")
             opened = time.monotonic() - start
             seconds = run_all(page)
-            run = LessonRun(name, context, page, seconds, cell_errors(page),
-                            unexecuted_cells(page))
-            run.opened = opened
+            run = LessonRun(name, page, seconds, cell_errors(page), unexecuted_cells(page),
+                            notebook_content(page))
         except BaseException:
-            context.close()
+            self.close()  # the next lesson starts from a fresh page
             raise
+        run.opened = opened
         self.current = run
         return run
 
-    def close(self):
+    def close_lesson(self):
+        """Close the open lesson (its kernel stopped), keeping the page."""
+        from .jlab import close_notebook
+
         if self.current is not None:
-            current, self.current = self.current, None
-            current.close()
+            self.current = None
+            try:
+                close_notebook(self.page)
+            except Exception:  # a page a failed test left unusable: start afresh
+                self.close()
+
+    def close(self):
+        self.close_lesson()
+        if self.context is not None:
+            context, self.context, self.page = self.context, None, None
+            context.close()
 
 
 @pytest.fixture(scope="session")

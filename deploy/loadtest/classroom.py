@@ -1,6 +1,6 @@
 """A whole class at once: the one-machine hub under N simulated students.
 
-``python -m benchmarks.classroom`` starts deploy/one-machine's hub on
+``python -m deploy.loadtest`` starts deploy/one-machine's hub on
 127.0.0.1 (dummy authenticator, local process spawner, free ports) and, for
 each class size N, lets N students at once
 
@@ -11,9 +11,9 @@ each class size N, lets N students at once
 3. drag a control point of the lesson's CurveEditor for a while, all
    students at the same time.
 
-Simulated students are pages without a browser (benchmarks/kernel_page.py):
+Simulated students are pages without a browser (:mod:`.kernel_student`):
 they send the kernel exactly the widget messages the page sends
-(benchmarks/figure_drivers.py). ``--browsers K`` makes K of them real
+(:mod:`.figure_page`). ``--browsers K`` makes K of them real
 headless Chromium pages instead (JupyterLab, the mouse on the figure).
 
 Measured per student: seconds from login to a running lesson (server
@@ -28,7 +28,6 @@ stopped, with every process group it started, before the next.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import os
 import pathlib
@@ -41,13 +40,12 @@ import time
 import traceback
 
 import psutil
-import requests
 
-from benchmarks.browser_student import BrowserStudent
-from benchmarks.figure_drivers import DRIVERS
-from benchmarks.hub import Hub
-from benchmarks.kernel_page import KernelSocket
-from benchmarks.student import DragCpu, StudentResult, cpu_seconds, measure_memory, rss_bytes
+from .browser_student import BrowserStudent
+from .figure_page import FigurePage
+from .hub import Hub
+from .kernel_student import KernelStudent
+from .student import cpu_seconds, rss_bytes
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"
 FIGURE = "editor"  # lesson 05's CurveEditor
@@ -59,93 +57,6 @@ SIZES = (1, 2, 4, 8, 16)
 #: hull and the readout, follows each answer; below ~10 a second it
 #: visibly trails the pointer)
 USABLE_UPDATES = 10.0
-
-
-class KernelStudent:
-    """A student whose page is Python (no browser)."""
-
-    def __init__(self, hub: Hub, name: str, driver: str):
-        self.hub, self.name = hub, name
-        self.http = requests.Session()
-        self.result = StudentResult(name)
-        self.driver_class = DRIVERS[driver]
-        self.socket: KernelSocket | None = None
-        self.driver = None
-        self.kernel: psutil.Process | None = None
-        self.kernel_id = ""
-
-    def _xsrf(self) -> dict:
-        token = self.http.cookies.get("_xsrf", path=f"/user/{self.name}/")
-        return {"X-XSRFToken": token} if token else {}
-
-    def log_in(self, timeout: float = 240.0) -> None:
-        url = self.hub.url
-        start = time.monotonic()
-        self.http.get(f"{url}/hub/login", timeout=30)
-        self.http.post(f"{url}/hub/login", timeout=60, data={
-            "username": self.name, "password": "class", "_xsrf": self.http.cookies.get("_xsrf"),
-        })
-        deadline = start + timeout
-        while True:
-            # the hub answers 424 while the server is not up; the server itself
-            # answers (403 without its own login, 200 with it) once it is
-            answer = self.http.get(f"{url}/user/{self.name}/api/status", timeout=30)
-            if answer.status_code in (200, 403) and answer.url.startswith(
-                    f"{url}/user/{self.name}/"):
-                break
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"{self.name}: no server after {timeout:.0f} s "
-                                   f"({answer.status_code})")
-            time.sleep(0.5)
-        # the lab page, as a browser opens it: the server's OAuth login with the
-        # hub (redirects), then the page, which sets the server's _xsrf cookie
-        page = self.http.get(f"{url}/user/{self.name}/lab/tree/{LESSON}", timeout=60)
-        page.raise_for_status()
-        self.http.get(f"{url}/user/{self.name}/api/status", timeout=30).raise_for_status()
-        self.result.login_to_server = time.monotonic() - start
-        self._start = start
-
-    def run_lesson(self) -> None:
-        base = f"{self.hub.url}/user/{self.name}"
-        notebook = self.http.get(f"{base}/api/contents/{LESSON}", timeout=60,
-                                 params={"content": "1"})
-        notebook.raise_for_status()
-        cells = notebook.json()["content"]["cells"]
-        session = self.http.post(f"{base}/api/sessions", headers=self._xsrf(), timeout=60, json={
-            "path": LESSON, "name": LESSON.rsplit("/", 1)[-1], "type": "notebook",
-            "kernel": {"name": "python3"},
-        })
-        session.raise_for_status()
-        self.kernel_id = session.json()["kernel"]["id"]
-        cookies = "; ".join(f"{c.name}={c.value}" for c in self.http.cookies)
-        ws_url = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
-        self.socket = KernelSocket(ws_url, cookies, self.name)
-        self.driver = self.driver_class(self.socket)
-        for cell in cells:
-            if cell["cell_type"] != "code":
-                continue
-            source = cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"])
-            reply = self.socket.execute(source, timeout=180)
-            if reply.get("status") != "ok" and reply.get("ename") not in (None,):
-                self.result.cell_errors.append(f"{reply.get('ename')}: {reply.get('evalue')}")
-        self.driver.show()  # the page displays the figures
-        self.result.login_to_lesson = time.monotonic() - self._start
-        self.kernel = self.hub.kernel_of(self.name, self.kernel_id)
-
-    def measure_memory(self) -> None:
-        measure_memory(self)
-
-    def prepare_drag(self, figure: str) -> dict:
-        return self.driver.target(figure)
-
-    def drag(self, target: dict, seconds: float) -> None:
-        with DragCpu(self):
-            self.result.drag = self.driver.drag(target, seconds)
-            time.sleep(0.3)  # the release's answer
-
-    def close(self) -> None:
-        if self.socket is not None:
-            self.socket.close()
 
 
 def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
@@ -183,16 +94,13 @@ def _lesson(student, barrier: threading.Barrier, seconds: float) -> None:
         student.result.error = f"{type(error).__name__}: {error}"
 
 
-def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
-              browsers: int = 0) -> dict:
+def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) -> dict:
     """One class of ``size`` students on a fresh hub; returns its measurements."""
     load_before = os.getloadavg()
     with Hub(work / f"class-{size}") as hub:
-        students = [KernelStudent(hub, f"student{i:02d}", driver) for i in range(size - browsers)]
-        if browsers:
-
-            students += [BrowserStudent(hub, f"browser{i:02d}", LESSON, DRIVERS[driver])
-                         for i in range(browsers)]
+        students = [KernelStudent(hub, f"student{i:02d}", LESSON)
+                    for i in range(size - browsers)]
+        students += [BrowserStudent(hub, f"browser{i:02d}", LESSON) for i in range(browsers)]
         drag_window: dict = {}
 
         def dragging_starts() -> None:  # runs once, when every student is ready
@@ -218,22 +126,13 @@ def run_class(size: int, seconds: float, driver: str, work: pathlib.Path,
         mine = me.cpu_times()
         wall = time.monotonic() - wall
         results = [s.result for s in students]
-    left = [group for group in hub.groups if _alive(group)]
     return {
-        "left_running": left,
+        "left_running": hub.left_running(),
         "drag_s": drag_s, "infra_drag_cpu_s": infra_drag_cpu,
         "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
         "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
         "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
     }
-
-
-def _alive(group: int) -> bool:
-    try:
-        os.killpg(group, 0)
-        return True
-    except (ProcessLookupError, PermissionError):
-        return False
 
 
 def _median(values) -> float:
@@ -334,20 +233,12 @@ def machine() -> str:
             f"{platform.python_version()}, {platform.system()} {platform.release()}")
 
 
-def default_driver() -> str:
-    """The protocol of the installed live figures: anywidget where
-    splinekit.widgets has its page layer, ipympl before it."""
-    return "anywidget" if importlib.util.find_spec("splinekit.widgets.page") else "ipympl"
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="python -m deploy.loadtest",
+                                     description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)),
                         help="class sizes, comma-separated (default 1,2,4,8,16)")
     parser.add_argument("--drag", type=float, default=10.0, help="seconds of dragging")
-    parser.add_argument("--driver", choices=sorted(DRIVERS), default=default_driver(),
-                        help="the widget protocol the simulated pages speak (default: the "
-                             "one splinekit.widgets uses)")
     parser.add_argument("--browsers", type=int, default=0,
                         help="students (of each class) that are headless Chromium pages")
     parser.add_argument("--json", type=pathlib.Path, help="also write the numbers here")
@@ -355,13 +246,13 @@ def main(argv: list[str] | None = None) -> int:
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
     print("# A class at once: deploy/one-machine under N students\n")
     print(f"machine: {machine()}")
-    print(f"widgets: {DRIVERS[args.driver].name}; drag {args.drag:.0f} s per student; "
+    print(f"widgets: {FigurePage.name}; drag {args.drag:.0f} s per student; "
           f"{args.browsers} student(s) of each class in headless Chromium, the others "
           f"simulated pages (widget messages over the kernel websocket)\n", flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="splinekit-classroom-") as work:
         for size in sizes:
-            run = run_class(size, args.drag, args.driver, pathlib.Path(work),
+            run = run_class(size, args.drag, pathlib.Path(work),
                             browsers=min(args.browsers, size))
             rows.append(summarize(run))
             print(f"N={size}: {json.dumps(rows[-1], default=str)}", flush=True)
