@@ -75,7 +75,7 @@ TARGET = {"comm": "figure", "target": "points", "index": 3, "xy": [1.0, 2.0]}
 def _page(kernel: StandInKernel, scene: dict = SCENE) -> FigurePage:
     page = FigurePage(kernel)
     assert not kernel.open("slider", {"_model_name": "FloatSliderModel", "value": 1.0})
-    assert kernel.open("figure", {"scene": scene, "image_meta": {"version": 0}})
+    assert kernel.open("figure", {"scene": scene, "update": {}, "image_meta": {"version": 0}})
     return page
 
 
