@@ -10,10 +10,10 @@ import pathlib
 
 import nbformat
 import pytest
-from sheet_course import answer, api, new_course, points, solution_cells
 
 from assignments import make_sheets
 from assignments.sheets import SHEETS
+from tests.helpers.sheet_course import answer, api, new_course, points, solution_cells
 
 pytest.importorskip("nbgrader")
 

@@ -37,9 +37,9 @@ import time
 import nbformat
 import pytest
 import requests
-from sheet_course import ROOT, answer, points, solution_cells
 
-from benchmarks.hub import Hub
+from deploy.loadtest.hub import Hub
+from tests.helpers.sheet_course import ROOT, answer, points, solution_cells
 
 pytestmark = pytest.mark.classroom
 

@@ -14,7 +14,7 @@ import sys
 
 import nbformat
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 ASSIGNMENTS = ROOT / "assignments"
 
 _MARKERS = ("### BEGIN SOLUTION", "### END SOLUTION")
