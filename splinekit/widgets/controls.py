@@ -34,6 +34,15 @@ except ImportError as error:  # pragma: no cover - the lessons extra installs it
 __all__ = ["ControlSync", "Slider", "dropdown", "nice_step", "shown_value", "slider"]
 
 
+_SLIDERS = (widgets.FloatSlider, widgets.IntSlider)
+
+
+def _short(value: Any) -> str:
+    """``repr(value)``, cut to a length a message line can take."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 def _js_round(x: float) -> float:
     """JavaScript's ``Math.round``: to the nearest integer, halves up."""
     low = math.floor(x)
@@ -221,12 +230,27 @@ class ControlSync:
         """Control ``name`` moved to ``value`` in the page (the live figure
         passes slider moves on, see :mod:`.page`): taken as the slider's own
         message is, but without an answer to the page (the page's slider is
-        ahead of it already)."""
-        control = self.controls.get(name)
-        if control is None or "value" not in control.keys:
-            raise ValueError(f"no control {name!r} to move; controls: {', '.join(self.controls)}")
-        value = control.trait_metadata("value", "from_json", control._trait_from_json)(
-            value, control)
+        ahead of it already). A name that is no slider of the widget, or a
+        value that is no finite number, is refused (ValueError, TypeError);
+        a number beyond the slider's range is held at its end, as the
+        slider does."""
+        sliders = [key for key, c in self.controls.items() if isinstance(c, _SLIDERS)]
+        control = self.controls.get(name) if isinstance(name, str) else None
+        if not isinstance(control, _SLIDERS):
+            raise ValueError(f"no control {_short(name)} to move; sliders: {', '.join(sliders)}")
+        whole = isinstance(control, widgets.IntSlider)
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise TypeError(f"control {name!r} takes a number ({'an int' if whole else 'a float'})"
+                            f", got {_short(value)}")
+        try:
+            finite = math.isfinite(value)
+        except OverflowError:  # an integer beyond the float range
+            finite = False
+        if not finite:
+            raise ValueError(f"control {name!r} takes a finite number, got {_short(value)}")
+        if whole and value != int(value):
+            raise ValueError(f"control {name!r} takes a whole number, got {value!r}")
+        value = int(value) if whole else float(value)
         with control._lock_property(value=value), control.hold_trait_notifications():
             control.set_trait("value", value)
 

@@ -17,7 +17,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_index, as_points, as_real, as_xy
+from .._validation import as_index, as_points, as_real
 from ..bezier import Bezier
 from ..continuity import continuity
 from ..segments import PiecewisePolynomial
@@ -330,7 +330,10 @@ class CurveEditor(LiveFigure):
         """Move control point ``index`` to ``xy``; like a drag.
 
         Returns False (and shows the reason in the widget) when the move is
-        refused; the figure then keeps its last good state.
+        refused: ``index`` not a point, ``xy`` not two finite numbers or
+        further from the view than :attr:`REACH` times its size (a
+        ValueError or TypeError in :attr:`last_error`); the figure then
+        keeps its last good state. A point outside the view widens it.
         """
         try:
             index, xy = self._check_move(index, xy)
@@ -357,7 +360,7 @@ class CurveEditor(LiveFigure):
         message) beyond :data:`MAX_POINTS` points.
         """
         try:
-            xy = as_xy(xy)
+            xy = self._as_point(xy)
             points = self._state["points"]
             kind = self.kinds[self._state["kind"]]
             if len(points) + kind.step > MAX_POINTS:
@@ -463,7 +466,7 @@ class CurveEditor(LiveFigure):
         return self._computed["curve"]
 
     def _check_move(self, index: Any, xy: Any) -> tuple[int, np.ndarray]:
-        return as_index(index, "index", len(self._state["points"])), as_xy(xy)
+        return as_index(index, "index", len(self._state["points"])), self._as_point(xy)
 
     # -- state -> picture ------------------------------------------------------
     def _compute(self, state: dict[str, Any], preview: bool) -> dict[str, Any]:

@@ -211,6 +211,11 @@ class LiveFigure:
     #: 60 Hz drag from about 59 to about 47 visible updates a second at
     #: device pixel ratio 2 (tests/browser/test_live_layer.py).
     DRAG_REPORT_MS: float | None = None
+    #: How far outside its axes' view a point may be put, in spans of the
+    #: view on each side. Further out the figure cannot show it (nor widen
+    #: its view to it: such numbers overflow in the curves' arithmetic), and
+    #: the move is refused.
+    REACH = 100.0
 
     def __new__(cls, *args: Any, **kwargs: Any) -> LiveFigure:
         if "canvas" in kwargs:
@@ -323,6 +328,29 @@ class LiveFigure:
         """Draggable point sets: ``(name, axes, points (n, 2))``."""
         return []
 
+    def _reach(self, ax: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Lowest and highest ``(x, y)`` of a point in ``ax``: its view
+        widened by :attr:`REACH` times its span on each side."""
+        low = np.array([min(ax.get_xlim()), min(ax.get_ylim())], dtype=float)
+        high = np.array([max(ax.get_xlim()), max(ax.get_ylim())], dtype=float)
+        span = high - low
+        return low - self.REACH * span, high + self.REACH * span
+
+    def _as_point(self, xy: Any, name: str = "xy", target: str = "points") -> np.ndarray:
+        """``xy`` as one finite point ``(x, y)`` that the point set ``target``
+        can take: within :meth:`_reach` of its axes (else a ValueError
+        naming ``name``)."""
+        point = as_xy(xy, name)
+        axes = next((ax for set_name, ax, _ in self._targets() if set_name == target), None)
+        if axes is None:
+            return point
+        low, high = self._reach(axes)
+        if np.all(point >= low) and np.all(point <= high):
+            return point
+        raise ValueError(
+            f"{name} must lie where the figure can show it, x in [{low[0]:.4g}, {high[0]:.4g}] "
+            f"and y in [{low[1]:.4g}, {high[1]:.4g}]; got ({point[0]:.4g}, {point[1]:.4g})")
+
     def _drag_to(self, name: str, index: int, xy: np.ndarray, preview: bool) -> bool:
         """Move point ``index`` of the set ``name`` to ``xy``."""
         return False
@@ -413,13 +441,14 @@ class LiveFigure:
         """Replace ``points[index]`` of the state by ``xy``, like a drag.
 
         Bad arguments (an index outside ``0..count-1``, where ``count``
-        defaults to the number of points, or ``xy`` not two finite numbers)
-        are shown as the widget's message; the figure keeps its last good state.
+        defaults to the number of points, ``xy`` not two finite numbers
+        or beyond the figure's reach, :meth:`_as_point`) are shown as
+        the widget's message; the figure keeps its last good state.
         """
         points = self._state["points"]
         try:
             index = as_index(index, "index", len(points) if count is None else count)
-            xy = as_xy(xy)
+            xy = self._as_point(xy)
         except (TypeError, ValueError) as error:
             self._fail(error)
             return False
@@ -598,16 +627,26 @@ class LiveFigure:
         return scene, update, matrices
 
     def _page_message(self, content: dict) -> None:
-        """A message of the page: input (see :mod:`.pointer`)."""
-        if isinstance(content.get("seq"), int):
-            self._page_seq = content["seq"]
+        """A message of the page: input (see :mod:`.pointer`). What is wrong
+        with it (a target, an index or a point the figure has not, a value
+        of the wrong type) is the widget's message; a ``type`` it does not
+        know is ignored (a newer page's message)."""
+        seq = content.get("seq")
+        if type(seq) is int and 0 <= seq:
+            self._page_seq = seq
+        try:
+            self._page_input(content)
+        except Exception as error:  # a handler never raises: the message line says it
+            self._fail(error)
+
+    def _page_input(self, content: dict) -> None:
         kind = content.get("type")
         target, index = content.get("target"), content.get("index")
         pointer = self.pointer
         if kind == "press":
             pointer.press(target, index)
         elif kind == "move":
-            self._page_dragging = target
+            self._page_dragging = target if isinstance(target, str) else None
             try:
                 pointer.move(target, index, content.get("xy"))
             finally:

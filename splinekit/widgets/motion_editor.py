@@ -17,7 +17,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
-from .._validation import as_finite_array, as_index, as_points, as_real, as_xy
+from .._validation import as_finite_array, as_index, as_points, as_real
 from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
@@ -173,7 +173,8 @@ class MotionCurveEditor(LiveFigure):
         """
         try:
             keys = self._state["keys"]
-            index, xy = as_index(index, "index", len(keys)), as_xy(xy, "key")
+            index = as_index(index, "index", len(keys))
+            xy = self._as_point(xy, "key", "keys")
             if self._state["keep_monotone"]:
                 xy, held = self._hold(keys, index, xy)
             else:

@@ -20,7 +20,7 @@ kernel -> page (synced traits, so a page opened later gets the current state)
     messages the page may have unanswered, and after how long one counts as
     lost (the constants below, sent so that they exist once).
 
-page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
+page -> kernel (custom messages, each answered by ``{"type": "ack", "seq": seq}``)
     ``view`` (device pixel ratio and fit, once and on change),
     ``image-ack``; ``press`` / ``move`` / ``release`` of a point,
     ``add`` / ``remove``, ``mouse`` (a press away from the points, passed to
@@ -29,6 +29,18 @@ page -> kernel (custom messages, each answered by ``{"type": "ack"}``)
     one at a time (the next only after the kernel's answer), which caps a
     slider that the kernel answers with a new picture at about 20 changes a
     second here; the page also passes them on, paced as the moves are.
+
+    Bad input from the page never raises in the kernel: a message that is
+    not an object is ignored (it has no ``seq`` to answer); one of a
+    ``type`` the kernel does not know is answered and otherwise ignored (a
+    newer page's message); a ``seq`` that is not a whole number in
+    ``0 .. 2**53 - 1`` gets no answer. In a ``view``, a ``dpr`` or ``fit``
+    that is no positive number counts as 1 (a ``dpr`` above
+    :data:`MAX_DPR` as that). Everything else wrong in a message (a target,
+    an index, a point or a control the figure has not, a value of the
+    wrong type, NaN, infinity, a point beyond the figure's reach) is
+    refused: one line in the figure's message, and the figure keeps its
+    last good state (:mod:`.live`).
 
 Every message from the page costs the page about 14 ms (the kernel answers
 each with busy and idle), so the page sends at most two unanswered and
@@ -207,7 +219,7 @@ class PageCanvas(anywidget.AnyWidget):
     # -- messages from the page -------------------------------------------------------
     def _receive(self, _widget: Any, content: Any, buffers: Any = None) -> None:
         if not isinstance(content, dict):
-            return
+            return  # no message of the page: ignored (nothing to answer)
         kind = content.get("type")
         try:
             if kind == "image-ack":
@@ -219,17 +231,32 @@ class PageCanvas(anywidget.AnyWidget):
         except Exception:  # a message must never take the comm down
             log.exception("page message %r failed", kind)
         finally:
-            if "seq" in content:
-                self.send({"type": "ack", "seq": content["seq"]})
+            seq = content.get("seq")
+            if type(seq) is int and 0 <= seq < 2**53:  # a number the page can read back
+                self.send({"type": "ack", "seq": seq})
 
     def _view(self, content: dict) -> None:
-        dpr = float(content.get("dpr") or 1.0)
-        fit = float(content.get("fit") or 1.0)
-        if not (math.isfinite(dpr) and dpr > 0):
-            dpr = 1.0
-        if not (math.isfinite(fit) and 0 < fit <= 1):
-            fit = 1.0
         self.attached = True
-        self.dpr, self.fit = dpr, fit
+        self.dpr = _number_in(content.get("dpr"), 0.0, MAX_DPR, 1.0)
+        self.fit = _number_in(content.get("fit"), 0.0, 1.0, 1.0)
         self.pacer.reset()  # a new or reloaded view: nothing on its way to it
         self._on_view()
+
+
+#: The finest picture sent: device pixels per CSS pixel (a page zoomed in
+#: further gets this one, scaled up).
+MAX_DPR = 4.0
+
+
+def _number_in(value: Any, low: float, high: float, default: float) -> float:
+    """``value`` if it is a number in ``(low, high]``, else ``default``
+    (above ``high``: ``high``)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return default
+    try:
+        value = float(value)
+    except OverflowError:
+        return high
+    if not value > low:  # NaN too
+        return default
+    return min(value, high)

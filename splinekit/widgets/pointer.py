@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from matplotlib.backend_bases import MouseEvent
 
-from .._validation import as_xy
+from .._validation import as_real
 
 __all__ = ["PICK_RADIUS", "PointerInput"]
 
@@ -41,7 +41,8 @@ class PointerInput:
     """The input of one live figure (``owner``, a :class:`~.live.LiveFigure`).
 
     The owner provides ``_targets()`` (draggable point sets ``(name, axes,
-    points)``), ``_picked(name, index)``, ``_drag_to(name, index, xy,
+    points)``), ``_as_point(xy, name, target)`` (a point checked to be one
+    the set can take), ``_picked(name, index)``, ``_drag_to(name, index, xy,
     preview)``, and optionally ``_add_point(name, xy, after)`` and
     ``_remove_point(name, index)``; errors go to ``_fail(error)``.
     """
@@ -88,7 +89,7 @@ class PointerInput:
         try:
             if add is None:
                 raise ValueError("points cannot be added in this figure")
-            return bool(add(target, as_xy(xy), after))
+            return bool(add(target, self.owner._as_point(xy, "xy", target), after))
         except Exception as error:
             self.owner._fail(error)
             return False
@@ -109,7 +110,7 @@ class PointerInput:
     def _drag(self, target: str, index: int, xy: Any, preview: bool) -> bool:
         try:
             self._check(target, index)
-            xy = as_xy(xy)
+            xy = self.owner._as_point(xy, "xy", target)
             return bool(self.owner._drag_to(target, index, xy, preview))
         except Exception as error:
             self.owner._fail(error)
@@ -130,9 +131,17 @@ class PointerInput:
         """A mouse event of the page the page itself had no use for, at
         figure pixel ``(x, y)`` (100 dpi, origin bottom left), delivered to
         matplotlib's handlers (a 3-D axes turns its view on a drag)."""
-        name = _MOUSE.get(event)
+        name = _MOUSE.get(event) if isinstance(event, str) else None
         if name is None:
             raise ValueError(f"event must be one of {', '.join(_MOUSE)}, got {event!r}")
+        x, y = as_real(x, "x"), as_real(y, "y")
+        width, height = self.owner.figure.bbox.size
+        reach = self.owner.REACH
+        if not (-reach * width <= x <= (1 + reach) * width
+                and -reach * height <= y <= (1 + reach) * height):
+            raise ValueError(f"x, y must be a figure pixel near the figure, got ({x:.4g}, {y:.4g})")
+        if button is not None and (isinstance(button, bool) or button not in (1, 2, 3)):
+            raise ValueError(f"button must be 1, 2 or 3 (or None), got {button!r}")
         canvas = self.owner.figure.canvas
         mouse = MouseEvent(name, canvas, float(x), float(y),
                            button=None if event == "move" else button,
