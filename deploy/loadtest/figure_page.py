@@ -196,6 +196,7 @@ class FigurePage:
         latencies = sorted(self.latencies)
         return {
             "moves": sent, "updates": self.acks - acks_before, "seconds": elapsed,
+            "released": xy,
             "kernel_updates": self.updates - updates_before,
             "interval_ms": None if interval is None else 1000 * interval,
             "latency_ms": 1000 * latencies[len(latencies) // 2] if latencies else float("nan"),

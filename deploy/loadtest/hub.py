@@ -77,6 +77,7 @@ class Hub:
         self.process: subprocess.Popen | None = None
         self.groups: set[int] = set()
         self._log = None
+        self._env: dict = {}
 
     # -- start and stop ---------------------------------------------------------
     def __enter__(self) -> Hub:
@@ -95,11 +96,16 @@ class Hub:
             SPLINEKIT_LESSONS_REPO=ROOT.as_uri(),
         )
         env.update(self.extra_env)
+        self._env = env
+        self._launch()
+        return self
+
+    def _launch(self) -> None:
         jupyterhub = pathlib.Path(sys.executable).with_name("jupyterhub")
-        self._log = open(self.state / "hub.log", "w")
+        self._log = open(self.state / "hub.log", "a")
         self.process = subprocess.Popen(
             [str(jupyterhub), "-f", str(DEPLOY / "jupyterhub_config.py")],
-            cwd=self.state, env=env, stdout=self._log, stderr=subprocess.STDOUT,
+            cwd=self.state, env=self._env, stdout=self._log, stderr=subprocess.STDOUT,
             start_new_session=True,
         )
         self.groups.add(self.process.pid)
@@ -108,7 +114,23 @@ class Hub:
         except BaseException:
             self.stop()
             raise
-        return self
+
+    def restart(self) -> float:
+        """Stop the hub alone (SIGTERM, as Ctrl-C or a service manager does;
+        it stops its proxy and services, and the students' servers keep
+        running) and start it again on the same ports and state. Returns
+        the seconds from the stop until the hub answered again."""
+        self.note_groups()
+        started = time.monotonic()
+        _kill_group(self.process.pid, signal.SIGTERM)
+        try:
+            self.process.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            _kill_group(self.process.pid, signal.SIGKILL)
+            self.process.wait(timeout=10)
+        self._log.close()
+        self._launch()
+        return time.monotonic() - started
 
     def _wait_ready(self) -> None:
         deadline = time.monotonic() + self.start_timeout
@@ -171,18 +193,26 @@ class Hub:
 
     # -- what runs ------------------------------------------------------------------
     def processes(self) -> list[psutil.Process]:
-        """The hub and everything it started (noting their process groups)."""
+        """The hub and everything it started (noting their process groups),
+        with the students' servers that outlived a restart of the hub."""
         try:
             hub = psutil.Process(self.process.pid)
-            found = [hub, *hub.children(recursive=True)]
+            found = {p.pid: p for p in [hub, *hub.children(recursive=True)]}
         except psutil.NoSuchProcess:
             return []
-        for process in found:
+        for group in list(self.groups):
+            try:
+                leader = psutil.Process(group)
+                for process in [leader, *leader.children(recursive=True)]:
+                    found.setdefault(process.pid, process)
+            except psutil.NoSuchProcess:
+                continue
+        for process in found.values():
             try:
                 self.groups.add(os.getpgid(process.pid))
             except ProcessLookupError:
                 pass
-        return found
+        return list(found.values())
 
     def note_groups(self) -> None:
         self.processes()
@@ -209,6 +239,16 @@ class Hub:
                 if any(kernel_id in part for part in child.cmdline()):
                     return child
             except psutil.NoSuchProcess:
+                continue
+        return None
+
+    def proxy(self) -> psutil.Process | None:
+        """The configurable-http-proxy process the hub started."""
+        for process in self.processes():
+            try:
+                if any("configurable-http-proxy" in part for part in process.cmdline()):
+                    return process
+            except (psutil.NoSuchProcess, psutil.AccessDenied):
                 continue
         return None
 

@@ -232,6 +232,13 @@ c.JupyterHub.implicit_spawn_seconds = 1
 c.Spawner.start_timeout = 180
 c.Spawner.http_timeout = 120
 
+# -- a restart of the hub during class ----------------------------------------------
+# the students' servers (and their kernels, with the state of their figures)
+# keep running while the hub stops and starts again (an update, a crash, a
+# reboot of the hub alone): their open pages reconnect once it answers. To
+# end the class, stop the servers first (/hub/admin: "Stop All"), then the hub.
+c.JupyterHub.cleanup_servers = False
+
 # -- idle servers are stopped ---------------------------------------------------
 cull_timeout = int(setting("SPLINEKIT_CULL_TIMEOUT", "3600"))
 c.JupyterHub.services = [
