@@ -14,7 +14,7 @@ import requests
 from .figure_page import FigurePage
 from .hub import Hub
 from .kernel_page import KernelSocket
-from .student import DragCpu, StudentResult, measure_memory
+from .student import DragCpu, StudentResult, cpu_seconds, measure_memory
 
 
 class KernelStudent:
@@ -40,6 +40,8 @@ class KernelStudent:
         self.http.post(f"{url}/hub/login", timeout=60, data={
             "username": self.name, "password": "class", "_xsrf": self.http.cookies.get("_xsrf"),
         })
+        phases = self.result.phases
+        phases["login"] = time.monotonic() - start
         deadline = start + timeout
         while True:
             # the hub answers 424 while the server is not up; the server itself
@@ -52,12 +54,14 @@ class KernelStudent:
                 raise TimeoutError(f"{self.name}: no server after {timeout:.0f} s "
                                    f"({answer.status_code})")
             time.sleep(0.5)
+        phases["spawn"] = time.monotonic() - start - phases["login"]
         # the lab page, as a browser opens it: the server's OAuth login with the
         # hub (redirects), then the page, which sets the server's _xsrf cookie
         page = self.http.get(f"{url}/user/{self.name}/lab/tree/{self.lesson}", timeout=60)
         page.raise_for_status()
         self.http.get(f"{url}/user/{self.name}/api/status", timeout=30).raise_for_status()
         self.result.login_to_server = time.monotonic() - start
+        phases["lab"] = self.result.login_to_server - phases["login"] - phases["spawn"]
         self._start = start
 
     def run_lesson(self) -> None:
@@ -66,6 +70,7 @@ class KernelStudent:
                                  params={"content": "1"})
         notebook.raise_for_status()
         cells = notebook.json()["content"]["cells"]
+        opened = time.monotonic()
         session = self.http.post(f"{base}/api/sessions", headers=self._xsrf(), timeout=60, json={
             "path": self.lesson, "name": self.lesson.rsplit("/", 1)[-1], "type": "notebook",
             "kernel": {"name": "python3"},
@@ -76,11 +81,21 @@ class KernelStudent:
         ws_url = base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
         self.socket = KernelSocket(ws_url, cookies, self.name)
         self.figures = FigurePage(self.socket)
-        for cell in cells:
-            if cell["cell_type"] != "code":
-                continue
+        self.socket.execute("", timeout=180)  # the kernel is up and answers
+        phases, phases_cpu = self.result.phases, self.result.phases_cpu
+        phases["kernel"] = time.monotonic() - opened
+        kernel = self.hub.kernel_of(self.name, self.kernel_id)
+        used = cpu_seconds([kernel] if kernel else [])
+        phases_cpu["kernel"] = used
+        code = [c for c in cells if c["cell_type"] == "code"]
+        for number, cell in enumerate(code, 1):
             source = cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"])
+            began = time.monotonic()
             reply = self.socket.execute(source, timeout=180)
+            phases[f"cell {number}"] = time.monotonic() - began
+            if kernel is not None:
+                used, before = cpu_seconds([kernel]), used
+                phases_cpu[f"cell {number}"] = used - before
             if reply.get("status") != "ok" and reply.get("ename") not in (None,):
                 self.result.cell_errors.append(f"{reply.get('ename')}: {reply.get('evalue')}")
         self.figures.show()  # the page displays the figures

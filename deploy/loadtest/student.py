@@ -24,6 +24,16 @@ class StudentResult:
     kernel_cpu_s: float = float("nan")
     server_cpu_s: float = float("nan")
     error: str = ""
+    #: seconds of each step from login to a running lesson (a simulated
+    #: student): ``login`` (the hub's form), ``spawn`` (until the server
+    #: answers: lessons pulled, JupyterLab started), ``lab`` (the lab page and
+    #: the server's login with the hub), ``kernel`` (a session until the
+    #: kernel answers), then one entry per code cell (``cell 1``, ...)
+    phases: dict = field(default_factory=dict)
+    #: CPU seconds of the same steps, where one process does them: the
+    #: kernel's (``kernel``: its start; ``cell k``), and the server's
+    #: (``pull``: its git, ``server start``: itself, until it answered)
+    phases_cpu: dict = field(default_factory=dict)
 
     @property
     def updates_per_s(self) -> float:

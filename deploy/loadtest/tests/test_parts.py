@@ -176,3 +176,27 @@ def test_the_entry_point_lists_its_options():
     assert completed.stdout.startswith("usage: python -m deploy.loadtest")
     for option in ("--sizes", "--drag", "--browsers", "--json"):
         assert option in completed.stdout
+
+
+# -- a class's arrival, step by step -------------------------------------------------------
+def test_the_arrival_report_has_each_step_in_the_order_of_a_login():
+    from deploy.loadtest.arrival import report
+
+    results = []
+    for k in range(3):
+        result = StudentResult(f"s{k}", login_to_lesson=10.0 + k)
+        result.phases = {"login": 1.0, "pull": 2.0 + k, "server start": 3.0, "lab": 0.5,
+                         "kernel": 1.0, "cell 2": 0.2, "cell 10": 0.3, "cell 1": 1.5}
+        result.phases_cpu = {"pull": 1.0, "server start": 2.0 + k, "kernel": 0.5}
+        results.append(result)
+    results.append(StudentResult("late", error="TimeoutError: no server"))
+    text = report({"results": results, "left_running": []})
+    assert text.startswith("3 of 4 students running their lesson")
+    rows = [line.split(" | ")[0].strip("| ") for line in text.splitlines()
+            if line.startswith("| ") and not line.startswith("| step")]
+    assert rows == ["login", "pull", "server start", "lab", "kernel", "cell 1", "cell 2",
+                    "cell 10", "**login → lesson running**"]
+    assert "| pull | 3.0 | 4.0 | 1.00 |" in text  # median, slowest, CPU
+    assert "| server start | 3.0 | 3.0 | 3.00 |" in text
+    assert "| lab | 0.5 | 0.5 | – |" in text  # no one process does it
+    assert "late: TimeoutError: no server" in text

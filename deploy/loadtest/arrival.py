@@ -1,0 +1,132 @@
+"""Where a class's arrival goes: N students logging in at the same moment,
+each until their lesson has run, step by step.
+
+``python -m deploy.loadtest.arrival --students 8`` starts the one-machine
+hub (as :mod:`.classroom` does) and lets N simulated students at once log
+in and run lesson 05 top to bottom. For each step it prints the median and
+the slowest student's seconds:
+
+- ``login``: the hub's login form;
+- ``pull``: from the login until the lessons are pulled into the
+  student's home (nbgitpuller; the hub's spawn included);
+- ``server start``: from then until the student's JupyterLab answers;
+- ``lab``: the lab page and the server's login with the hub (OAuth);
+- ``kernel``: a notebook session until its kernel answers;
+- ``cell k``: each code cell of the lesson (cell 1: its imports).
+
+Beside the seconds, the CPU seconds a step took where one process does
+it (the server's git for the pull, the server until it answered, the
+kernel's start and each cell): what a busier machine does not change.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import statistics
+import tempfile
+import threading
+import time
+
+from .classroom import LESSON
+from .hub import Hub
+from .kernel_student import KernelStudent
+
+PULL_LOG = ".splinekit-pull.log"  # written by deploy/one-machine/singleuser
+
+
+def arrive(student: KernelStudent, barrier: threading.Barrier, clock: dict) -> None:
+    barrier.wait(timeout=120)
+    clock[student.name] = time.time()
+    try:
+        student.log_in()
+        server = student.hub.server_of(student.name)
+        if server is not None:  # the shell's git (waited for) and the server itself
+            times = server.cpu_times()
+            student.result.phases_cpu["pull"] = times.children_user + times.children_system
+            student.result.phases_cpu["server start"] = times.user + times.system
+        student.run_lesson()
+    except Exception as error:  # reported with the numbers
+        student.result.error = f"{type(error).__name__}: {error}"
+    finally:
+        student.close()
+
+
+def split_spawn(hub: Hub, student: KernelStudent, started: float) -> None:
+    """``spawn`` split at the end of the lessons' pull (the pull log's last write)."""
+    phases = student.result.phases
+    log = hub.state / "homes" / student.name / PULL_LOG
+    if "spawn" not in phases or not log.exists():
+        return
+    pulled = log.stat().st_mtime - started - phases["login"]
+    phases["pull"] = max(0.0, pulled)
+    phases["server start"] = phases["spawn"] - phases["pull"]
+
+
+def steps(results) -> list[tuple[str, float, float, float]]:
+    """``(step, median, max, median CPU)`` over the students, in the order
+    of a login (CPU: NaN where no one process does the step)."""
+    order = ["login", "pull", "server start", "lab", "kernel"]
+    cells = sorted({k for r in results for k in r.phases if k.startswith("cell ")},
+                   key=lambda k: int(k.split()[1]))
+    rows = []
+    for step in order + cells:
+        values = [r.phases[step] for r in results if step in r.phases]
+        cpu = [r.phases_cpu[step] for r in results if step in r.phases_cpu]
+        if values:
+            rows.append((step, statistics.median(values), max(values),
+                         statistics.median(cpu) if cpu else float("nan")))
+    return rows
+
+
+def run(students: int, work: pathlib.Path) -> dict:
+    with Hub(work / f"arrival-{students}") as hub:
+        class_ = [KernelStudent(hub, f"student{i:02d}", LESSON) for i in range(students)]
+        barrier = threading.Barrier(students)
+        clock: dict = {}
+        threads = [threading.Thread(target=arrive, args=(s, barrier, clock)) for s in class_]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join(timeout=900)
+        for student in class_:
+            if student.name in clock:
+                split_spawn(hub, student, clock[student.name])
+        results = [s.result for s in class_]
+    return {"results": results, "left_running": hub.left_running()}
+
+
+def report(outcome: dict) -> str:
+    results = outcome["results"]
+    ok = [r for r in results if not r.error and not r.cell_errors]
+    lines = [f"{len(ok)} of {len(results)} students running their lesson",
+             "", "| step | median (s) | slowest (s) | CPU, median (s) |", "|---|---|---|---|"]
+    for step, median, worst, cpu in steps(ok):
+        lines.append(f"| {step} | {median:.1f} | {worst:.1f} | "
+                     f"{'–' if cpu != cpu else f'{cpu:.2f}'} |")
+    total = [r.login_to_lesson for r in ok]
+    if total:
+        cpu = [sum(r.phases_cpu.values()) for r in ok]
+        lines.append(f"| **login → lesson running** | **{statistics.median(total):.1f}** | "
+                     f"**{max(total):.1f}** | {statistics.median(cpu):.2f} |")
+    for r in results:
+        if r.error or r.cell_errors:
+            lines.append(f"{r.name}: {r.error or '; '.join(r.cell_errors)}")
+    if outcome["left_running"]:
+        lines.append(f"left running: {outcome['left_running']}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m deploy.loadtest.arrival",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("--students", type=int, default=8)
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="splinekit-arrival-") as work:
+        outcome = run(args.students, pathlib.Path(work))
+    print(report(outcome))
+    return 0 if not outcome["left_running"] else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
