@@ -28,6 +28,8 @@ import tempfile
 import threading
 import time
 
+import requests
+
 from .classroom import LESSON
 from .hub import Hub
 from .kernel_student import KernelStudent
@@ -79,9 +81,46 @@ def steps(results) -> list[tuple[str, float, float, float]]:
     return rows
 
 
-def run(students: int, work: pathlib.Path) -> dict:
-    with Hub(work / f"arrival-{students}") as hub:
+TEACHER = "teacher"
+
+
+def start_all(hub: Hub, names: list[str], timeout: float = 900.0) -> float:
+    """What a teacher's "Start All" in /hub/admin does before the class:
+    every student's server started through the hub's API (as the teacher,
+    an admin). Returns the seconds until all of them were ready."""
+    teacher = requests.Session()
+    teacher.get(f"{hub.url}/hub/login", timeout=30)
+    teacher.post(f"{hub.url}/hub/login", timeout=60, allow_redirects=False, data={
+        "username": TEACHER, "password": "class", "_xsrf": teacher.cookies.get("_xsrf")})
+    headers = {"X-XSRFToken": teacher.cookies.get("_xsrf", path="/hub/") or
+               teacher.cookies.get("_xsrf")}
+    api = f"{hub.url}/hub/api"
+    started = time.monotonic()
+    answer = teacher.post(f"{api}/users", headers=headers, json={"usernames": names}, timeout=60)
+    if answer.status_code not in (201, 409):
+        answer.raise_for_status()
+    for name in names:
+        teacher.post(f"{api}/users/{name}/server", headers=headers, timeout=60).raise_for_status()
+    waiting = set(names)
+    while waiting:
+        if time.monotonic() - started > timeout:
+            raise TimeoutError(f"servers not ready after {timeout:.0f} s: {sorted(waiting)}")
+        for name in list(waiting):
+            user = teacher.get(f"{api}/users/{name}", headers=headers, timeout=30).json()
+            if (user.get("servers") or {}).get("", {}).get("ready"):
+                waiting.discard(name)
+        time.sleep(0.5)
+    return time.monotonic() - started
+
+
+def run(students: int, work: pathlib.Path, prestarted: bool = False) -> dict:
+    env = {}
+    if prestarted:
+        (work / "teachers.txt").write_text(TEACHER + "\n")
+        env["SPLINEKIT_TEACHERS"] = str(work / "teachers.txt")
+    with Hub(work / f"arrival-{students}", env=env) as hub:
         class_ = [KernelStudent(hub, f"student{i:02d}", LESSON) for i in range(students)]
+        start_all_s = start_all(hub, [s.name for s in class_]) if prestarted else None
         barrier = threading.Barrier(students)
         clock: dict = {}
         threads = [threading.Thread(target=arrive, args=(s, barrier, clock)) for s in class_]
@@ -90,16 +129,23 @@ def run(students: int, work: pathlib.Path) -> dict:
         for thread in threads:
             thread.join(timeout=900)
         for student in class_:
-            if student.name in clock:
+            if prestarted:  # pulled and started before the login: not part of it
+                for step in ("pull", "server start"):
+                    student.result.phases_cpu.pop(step, None)
+            elif student.name in clock:
                 split_spawn(hub, student, clock[student.name])
         results = [s.result for s in class_]
-    return {"results": results, "left_running": hub.left_running()}
+    return {"results": results, "left_running": hub.left_running(), "start_all_s": start_all_s}
 
 
 def report(outcome: dict) -> str:
     results = outcome["results"]
     ok = [r for r in results if not r.error and not r.cell_errors]
-    lines = [f"{len(ok)} of {len(results)} students running their lesson",
+    lines = [f"{len(ok)} of {len(results)} students running their lesson"]
+    if outcome.get("start_all_s") is not None:
+        lines.append(f"(their servers started before, all ready after "
+                     f"{outcome['start_all_s']:.1f} s)")
+    lines += [
              "", "| step | median (s) | slowest (s) | CPU, median (s) |", "|---|---|---|---|"]
     for step, median, worst, cpu in steps(ok):
         lines.append(f"| {step} | {median:.1f} | {worst:.1f} | "
@@ -121,9 +167,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m deploy.loadtest.arrival",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("--students", type=int, default=8)
+    parser.add_argument("--prestarted", action="store_true",
+                        help="start every student's server before they log in, as a "
+                             "teacher's Start All in /hub/admin does")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="splinekit-arrival-") as work:
-        outcome = run(args.students, pathlib.Path(work))
+        outcome = run(args.students, pathlib.Path(work), prestarted=args.prestarted)
     print(report(outcome))
     return 0 if not outcome["left_running"] else 1
 

@@ -76,6 +76,10 @@ class Hub:
         self.url = f"http://127.0.0.1:{self.port}"
         self.process: subprocess.Popen | None = None
         self.groups: set[int] = set()
+        #: the processes seen in each noted group, ``(pid, start time)``: a
+        #: group none of them still runs in is gone (its number may be
+        #: another program's by now, and is left alone)
+        self._members: dict[int, set[tuple[int, float]]] = {}
         self._log = None
         self._env: dict = {}
 
@@ -154,8 +158,9 @@ class Hub:
         self.stop()
 
     def stop(self) -> None:
-        """End the hub (which stops the servers it spawned), then every
-        process group noted while it ran."""
+        """End the hub, then every process group noted while it ran (the
+        students' servers and kernels: the hub leaves them running,
+        ``cleanup_servers`` is off), SIGTERM first, SIGKILL after 10 s."""
         if self.process is None:
             return
         self.note_groups()
@@ -169,12 +174,15 @@ class Hub:
             _kill_group(self.process.pid, signal.SIGKILL)
             self.process.wait(timeout=10)
         for group in sorted(self.groups):
-            _kill_group(group, signal.SIGTERM)
+            self._end(group, signal.SIGTERM)
         deadline = time.monotonic() + 10
         while time.monotonic() < deadline and self.left_running():
             time.sleep(0.2)
         for group in self.groups:
-            _kill_group(group, signal.SIGKILL)
+            self._end(group, signal.SIGKILL)
+        deadline = time.monotonic() + 10  # killed processes take a moment to go
+        while time.monotonic() < deadline and self.left_running():
+            time.sleep(0.1)
         if self._log is not None:
             self._log.close()
             self._log = None
@@ -183,7 +191,26 @@ class Hub:
     def left_running(self) -> list[int]:
         """The noted process groups that still run (none once :meth:`stop`
         has done its work)."""
-        return sorted(group for group in self.groups if _group_alive(group))
+        return sorted(group for group in self.groups if self._ours(group))
+
+    def _ours(self, group: int) -> bool:
+        """Whether ``group`` still runs something this hub started."""
+        members = self._members.get(group)
+        if members is None:  # noted by number alone
+            return _group_alive(group)
+        for pid, started in members:
+            try:
+                process = psutil.Process(pid)
+                if process.create_time() == started and os.getpgid(pid) == group \
+                        and process.status() != psutil.STATUS_ZOMBIE:
+                    return True
+            except (psutil.NoSuchProcess, ProcessLookupError):
+                continue
+        return False
+
+    def _end(self, group: int, sig: int) -> None:
+        if self._ours(group):
+            _kill_group(group, sig)
 
     def log_tail(self, characters: int = 4000) -> str:
         try:
@@ -203,15 +230,20 @@ class Hub:
         for group in list(self.groups):
             try:
                 leader = psutil.Process(group)
+                if (leader.pid, leader.create_time()) not in self._members.get(group, ()):
+                    continue  # not a process seen before: the number is another's now
                 for process in [leader, *leader.children(recursive=True)]:
                     found.setdefault(process.pid, process)
             except psutil.NoSuchProcess:
                 continue
         for process in found.values():
             try:
-                self.groups.add(os.getpgid(process.pid))
-            except ProcessLookupError:
-                pass
+                group = os.getpgid(process.pid)
+                member = (process.pid, process.create_time())
+            except (ProcessLookupError, psutil.NoSuchProcess):
+                continue
+            self.groups.add(group)
+            self._members.setdefault(group, set()).add(member)
         return list(found.values())
 
     def note_groups(self) -> None:

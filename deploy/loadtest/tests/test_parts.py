@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import math
 import pathlib
+import signal
 import subprocess
 import sys
 
+import psutil
 import pytest
 
 from deploy.loadtest.classroom import sizing, summarize, table
@@ -167,6 +169,27 @@ def test_the_hub_names_the_process_groups_that_still_run(tmp_path):
         process.kill()
         process.wait(timeout=10)
     assert hub.left_running() == []
+
+
+def test_a_group_number_that_is_another_programs_by_now_is_left_alone(tmp_path):
+    """A noted group none of whose seen processes still runs: its number may
+    belong to another program (process numbers come round again)."""
+    hub = Hub(tmp_path)
+    process = subprocess.Popen(["sleep", "60"], start_new_session=True)
+    try:
+        hub.groups.add(process.pid)
+        hub._members[process.pid] = {(process.pid, 0.0)}  # seen: a process started at 0
+        assert hub.left_running() == []
+        hub._end(process.pid, signal.SIGTERM)
+        assert process.poll() is None  # not ours: still running
+        hub._members[process.pid] = {(process.pid, psutil.Process(process.pid).create_time())}
+        assert hub.left_running() == [process.pid]
+        hub._end(process.pid, signal.SIGTERM)
+        assert process.wait(timeout=10) == -signal.SIGTERM
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait(timeout=10)
 
 
 def test_the_entry_point_lists_its_options():
