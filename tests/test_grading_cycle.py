@@ -311,7 +311,7 @@ def grading_pages(hub_url: str, *, teacher: str, student: str,
     first grading entry opens (the formgrader for the teacher, the assignment
     list for the student), whether /formgrader is there, and uncaught errors
     or console errors of the page."""
-    from browser.conftest import launched_chromium
+    from tests.browser.conftest import launched_chromium
 
     seen = {}
     with launched_chromium() as chromium:
