@@ -202,7 +202,7 @@ def test_every_numeric_exercise_has_its_precision_test():
     checks = _numeric_checks()
     assert len(checks) >= 20
     for number, check in checks:
-        tests = importlib.import_module(f"test_exercises_lesson{number:02d}")
+        tests = importlib.import_module(f"tests.test_exercises_lesson{number:02d}")
         (mark,) = [m for m in tests.test_precision_rule.pytestmark if m.name == "parametrize"]
         covered = [row[0] for row in mark.args[1]]
         assert check in covered, (number, check.name)
