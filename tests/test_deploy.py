@@ -100,11 +100,35 @@ def test_dummy_login_only_on_the_loopback_interface(tmp_path):
 
 def test_unknown_settings_are_refused_by_name(tmp_path):
     for name, value in [("SPLINEKIT_HUB_AUTH", "ldap"), ("SPLINEKIT_HUB_SPAWNER", "docker"),
-                        ("SPLINEKIT_GRADED_SHEETS", "maybe")]:
+                        ("SPLINEKIT_GRADED_SHEETS", "maybe"),
+                        ("SPLINEKIT_LESSONS_LANGUAGE", "fr")]:
         settings = {"SPLINEKIT_HUB_AUTH": "dummy", "SPLINEKIT_HUB_IP": "127.0.0.1", name: value}
         done = load_one_machine(tmp_path, **settings)
         assert done.returncode != 0
         assert name in done.stderr and value in done.stderr
+
+
+@pytest.mark.parametrize(("language", "folder"), [(None, "lessons"), ("en", "lessons"),
+                                                 ("de", "lessons/de")])
+def test_a_students_server_opens_the_lessons_in_the_class_language(tmp_path, language, folder):
+    settings = {"SPLINEKIT_LESSONS_LANGUAGE": language} if language else {}
+    done = load_one_machine(tmp_path, SPLINEKIT_HUB_AUTH="dummy", SPLINEKIT_HUB_IP="127.0.0.1",
+                            SPLINEKIT_HUB_SPAWNER="local", **settings)
+    assert done.returncode == 0, done.stderr
+    url = json.loads(done.stdout)["Spawner"]["default_url"]
+    assert url == f"/lab/tree/splinekit/{folder}/00_start_here.ipynb"
+    assert (ROOT / folder / "00_start_here.ipynb").exists()
+
+
+def test_setup_in_german_installs_the_language_pack_and_sets_the_locale():
+    """setup's German option: the pyproject extra it installs names the
+    language pack, and the locale it writes is the pack's."""
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    extra = re.search(r"^german-lab = \[(.*?)\]", pyproject, re.S | re.M)
+    assert extra and '"jupyterlab-language-pack-de-DE' in extra.group(1)
+    setup = (ONE_MACHINE / "setup").read_text()
+    assert 'de) extras="classroom,german-lab"; locale="de_DE"' in setup
+    assert '"@jupyterlab/translation-extension:plugin": {"locale": "$locale"}' in setup
 
 
 @pytest.mark.parametrize("spawner", ["local", "systemd"])

@@ -27,6 +27,10 @@
 #   SPLINEKIT_GRADED_SHEETS                yes (default): students get nbgrader's
 #                                          assignment list; no: nbgrader is left
 #                                          off in the students' servers
+#   SPLINEKIT_LESSONS_LANGUAGE             en (default) or de: the edition a
+#                                          student's server opens (lessons/ or
+#                                          lessons/de/); setup with the same
+#                                          setting installs JupyterLab in German
 #
 # Graded sheets (nbgrader): teachers get the formgrader and the course
 # directory ~/course, students the assignment list only (the settings per
@@ -202,7 +206,12 @@ if not lessons_branch and lessons_repo.startswith("file://"):
 lessons_branch = lessons_branch or "main"
 
 c.Spawner.cmd = [str(HERE / "singleuser")]
-c.Spawner.default_url = "/lab/tree/splinekit/lessons/00_start_here.ipynb"
+# the edition a student meets first; both stay in ~/splinekit/lessons
+editions = {"en": "lessons", "de": "lessons/de"}
+language = setting("SPLINEKIT_LESSONS_LANGUAGE", "en")
+if language not in editions:
+    sys.exit(f"SPLINEKIT_LESSONS_LANGUAGE must be en or de, got {language!r}")
+c.Spawner.default_url = f"/lab/tree/splinekit/{editions[language]}/00_start_here.ipynb"
 c.Spawner.environment = {
     "SPLINEKIT_PYTHON": sys.executable,
     "SPLINEKIT_LESSONS_REPO": lessons_repo,
