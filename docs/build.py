@@ -2,7 +2,8 @@
 
 ``python -m docs [BUILD_DIR]`` (default ``docs/_build``) writes
 
-* ``BUILD_DIR/html``: the site. It opens from ``file://`` (``index.html``)
+* ``BUILD_DIR/html``: the site, in English and German (``lessons/de/``,
+  :mod:`docs.editions`). It opens from ``file://`` (``index.html``)
   and deploys unchanged to any static host; nothing in it is fetched from
   the internet (MathJax is served with it).
 * ``BUILD_DIR/html/lite``: JupyterLite, the lessons with a kernel that runs
@@ -28,6 +29,8 @@ DOCS = ROOT / "docs"
 LESSONS = ROOT / "lessons"
 #: pages written by hand, copied into the staged source
 PAGES = ("index.md",)
+#: the German edition's start page (staged as lessons/de/index.md)
+GERMAN_START = "index.de.md"
 
 
 #: a stylesheet fetched from the internet, as matplotlib's animation player
@@ -67,6 +70,8 @@ def stage(source: pathlib.Path) -> None:
         shutil.copy2(DOCS / page, source / page)
     shutil.copytree(LESSONS, source / "lessons",
                     ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+    # the German edition's start page, beside its lessons
+    shutil.copy2(DOCS / GERMAN_START, source / "lessons" / "de" / "index.md")
     for notebook_path in sorted((source / "lessons").glob("*.ipynb")):
         notebook = json.loads(notebook_path.read_text(encoding="utf-8"))
         if drop_remote_stylesheets(notebook):

@@ -33,6 +33,7 @@ extensions = [
     "docs.launch",
     "docs.local_mathjax",
     "docs.phone_tables",
+    "docs.editions",
 ]
 
 exclude_patterns = ["_build", "**.ipynb_checkpoints"]

@@ -16,6 +16,8 @@ from docutils import nodes
 from sphinx.application import Sphinx
 from sphinx.util.osutil import relative_uri
 
+from docs.editions import language_of
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 #: where the JupyterLite site sits inside the course site, and its lab page
@@ -55,18 +57,29 @@ def launch_links(app: Sphinx, docname: str) -> list[tuple[str, str, str]]:
     here = app.builder.get_target_uri(docname)
     lite = relative_uri(here, LITE_LAB) + "?path=" + quote(notebook)
     binder = f"{app.config.launch_binder_base}?urlpath=" + quote(f"lab/tree/{docname}.ipynb")
-    return [
-        ("Run in the browser", "JupyterLite: Python in this browser, nothing to install", lite),
-        ("Run on Binder", "Binder: a JupyterLab on a public server", binder),
-    ]
+    (lite_label, lite_title), (binder_label, binder_title) = LABELS[language_of(docname)][1:]
+    return [(lite_label, lite_title, lite), (binder_label, binder_title, binder)]
 
 
-def _launch_bar(links: list[tuple[str, str, str]]) -> nodes.raw:
+#: the launch bar's words per edition: its label, then (label, title) per link
+LABELS = {
+    "en": ("This lesson, live:",
+           ("Run in the browser", "JupyterLite: Python in this browser (a web server and, "
+            "on first use, Pyodide's CDN)"),
+           ("Run on Binder", "Binder: a JupyterLab on a public server")),
+    "de": ("Diese Lektion, live:",
+           ("Im Browser ausführen", "JupyterLite: Python in diesem Browser (ein Webserver und "
+            "beim ersten Start Pyodides CDN)"),
+           ("Auf Binder ausführen", "Binder: ein JupyterLab auf einem öffentlichen Server")),
+}
+
+
+def _launch_bar(links: list[tuple[str, str, str]], language: str = "en") -> nodes.raw:
     anchors = "".join(
         f'<a class="launch-link" href="{escape(url)}" title="{escape(title)}">{escape(label)}</a>'
         for label, title, url in links
     )
-    label = '<span class="launch-label">This lesson, live:</span>'
+    label = f'<span class="launch-label">{escape(LABELS[language][0])}</span>'
     html = f'<div class="launch-bar">{label}{anchors}</div>'
     return nodes.raw("", html, format="html")
 
@@ -87,7 +100,8 @@ def add_launch_bar(app: Sphinx, doctree: nodes.document, docname: str) -> None:
         and isinstance(following.children[0], nodes.emphasis)
     ):
         position += 1  # the German subtitle stays with the title
-    section.insert(position, _launch_bar(launch_links(app, docname)))
+    section.insert(position, _launch_bar(launch_links(app, docname),
+                                         language_of(docname)))
 
 
 def setup(app: Sphinx) -> dict:

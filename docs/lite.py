@@ -275,19 +275,20 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
     fetch_wheels(bundled, pypi, work / "wheel-cache")
 
     lessons = []
-    for source in sorted(LESSONS.iterdir()):
-        if source.name.startswith("."):
+    for source in sorted(LESSONS.rglob("*")):
+        relative = source.relative_to(LESSONS)
+        if any(part.startswith(".") for part in relative.parts) or source.is_dir():
             continue
-        if source.suffix == ".ipynb":
+        target = contents / relative
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if source.suffix == ".ipynb" and relative.parent.name in ("", "de"):
+            # a lesson, English or German: with its install cell
             notebook = json.loads(source.read_text(encoding="utf-8"))
             text = json.dumps(lite_copy(notebook, version), ensure_ascii=False, indent=1)
-            (contents / source.name).write_text(text + "\n", encoding="utf-8")
-            lessons.append(source.name)
-        elif source.is_dir():
-            shutil.copytree(source, contents / source.name,
-                            ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+            target.write_text(text + "\n", encoding="utf-8")
+            lessons.append(relative.as_posix())
         else:
-            shutil.copy2(source, contents / source.name)
+            shutil.copy2(source, target)
 
     extensions = federated_extensions()
     config = {

@@ -55,11 +55,12 @@ LIBRARY = ROOT / "splinekit" / "locale" / f"{LANGUAGE}.po"
 PACKAGE = ROOT / "splinekit"
 #: An old entry this similar to a new English text lends it its German, marked fuzzy.
 SIMILAR = 0.6
-#: The course site (docs/, Sphinx) builds every page under lessons/. Until its
-#: navigation links the German edition, the German pages carry Sphinx's
-#: ``orphan`` flag: built and reachable, not listed, no "not in any toctree"
-#: warning. In a notebook it is metadata; a markdown file states it as front
-#: matter (which JupyterLab's markdown viewer hides).
+#: The course site (docs/, Sphinx) builds every page under lessons/; the German
+#: edition's start page (docs/index.de.md) lists the German lessons and the
+#: glossary. The German pages also carry Sphinx's ``orphan`` flag, so that a
+#: German page the start page does not list builds without a "not in any
+#: toctree" warning. In a notebook it is metadata; a markdown file states it as
+#: front matter (which JupyterLab's markdown viewer hides).
 ORPHAN = {"orphan": True}
 FRONT_MATTER = "---\norphan: true\n---\n\n"
 TITLE = ("German edition of {name}: msgid = one English text cell, msgstr = its German.\n"

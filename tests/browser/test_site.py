@@ -52,9 +52,12 @@ pytestmark = pytest.mark.site
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LESSON_FILES = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
+GERMAN_FILES = sorted((LESSONS / "de").glob("[0-9][0-9]_*.ipynb"))
 PAGES = (
     [f"lessons/{p.stem}.html" for p in LESSON_FILES]
     + ["lessons/glossary.html", "api.html", "index.html"]
+    # the German edition: its start page and one lesson read like the English
+    + ["lessons/de/index.html", "lessons/de/05_bspline.html"]
 )
 #: the pages photographed at desktop and phone width
 PHOTOGRAPHED = ("lessons/04_bezier.html", "lessons/glossary.html", "api.html")
@@ -332,6 +335,65 @@ def test_lesson_pages_link_to_each_other_and_to_running_them(site):
             assert f"{LESSON_FILES[position - 1].stem}.html" in hrefs
 
 
+class _Page(html.parser.HTMLParser):
+    """A page's language and its link to the other edition."""
+
+    def __init__(self):
+        super().__init__()
+        self.language = ""
+        self.switch: list[dict] = []
+        self.launch_label = ""
+        self._in_switch = self._in_label = False
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "html":
+            self.language = attrs.get("lang", "")
+        if tag == "div" and attrs.get("class") == "edition-switch":
+            self._in_switch = True
+        elif tag == "a" and self._in_switch:
+            self.switch.append(attrs)
+            self._in_switch = False
+        if tag == "span" and attrs.get("class") == "launch-label":
+            self._in_label = True
+
+    def handle_data(self, data):
+        if self._in_label:
+            self.launch_label += data
+
+    def handle_endtag(self, tag):
+        if tag == "span":
+            self._in_label = False
+
+
+def test_every_page_links_to_itself_in_the_other_language(site):
+    """English and German pages come in pairs (each lesson, the glossaries,
+    the start pages); each links to the other, says its language to the
+    browser, and the German lessons' launch bar speaks German."""
+    pairs = [("index.html", "lessons/de/index.html"),
+             ("lessons/glossary.html", "lessons/de/glossary.html")]
+    pairs += [(f"lessons/{p.stem}.html", f"lessons/de/{p.stem}.html") for p in LESSON_FILES]
+    assert [p.name for p in GERMAN_FILES] == [p.name for p in LESSON_FILES]
+    for english, german in pairs:
+        for name, other, language in ((english, german, "en"), (german, english, "de")):
+            page = site.html / name
+            parsed = _Page()
+            parsed.feed(page.read_text(encoding="utf-8"))
+            assert parsed.language == language, name
+            assert len(parsed.switch) == 1, f"{name}: {parsed.switch}"
+            (link,) = parsed.switch
+            target = (page.parent / urllib.parse.unquote(link["href"])).resolve()
+            assert target == (site.html / other).resolve(), (name, link["href"])
+            assert link["hreflang"] == ("de" if language == "en" else "en")
+            if re.fullmatch(r"\d\d_\w+\.html", pathlib.Path(name).name):
+                expected = "Diese Lektion, live:" if language == "de" else "This lesson, live:"
+                assert parsed.launch_label == expected, name
+    # the German edition's navigation lists its lessons in order
+    start = _parsed(site.html / "lessons" / "de" / "index.html").hrefs
+    listed = [h for h in start if re.fullmatch(r"\d\d_\w+\.html", h)]
+    assert listed[:len(GERMAN_FILES)] == [f"{p.stem}.html" for p in GERMAN_FILES]
+
+
 def test_api_page_lists_every_public_name(site):
     import splinekit
 
@@ -391,9 +453,10 @@ def _lite_config(site: Site) -> dict:
 
 def test_lite_site_has_every_lesson_with_its_install_cell(site):
     version = metadata.version("splinekit")
-    for lesson in LESSON_FILES:
+    for lesson in LESSON_FILES + GERMAN_FILES:
         original = json.loads(lesson.read_text(encoding="utf-8"))
-        copy = json.loads((site.lite / "files" / lesson.name).read_text(encoding="utf-8"))
+        relative = lesson.relative_to(LESSONS).as_posix()
+        copy = json.loads((site.lite / "files" / relative).read_text(encoding="utf-8"))
         tagged = [c for c in copy["cells"] if "lite-install" in c["metadata"].get("tags", [])]
         assert len(tagged) == 1, lesson.name
         install = tagged[0]
