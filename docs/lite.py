@@ -19,6 +19,11 @@ site follows it when the widget packages change:
 The lite copies of the lessons get one extra first code cell that installs
 those packages into the browser's Python (``%pip`` is piplite there); the
 lessons themselves stay as they are.
+
+JupyterLite itself (its build and the Pyodide kernel, the ``lite`` extra)
+runs from an environment of its own (:mod:`docs.lite_env`), never from the
+one of the lessons' JupyterLab; the widget packages are read from this one,
+where the lessons run.
 """
 
 from __future__ import annotations
@@ -40,6 +45,8 @@ except ModuleNotFoundError:  # Python 3.10
 
 from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
+
+from docs.lite_env import LiteEnvironment, environment
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LESSONS = ROOT / "lessons"
@@ -74,6 +81,17 @@ def kernel_requirements() -> list[Requirement]:
     ]
 
 
+def _distribution(name: str, path: list[str] | None = None) -> metadata.Distribution | None:
+    """The installed distribution ``name``: on ``path`` (site-packages
+    folders) if given, else in this environment."""
+    if path is None:
+        try:
+            return metadata.distribution(name)
+        except metadata.PackageNotFoundError:
+            return None
+    return next(iter(metadata.distributions(name=name, path=path)), None)
+
+
 def _requires(name: str) -> list[str]:
     """Names of what an installed distribution requires (markers evaluated)."""
     try:
@@ -101,12 +119,11 @@ def closure(names: list[str]) -> set[str]:
     return seen
 
 
-def labextensions(distribution: str) -> list[pathlib.Path]:
-    """The prebuilt JupyterLab extensions an installed distribution ships."""
-    try:
-        files = metadata.distribution(distribution).files or []
-    except metadata.PackageNotFoundError:
-        return []
+def labextensions(distribution: str, path: list[str] | None = None) -> list[pathlib.Path]:
+    """The prebuilt JupyterLab extensions an installed distribution ships
+    (installed on ``path`` if given, else in this environment)."""
+    found_distribution = _distribution(distribution, path)
+    files = (found_distribution.files or []) if found_distribution else []
     found = []
     for file in files:
         parts = pathlib.PurePath(file).parts
@@ -127,9 +144,17 @@ def widget_distributions() -> list[str]:
     return sorted(name for name in kernel - app if labextensions(name))
 
 
-def federated_extensions() -> list[pathlib.Path]:
-    """Extension folders to federate: the Pyodide kernel's and the widgets'."""
-    folders = labextensions(KERNEL_DISTRIBUTION)
+def _kernel_extensions(lite: LiteEnvironment) -> list[pathlib.Path]:
+    folders = labextensions(KERNEL_DISTRIBUTION, [str(lite.site_packages)])
+    if not folders:
+        raise RuntimeError(f"{KERNEL_DISTRIBUTION} ships no JupyterLab extension in {lite.prefix}")
+    return folders
+
+
+def federated_extensions(lite: LiteEnvironment) -> list[pathlib.Path]:
+    """Extension folders to federate: the Pyodide kernel's (from the lite
+    build environment) and the widgets' (from this one)."""
+    folders = _kernel_extensions(lite)
     for name in widget_distributions():
         folders += labextensions(name)
     return folders
@@ -142,22 +167,22 @@ def provided_by_pyodide() -> set[str]:
     return closure([PYODIDE_KERNEL_PYTHON] + [Requirement(d).name for d in project["dependencies"]])
 
 
-def provided_by_the_kernel() -> set[str]:
+def provided_by_the_kernel(lite: LiteEnvironment) -> set[str]:
     """What the Pyodide kernel's extension serves itself (its piplite index:
     ipykernel and widgetsnbextension stand-ins, piplite, the kernel)."""
     names: set[str] = set()
-    for folder in labextensions(KERNEL_DISTRIBUTION):
+    for folder in _kernel_extensions(lite):
         for index in folder.glob("static/pypi/all.json"):
             names |= {canonicalize_name(n) for n in json.loads(index.read_text(encoding="utf-8"))}
     return names
 
 
-def bundled_distributions() -> dict[str, str]:
+def bundled_distributions(lite: LiteEnvironment) -> dict[str, str]:
     """Name -> installed version of every distribution the kernel packages
     need in the browser that neither Pyodide nor its kernel brings (comm,
     ipywidgets and its JupyterLab half, anywidget, ...): served with the site."""
     needed = closure([r.name for r in kernel_requirements()])
-    needed -= provided_by_pyodide() | provided_by_the_kernel()
+    needed -= provided_by_pyodide() | provided_by_the_kernel(lite)
     found = {}
     for name in sorted(needed):
         try:
@@ -167,9 +192,9 @@ def bundled_distributions() -> dict[str, str]:
     return found
 
 
-def install_line(wheel_version: str) -> str:
-    """The ``%pip`` line of the lite copies."""
-    bundled = bundled_distributions()
+def install_line(wheel_version: str, bundled: dict[str, str]) -> str:
+    """The ``%pip`` line of the lite copies; ``bundled`` as from
+    :func:`bundled_distributions`."""
     packages = [f"splinekit=={wheel_version}"]
     for requirement in kernel_requirements():
         name = canonicalize_name(requirement.name)
@@ -180,7 +205,7 @@ def install_line(wheel_version: str) -> str:
     return "%pip install -q " + " ".join(packages)
 
 
-def install_cell(wheel_version: str) -> dict:
+def install_cell(wheel_version: str, bundled: dict[str, str]) -> dict:
     return {
         "cell_type": "code",
         "execution_count": None,
@@ -191,18 +216,18 @@ def install_cell(wheel_version: str) -> dict:
             "# In the browser (JupyterLite) only: install splinekit and the widget\n",
             "# packages into this browser's Python. They come with this site; numpy\n",
             "# and matplotlib come with Pyodide. A normal JupyterLab has them already.\n",
-            install_line(wheel_version),
+            install_line(wheel_version, bundled),
         ],
     }
 
 
-def lite_copy(notebook: dict, wheel_version: str) -> dict:
+def lite_copy(notebook: dict, wheel_version: str, bundled: dict[str, str]) -> dict:
     """The lesson with the install cell before its first code cell, naming
     the Pyodide kernel (so opening it changes nothing)."""
     notebook = copy.deepcopy(notebook)
     cells = notebook["cells"]
     first_code = next((i for i, c in enumerate(cells) if c["cell_type"] == "code"), len(cells))
-    cell = install_cell(wheel_version)
+    cell = install_cell(wheel_version, bundled)
     if (notebook.get("nbformat"), notebook.get("nbformat_minor", 0)) < (4, 5):
         del cell["id"]  # cell ids arrived with nbformat 4.5
     cells.insert(first_code, cell)
@@ -263,7 +288,9 @@ def fetch_wheels(wanted: dict[str, str], target: pathlib.Path, cache: pathlib.Pa
 
 def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
     """Build the lite site into ``output``; ``work`` holds its sources and
-    the wheel cache. Returns what went in."""
+    the wheel cache. Returns what went in. JupyterLite's build runs in the
+    lite build environment (made on first use)."""
+    lite = environment()
     lite_dir = work / "lite-src"
     shutil.rmtree(lite_dir, ignore_errors=True)
     contents = lite_dir / "contents"
@@ -271,7 +298,7 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
     contents.mkdir(parents=True)
     wheel = build_wheel(pypi)
     version = wheel.name.split("-")[1]
-    bundled = bundled_distributions()
+    bundled = bundled_distributions(lite)
     fetch_wheels(bundled, pypi, work / "wheel-cache")
 
     lessons = []
@@ -284,13 +311,13 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
         if source.suffix == ".ipynb" and relative.parent.name in ("", "de"):
             # a lesson, English or German: with its install cell
             notebook = json.loads(source.read_text(encoding="utf-8"))
-            text = json.dumps(lite_copy(notebook, version), ensure_ascii=False, indent=1)
+            text = json.dumps(lite_copy(notebook, version, bundled), ensure_ascii=False, indent=1)
             target.write_text(text + "\n", encoding="utf-8")
             lessons.append(relative.as_posix())
         else:
             shutil.copy2(source, target)
 
-    extensions = federated_extensions()
+    extensions = federated_extensions(lite)
     config = {
         "LiteBuildConfig": {
             "apps": ["lab"],
@@ -306,7 +333,7 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
     (lite_dir / "jupyter-lite.json").write_text(json.dumps(settings, indent=1))
     shutil.rmtree(output, ignore_errors=True)
     result = subprocess.run(
-        [sys.executable, "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir)],
+        [str(lite.python), "-m", "jupyterlite_core", "build", "--lite-dir", str(lite_dir)],
         cwd=lite_dir, capture_output=True, text=True,
     )
     (work / "lite-build.log").write_text(result.stdout + result.stderr, encoding="utf-8")
@@ -314,6 +341,7 @@ def build_lite(output: pathlib.Path, work: pathlib.Path) -> dict:
         sys.stderr.write(result.stdout[-4000:] + result.stderr[-4000:])
         raise RuntimeError(f"jupyter lite build failed (log: {work / 'lite-build.log'})")
     return {
+        "environment": str(lite.prefix),
         "lessons": lessons,
         "wheels": sorted(p.name for p in pypi.glob("*.whl")),
         "extensions": [json.loads((p / "package.json").read_text())["name"] for p in extensions],
