@@ -23,7 +23,10 @@
 //   createPainter   the layers drawn on a 2-D context
 //   createPointer   mouse, touch and pen, through a small input interface
 //   createKeyboard  Tab, the arrows, Insert and Delete, through the same
-//   watchControls   the widget's sliders, heard in the page
+//   createControls  the figure's own controls (sliders, menus, checkboxes, toggle
+//                   buttons, readouts), from the kernel's specs and values
+//   createLines     the message line and the note under the figure; the watch
+//                   of the kernel's answers (waiting, gone)
 //   render          anywidget's entry: the canvases, the model's traits, wiring
 
 /**
@@ -35,7 +38,9 @@
  * @typedef {{version: number, width: number, height: number, scale: number,
  *            fit?: number, pixels_per_point: number, axes: Axes[]}} PictureMeta
  * @typedef {{id: string, axes: number, target: string | null, source: string,
- *            style: any}} Layer
+ *            follow?: string, style: any}} Layer
+ *   `follow: "hull"`: the page computes its vertices, the convex hull of the
+ *   target's points
  * @typedef {{name: string, axes: number, local: boolean, addable: boolean}} Target
  * @typedef {{width?: number, height?: number, pick_radius?: number, layers?: Layer[],
  *            targets?: Target[], move_interval_ms?: number | null, key_step?: number[],
@@ -166,6 +171,43 @@ export function floats(view) {
   return new Float64Array(bytes.slice().buffer);
 }
 
+/**
+ * The corners of the convex hull of 2-D points, counter-clockwise, as
+ * splinekit.plot.convex_hull_vertices gives them: Andrew's monotone chain
+ * over the points sorted by x (then y), duplicates dropped, every point
+ * where a chain does not turn left (cross product <= 0) dropped; it starts
+ * at the lowest-x point (lowest y among those). Fewer than three distinct
+ * points: those, sorted; collinear points: the two ends.
+ * @param {Point[]} P @returns {number[][]}
+ */
+export function convexHull(P) {
+  const sorted = P.map((p) => [p[0], p[1]]).sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  const unique = sorted.filter((p, i) => i === 0 || p[0] !== sorted[i - 1][0] ||
+                                         p[1] !== sorted[i - 1][1]);
+  if (unique.length < 3) return unique;
+  const lower = hullChain(unique);
+  const upper = hullChain(unique.slice().reverse());
+  return lower.slice(0, -1).concat(upper.slice(0, -1));
+}
+
+/** One chain of the monotone chain: the points kept where it turns left.
+ * @param {number[][]} sequence @returns {number[][]} */
+function hullChain(sequence) {
+  /** @type {number[][]} */
+  const hull = [];
+  for (const p of sequence) {
+    while (hull.length >= 2) {
+      const a = hull[hull.length - 2];
+      const b = hull[hull.length - 1];
+      const cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+      if (cross > 0) break;
+      hull.pop();
+    }
+    hull.push(p);
+  }
+  return hull;
+}
+
 // -- what the page shows ------------------------------------------------------------
 
 /**
@@ -195,6 +237,7 @@ export function createFigure() {
   let updateSeq = 0;
   /** @type {string | null} */
   let focus = null; // the target the keyboard moves
+  let gone = false; // no kernel any more: its data layers no longer follow
 
   /** @param {string | null} name @returns {Target | null} */
   function target(name) {
@@ -212,7 +255,15 @@ export function createFigure() {
       const W = weights[layer.id];
       return W && P && W.cols === P.length ? weighted(W, P) : null; // not in step: skip
     }
+    if (layer.follow === "hull") return P ? convexHull(P) : [];
     return data[layer.id] || [];
+  }
+
+  /** @param {Layer} layer @returns {boolean} whether it is drawn (a kernel gone:
+   * not the layers whose data would follow the points) */
+  function showing(layer) {
+    if (gone && layer.source === "data" && layer.target !== null) return false;
+    return !!visible[layer.id];
   }
 
   return {
@@ -222,6 +273,8 @@ export function createFigure() {
     get updateSeq() { return updateSeq; },
     get focus() { return focus; },
     set focus(name) { focus = name; },
+    get gone() { return gone; },
+    set gone(value) { gone = value; },
     points, selected, target, vertices,
     /** @param {Scene} next */
     takeScene(next) {
@@ -263,7 +316,7 @@ export function createFigure() {
       const shown = [];
       for (const layer of layers) {
         const axes = meta && meta.axes[layer.axes];
-        if (!visible[layer.id] || !axes || !axes.transform) continue;
+        if (!showing(layer) || !axes || !axes.transform) continue;
         const V = project(vertices(layer), axes);
         if (V && V.length) shown.push({ layer, axes, vertices: V });
       }
@@ -273,8 +326,8 @@ export function createFigure() {
     kernelSelected() {
       return Object.fromEntries(Object.entries(selected).filter(([n]) => kernelSelects.has(n)));
     },
-    /** @param {Layer} layer @returns {boolean} */
-    isVisible(layer) { return !!visible[layer.id]; },
+    /** @param {Layer} layer @returns {boolean} whether it is drawn */
+    isVisible: showing,
   };
 }
 
@@ -328,6 +381,31 @@ export function addTarget(figure, x, y) {
 // -- messages to the kernel ------------------------------------------------------------
 
 /**
+ * `message` into the queue of messages not yet sent, merged with the one
+ * waiting of its kind: a move replaces the move of the same point right
+ * before it, a mouse move the mouse move right before it, a control's value
+ * the same control's first unsent value (where that one was). Returns the
+ * queue.
+ * @param {Message[]} queue @param {Message} message @returns {Message[]}
+ */
+export function enqueue(queue, message) {
+  const last = queue[queue.length - 1];
+  const same = (/** @type {Message} */ m) => m.type === "control" && m.name === message.name;
+  if (message.type === "move" && last && last.type === "move" &&
+      last.target === message.target && last.index === message.index) {
+    queue[queue.length - 1] = message;
+  } else if (message.type === "mouse" && message.event === "move" && last &&
+             last.type === "mouse" && last.event === "move") {
+    queue[queue.length - 1] = message;
+  } else if (message.type === "control" && queue.some(same)) {
+    queue[queue.findIndex(same)] = message;
+  } else {
+    queue.push(message);
+  }
+  return queue;
+}
+
+/**
  * The page's messages to the kernel, paced: at most `pacing().in_flight`
  * unanswered (one unanswered for `lost_after_ms` counts as lost); a move
  * replaces the move of the same point still waiting (the newest wins), a
@@ -356,19 +434,7 @@ export function createOutbox({ transport, pacing, moveInterval, now = () => perf
 
   /** @param {Message} message the newest of its kind replaces the one waiting */
   function send(message) {
-    const last = queue[queue.length - 1];
-    const same = (/** @type {Message} */ m) => m.type === "control" && m.name === message.name;
-    if (message.type === "move" && last && last.type === "move" &&
-        last.target === message.target && last.index === message.index) {
-      queue[queue.length - 1] = message;
-    } else if (message.type === "mouse" && message.event === "move" && last &&
-               last.type === "mouse" && last.event === "move") {
-      queue[queue.length - 1] = message;
-    } else if (message.type === "control" && queue.some(same)) {
-      queue[queue.findIndex(same)] = message; // where the first unsent one was
-    } else {
-      queue.push(message);
-    }
+    enqueue(queue, message);
     pump();
   }
 
@@ -377,7 +443,7 @@ export function createOutbox({ transport, pacing, moveInterval, now = () => perf
     const time = now();
     const { in_flight: most, lost_after_ms: lost } = pacing();
     if (inFlight > 0 && time - sentAt > lost) inFlight = 0;
-    while (queue.length && inFlight < most) {
+    while (kernel && queue.length && inFlight < most) {
       const message = queue[0];
       if (message.type === "move") {
         const interval = moveInterval(message.target);
@@ -806,45 +872,704 @@ function between(P, index) {
   return a.slice();
 }
 
+// -- the figure's controls -------------------------------------------------------------------
+
 /**
- * The widget's sliders, heard in the page: an ipywidgets slider sends its
- * next change only after the kernel has answered the last one; the page
- * passes its changes on itself, paced as its own moves (where the frontend
- * lets a widget find another one's model). Returns a function that stops it.
- * @param {any} model the page's model (its `controls`: name -> model id)
- * @param {(name: string, value: any) => void} moved
- * @returns {() => void}
+ * @typedef {{name: string, kind: string, label?: string, min?: number, max?: number,
+ *            step?: number, format?: string, options?: string[], disabled?: boolean,
+ *            group?: number, points?: boolean}} ControlSpec
+ *   one control of the `controls` trait (its value is in the `values` trait)
  */
-export function watchControls(model, moved) {
-  /** @type {[any, () => void][]} */
-  const watched = [];
-  let closed = false;
-  const manager = model.widget_manager;
-  (async () => {
-    if (!manager || typeof manager.get_model !== "function") return;
-    for (const [name, id] of Object.entries(model.get("controls") || {})) {
-      let other;
-      try { other = await manager.get_model(id); } catch (error) { continue; }
-      if (closed) return;
-      if (!other || typeof other.on !== "function") continue;
-      const handler = () => {
-        // a value the kernel set is no move (ipywidgets applies kernel state
-        // under _state_lock)
-        const lock = other._state_lock;
-        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-        moved(name, other.get("value"));
-      };
-      other.on("change:value", handler);
-      watched.push([other, handler]);
+
+/**
+ * `x` with `digits` digits after the point, as Python's format(x, ".Nf")
+ * writes it: a tie (an exact half in binary) rounds to even, a negative
+ * number that rounds to zero keeps its sign.
+ * @param {number} x @param {number} digits @returns {string}
+ */
+export function fixed(x, digits) {
+  if (Number.isNaN(x)) return "nan";
+  if (!Number.isFinite(x)) return x > 0 ? "inf" : "-inf";
+  const sign = x < 0 || Object.is(x, -0) ? "-" : "";
+  const size = Math.abs(x);
+  if (size >= 1e21) return sign + size.toFixed(digits); // no such slider value
+  let text = size.toFixed(digits);
+  const exact = size.toFixed(100); // every digit of the double
+  const cut = exact.indexOf(".") + 1 + digits;
+  if (/^50*$/.test(exact.slice(cut))) { // a tie: toFixed took the larger, Python the even
+    const last = Number((digits ? exact.slice(0, cut) : exact.slice(0, cut - 1)).slice(-1));
+    if (last % 2 === 0) text = digits ? exact.slice(0, cut) : exact.slice(0, cut - 1);
+  }
+  return sign + text;
+}
+
+/**
+ * A slider's value as its readout shows it: `format` of Python's format
+ * mini-language, ".Nf" or "d" (none: "d" for whole numbers of an int
+ * slider, else as many digits as the step has).
+ * @param {string | undefined} format @param {number} value @param {number} [step]
+ * @returns {string}
+ */
+export function formatValue(format, value, step) {
+  const places = format && /^\.(\d+)f$/.exec(format);
+  if (places) return fixed(Number(value), Number(places[1]));
+  if (format === "d") return fixed(Math.round(Number(value)), 0);
+  return fixed(Number(value), stepDigits(step));
+}
+
+/** @param {number | undefined} step @returns {number} the digits after the point it has */
+export function stepDigits(step) {
+  if (!step || !Number.isFinite(step)) return 2;
+  const text = String(step);
+  const exponent = /e-(\d+)$/.exec(text);
+  if (exponent) {
+    const mantissa = text.split("e")[0].split(".")[1] || "";
+    return Math.min(20, Number(exponent[1]) + mantissa.length);
+  }
+  return (text.split(".")[1] || "").length;
+}
+
+/**
+ * The value of a control's input, in the JSON form of the `values` trait:
+ * the text of a range input -> a number (int slider: a whole one), a
+ * select's selected indices -> an index (menu) or a list (multi).
+ * @param {ControlSpec} spec @param {string | number[] | boolean} raw
+ * @returns {number | number[] | boolean | string}
+ */
+export function readValue(spec, raw) {
+  switch (spec.kind) {
+    case "slider": return Number(raw);
+    case "int-slider": return Math.round(Number(raw));
+    case "menu": return Array.isArray(raw) ? (raw.length ? raw[0] : -1) : Number(raw);
+    case "multi": return Array.isArray(raw) ? raw.slice() : [Number(raw)];
+    case "checkbox": return !!raw;
+    case "toggle": return Number(raw);
+    default: return String(raw);
+  }
+}
+
+/**
+ * The controls in their columns: one list per group, the groups in the
+ * order of their numbers, each keeping the specs' order.
+ * @param {ControlSpec[]} specs @returns {ControlSpec[][]}
+ */
+export function groupControls(specs) {
+  /** @type {Map<number, ControlSpec[]>} */
+  const groups = new Map();
+  for (const spec of specs) {
+    const group = Number.isFinite(spec.group) ? Number(spec.group) : 0;
+    if (!groups.has(group)) groups.set(group, []);
+    /** @type {ControlSpec[]} */ (groups.get(group)).push(spec);
+  }
+  return [...groups.keys()].sort((a, b) => a - b).map((g) => /** @type {ControlSpec[]} */ (groups.get(g)));
+}
+
+/** @param {any} specs the `controls` trait @returns {ControlSpec[]} its specs (anything else: none) */
+export function controlSpecs(specs) {
+  return Array.isArray(specs) ? specs.filter((s) => s && typeof s.name === "string") : [];
+}
+
+/**
+ * The toggle button an arrow key goes to from button `index` of `count`
+ * (left and up: the one before, right and down: the next, round the ends;
+ * Home, End: the first, the last); another key: null.
+ * @param {string} key @param {number} index @param {number} count @returns {number | null}
+ */
+export function toggleStep(key, index, count) {
+  if (!count) return null;
+  if (key === "ArrowLeft" || key === "ArrowUp") return (index - 1 + count) % count;
+  if (key === "ArrowRight" || key === "ArrowDown") return (index + 1) % count;
+  if (key === "Home") return 0;
+  if (key === "End") return count - 1;
+  return null;
+}
+
+/**
+ * The points of a target after a point of it was let go at `xy`: a copy.
+ * @param {Point[]} P @param {number} index @param {number[]} xy @returns {Point[]}
+ */
+export function releasedPoints(P, index, xy) {
+  const copy = P.map((p) => p.slice());
+  if (index >= 0 && index < copy.length) copy[index] = xy.slice();
+  return copy;
+}
+
+/**
+ * One control in the page.
+ * @typedef {{spec: ControlSpec, key: string, el: HTMLElement, value: any,
+ *            held: boolean, show: (value: any) => void, focusable: () => HTMLElement[]}} Control
+ * What a control tells: `moved` (send the value to the kernel now), `set`
+ * (it was let go: the `values` trait takes it).
+ * @typedef {{moved: (name: string, value: any) => void,
+ *            set: (name: string, value: any) => void}} ControlHooks
+ */
+
+let controlIds = 0;
+
+/** @param {Document} doc @param {string} tag @param {string} [className] @param {string} [text] */
+function element(doc, tag, className, text) {
+  const node = doc.createElement(tag);
+  if (className) node.className = className;
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+/** @param {Document} doc @param {ControlSpec} spec @returns {HTMLElement} */
+function controlBox(doc, spec) {
+  const box = element(doc, "div", "splinekit-control");
+  box.dataset.name = spec.name;
+  box.dataset.kind = spec.kind;
+  if (spec.disabled) box.classList.add("disabled");
+  return box;
+}
+
+/** @param {Document} doc @param {ControlSpec} spec @param {string} [forId] */
+function controlLabel(doc, spec, forId) {
+  const label = /** @type {HTMLLabelElement} */ (element(doc, "label", "splinekit-label",
+                                                         spec.label || ""));
+  if (forId) label.htmlFor = forId;
+  return label;
+}
+
+/**
+ * A slider (float or int): label, range input on its step grid, readout.
+ * While the pointer holds it, the kernel's values wait.
+ * @param {Document} doc @param {ControlSpec} spec @param {ControlHooks} hooks @returns {Control}
+ */
+function makeSlider(doc, spec, hooks) {
+  const box = controlBox(doc, spec);
+  const input = /** @type {HTMLInputElement} */ (element(doc, "input"));
+  input.type = "range";
+  input.id = `splinekit-control-${++controlIds}`;
+  const step = spec.step || (spec.kind === "int-slider" ? 1 : 0.01);
+  input.min = String(spec.min ?? 0);
+  input.max = String(spec.max ?? 1);
+  input.step = String(step);
+  input.disabled = !!spec.disabled;
+  const readout = element(doc, "span", "splinekit-readout");
+  box.append(controlLabel(doc, spec, input.id), input, readout);
+  const control = /** @type {Control} */ ({
+    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    /** @param {any} value */
+    show(value) {
+      control.value = value;
+      input.value = String(value);
+      readout.textContent = formatValue(spec.format, value, step);
+    },
+    focusable: () => [input],
+  });
+  let pressed = /** @type {any} */ (null); // the value when the pointer took it
+  let waiting = /** @type {any} */ (undefined); // a kernel value that came meanwhile
+  const take = () => {
+    const value = readValue(spec, input.value);
+    control.value = value;
+    readout.textContent = formatValue(spec.format, value, step);
+    return value;
+  };
+  input.addEventListener("input", () => hooks.moved(spec.name, take()));
+  input.addEventListener("change", () => { letGo(false); hooks.set(spec.name, take()); });
+  /** @param {boolean} still whether nothing changed: then the kernel's value shows */
+  function letGo(still) {
+    if (!control.held) return;
+    control.held = false;
+    const kernel = waiting;
+    waiting = undefined;
+    if (still && kernel !== undefined && readValue(spec, input.value) === pressed) control.show(kernel);
+  }
+  input.addEventListener("pointerdown", () => {
+    control.held = true;
+    pressed = readValue(spec, input.value);
+    const up = () => { doc.removeEventListener("pointerup", up, true);
+                       doc.removeEventListener("pointercancel", up, true); letGo(true); };
+    doc.addEventListener("pointerup", up, true);
+    doc.addEventListener("pointercancel", up, true);
+  });
+  const show = control.show;
+  control.show = (value) => { if (control.held) waiting = value; else show(value); };
+  return control;
+}
+
+/**
+ * A menu (one option) or a multi (several): label and select.
+ * @param {Document} doc @param {ControlSpec} spec @param {ControlHooks} hooks @returns {Control}
+ */
+function makeSelect(doc, spec, hooks) {
+  const box = controlBox(doc, spec);
+  const select = /** @type {HTMLSelectElement} */ (element(doc, "select"));
+  select.id = `splinekit-control-${++controlIds}`;
+  select.multiple = spec.kind === "multi";
+  select.disabled = !!spec.disabled;
+  (spec.options || []).forEach((text, index) => {
+    const option = /** @type {HTMLOptionElement} */ (element(doc, "option", undefined, String(text)));
+    option.value = String(index);
+    select.append(option);
+  });
+  if (select.multiple) select.size = Math.min(Math.max((spec.options || []).length, 2), 6);
+  box.append(controlLabel(doc, spec, select.id), select);
+  const selected = () => [...select.options].filter((o) => o.selected).map((o) => Number(o.value));
+  const control = /** @type {Control} */ ({
+    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    /** @param {any} value */
+    show(value) {
+      control.value = value;
+      const chosen = new Set(Array.isArray(value) ? value : [value]);
+      [...select.options].forEach((o, i) => { o.selected = chosen.has(i); });
+    },
+    focusable: () => [select],
+  });
+  select.addEventListener("change", () => {
+    const value = readValue(spec, selected());
+    control.value = value;
+    hooks.moved(spec.name, value);
+    hooks.set(spec.name, value);
+  });
+  return control;
+}
+
+/**
+ * A checkbox: its label holds the box and the text.
+ * @param {Document} doc @param {ControlSpec} spec @param {ControlHooks} hooks @returns {Control}
+ */
+function makeCheckbox(doc, spec, hooks) {
+  const box = controlBox(doc, spec);
+  const label = element(doc, "label", "splinekit-label");
+  const input = /** @type {HTMLInputElement} */ (element(doc, "input"));
+  input.type = "checkbox";
+  input.disabled = !!spec.disabled;
+  label.append(input, element(doc, "span", "splinekit-check-text", spec.label || ""));
+  box.append(label);
+  const control = /** @type {Control} */ ({
+    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    /** @param {any} value */
+    show(value) { control.value = !!value; input.checked = !!value; },
+    focusable: () => [input],
+  });
+  input.addEventListener("change", () => {
+    control.value = input.checked;
+    hooks.moved(spec.name, input.checked);
+    hooks.set(spec.name, input.checked);
+  });
+  return control;
+}
+
+/**
+ * Toggle buttons: one pressed (aria-pressed), the arrow keys move between
+ * them and press the one they reach.
+ * @param {Document} doc @param {ControlSpec} spec @param {ControlHooks} hooks @returns {Control}
+ */
+function makeToggle(doc, spec, hooks) {
+  const box = controlBox(doc, spec);
+  const row = element(doc, "div", "splinekit-toggle");
+  row.setAttribute("role", "group");
+  if (spec.label) row.setAttribute("aria-label", spec.label);
+  const buttons = (spec.options || []).map((text) => {
+    const button = /** @type {HTMLButtonElement} */ (element(doc, "button", "splinekit-toggle-button",
+                                                             String(text)));
+    button.type = "button";
+    button.disabled = !!spec.disabled;
+    button.setAttribute("aria-pressed", "false");
+    return button;
+  });
+  row.append(...buttons);
+  box.append(controlLabel(doc, spec), row);
+  const control = /** @type {Control} */ ({
+    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    /** @param {any} value */
+    show(value) {
+      control.value = value;
+      buttons.forEach((b, i) => b.setAttribute("aria-pressed", String(i === value)));
+    },
+    focusable: () => buttons,
+  });
+  /** @param {number} index */
+  const press = (index) => {
+    if (index === control.value) return;
+    control.show(index);
+    hooks.moved(spec.name, index);
+    hooks.set(spec.name, index);
+  };
+  buttons.forEach((button, index) => {
+    button.addEventListener("click", () => press(index));
+    button.addEventListener("keydown", (event) => {
+      const next = toggleStep(event.key, index, buttons.length);
+      if (next === null) return;
+      event.preventDefault();
+      buttons[next].focus();
+      press(next);
+    });
+  });
+  return control;
+}
+
+/**
+ * A readout: HTML the kernel writes (trusted: the kernel is the figure's
+ * author), under its label when it has one.
+ * @param {Document} doc @param {ControlSpec} spec @returns {Control}
+ */
+function makeReadout(doc, spec) {
+  const box = controlBox(doc, spec);
+  const html = element(doc, "div", "splinekit-readout-html");
+  if (spec.label) box.append(controlLabel(doc, spec));
+  box.append(html);
+  const control = /** @type {Control} */ ({
+    spec, key: JSON.stringify(spec), el: box, value: "", held: false,
+    /** @param {any} value */
+    show(value) {
+      const text = value === null || value === undefined ? "" : String(value);
+      if (text !== control.value || !html.innerHTML) html.innerHTML = text;
+      control.value = text;
+    },
+    focusable: () => [],
+  });
+  return control;
+}
+
+/** @type {Object<string, (doc: Document, spec: ControlSpec, hooks: ControlHooks) => Control>} */
+const CONTROL_MAKERS = {
+  slider: makeSlider, "int-slider": makeSlider, menu: makeSelect, multi: makeSelect,
+  checkbox: makeCheckbox, toggle: makeToggle, readout: makeReadout,
+};
+
+/**
+ * The figure's own controls, drawn from the `controls` trait (the specs, in
+ * display order) and showing the `values` trait: sliders, menus, multi
+ * selects, checkboxes, toggle buttons and readouts, in columns (one per
+ * group) that wrap. A control whose spec did not change is kept as it is
+ * (a slider being held goes on being held); the focus stays on the control
+ * that had it. Values shown from the kernel never go back to it; a slider
+ * the pointer holds takes them when it is let go (if it did not move).
+ * @param {Document} doc @param {ControlHooks} hooks
+ */
+export function createControls(doc, hooks) {
+  const root = element(doc, "div", "splinekit-controls");
+  /** @type {Map<string, Control>} */
+  let controls = new Map();
+  let layout = "";
+
+  /** @param {ControlSpec[]} specs @param {Object<string, any>} values */
+  function build(specs, values) {
+    const next = specs.map((s) => JSON.stringify(s)).join("\n");
+    if (next === layout) { show(values); return; }
+    layout = next;
+    const focus = focused();
+    /** @type {Map<string, Control>} */
+    const kept = new Map();
+    const columns = groupControls(specs).map((group) => {
+      const column = element(doc, "div", "splinekit-group");
+      for (const spec of group) {
+        const old = controls.get(spec.name);
+        const control = old && old.key === JSON.stringify(spec) ? old
+          : (CONTROL_MAKERS[spec.kind] || makeReadout)(doc, spec, hooks);
+        kept.set(spec.name, control);
+        column.append(control.el);
+      }
+      return column;
+    });
+    controls = kept;
+    root.replaceChildren(...columns);
+    root.hidden = specs.length === 0;
+    show(values);
+    if (focus) refocus(focus);
+  }
+
+  /** @returns {{name: string, index: number} | null} the control that has the focus */
+  function focused() {
+    const active = doc.activeElement;
+    if (!active || !root.contains(active)) return null;
+    for (const [name, control] of controls) {
+      const index = control.focusable().indexOf(/** @type {HTMLElement} */ (active));
+      if (index >= 0) return { name, index };
     }
-  })();
-  return () => {
-    closed = true;
-    for (const [other, handler] of watched) other.off("change:value", handler);
+    return null;
+  }
+
+  /** @param {{name: string, index: number}} focus */
+  function refocus({ name, index }) {
+    const control = controls.get(name);
+    const targets = control ? control.focusable() : [];
+    const target = targets[Math.min(index, targets.length - 1)];
+    if (target && doc.activeElement !== target) target.focus({ preventScroll: true });
+  }
+
+  /** @param {Object<string, any>} values the kernel's (a control held keeps its own) */
+  function show(values) {
+    for (const [name, control] of controls) {
+      if (name in values) control.show(values[name]);
+    }
+  }
+
+  return {
+    root, build, show,
+    /** @returns {Object<string, any>} every control's value, as shown */
+    values() { return Object.fromEntries([...controls].map(([n, c]) => [n, c.value])); },
+  };
+}
+
+// -- the lines under the figure -------------------------------------------------------------
+
+/** A message unanswered this many times `lost_after_ms`: the kernel counts as gone. */
+const GONE_AFTER_LOST = 3;
+
+/** The page's own lines, in English (the `words` trait translates them). */
+export const LINES = {
+  waiting: "Waiting for the kernel: the figure goes on drawing, and your last move goes " +
+           "to the kernel when it answers.",
+  gone: "This figure's kernel is gone: run the cell again to make it live.",
+};
+
+/**
+ * What the page says of its kernel: a message unanswered since `since` (null:
+ * none) for `lost` ms -> "waiting", for GONE_AFTER_LOST times that -> "gone".
+ * @param {number | null} since @param {number} time @param {number} lost
+ * @returns {"waiting" | "gone" | null}
+ */
+export function kernelLine(since, time, lost) {
+  if (since === null) return null;
+  const waited = time - since;
+  if (waited >= GONE_AFTER_LOST * lost) return "gone";
+  return waited >= lost ? "waiting" : null;
+}
+
+/**
+ * Watches the kernel's answers: `sent()` when a message went (the first
+ * unanswered one starts the clock), `answered()` when an ack came (the
+ * clock stops, the line goes), `failed()` when sending threw (gone at
+ * once). `changed(line)` is told each change of the line; "gone" stays
+ * until an answer comes.
+ * @param {{lostAfter: () => number, changed: (line: "waiting" | "gone" | null) => void,
+ *          now?: () => number, setTimer?: (f: () => void, ms: number) => any,
+ *          clearTimer?: (t: any) => void}} options
+ */
+export function createKernelWatch({ lostAfter, changed, now = () => performance.now(),
+                                    setTimer = setTimeout, clearTimer = clearTimeout }) {
+  /** @type {number | null} */
+  let since = null;
+  /** @type {"waiting" | "gone" | null} */
+  let line = null;
+  let timer = /** @type {any} */ (null);
+
+  /** @param {"waiting" | "gone" | null} next */
+  function become(next) {
+    if (next === line) return;
+    line = next;
+    changed(line);
+  }
+
+  function stop() { if (timer) clearTimer(timer); timer = null; }
+
+  function check() {
+    timer = null;
+    if (line !== "gone") become(kernelLine(since, now(), lostAfter()));
+    schedule();
+  }
+
+  function schedule() {
+    if (timer || since === null || line === "gone") return;
+    const lost = lostAfter();
+    const due = since + (line === "waiting" ? GONE_AFTER_LOST * lost : lost);
+    timer = setTimer(check, Math.max(0, due - now()));
+  }
+
+  return {
+    sent() { if (since === null) { since = now(); schedule(); } },
+    answered() { since = null; stop(); become(null); },
+    failed() { stop(); become("gone"); },
+    get line() { return line; },
+    close: stop,
+  };
+}
+
+/**
+ * @typedef {string | {tag: "a" | "b" | "i", href?: string, children: NoticeNode[]}} NoticeNode
+ */
+
+const ENTITIES = /** @type {Object<string, string>} */ (
+  { amp: "&", lt: "<", gt: ">", quot: "\"", apos: "'", nbsp: "\u00a0" });
+
+/** @param {string} text with HTML's character references @returns {string} */
+export function unescapeHtml(text) {
+  return text.replace(/&(#x[0-9a-f]+|#\d+|[a-z]+);/gi, (all, name) => {
+    if (name[0] === "#") {
+      const code = name[1] === "x" || name[1] === "X" ? parseInt(name.slice(2), 16)
+                                                     : parseInt(name.slice(1), 10);
+      return code > 0 && code <= 0x10ffff ? String.fromCodePoint(code) : all;
+    }
+    return ENTITIES[name.toLowerCase()] ?? all;
+  });
+}
+
+/** @param {string} href @returns {boolean} a link the notice may carry (no script) */
+function safeHref(href) {
+  const scheme = /^\s*([a-z][a-z0-9+.-]*):/i.exec(href);
+  return !scheme || ["http", "https", "mailto"].includes(scheme[1].toLowerCase());
+}
+
+/**
+ * The `notice` trait's HTML as a tree the page builds itself: text, and
+ * the elements a (with a safe href), b and i; every other tag is left out
+ * (its text stays; a script's or style's goes too), so no markup of the
+ * notice runs or loads anything.
+ * @param {string} html @returns {NoticeNode[]}
+ */
+export function parseNotice(html) {
+  /** @type {NoticeNode[]} */
+  const top = [];
+  /** @type {{tag: string, children: NoticeNode[]}[]} */
+  const open = [{ tag: "", children: top }];
+  const pattern = /<(\/?)([a-z][a-z0-9]*)\b((?:[^>"']|"[^"]*"|'[^']*')*)>|<!--[\s\S]*?-->/gi;
+  let at = 0;
+  const text = (/** @type {string} */ t) => { if (t) open[open.length - 1].children.push(unescapeHtml(t)); };
+  for (let match; (match = pattern.exec(html));) {
+    text(html.slice(at, match.index));
+    at = pattern.lastIndex;
+    const [, closing, name = "", attributes = ""] = match;
+    const tag = name.toLowerCase();
+    if (!closing && (tag === "script" || tag === "style")) { // their text is no text
+      const end = html.toLowerCase().indexOf(`</${tag}`, at);
+      at = pattern.lastIndex = end < 0 ? html.length : end;
+      continue;
+    }
+    if (tag !== "a" && tag !== "b" && tag !== "i") continue;
+    if (closing) {
+      const depth = open.map((o) => o.tag).lastIndexOf(tag);
+      if (depth > 0) open.length = depth;
+      continue;
+    }
+    /** @type {{tag: any, href?: string, children: NoticeNode[]}} */
+    const node = { tag, children: [] };
+    const href = /\bhref\s*=\s*(?:"([^"]*)"|'([^']*)'|([^\s"'>]+))/i.exec(attributes);
+    if (tag === "a" && href) {
+      const value = unescapeHtml(href[1] ?? href[2] ?? href[3] ?? "");
+      if (safeHref(value)) node.href = value;
+    }
+    open[open.length - 1].children.push(node);
+    open.push(node);
+  }
+  text(html.slice(at));
+  return top;
+}
+
+/** @param {NoticeNode[]} nodes @returns {string} their text */
+export function noticeText(nodes) {
+  return nodes.map((n) => (typeof n === "string" ? n : noticeText(n.children))).join("");
+}
+
+/** @param {Document} doc @param {NoticeNode[]} nodes @returns {Node[]} */
+function noticeNodes(doc, nodes) {
+  return nodes.map((node) => {
+    if (typeof node === "string") return doc.createTextNode(node);
+    const el = doc.createElement(node.tag);
+    if (node.tag === "a" && node.href !== undefined) {
+      el.setAttribute("href", node.href);
+      el.setAttribute("target", "_blank");
+      el.setAttribute("rel", "noopener");
+    }
+    el.append(...noticeNodes(doc, node.children));
+    return el;
+  });
+}
+
+/**
+ * A word of the page in the figure's language: `words` (English ->
+ * translation, the kernel's), English where it has none.
+ * @param {any} words @param {string} english @returns {string}
+ */
+export function translate(words, english) {
+  const word = words && typeof words === "object" ? words[english] : undefined;
+  return typeof word === "string" && word ? word : english;
+}
+
+/**
+ * The message line (the `message` trait) and the note under the figure:
+ * the page's own line about its kernel if there is one, else the `notice`
+ * trait. Both hidden when empty.
+ * @param {Document} doc
+ */
+export function createLines(doc) {
+  const message = doc.createElement("div");
+  message.className = "splinekit-message";
+  message.setAttribute("role", "status");
+  message.hidden = true;
+  const note = doc.createElement("div");
+  note.className = "splinekit-note";
+  note.setAttribute("aria-live", "polite");
+  note.hidden = true;
+  return {
+    message, note,
+    /** @param {any} value the `message` trait, {text, error} */
+    showMessage(value) {
+      const text = value && typeof value.text === "string" ? value.text : "";
+      message.textContent = text;
+      message.classList.toggle("error", !!(value && value.error));
+      message.hidden = !text;
+    },
+    /** @param {string | null} line the page's own line (translated), or null
+     *  @param {any} notice the `notice` trait's HTML */
+    showNote(line, notice) {
+      if (line) note.replaceChildren(doc.createTextNode(line));
+      else note.replaceChildren(...noticeNodes(doc, parseNotice(typeof notice === "string" ? notice : "")));
+      note.hidden = !note.textContent;
+    },
   };
 }
 
 // -- anywidget's entry ---------------------------------------------------------------------
+
+/** The figure's look, like JupyterLab's widgets (its variables, with fallbacks for a plain page). */
+const STYLE = `
+.splinekit-figure { font-family: var(--jp-ui-font-family, system-ui, -apple-system, "Segoe UI",
+    Roboto, Helvetica, Arial, sans-serif); font-size: var(--jp-widgets-font-size, 13px);
+  color: var(--jp-ui-font-color1, rgba(0, 0, 0, 0.87)); line-height: 1.3; }
+.splinekit-controls { display: flex; flex-wrap: wrap; align-items: flex-start; gap: 4px 24px;
+  margin: 0 0 6px; }
+.splinekit-controls[hidden], .splinekit-message[hidden], .splinekit-note[hidden] { display: none; }
+.splinekit-group { display: flex; flex-direction: column; gap: 4px; min-width: 0; }
+.splinekit-control { display: flex; align-items: center; gap: 6px; box-sizing: border-box;
+  min-height: var(--jp-widgets-inline-height, 28px); }
+.splinekit-control.disabled { opacity: 0.6; }
+.splinekit-label { flex: 0 0 auto; min-width: var(--jp-widgets-inline-label-width, 80px);
+  text-align: right; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
+.splinekit-label:empty { display: none; }
+.splinekit-control[data-kind=checkbox] .splinekit-label { display: inline-flex; align-items: center;
+  gap: 6px; text-align: left; min-width: 0; cursor: pointer; }
+.splinekit-control input[type=range] { width: var(--jp-widgets-slider-width, 160px); margin: 0 4px;
+  accent-color: var(--jp-brand-color1, #2196f3); }
+.splinekit-control input[type=checkbox] { margin: 0; accent-color: var(--jp-brand-color1, #2196f3); }
+.splinekit-readout { min-width: 3.5em; font-variant-numeric: tabular-nums; white-space: nowrap; }
+.splinekit-control select { font: inherit; color: var(--jp-widgets-input-color,
+    var(--jp-ui-font-color1, #000)); background: var(--jp-widgets-input-background-color,
+    var(--jp-layout-color1, #fff)); border: var(--jp-widgets-input-border-width, 1px) solid
+    var(--jp-widgets-input-border-color, var(--jp-border-color1, #9e9e9e));
+  border-radius: 0; min-width: 148px; padding: 2px 4px; box-sizing: border-box; }
+.splinekit-control select:not([multiple]) { height: var(--jp-widgets-inline-height, 28px); }
+.splinekit-toggle { display: inline-flex; flex-wrap: wrap; gap: 2px; }
+.splinekit-toggle-button { font: inherit; color: var(--jp-ui-font-color1, rgba(0, 0, 0, 0.8));
+  background: var(--jp-layout-color2, #eee); border: 0; border-radius: 0; padding: 0 12px;
+  height: var(--jp-widgets-inline-height, 28px); cursor: pointer; }
+.splinekit-toggle-button:hover:not(:disabled) { box-shadow: 0 1px 2px rgba(0, 0, 0, 0.25); }
+.splinekit-toggle-button[aria-pressed=true] { background: var(--jp-layout-color3, #bdbdbd);
+  box-shadow: inset 0 1px 3px rgba(0, 0, 0, 0.25); }
+.splinekit-toggle-button:disabled { cursor: default; }
+.splinekit-control select:focus-visible, .splinekit-toggle-button:focus-visible,
+.splinekit-control input:focus-visible { outline: 1px solid
+    var(--jp-widgets-input-focus-border-color, #64b5f6); outline-offset: 1px; }
+.splinekit-readout-html { font-variant-numeric: tabular-nums; }
+.splinekit-readout-html table { border-collapse: collapse; }
+.splinekit-readout-html th, .splinekit-readout-html td { padding: 1px 6px; text-align: right; }
+.splinekit-message { margin: 2px 0 4px; white-space: pre-wrap; }
+.splinekit-message.error { color: var(--jp-error-color1, #d32f2f); }
+.splinekit-note { margin: 4px 0 0; color: var(--jp-ui-font-color2, rgba(0, 0, 0, 0.54)); }
+.splinekit-note a { color: var(--jp-content-link-color, #1976d2); }
+`;
+
+/** The figure's style sheet in `doc`, once (id "splinekit-style"). @param {Document} doc */
+function injectStyle(doc) {
+  if (doc.getElementById("splinekit-style")) return;
+  const style = doc.createElement("style");
+  style.id = "splinekit-style";
+  style.textContent = STYLE;
+  (doc.head || doc.documentElement).append(style);
+}
 
 /**
  * The two canvases in `el`, sized to the picture (device px) and its CSS size.
@@ -977,14 +1702,17 @@ function reportView(el, scene, sendNow) {
 }
 
 /**
- * What a test (or the curious) reads of the page: the counters, and what it
- * shows as data.
+ * What a test (or the curious) reads of the page: the counters, what it
+ * shows as data, its controls' values as shown and the note's text.
  * @param {Figure} figure @param {any} outbox @param {any} pointer @param {any} pictures
  * @param {Object<string, number>} stats
+ * @param {{controls: () => Object<string, any>, note: () => string}} panel
  */
-function probe(figure, outbox, pointer, pictures, stats) {
+function probe(figure, outbox, pointer, pictures, stats, panel) {
   return {
     stats,
+    controls: panel.controls,
+    note: panel.note,
     snapshot() {
       const meta = figure.meta;
       return {
@@ -1007,14 +1735,85 @@ function probe(figure, outbox, pointer, pictures, stats) {
   };
 }
 
+/**
+ * The model's side of the controls and the lines: the controls drawn from
+ * `controls` and `values`, the page's values saved back (`values`, and
+ * `points` after a release), the message line, and the note: the watch of
+ * the kernel's answers, or the `notice`. `gone(yes)` is told when the
+ * kernel goes or comes back. Returns the parts and the model events it hears.
+ * @param {any} model @param {Document} doc
+ * @param {{send: (m: Message) => void, gone: (yes: boolean) => void}} hooks
+ */
+function createPanel(model, doc, hooks) {
+  let lost = false;
+  const watch = createKernelWatch({
+    lostAfter: () => (model.get("pacing") || {}).lost_after_ms,
+    changed(line) {
+      if ((line === "gone") !== lost) { lost = line === "gone"; hooks.gone(lost); }
+      showNote();
+    },
+  });
+  /** @param {string} name @param {any} value sets the trait and saves it (not to a kernel gone) */
+  function save(name, value) {
+    if (lost) return;
+    try {
+      model.set(name, value);
+      model.save_changes();
+    } catch (error) {
+      watch.failed();
+    }
+  }
+  const controls = createControls(doc, {
+    moved: (name, value) => hooks.send({ type: "control", name, value }),
+    set: (name, value) => save("values", { ...(model.get("values") || {}), [name]: value }),
+  });
+  const lines = createLines(doc);
+  function showNote() {
+    const line = watch.line ? translate(model.get("words"), LINES[watch.line]) : null;
+    lines.showNote(line, model.get("notice"));
+  }
+  const build = () => controls.build(controlSpecs(model.get("controls")), model.get("values") || {});
+  /** @type {[string, () => void][]} */
+  const events = [
+    ["change:controls", build],
+    ["change:values", () => controls.show(model.get("values") || {})],
+    ["change:message", () => lines.showMessage(model.get("message"))],
+    ["change:notice", showNote], ["change:words", showNote],
+  ];
+  build();
+  lines.showMessage(model.get("message"));
+  showNote();
+  return {
+    controls, lines, watch, events,
+    /** @param {string} target @param {Point[]} points that target's, after a release */
+    savePoints(target, points) {
+      save("points", { ...(model.get("points") || {}), [target]: points });
+    },
+  };
+}
+
 /** @param {{model: any, el: HTMLElement}} context */
 function render({ model, el }) {
-  const canvases = createCanvases(el);
+  const doc = el.ownerDocument || document;
+  injectStyle(doc);
+  const frame = doc.createElement("div");
+  frame.className = "splinekit-figure";
+  el.append(frame);
   const figure = createFigure();
-  const painter = createPainter(canvases.overContext);
   const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
+  const panel = createPanel(model, doc, {
+    send: (m) => outbox.send(m),
+    gone(yes) { figure.gone = yes; outbox.setKernel(!yes); requestDraw(); },
+  });
+  frame.append(panel.controls.root, panel.lines.message);
+  const canvases = createCanvases(frame);
+  frame.append(panel.lines.note);
+  const painter = createPainter(canvases.overContext);
   const outbox = createOutbox({
-    transport: (message) => model.send(message),
+    transport(message) {
+      try { model.send(message); } catch (error) { panel.watch.failed(); return; }
+      if (message.seq !== undefined) panel.watch.sent(); // numbered: an answer is due
+    },
     pacing: () => model.get("pacing"),
     moveInterval(target) {
       const info = figure.target(target);
@@ -1041,8 +1840,14 @@ function render({ model, el }) {
     requestAnimationFrame(() => { drawQueued = false; draw(); });
   }
 
+  /** @param {Message} message to the kernel; a release also sets the `points` trait */
+  function send(message) {
+    outbox.send(message);
+    const P = message.type === "release" ? figure.points[message.target] : null;
+    if (P) panel.savePoints(message.target, releasedPoints(P, message.index, message.xy));
+  }
   /** @type {Input} */
-  const input = { figure, send: (m) => outbox.send(m), draw, surface: canvases.surface };
+  const input = { figure, send, draw, surface: canvases.surface };
   const pointer = createPointer(input);
   const keyboard = createKeyboard(input);
   const pictures = createPictures(model, canvases, (m) => outbox.sendNow(m), (meta) => {
@@ -1069,6 +1874,11 @@ function render({ model, el }) {
     figure.takeUpdate(model.get("update") || {},
                       (seq) => pointer.dragging || outbox.ahead(seq));
   }
+  function acknowledged() {
+    outbox.acknowledged();
+    panel.watch.answered();
+    if (outbox.inFlight > 0) panel.watch.sent(); // others still wait for theirs
+  }
 
   const over = canvases.over;
   /** @type {[string, (event: any) => void][]} */
@@ -1081,13 +1891,14 @@ function render({ model, el }) {
   for (const [type, handler] of listeners) over.addEventListener(type, handler);
   /** @type {[string, (message?: any) => void][]} */
   const events = [
-    ["msg:custom", (message) => { if (message && message.type === "ack") outbox.acknowledged(); }],
+    ["msg:custom", (message) => { if (message && message.type === "ack") acknowledged(); }],
     ["change:scene", () => { takeScene(); requestDraw(); }],
     ["change:weights", () => { takeWeights(); requestDraw(); }],
     ["change:weights_index", () => { takeWeights(); requestDraw(); }],
     ["change:update", () => { takeUpdate(); requestDraw(); }],
     ["change:pacing", () => outbox.pump()],
     ["change:image", pictures.take], ["change:image_meta", pictures.take],
+    ...panel.events,
   ];
   for (const [name, handler] of events) model.on(name, handler);
 
@@ -1096,17 +1907,18 @@ function render({ model, el }) {
   takeUpdate();
   pictures.take();
   const stopView = reportView(el, () => figure.scene, (m) => outbox.sendNow(m));
-  const stopControls = watchControls(model, (name, value) =>
-    outbox.send({ type: "control", name, value }));
   // for tests and for the curious: what the page shows, as data
-  /** @type {any} */ (canvases.root).__splinekit = probe(figure, outbox, pointer, pictures, stats);
+  /** @type {any} */ (canvases.root).__splinekit = probe(figure, outbox, pointer, pictures, stats, {
+    controls: () => panel.controls.values(),
+    note: () => panel.lines.note.textContent || "",
+  });
 
   return () => {
     for (const [type, handler] of listeners) over.removeEventListener(type, handler);
     for (const [name, handler] of events) model.off(name, handler);
-    stopControls();
     stopView();
     outbox.close();
+    panel.watch.close();
   };
 }
 
