@@ -19,8 +19,11 @@ import nbformat
 
 ERROR_MARKERS = ("Error displaying widget", "model not found")
 
-#: The colour of a widget's error message line (splinekit.widgets._base).
-WIDGET_ERROR_COLOR = "b00020"
+#: A live figure's message line (page.js; ``.error`` while it reports an error).
+MESSAGE_LINE = ".splinekit-message"
+
+#: The page's own lines about the kernel (waiting for it, gone) and notices.
+NOTE_LINE = ".splinekit-note"
 
 #: A cell that shows a live figure ends with ``name.widget``.
 _DISPLAY = re.compile(r"^([A-Za-z_]\w*)\.widget\s*$")
@@ -205,11 +208,28 @@ def cell_errors(page) -> list[str]:
 
 
 def widget_messages(scope) -> list[str]:
-    """Error messages a widget shows in its message line (red text)."""
+    """Error messages the live figures in ``scope`` show in their message
+    lines (``div.splinekit-message.error`` with text)."""
     return scope.evaluate(
-        """(node, color) => Array.from(node.querySelectorAll(`span[style*="${color}"]`))
-                            .map(e => e.textContent)""",
-        WIDGET_ERROR_COLOR,
+        """(node, selector) => Array.from(node.querySelectorAll(selector + '.error'))
+                               .map(e => e.textContent.trim()).filter(text => text)""",
+        MESSAGE_LINE,
+    )
+
+
+def note_text(figure_root) -> str:
+    """What the page's note line of a live figure says ("" when hidden);
+    ``figure_root`` is the figure's ``div.splinekit-figure`` or anything in
+    the output that holds it."""
+    return figure_root.evaluate(
+        """(node, selector) => {
+            const figure = node.closest('.splinekit-figure')
+                || node.querySelector('.splinekit-figure') || node;
+            const note = figure.querySelector(selector);
+            if (!note || note.hidden || getComputedStyle(note).display === 'none') return '';
+            return note.textContent.trim();
+        }""",
+        NOTE_LINE,
     )
 
 
@@ -364,32 +384,95 @@ def drag(page, figure, start: tuple[float, float], end: tuple[float, float],
 
 
 # -- controls ----------------------------------------------------------------------
+#
+# page.js draws a live figure's controls itself (PROTOCOL "DOM"):
+# div.splinekit-control[data-name][data-kind] with a label.splinekit-label, and
+# an input[type=range] + span.splinekit-readout (sliders), a select (menus),
+# label > input[type=checkbox] (checkboxes), buttons (toggles).
+
+#: The sliders of a figure (float and int).
+SLIDERS = ('.splinekit-control[data-kind="slider"], '
+           '.splinekit-control[data-kind="int-slider"]')
+
+#: Half the width of Chromium's thumb of an ``input[type=range]`` (16 px wide).
+THUMB_HALF_WIDTH = 8.0
+
+
+def _label(scope, description: str):
+    return scope.page.locator(".splinekit-label",
+                              has_text=re.compile(rf"^\s*{re.escape(description)}\s*$"))
+
+
 def slider(scope, description: str):
-    """The ipywidgets slider with label ``description`` in ``scope``."""
-    return scope.locator(".widget-slider").filter(
-        has=scope.page.locator(".widget-label", has_text=re.compile(rf"^{re.escape(description)}$"))
-    ).first
+    """The slider (``div.splinekit-control``) with label ``description`` in ``scope``."""
+    return scope.locator(SLIDERS).filter(has=_label(scope, description)).first
+
+
+def control(scope, kind: str, description: str):
+    """The control of ``kind`` (``menu``, ``checkbox``, ...) labelled ``description``."""
+    found = scope.locator(f'.splinekit-control[data-kind="{kind}"]')
+    if kind == "checkbox":  # label > input + text: the text is the label's
+        return found.filter(has_text=re.compile(rf"^\s*{re.escape(description)}\s*$")).first
+    return found.filter(has=_label(scope, description)).first
 
 
 def slider_labels(scope) -> list[dict]:
-    """Label, readout and enabled state of each slider in ``scope``."""
+    """Name, label, readout and enabled state of each slider in ``scope``."""
     return scope.evaluate(
-        """(node) => Array.from(node.querySelectorAll('.widget-slider')).map(s => ({
-            label: (s.querySelector('.widget-label') || {}).textContent || '',
-            readout: (s.querySelector('.widget-readout') || {}).textContent || '',
-            disabled: s.classList.contains('mod-disabled')
-                      || !!s.querySelector('[disabled]'),
-        }))"""
+        """(node, selector) => Array.from(node.querySelectorAll(selector)).map(c => {
+            const input = c.querySelector('input[type=range]');
+            return {
+                name: c.dataset.name || '',
+                label: ((c.querySelector('.splinekit-label') || {}).textContent || '').trim(),
+                readout: ((c.querySelector('.splinekit-readout') || {}).textContent || '').trim(),
+                disabled: !input || input.disabled,
+            };
+        })""",
+        SLIDERS,
     )
 
 
 def readout(control) -> str:
-    return control.locator(".widget-readout").inner_text().strip()
+    """The slider's readout (its value as the page formats it)."""
+    return control.locator(".splinekit-readout").inner_text().strip()
+
+
+def range_input(control):
+    """The slider's ``input[type=range]``."""
+    return control.locator('input[type="range"]').first
+
+
+def thumb(control) -> dict:
+    """Where the thumb of the slider's range input is: its centre ``x``,
+    ``y`` (CSS px of the page), from the input's box, padding and border and
+    its ``min``, ``max`` and ``value`` (the thumb's centre travels the content
+    box less a thumb's width); with ``left`` and ``right``, the centre's
+    places at ``min`` and ``max``, and ``value``, ``min``, ``max``, ``step``."""
+    handle = range_input(control)
+    handle.scroll_into_view_if_needed()
+    found = handle.evaluate(
+        """(input) => {
+            const box = input.getBoundingClientRect();
+            const style = getComputedStyle(input);
+            const px = (name) => parseFloat(style[name]) || 0;
+            return {x: box.x, y: box.y, width: box.width, height: box.height,
+                    inset_left: px('borderLeftWidth') + px('paddingLeft'),
+                    inset_right: px('borderRightWidth') + px('paddingRight'),
+                    min: parseFloat(input.min || '0'), max: parseFloat(input.max || '100'),
+                    value: parseFloat(input.value), step: input.step};
+        }""")
+    left = found["x"] + found["inset_left"] + THUMB_HALF_WIDTH
+    right = found["x"] + found["width"] - found["inset_right"] - THUMB_HALF_WIDTH
+    span = found["max"] - found["min"]
+    share = (found["value"] - found["min"]) / span if span else 0.0
+    return {"x": left + share * (right - left), "y": found["y"] + found["height"] / 2,
+            "left": left, "right": right, "value": found["value"], "min": found["min"],
+            "max": found["max"], "step": found["step"]}
 
 
 def press_slider(control, key: str = "ArrowRight", times: int = 5) -> None:
-    """Focus the slider's handle and press ``key`` ``times`` times."""
-    handle = control.locator(".noUi-handle").first
+    """Focus the slider's range input and press ``key`` ``times`` times."""
+    handle = range_input(control)
     handle.scroll_into_view_if_needed()
     handle.focus()
     for _ in range(times):
@@ -397,5 +480,34 @@ def press_slider(control, key: str = "ArrowRight", times: int = 5) -> None:
         control.page.wait_for_timeout(40)
 
 
+def drag_slider(page, control, to: float, steps: int = 10, pause_ms: float = 25) -> dict:
+    """Press the mouse on the thumb of the slider's range input, move it to
+    the share ``to`` (0..1) of its track in ``steps`` moves, release; return
+    the thumb as :func:`thumb` saw it before and after. Pressing on the thumb
+    does not move it (a press beside it would jump there): the value the
+    press leaves is checked, so a wrong idea of where the thumb is fails."""
+    before = thumb(control)
+    handle = range_input(control)
+    page.mouse.move(before["x"], before["y"])
+    page.mouse.down()
+    pressed = float(handle.input_value())
+    if pressed != before["value"]:
+        page.mouse.up()
+        raise AssertionError(f"pressing the thumb at x={before['x']:.1f} moved the slider "
+                             f"from {before['value']} to {pressed}: the thumb is not there")
+    x1 = before["left"] + to * (before["right"] - before["left"])
+    for i in range(1, steps + 1):
+        page.mouse.move(before["x"] + i / steps * (x1 - before["x"]), before["y"])
+        page.wait_for_timeout(pause_ms)
+    page.mouse.up()
+    return {"before": before, "after": thumb(control)}
+
+
 def dropdowns(scope):
-    return scope.locator(".widget-dropdown select")
+    """The menus (``select``) of the live figures in ``scope``."""
+    return scope.locator('.splinekit-control[data-kind="menu"] select')
+
+
+def checkbox(scope, description: str):
+    """The ``input[type=checkbox]`` of the checkbox labelled ``description``."""
+    return control(scope, "checkbox", description).locator('input[type="checkbox"]')

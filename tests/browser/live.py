@@ -12,7 +12,13 @@ in the widget's output area and asserts that
     to 1e-9, every style as the kernel's artist has it
     (:func:`live_difference`); and
 (b) the widget reports the change: its state in the kernel and, where it
-    has them, the readouts of its controls in the page.
+    has them, the readouts of its controls in the page; and the page set
+    the figure's synced traits when it let go (``points`` after a drag's
+    release, ``values`` after a slider's key or a menu's choice), with what
+    the kernel then holds.
+
+The controls are the page's own (``div.splinekit-control``, see
+``jlab``): a slider is an ``input[type=range]`` with its readout beside it.
 
 Where a control point is on the canvas is asked from the kernel
 (``ax.transData`` of the widget's draggable point sets), then mapped from
@@ -79,6 +85,30 @@ def _browser_watch(obj):
                 control.observe(lambda change, key=key: record(change, key), names="value")
     obj._browser_foreign.clear()
     return 0
+
+def _browser_listen(obj):
+    """Start recording what the page sets of the figure's synced traits
+    (``values`` when a control is let go, ``points`` after a drag's release),
+    as it arrives, before the figure takes it."""
+    page = obj.page
+    if not getattr(page, "_browser_listening", False):
+        page._browser_listening = True
+        page._browser_set = []
+        original = page.set_state
+        def record(sync_data):
+            got = {k: _browser_plain(sync_data[k]) for k in ("values", "points")
+                   if k in sync_data}
+            if got:
+                page._browser_set.append(got)
+            return original(sync_data)
+        page.set_state = record
+    page._browser_set.clear()
+    return 0
+
+def _browser_page_set(obj, key):
+    """The last ``key`` the page set since _browser_listen (None: none)."""
+    found = [entry[key] for entry in obj.page._browser_set if key in entry]
+    return found[-1] if found else None
 
 def _browser_state(obj):
     return {"state": _browser_plain(obj.state), "message": obj.message}
@@ -286,9 +316,11 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
     end = (px + (step if px < (ax0 + ax1) / 2 else -step),
            py + (step if py < (ay0 + ay1) / 2 else -step))
     jlab.kernel_value(page, "", f"_browser_watch({name})")
+    jlab.kernel_value(page, "", f"_browser_listen({name})")
     jlab.drag(page, figure, _to_css(geo, box, (px, py)), _to_css(geo, box, end))
     after_pixels = settle(page, figure, name, "a drag")
     foreign = jlab.kernel_value(page, "", f"{name}._browser_foreign")
+    page_points = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'points')")
     after = state(page, name)
     moved = geometry(page, name)["targets"][0]
     new_px = moved["pixels"][index]
@@ -305,6 +337,11 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
     assert miss < 2.5, (f"{name}: point {index} ended {miss:.1f} px from where the mouse "
                         f"released it (figure pixels {new_px} vs {list(end)})")
     assert after["state"] != before["state"], f"{name}: state unchanged after a drag"
+    # the page set the synced points on the release: the points the kernel holds
+    assert page_points is not None, f"{name}: the page did not set 'points' after the drag"
+    assert page_points.get(target["name"]) == pytest.approx(moved["points"], rel=1e-12), (
+        f"{name}: the page set points {page_points.get(target['name'])}, "
+        f"the kernel holds {moved['points']}")
     if {"x", "y"} <= readouts.keys():  # the editor shows the picked point's coordinates
         assert readouts["x"] == f"{new_point[0]:.2f}" and readouts["y"] == f"{new_point[1]:.2f}", (
             f"{name}: readouts x={readouts['x']} y={readouts['y']}, point {new_point}")
@@ -314,12 +351,14 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
 
 
 def check_slider(page, output, name: str, label: str | None = None, presses: int = 5) -> dict:
-    """Focus a slider handle, press the arrow keys, and check that the
-    readout, the widget's state and the canvas changed."""
+    """Focus a slider's range input, press the arrow keys, and check that
+    the readout, the widget's state and the canvas changed, and that the
+    page set the synced ``values`` with the value the kernel holds."""
     figure = _figure(output)
     geo = geometry(page, name)
     wanted = label or SLIDERS.get(geo["class"])
-    sliders = [s["label"] for s in jlab.slider_labels(output) if not s["disabled"]]
+    names = {s["label"]: s["name"] for s in jlab.slider_labels(output) if not s["disabled"]}
+    sliders = list(names)
     if not sliders:
         pytest.skip(f"{name} ({geo['class']}) has no enabled slider")
     candidates = [wanted] if wanted in sliders else sliders
@@ -328,6 +367,7 @@ def check_slider(page, output, name: str, label: str | None = None, presses: int
         before_pixels = settle(page, figure, name, "the previous action", strict=False)
         before = state(page, name)
         before_readout = jlab.readout(control)
+        jlab.kernel_value(page, "", f"_browser_listen({name})")
         jlab.press_slider(control, "ArrowRight", presses)
         if jlab.readout(control) == before_readout:  # at its maximum: the other way
             jlab.press_slider(control, "ArrowLeft", presses)
@@ -339,6 +379,14 @@ def check_slider(page, output, name: str, label: str | None = None, presses: int
             f"{name}: slider {candidate!r} moved ({before_readout} -> {after_readout}) "
             "but the widget's state did not change")
         assert after["message"] == "", f"{name}: the widget reports {after['message']!r}"
+        # each key let the slider go: the page set the synced values with its new value
+        key = names[candidate]
+        page_values = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'values')")
+        held = jlab.kernel_value(page, "", f"_browser_plain({name}.controls[{key!r}].value)")
+        assert page_values is not None, (
+            f"{name}: slider {candidate!r} moved by keys, the page did not set 'values'")
+        assert page_values.get(key) == pytest.approx(held, rel=1e-12), (
+            f"{name}: the page set {key}={page_values.get(key)!r}, the kernel holds {held!r}")
         if after_pixels == before_pixels and candidate != candidates[-1]:
             continue  # this slider changes nothing visible (e.g. a hidden overlay)
         assert after_pixels != before_pixels, (
@@ -358,6 +406,7 @@ def check_dropdown(page, output, name: str) -> dict:
         pytest.skip(f"{name} has no dropdown")
     select = jlab.dropdowns(output).first
     select.scroll_into_view_if_needed()
+    key = select.evaluate("(s) => s.closest('.splinekit-control').dataset.name")
     options = select.evaluate("(s) => Array.from(s.options).map(o => o.textContent)")
     current = select.evaluate("(s) => s.options[s.selectedIndex].textContent")
     start = options.index(current)
@@ -365,9 +414,15 @@ def check_dropdown(page, output, name: str) -> dict:
     for label in options[start + 1:] + options[:start]:
         before_pixels = settle(page, figure, name, "the previous action", strict=False)
         before = state(page, name)
+        jlab.kernel_value(page, "", f"_browser_listen({name})")
         select.select_option(label=label)
         after_pixels = settle(page, figure, name, f"choosing {label!r}")
         after = state(page, name)
+        # the menu's change set the synced values: the option's index
+        page_values = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'values')")
+        assert page_values is not None and page_values.get(key) == options.index(label), (
+            f"{name}: {label!r} (option {options.index(label)}) chosen, the page set "
+            f"values {page_values}")
         if after["message"]:
             refused.append(f"{label}: {after['message']}")
             continue

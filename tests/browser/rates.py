@@ -191,9 +191,10 @@ def key_presses(page, target, keys, interval: float = 1 / 60) -> int:
 
 
 def slider_rate(page, figure, handle, keys) -> dict:
-    """Press ``keys`` on a slider's handle at 60 Hz (a held arrow key) and
-    measure what the figure showed meanwhile: every update comes from the
-    kernel (the slider's value goes there, the new state comes back)."""
+    """Press ``keys`` on a slider's range input (``handle``, focused) at
+    60 Hz (a held arrow key) and measure what the figure showed meanwhile:
+    every update comes from the kernel (the slider's value goes there, the
+    new state comes back)."""
     figure.evaluate(HOOKS)
     handle.scroll_into_view_if_needed()
     before = figure.evaluate(_STATS)
@@ -219,27 +220,31 @@ def _slider_numbers(started, seen, before, after, **inputs) -> dict:
         "kernel_updates_per_second": round((updates_in - updates_before) / seconds, 1)
         if seconds else 0.0,
         "pictures": images_in - images_before,
-        # the slider's moves the page passed on itself (besides the slider's own)
+        # the messages the page sent meanwhile (the slider's moves, paced)
         "page_messages": sent - sent_before,
     }
 
 
 def slider_drag_rate(page, figure, control, duration: float = 2.0) -> dict:
-    """Drag a slider's handle with the mouse at 60 Hz for ``duration``
-    seconds, along its track to the right end and back (a student moving
-    it), and measure what the figure showed meanwhile: every update comes
-    from the kernel."""
+    """Drag the thumb of a slider's range input with the mouse at 60 Hz for
+    ``duration`` seconds, along its track to the right end and back (a
+    student moving it), and measure what the figure showed meanwhile: every
+    update comes from the kernel. The thumb is where the input's box, min,
+    max and value put it (``jlab.thumb``); a press that moved the slider
+    (beside the thumb, not on it) fails."""
     figure.evaluate(HOOKS)
-    handle = control.locator(".noUi-handle").first
-    handle.scroll_into_view_if_needed()
-    track = control.locator(".noUi-target").first.bounding_box()
-    box = handle.bounding_box()
-    x0, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    right = track["x"] + track["width"] - 2
+    thumb = jlab.thumb(control)
+    x0, y = thumb["x"], thumb["y"]
+    right = thumb["right"]
     count = int(duration * 60)
     path = [(x0 + (right - x0) * (1 - abs(1 - 2 * (k + 1) / count)), y) for k in range(count)]
     page.mouse.move(x0, y)
     page.mouse.down()
+    pressed = float(jlab.range_input(control).input_value())
+    if pressed != thumb["value"]:
+        page.mouse.up()
+        raise AssertionError(f"pressing the thumb at x={x0:.1f} moved the slider from "
+                             f"{thumb['value']} to {pressed}: the thumb is not there")
     before = figure.evaluate(_STATS)
     started = figure.evaluate("(root) => root.__rate.start()")
     moves = mouse_moves(page, path)

@@ -17,7 +17,7 @@ within 2 device pixels of each other. Then the measurements, written to
   time;
 - the kernel-driven updates: SamplingComparison's ``samples n`` and
   ArcLengthExplorer's ``distance s`` sliders moved for 2 s at 60 Hz, by the
-  mouse (the handle dragged along the track and back) and by the keyboard
+  mouse (the range input's thumb dragged along the track and back) and by the keyboard
   (arrow key presses, as a held key); every update is computed by the
   kernel and drawn by the page. Target: >= 25 visible updates a second on
   a quiet machine, reported, not asserted: a kernel-driven rate measures
@@ -223,7 +223,7 @@ def test_a_kernel_driven_slider_at_sixty_hertz(ports, name, how):
     figure = jlab.figures(output).first
     label, setup, keys = HELD[name]
     control = jlab.slider(output, label)
-    handle = control.locator(".noUi-handle").first
+    handle = jlab.range_input(control)
     rounds = []
     for _ in range(ROUNDS):
         jlab.kernel_value(ports, setup, "1")

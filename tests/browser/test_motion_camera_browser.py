@@ -94,10 +94,17 @@ def test_motion_editor_drag_slider_and_checkbox(notebook):
     slid = live.check_slider(notebook, output, "motion", "time")
     figure = _figure(notebook, "motion")
     before = live.settle(notebook, figure, "motion", "the slider")
-    output.locator(".widget-checkbox input").nth(1).click()  # ease in/out at the ends: off
+    ease = jlab.checkbox(output, "ease in/out at the ends")
+    assert ease.is_checked()
+    jlab.kernel_value(notebook, "", "_browser_listen(motion)")
+    ease.click()  # off
     after = live.settle(notebook, figure, "motion", "the ease checkbox")
     assert after != before
     assert jlab.kernel_value(notebook, "", "motion.state['ease_ends']") is False
+    # the click set the synced values: the checkbox off, the other one as it was
+    values = jlab.kernel_value(notebook, "", "_browser_page_set(motion, 'values')")
+    assert values is not None and values.get("ease_ends") is False, values
+    assert values.get("keep_monotone") is True, values
     MEASUREMENTS["motion editor drag, slider"] = json.dumps([dragged, slid])
     assert not jlab.widget_messages(output)
 
