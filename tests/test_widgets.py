@@ -8,14 +8,12 @@ matplotlib.use("Agg")
 import base64  # noqa: E402
 import io  # noqa: E402
 
-import ipywidgets  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import splinekit as sk  # noqa: E402
 from splinekit import widgets  # noqa: E402
-from splinekit.widgets.controls import shown_value  # noqa: E402
 from splinekit.widgets.pointer import PICK_RADIUS  # noqa: E402
 from tests.helpers.fakepage import FakePage, pictures_without_layers, pixels  # noqa: E402
 from tests.helpers.widgets import WIDGET_CLASSES  # noqa: E402
@@ -83,7 +81,7 @@ def random_points_in(ax, rng, count):
 
 
 def test_curve_editor_defaults(editor):
-    assert isinstance(editor.widget, ipywidgets.VBox)
+    assert editor.widget is editor.page  # one widget: controls, message, figure
     assert editor.figure is editor.ax.figure
     assert editor.state["kind"] == "catmull-rom"
     np.testing.assert_allclose(line_xy(editor.polygon.line), editor.points)
@@ -104,13 +102,15 @@ def test_curve_editor_drag_moves_point_curve_and_sliders(editor):
     assert np.min(np.linalg.norm(curve_line - moved, axis=1)) < 1e-12
     assert editor.state["selected"] == 2
     assert editor.controls["selected"].value == 2
-    # the x / y sliders show the point as a slider in the browser can: on
-    # their 0.01 grid, so their .2f readouts are the coordinates rounded
+    # the x / y sliders hold the point's coordinates, and the page gets them
+    # with the .2f readout format
     for axis, name in enumerate("xy"):
         control = editor.controls[name]
-        assert control.value == shown_value(control, moved[axis])
-        assert abs(control.value - moved[axis]) <= control.step / 2 + 1e-12
+        assert control.value == moved[axis]
+        assert editor.page.values[name] == moved[axis]
         assert f"{control.value:.2f}" == f"{moved[axis]:.2f}"
+    spec = {c["name"]: c for c in editor.page.controls}
+    assert spec["x"]["format"] == ".2f" and spec["x"]["step"] == 0.01
     np.testing.assert_allclose(line_xy(editor.selected)[0], moved)
 
 
@@ -334,9 +334,10 @@ def test_display_bundle_carries_a_png_of_the_current_state(editor):
     assert image.size == (640, 369)  # the default points: see the next test
     assert png == editor.to_png()  # the whole figure, moving artists included
     # the live figure in the page is splinekit's own widget, no second picture
-    view = editor.widget.children[-1]
-    assert view is editor.page and isinstance(view, widgets.live.PageCanvas)
-    assert not any(isinstance(child, ipywidgets.Image) for child in editor.widget.children)
+    view = editor.widget
+    assert view is editor.page and isinstance(view, widgets.page.PageCanvas)
+    assert set(bundle) == {"text/plain", "application/vnd.jupyter.widget-view+json",
+                           "image/png"}
     editor.move_point(0, (1.0, 2.0))  # the next bundle shows the new state
     assert base64.b64decode(editor._repr_mimebundle_()["image/png"]) != png
 
@@ -371,10 +372,20 @@ def test_background_and_page_layers_make_the_whole_picture(editor):
 
 
 
-def test_nothing_goes_to_the_page_before_it_says_hello(editor):
+def test_the_page_holds_the_state_before_it_says_hello(editor):
+    """At creation the model holds scene, update, W and a picture at device
+    pixel ratio 1 (a page opened later, or a saved state, finds them); a
+    page that tells its ratio gets a picture at that ratio."""
     canvas = editor.page
+    assert not canvas.attached
+    assert {layer["id"] for layer in canvas.scene["layers"]} >= {"curve", "polygon", "hull"}
+    meta = canvas.image_meta
+    assert (meta["width"], meta["height"]) == (640, 369) and meta["scale"] == 1.0
+    assert Image.open(io.BytesIO(canvas.image)).size == (640, 369)
+    assert canvas.weights and canvas.weights_index["layers"]["curve"][2] == len(editor.points)
     editor.move_point(3, (6.0, 4.0))
-    assert canvas.image == b"" and not canvas.attached and "layers" not in canvas.scene
+    np.testing.assert_array_equal(canvas.update["points"]["points"], editor.points)
+    np.testing.assert_array_equal(canvas.points["points"], editor.points)
     page = FakePage(editor, dpr=2.0)
     assert len(page.images) == 1 and canvas.attached
     meta = canvas.image_meta
@@ -436,7 +447,8 @@ def test_pictures_are_paced_by_the_page():
     live = NewBackgrounds()
     page = FakePage(live)
     pacer = live.page.pacer
-    assert len(page.images) == 1
+    # the page found the picture the model held: none sent for its view
+    assert len(page.images) == 0 and live.page.image_meta["version"] == 1
     for k in range(5):
         live.set_t(0.1 + 0.1 * k)
     assert len(page.images) == pacer.IN_FLIGHT and pacer.stale
@@ -501,17 +513,18 @@ def test_controls_follow_a_drag_at_most_every_interval(editor):
     start = editor.points[3]
     pointer.press("points", 3)  # picks point 3: x shows it
     picked = control.value
-    assert picked == shown_value(control, start[0])
+    assert picked == start[0]
     pointer.move("points", 3, start + (0.5, 0.0))  # within the interval
     assert control.value == picked
     assert editor.points[3, 0] == start[0] + 0.5
     editor._sync.synced_at -= editor._sync.INTERVAL  # the interval has passed
     pointer.move("points", 3, start + (1.0, 0.0))
-    assert control.value == shown_value(control, editor.points[3, 0])
+    assert control.value == editor.points[3, 0]
     pointer.move("points", 3, start + (1.5, 0.0))  # within the next one
-    assert control.value != shown_value(control, editor.points[3, 0])
+    assert control.value != editor.points[3, 0]
+    assert editor.page.values["x"] == control.value  # the page shows what x shows
     pointer.release("points", 3, start + (1.5, 0.0))  # release: final values
-    assert control.value == shown_value(control, editor.points[3, 0])
+    assert control.value == editor.points[3, 0] == editor.page.values["x"]
 
 
 def test_the_page_is_an_anywidget_with_one_es_module(editor):
@@ -520,7 +533,7 @@ def test_the_page_is_an_anywidget_with_one_es_module(editor):
     canvas = editor.page
     assert isinstance(canvas, anywidget.AnyWidget)
     assert "export default" in canvas._esm and "import " not in canvas._esm  # no dependencies
-    assert editor.widget.children[-1] is canvas
+    assert editor.widget is canvas
     bundle = editor.widget._repr_mimebundle_()
     assert bundle["image/png"]
     start = editor.points[5]
@@ -892,7 +905,7 @@ def test_camera_path_fuzz():
 @pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
 def test_every_widget_displays_a_static_image_and_a_page(cls):
     live = cls()
-    assert live.widget.children[-1] is live.page
+    assert live.widget is live.page
     bundle = live._repr_mimebundle_()
     assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == live.widget.model_id
     image = Image.open(io.BytesIO(base64.b64decode(bundle["image/png"])))
@@ -920,56 +933,26 @@ def test_widgets_leave_the_backend_alone_and_take_no_canvas():
     backend = matplotlib.get_backend()
     widgets.BlendingExplorer().close()
     assert matplotlib.get_backend() == backend
-    assert not isinstance(widgets.BlendingExplorer().figure.canvas, ipywidgets.DOMWidget)
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    assert type(widgets.BlendingExplorer().figure.canvas) is FigureCanvasAgg
     for cls in WIDGET_CLASSES:
         with pytest.raises(TypeError, match=f"{cls.__name__} takes no canvas argument"):
             cls(canvas="agg")
 
 
-# -- slider values between the kernel and the browser --------------------------------
+# -- control values between the kernel and the page --------------------------------
 #
-# ipywidgets 8 draws a FloatSlider with noUiSlider. A value the kernel sends
-# is mapped to percent of the range, rounded to the step there and mapped
-# back; when that differs from the value it was given, the browser sends it
-# to the kernel as if the student had moved the slider. browser_slider is
-# that arithmetic, transcribed from noUiSlider's toStepping, getStep and
-# fromStepping for one range {min, max} (both sides compute in IEEE doubles).
+# The page draws each control itself and keeps a slider's value on its own
+# step grid; the kernel keeps the value it was given. What the page sets
+# back (its ``values``, a ``control`` message) equal to what it was shown
+# is no move.
 
 
-def _math_round(x):
-    """JavaScript's Math.round (halves towards +infinity)."""
-    low = np.floor(x)
-    return low + 1.0 if x - low >= 0.5 else low
-
-
-def browser_slider(value, low, high, step):
-    x_val, x_pct = [float(low), float(high)], [0.0, 100.0]
-
-    def h(pair, distance):  # percent of the range that distance is
-        return 100 * distance / (pair[1] - pair[0])
-
-    value = float(value)
-    if value >= x_val[-1]:
-        percent = 100.0
-    else:
-        a = x_val[0]
-        percent = x_pct[0] + h(x_val, value + abs(a) if a < 0 else value - a) / (
-            100 / (x_pct[1] - x_pct[0]))
-    x_step = h(x_val, float(step)) / (100 / (x_pct[1] - x_pct[0]))
-    if percent != 100 and x_step:
-        percent = x_pct[0] + _math_round((percent - x_pct[0]) / x_step) * x_step
-    percent = max(min(percent, 100.0), 0.0)
-    if percent >= 100:
-        return x_val[-1]
-    return (percent - x_pct[0]) * (100 / (x_pct[1] - x_pct[0])) * (x_val[1] - x_val[0]) / 100 \
-        + x_val[0]
-
-
-def browser_echo(control, value):
-    """What the browser sends back when the kernel puts ``value`` into
-    ``control`` (None: nothing)."""
-    kept = browser_slider(value, control.min, control.max, control.step)
-    return None if kept == value else kept
+def page_sets(live, **changes):
+    """The page sets its ``values`` trait, as page.js does when a control is
+    let go: the whole dict with the changed entries."""
+    live.page.set_state({"values": {**live.page.values, **changes}})
 
 
 LESSON_07_KEYS = np.array([[0.0, 0.0], [-10.0, 9.0], [13.0, 8.0], [0.0, -6.0]])
@@ -980,64 +963,77 @@ def test_arc_length_explorer_shows_and_keeps_the_distance_asked_for():
     control = live.controls["s"]
     assert live.lookup.s == pytest.approx(30.0, abs=1e-12)
     assert f"{control.value:.2f}" == "30.00"  # the readout: what the lesson asks for
-    assert browser_echo(control, control.value) is None  # nothing comes back
+    assert live.page.values["s"] == control.value  # what the page shows
     fraction = live.state["fraction"]
     arrived = []
     control.observe(arrived.append, names="value")
-    # the value coming back from the browser rounded to the step, in the
-    # browser's arithmetic, in plain arithmetic, unrounded, one unit off
-    for echo in (browser_slider(30.0, control.min, control.max, control.step),
-                 round(30.0 / control.step) * control.step, 30.0,
-                 float(np.nextafter(control.value, np.inf))):
-        control.value = echo
-        assert live.state["fraction"] == fraction, echo
-        assert live.message == ""
-    assert arrived  # some of them did arrive as changes, and were no moves
-    # a student's move still moves the distance
-    control.value = browser_slider(31.0, control.min, control.max, control.step)
+    # the page gives back what it was shown, as a trait and as a message: nothing
+    page = FakePage(live)
+    page_sets(live)
+    page.say({"type": "control", "name": "s", "value": live.page.values["s"]})
+    assert live.state["fraction"] == fraction and live.message == "" and not arrived
+    # a student's move moves the distance, either way
+    page_sets(live, s=31.0)
     assert live.lookup.s == pytest.approx(31.0, abs=1e-9)
+    assert live.page.values["s"] == control.value == pytest.approx(31.0)
+    page.say({"type": "control", "name": "s", "value": 32.0})
+    assert live.lookup.s == pytest.approx(32.0, abs=1e-9) and len(arrived) == 2
     live.close()
 
 
-def test_curve_editor_coordinates_coming_back_rounded_do_not_move_the_point(editor):
+def test_curve_editor_values_coming_back_from_the_page_do_not_move_the_point(editor):
     ax = editor.ax
     start = editor.points[3]
     drag(editor, ax, start, [start + (0.3137, -0.2719)])
     moved = editor.points
-    for axis, name in enumerate("xy"):
+    page = FakePage(editor)
+    for name in "xy":
         control = editor.controls[name]
-        assert control.continuous_update  # live again: the slider moves the point as it slides
-        raw = moved[3, axis]
-        for echo in (browser_slider(raw, control.min, control.max, control.step),
-                     round(raw / control.step) * control.step, raw,
-                     float(np.nextafter(control.value, -np.inf))):
-            control.value = echo
-            np.testing.assert_array_equal(editor.points, moved)
+        assert control.continuous_update  # live: the slider moves the point as it slides
+        page_sets(editor)
+        page.say({"type": "control", "name": name, "value": editor.page.values[name]})
+        np.testing.assert_array_equal(editor.points, moved)
+        assert editor.message == ""
     # the student moves x by three steps: the point follows
     control = editor.controls["x"]
-    target = browser_slider(control.value + 3 * control.step, control.min, control.max,
-                            control.step)
-    control.value = target
+    target = control.value + 3 * control.step
+    page.say({"type": "control", "name": "x", "value": target})
     assert editor.points[3, 0] == target and editor.points[3, 1] == moved[3, 1]
+    assert editor.page.values["x"] == target
 
 
 @pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
-def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
-    """Drags, slider moves (to values on the slider's grid, as a student's
-    are) and dropdown choices; after each, every float slider holds a value
-    the browser keeps as it is, so it sends nothing back."""
+def test_the_page_always_holds_the_controls_values_and_takes_them_back_as_no_move(cls):
+    """Drags, slider moves and menu choices; after each, the page's
+    ``values`` are every control's value in JSON (a menu's as its index),
+    each slider's within the range of its spec, and the page setting them
+    back changes nothing."""
     rng = np.random.default_rng(11)
     live = cls()
-    sliders = [c for c in live.controls.values() if isinstance(c, ipywidgets.FloatSlider)]
-    menus = [c for c in live.controls.values() if isinstance(c, ipywidgets.Dropdown)]
+    sliders = [c for c in live.controls.values() if isinstance(c, widgets.controls.Slider)]
+    menus = [c for c in live.controls.values() if isinstance(c, widgets.controls.Dropdown)]
     assert sliders
 
     def check(after):
-        for control in sliders:
-            echo = browser_echo(control, control.value)
-            assert echo is None, (f"{control.description}={control.value!r} in "
-                                  f"[{control.min!r}, {control.max!r}] step {control.step!r} "
-                                  f"comes back as {echo!r} after {after}")
+        page = live.page
+        specs = {spec["name"]: spec for spec in page.controls}
+        assert set(specs) >= set(live.controls), after
+        for name, control in live.controls.items():
+            value = page.values[name]
+            assert value == control.json_value(), (name, after)
+            if isinstance(control, widgets.controls.Dropdown):
+                assert specs[name]["options"][value] == control.label, (name, after)
+            if specs[name]["kind"] in ("slider", "int-slider"):
+                assert specs[name]["min"] <= value <= specs[name]["max"], (name, after)
+        before = live.state
+        page_sets(live)
+        after_state = live.state
+        for key, value in before.items():
+            if isinstance(value, np.ndarray):
+                np.testing.assert_array_equal(after_state[key], value, err_msg=after)
+            else:
+                assert after_state[key] == value, (key, after)
+        assert live.message in ("", "kept monotone: a key stays between its neighbours")
 
     check("the start")
     for _ in range(25):
@@ -1058,29 +1054,34 @@ def test_every_value_put_into_a_slider_is_one_the_browser_keeps(cls):
             control = sliders[rng.integers(len(sliders))]
             if control.disabled:
                 continue
-            control.value = browser_slider(rng.uniform(control.min, control.max), control.min,
-                                           control.max, control.step)
+            steps = round((control.max - control.min) / control.step)
+            control.value = control.min + int(rng.integers(steps + 1)) * control.step
             after = f"moving {control.description}"
         check(after)
     live.close()
 
 
-def test_a_new_range_goes_to_the_browser_before_the_value(monkeypatch):
-    """The browser takes the keys of one message in order: the value first
-    would be rounded to the old range and sent back."""
+def test_a_new_range_goes_to_the_page_with_the_value(monkeypatch):
+    """The kernel puts a new range and a value into a slider in one message:
+    the page never gets a value beyond the range it holds."""
     live = widgets.ArcLengthExplorer(points=LESSON_07_KEYS, s=30.0)
-    control = live.controls["s"]
+    page = live.page
+    held = {spec["name"]: spec for spec in page.controls}
     messages = []
-    monkeypatch.setattr(control, "_send", lambda msg, buffers=None: messages.append(msg))
+    monkeypatch.setattr(page, "_send", lambda msg, buffers=None: messages.append(msg))
     start = live.state["points"][2]
-    drag(live, live.axes[0], start, [start + (1.0, -2.0)])
-    updates = [list(m["state"]) for m in messages if m.get("method") == "update"]
-    assert any("max" in keys and "value" in keys for keys in updates), updates
-    for keys in updates:
-        if "value" in keys:
-            assert keys[-1] == "value", updates
-        # the browser keeps the value it gets under the range of the same message
-    assert browser_echo(control, control.value) is None
+    drag(live, live.axes[0], start, [start + (4.0, -6.0)])
+    updates = [m["state"] for m in messages if m.get("method") == "update"]
+    changed = False
+    for state in updates:
+        if "controls" in state:
+            new = {spec["name"]: spec for spec in state["controls"]}
+            changed |= new["s"]["max"] != held["s"]["max"]
+            held = new
+        if "values" in state:
+            spec = held["s"]
+            assert spec["min"] <= state["values"]["s"] <= spec["max"], (state, spec)
+    assert changed  # the drag did change the range
     live.close()
 
 

@@ -14,14 +14,13 @@ from __future__ import annotations
 import html
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
-from .controls import dropdown, nice_step, slider
+from .controls import Control, IntSlider, Readout, ToggleButtons, dropdown, nice_step, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -140,19 +139,15 @@ class ArcLengthExplorer(LiveFigure):
 
         # a box of fixed height (the table scrolls in it): a lookup that marks
         # other rows must not move the figure below it while a point is dragged
-        self.table_view = widgets.HTML(layout=widgets.Layout(
-            height=f"{TABLE_HEIGHT}px", overflow="auto", flex="1 1 auto"))
+        self.table_view = self._readout("table", Readout(points=True))
         # a round step (0.1 for a length of 57): round distances lie on its grid
         self.controls["s"] = slider("distance s", fraction * table.length, 0.0, table.length,
                                     nice_step(table.length / 500))
         self._listen(self.controls["s"], self.set_distance)
-        self._bind("steps", widgets.IntSlider(value=steps, min=1, max=32,
-                                              description="steps per segment",
-                                              style={"description_width": "initial"},
-                                              layout=widgets.Layout(width="260px")))
-        self._bind("method", widgets.ToggleButtons(options=["quadrature", "chord"],
-                                                   value=method, description="pieces by",
-                                                   style={"button_width": "100px"}))
+        self._bind("steps", IntSlider(value=steps, min=1, max=32,
+                                      description="steps per segment"))
+        self._bind("method", ToggleButtons(options=["quadrature", "chord"], value=method,
+                                           description="pieces by"))
         self._bind("kind", dropdown("curve", [(label, key) for key, label in CURVE_KINDS.items()],
                                     kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
@@ -282,12 +277,9 @@ class ArcLengthExplorer(LiveFigure):
         self._put(self.controls["s"], self._computed["s"], max=length,
                   step=nice_step(length / 500))
 
-    def _controls_box(self) -> widgets.Widget:
+    def _controls_box(self) -> list[list[Control]]:
         c = self.controls
-        return widgets.HBox([
-            widgets.VBox([c["s"], c["steps"], c["method"], c["kind"]],
-                         layout=widgets.Layout(flex="0 0 auto")), self.table_view
-        ], layout=widgets.Layout(flex_flow="row wrap", align_items="flex-start"))
+        return [[c["s"], c["steps"], c["method"], c["kind"]], [self.table_view]]
 
     def _targets(self):
         return [("points", self.axes[0], self._state["points"])]

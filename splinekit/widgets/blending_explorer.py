@@ -15,14 +15,13 @@ from __future__ import annotations
 
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 from matplotlib.transforms import offset_copy
 
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
-from .controls import dropdown, slider
+from .controls import Control, Readout, dropdown, slider
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -160,7 +159,7 @@ class BlendingExplorer(LiveFigure):
         self.labels = [right.text(0, 0, "", fontsize=9, color=c, zorder=6, transform=offset)
                        for c in colors]
         # the weights change with every t: an HTML line is cheaper than figure text
-        self.readout = widgets.HTML()
+        self.readout = self._readout("readout", Readout())
         self._shown_matrix: np.ndarray | None = None
         self._declare_layers()
 
@@ -256,9 +255,8 @@ class BlendingExplorer(LiveFigure):
             + f"), sum {computed['weights'].sum():.3f}"
         )
 
-    def _controls_box(self) -> widgets.Widget:
-        return widgets.VBox([widgets.HBox([self.controls["basis"], self.controls["t"]]),
-                             self.readout])
+    def _controls_box(self) -> list[list[Control]]:
+        return [[self.controls["basis"]], [self.controls["t"]], [self.readout]]
 
     def _targets(self):
         return [("points", self.axes[1], self._state["points"])]

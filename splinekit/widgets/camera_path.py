@@ -14,12 +14,11 @@ from __future__ import annotations
 
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 
 from .._validation import as_choice, as_points, as_real
 from ..keyframes import INTERPOLATIONS, KeyframeAnimation
-from .controls import dropdown, nice_step, slider
+from .controls import ToggleButtons, dropdown, nice_step, slider
 from .live import LiveFigure
 
 __all__ = ["CameraPath", "METHODS"]
@@ -169,9 +168,8 @@ class CameraPath(LiveFigure):
         self._page_layer("error-dot", self.error_dot)
 
         self._bind("time", slider("time", float(time), start, end, nice_step((end - start) / 400)))
-        self._bind("method", widgets.ToggleButtons(
-            options=[(label, key) for key, label in METHODS.items()], value=method,
-            style={"button_width": "170px"}), full=True)
+        self._bind("method", ToggleButtons(
+            options=[(label, key) for key, label in METHODS.items()], value=method), full=True)
         self._bind("interpolation", dropdown("interpolation", list(INTERPOLATIONS), interpolation,
                                              width="260px"), full=True)
         self._animation_cache: dict[str, Any] = {interpolation: animation}

@@ -1,16 +1,20 @@
-"""The controls of a live figure: sliders and menus bound to its state.
+"""The controls of a live figure: sliders, menus and readouts bound to its state.
+
+A control is a small Python object (:class:`traitlets.HasTraits`): its
+``value`` can be set and observed in the notebook
+(``figure.controls["t"].value = 0.4``, ``.observe(handler, names="value")``),
+and the figure's one page widget draws it (:mod:`.page`, ``page.js``). The
+page gets every control as a spec (:meth:`Control.spec`: kind, label,
+range, options, group) in the trait ``controls`` and their values in JSON
+(:meth:`Control.json_value`) in the trait ``values``; what the student does
+in the page comes back as ``{"type": "control", name, value}`` messages and
+as a page-set ``values`` (:meth:`ControlSync.from_page`).
 
 A control changes one entry of the state; the widget puts the state back
 into its controls after every change (a drag moves the x / y sliders, a
-refused value snaps the slider back). Two things make that safe:
-
-- **Values the browser keeps.** A value the kernel puts into a slider is
-  first made one the slider in the browser can show (:func:`shown_value`:
-  ipywidgets 8 snaps a ``FloatSlider`` to its step grid, in percent of the
-  range, and sends a snapped value back as if the student had moved it), so
-  nothing comes back.
-- **Echoes are no moves.** A value that does come back equal to the one just
-  put in (or to its rounding) is not taken as a move of the student's.
+refused value snaps the slider back). A value the widget puts in is no
+move of the student's (:meth:`ControlSync.listen` ignores it), and a value
+from the page equal to the one shown is nothing.
 
 :class:`ControlSync` holds the bindings of one widget; the widget's
 ``_bind``, ``_listen`` and ``_put`` delegate to it.
@@ -19,22 +23,16 @@ refused value snaps the slider back). Two things make that safe:
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import math
 import time
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Callable, Iterator
+from typing import Any, ClassVar
 
-try:
-    import ipywidgets as widgets
-except ImportError as error:  # pragma: no cover - the lessons extra installs it
-    raise ImportError(
-        "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
-    ) from error
+import traitlets
 
-__all__ = ["ControlSync", "Slider", "dropdown", "nice_step", "shown_value", "slider"]
-
-
-_SLIDERS = (widgets.FloatSlider, widgets.IntSlider)
+__all__ = ["Checkbox", "Control", "ControlSync", "Dropdown", "IntSlider", "Readout",
+           "SelectMultiple", "Slider", "ToggleButtons", "dropdown", "nice_step", "slider"]
 
 
 def _short(value: Any) -> str:
@@ -43,55 +41,336 @@ def _short(value: Any) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _js_round(x: float) -> float:
-    """JavaScript's ``Math.round``: to the nearest integer, halves up."""
-    low = math.floor(x)
-    return low + 1.0 if x - low >= 0.5 else float(low)
+# -- the controls ------------------------------------------------------------------
 
 
-def shown_value(control: widgets.Widget, value: Any) -> Any:
-    """The value ``control`` keeps in the browser when the kernel gives it ``value``.
+class Control(traitlets.HasTraits):
+    """One control of a live figure (the base class: a ``value``, its label,
+    whether it is disabled).
 
-    A ``FloatSlider`` (ipywidgets 8, noUiSlider) maps the value to percent
-    of its range, rounds that to the step (also in percent), maps it back
-    and, when the result differs from what it was given, sends the result
-    to the kernel as a new value. This repeats that arithmetic operation by
-    operation (IEEE doubles on both sides), so the result is a value the
-    slider keeps as it is. ``IntSlider``: rounded and held in its range.
-    Other controls show what they are given.
+    Every change of a trait tells the figure's :class:`ControlSync`, which
+    publishes the controls to the page; :meth:`hold_sync` batches changes
+    into one publish.
     """
-    if isinstance(control, widgets.FloatSlider):
-        low, high, step = float(control.min), float(control.max), float(control.step or 0)
-        value = float(value)
-        span = high - low
-        if value >= high:
-            return high
-        if not span > 0:
-            return low
-        percent = 100.0 * (value - low) / span
-        if percent == 100.0:  # the end of the range is never rounded to the step
-            return high
-        if step > 0:
-            step_percent = 100.0 * step / span
-            percent = _js_round(percent / step_percent) * step_percent
-        percent = max(min(percent, 100.0), 0.0)
-        if percent >= 100.0:
-            return high
-        return percent * span / 100.0 + low
-    if isinstance(control, widgets.IntSlider):
-        return int(min(max(_js_round(float(value)), control.min), control.max))
-    return value
+
+    #: The control's kind in the page's spec.
+    kind: ClassVar[str] = "control"
+
+    value = traitlets.Any(None)
+    description = traitlets.Unicode("")
+    disabled = traitlets.Bool(False)
+
+    def __init__(self, **kwargs: Any):
+        super().__init__(**kwargs)
+        self._changed: Callable[[], Any] | None = None
+        self.observe(self._touched)
+
+    def _touched(self, _change: dict) -> None:
+        if self._changed is not None:
+            self._changed()
+
+    @contextlib.contextmanager
+    def hold_sync(self) -> Iterator[None]:
+        """Changes inside go to the page as one publish at the end."""
+        sync = getattr(self, "_sync", None)
+        if sync is None:
+            yield
+            return
+        with sync.held():
+            yield
+
+    def close(self) -> None:
+        """Forget every observer (the control is no longer shown)."""
+        self._changed = None
+        self.unobserve_all()
+
+    def spec(self) -> dict[str, Any]:
+        """What the page needs to draw the control (without name and group)."""
+        return {"kind": self.kind, "label": self.description, "disabled": bool(self.disabled)}
+
+    def json_value(self) -> Any:
+        """The value as the page's ``values`` hold it."""
+        return self.value
+
+    def from_json(self, value: Any) -> Any:
+        """The value for the page's JSON ``value`` (raises ValueError or
+        TypeError naming what is wrong)."""
+        raise ValueError(f"control {self.description!r} takes no input")
 
 
-def _same(control: widgets.Widget, a: Any, b: Any) -> bool:
-    """``a`` and ``b`` are the same value of ``control`` (floats: up to rounding)."""
-    if isinstance(control, widgets.FloatSlider):
-        scale = max(1.0, abs(a), abs(b), abs(control.max - control.min))
-        return abs(a - b) <= 1e-9 * scale
-    try:
-        return bool(a == b)
-    except Exception:  # pragma: no cover - values that do not compare
-        return False
+class _Range(Control):
+    """A slider: a number in ``[min, max]`` on a grid of ``step``."""
+
+    continuous_update = traitlets.Bool(True)
+    readout_format = traitlets.Unicode(".2f")
+
+    _cast: ClassVar[type] = float
+
+    @traitlets.validate("value")
+    def _held_value(self, proposal: Any) -> Any:
+        return self._cast(min(max(proposal["value"], self.min), self.max))
+
+    @traitlets.validate("min")
+    def _low(self, proposal: Any) -> Any:
+        low = proposal["value"]
+        if low > self.max:
+            raise traitlets.TraitError(f"min ({low!r}) must not be above max ({self.max!r})")
+        if low > self.value:
+            self.value = low
+        return low
+
+    @traitlets.validate("max")
+    def _high(self, proposal: Any) -> Any:
+        high = proposal["value"]
+        if high < self.min:
+            raise traitlets.TraitError(f"max ({high!r}) must not be below min ({self.min!r})")
+        if high < self.value:
+            self.value = high
+        return high
+
+    def spec(self) -> dict[str, Any]:
+        return {**super().spec(), "min": self.min, "max": self.max, "step": self.step,
+                "format": self.readout_format}
+
+    def _number(self, value: Any, whole: bool) -> float:
+        name = self.description
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise TypeError(f"control {name!r} takes a number "
+                            f"({'an int' if whole else 'a float'}), got {_short(value)}")
+        try:
+            finite = math.isfinite(value)
+        except OverflowError:  # an integer beyond the float range
+            finite = False
+        if not finite:
+            raise ValueError(f"control {name!r} takes a finite number, got {_short(value)}")
+        if whole and value != int(value):
+            raise ValueError(f"control {name!r} takes a whole number, got {value!r}")
+        value = int(value) if whole else float(value)
+        return min(max(value, self.min), self.max)  # beyond the range: held at its end
+
+
+class Slider(_Range):
+    """A float slider."""
+
+    kind = "slider"
+    value = traitlets.Float(0.0)
+    min = traitlets.Float(0.0)
+    max = traitlets.Float(1.0)
+    step = traitlets.Float(0.01)
+
+    def from_json(self, value: Any) -> float:
+        return float(self._number(value, whole=False))
+
+
+class IntSlider(_Range):
+    """A slider of whole numbers."""
+
+    kind = "int-slider"
+    _cast = int
+    value = traitlets.Int(0)
+    min = traitlets.Int(0)
+    max = traitlets.Int(100)
+    step = traitlets.Int(1)
+    readout_format = traitlets.Unicode("d")
+
+    def from_json(self, value: Any) -> int:
+        return int(self._number(value, whole=True))
+
+
+def _pairs(options: Any) -> tuple[tuple[str, Any], ...]:
+    """Options as ``(label, value)`` pairs: from labels or from pairs."""
+    if isinstance(options, (str, bytes)) or not hasattr(options, "__iter__"):
+        raise traitlets.TraitError(f"options must be a list of labels or of (label, value) "
+                                   f"pairs, got {_short(options)}")
+    pairs = []
+    for option in options:
+        if isinstance(option, (tuple, list)) and len(option) == 2:
+            pairs.append((str(option[0]), option[1]))
+        else:
+            pairs.append((str(option), option))
+    return tuple(pairs)
+
+
+class _Choice(Control):
+    """A choice among options (labels, or ``(label, value)`` pairs)."""
+
+    options = traitlets.Any(())
+
+    def __init__(self, options: Any = (), value: Any = None, **kwargs: Any):
+        pairs = _pairs(options)
+        super().__init__(**kwargs)
+        self._pairs = pairs
+        self.set_trait("options", pairs)
+        self.value = self._default() if value is None else value
+
+    def _default(self) -> Any:
+        return self._pairs[0][1] if self._pairs else None
+
+    @traitlets.validate("options")
+    def _new_options(self, proposal: Any) -> Any:
+        self._pairs = _pairs(proposal["value"])
+        return self._pairs
+
+    @traitlets.observe("options")
+    def _keep_value(self, _change: dict) -> None:
+        try:
+            self._check(self.value)
+        except traitlets.TraitError:
+            self.value = self._default()
+
+    @property
+    def labels(self) -> list[str]:
+        return [label for label, _ in self._pairs]
+
+    @property
+    def _values(self) -> list[Any]:
+        return [value for _, value in self._pairs]
+
+    def _index_of(self, value: Any) -> int:
+        for k, option in enumerate(self._values):
+            try:
+                if option == value:
+                    return k
+            except Exception:  # pragma: no cover - values that do not compare
+                continue
+        raise traitlets.TraitError(
+            f"{_short(value)} is none of the options of {self.description!r}: "
+            + ", ".join(_short(v) for v in self._values))
+
+    def _check(self, value: Any) -> Any:
+        return self._values[self._index_of(value)]
+
+    @traitlets.validate("value")
+    def _valid(self, proposal: Any) -> Any:
+        if not getattr(self, "_pairs", None):
+            return proposal["value"]
+        return self._check(proposal["value"])
+
+    def spec(self) -> dict[str, Any]:
+        return {**super().spec(), "options": self.labels}
+
+    def _index_json(self, value: Any) -> int:
+        name = self.description
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise TypeError(f"control {name!r} takes the index of an option (an int), "
+                            f"got {_short(value)}")
+        if not 0 <= value < len(self._pairs):
+            raise ValueError(f"control {name!r} takes an index in 0..{len(self._pairs) - 1}, "
+                             f"got {value!r}")
+        return value
+
+
+class Dropdown(_Choice):
+    """A menu: ``.value`` is the chosen option's value, ``.index`` its
+    place, ``.label`` its label."""
+
+    kind = "menu"
+
+    @property
+    def index(self) -> int:
+        return self._index_of(self.value)
+
+    @index.setter
+    def index(self, index: int) -> None:
+        self.value = self._values[index]
+
+    @property
+    def label(self) -> str:
+        return self._pairs[self.index][0]
+
+    def json_value(self) -> int:
+        return self.index
+
+    def from_json(self, value: Any) -> Any:
+        return self._values[self._index_json(value)]
+
+
+class ToggleButtons(Dropdown):
+    """A row of buttons, one of them pressed."""
+
+    kind = "toggle"
+
+
+class SelectMultiple(_Choice):
+    """A list to choose several from: ``.value`` a tuple of values."""
+
+    kind = "multi"
+
+    def _default(self) -> tuple:
+        return ()
+
+    def _check(self, value: Any) -> tuple:
+        if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+            raise traitlets.TraitError(f"{self.description!r} takes a tuple of options, "
+                                       f"got {_short(value)}")
+        return tuple(self._values[self._index_of(v)] for v in value)
+
+    @property
+    def index(self) -> tuple[int, ...]:
+        return tuple(self._index_of(v) for v in self.value)
+
+    @index.setter
+    def index(self, indices: Any) -> None:
+        self.value = tuple(self._values[k] for k in indices)
+
+    def json_value(self) -> list[int]:
+        return list(self.index)
+
+    def from_json(self, value: Any) -> tuple:
+        if not isinstance(value, list):
+            raise TypeError(f"control {self.description!r} takes a list of option indices, "
+                            f"got {_short(value)}")
+        indices = [self._index_json(v) for v in value]
+        if len(set(indices)) != len(indices):
+            raise ValueError(f"control {self.description!r} takes each option once, "
+                             f"got {_short(value)}")
+        return tuple(self._values[k] for k in sorted(indices))
+
+
+class Checkbox(Control):
+    """A box to tick: ``.value`` a bool."""
+
+    kind = "checkbox"
+    value = traitlets.Bool(False)
+
+    def from_json(self, value: Any) -> bool:
+        if not isinstance(value, bool):
+            raise TypeError(f"control {self.description!r} takes true or false, "
+                            f"got {_short(value)}")
+        return value
+
+
+class Readout(Control):
+    """A readout the kernel writes (HTML: a table, a line of numbers); no input.
+    ``points``: its text depends on the draggable points."""
+
+    kind = "readout"
+    value = traitlets.Unicode("")
+    points = traitlets.Bool(False)
+
+    def spec(self) -> dict[str, Any]:
+        spec = {**super().spec(), "points": bool(self.points)}
+        return spec
+
+
+# -- helpers with the house defaults -------------------------------------------------------
+
+
+def dropdown(description: str, options: Any, value: Any, width: str = "290px",
+             **kwargs: Any) -> Dropdown:
+    """A menu with the house defaults (``width`` is kept for the call's
+    signature: the page lays the menu out as wide as its text)."""
+    return Dropdown(options=options, value=value, description=description, **kwargs)
+
+
+def slider(description: str, value: float, low: float, high: float, step: float = 0.01,
+           **kwargs: Any) -> Slider:
+    """A float slider with the house defaults (live updates, two decimals)."""
+    kwargs.setdefault("continuous_update", True)
+    kwargs.setdefault("readout_format", ".2f")
+    control = Slider(min=low, max=high, step=step, description=description, **kwargs)
+    control.value = value
+    return control
 
 
 def nice_step(size: float) -> float:
@@ -123,6 +402,24 @@ def kernel_loop() -> asyncio.AbstractEventLoop | None:
         return None
 
 
+# -- the bindings ----------------------------------------------------------------------
+
+
+class _Controls(dict):
+    """The controls by name; a control put in is adopted by its sync."""
+
+    def __init__(self, sync: ControlSync):
+        super().__init__()
+        self._sync = sync
+
+    def __setitem__(self, name: str, control: Control) -> None:
+        if not isinstance(control, Control):
+            raise TypeError(f"controls[{name!r}] must be a splinekit control, "
+                            f"got {type(control).__name__}")
+        super().__setitem__(name, control)
+        self._sync.adopt(control)
+
+
 class ControlSync:
     """The bindings between a widget's controls and its state.
 
@@ -136,6 +433,16 @@ class ControlSync:
         ``fail(error)`` shows an error (the widget's ``_fail``).
     extra : callable
         Puts the state into controls that are no plain copy of one entry.
+
+    Attributes
+    ----------
+    controls : dict
+        The inputs by name (``figure.controls``).
+    readouts : dict
+        The readouts by name (shown among the controls, no input).
+    publish : callable or None
+        Called (no arguments) when a control changed, at the end of the
+        outermost :meth:`held` block: the figure sends them to the page.
     """
 
     #: While dragging, the controls follow at most this often (seconds);
@@ -145,18 +452,55 @@ class ControlSync:
     def __init__(self, state: Callable[[], dict], apply: Callable[..., Any],
                  fail: Callable[[BaseException], Any], extra: Callable[[], Any]):
         self._state, self._apply, self._fail, self._extra = state, apply, fail, extra
-        self.controls: dict[str, widgets.Widget] = {}
-        self._bindings: list[tuple[widgets.Widget, str, Callable[[Any], Any]]] = []
-        self._sent: dict[int, tuple[Any, Any]] = {}
+        self.controls: dict[str, Control] = _Controls(self)
+        self.readouts: dict[str, Control] = _Controls(self)
+        self._bindings: list[tuple[Control, str, Callable[[Any], Any]]] = []
         self.syncing = False
         self.synced_at = -math.inf
         #: True while a control's change is being applied (a slider moving).
         self.from_control = False
         self._later: asyncio.TimerHandle | None = None
+        self.publish: Callable[[], Any] | None = None
+        self._holding = 0
+        self._dirty = False
 
-    def bind(self, name: str, control: widgets.Widget, key: str | None = None,
+    # -- publishing ----------------------------------------------------------------
+    def adopt(self, control: Control) -> None:
+        """``control`` is one of this widget's: its changes are published."""
+        control._sync = self
+        control._changed = self.changed
+        self.changed()
+
+    def changed(self) -> None:
+        """A control changed: publish now, or at the end of the batch."""
+        self._dirty = True
+        if not self._holding:
+            self._flush_publish()
+
+    @contextlib.contextmanager
+    def held(self) -> Iterator[None]:
+        """Changes inside are published once, at the end."""
+        self._holding += 1
+        try:
+            yield
+        finally:
+            self._holding -= 1
+            if not self._holding:
+                self._flush_publish()
+
+    def _flush_publish(self) -> None:
+        if self._dirty and self.publish is not None:
+            self._dirty = False
+            self.publish()
+
+    def named(self) -> dict[str, Control]:
+        """Every control and readout by name."""
+        return {**self.controls, **self.readouts}
+
+    # -- bindings ------------------------------------------------------------------
+    def bind(self, name: str, control: Control, key: str | None = None,
              full: bool = False, to_state: Callable[[Any], Any] = lambda v: v,
-             from_state: Callable[[Any], Any] = lambda v: v) -> widgets.Widget:
+             from_state: Callable[[Any], Any] = lambda v: v) -> Control:
         """Register ``control`` under ``name``; its value drives ``state[key]``."""
         key = key or name
         self.controls[name] = control
@@ -173,12 +517,12 @@ class ControlSync:
         self._bindings.append((control, key, from_state))
         return control
 
-    def listen(self, control: widgets.Widget, handler: Callable[[Any], Any]) -> None:
+    def listen(self, control: Control, handler: Callable[[Any], Any]) -> None:
         """Call ``handler(value)`` when the student changes ``control``: not
-        for values the widget puts into it, nor for such a value coming back."""
+        for values the widget puts into it."""
 
         def changed(change: dict) -> None:
-            if self.syncing or self.echo(control, change["new"]):
+            if self.syncing:
                 return
             self.from_control = True
             try:
@@ -188,16 +532,12 @@ class ControlSync:
 
         control.observe(changed, names="value")
 
-    def put(self, control: widgets.Widget, value: Any, **options: Any) -> None:
+    def put(self, control: Control, value: Any, **options: Any) -> None:
         """Make ``control`` show ``value`` (of the state), with new ``min``,
-        ``max`` or ``step`` if given, in one message to the browser.
-
-        The value sent is :func:`shown_value`, one the slider keeps: it
-        sends nothing back. The state keeps ``value`` itself.
-        """
+        ``max`` or ``step`` if given, in one publish to the page."""
         syncing, self.syncing = self.syncing, True
         try:
-            with control.hold_sync():
+            with self.held():
                 if "step" in options:
                     control.step = options.pop("step")
                 low, high = options.pop("min", None), options.pop("max", None)
@@ -210,50 +550,32 @@ class ControlSync:
                         control.max = high
                 for trait, setting in options.items():
                     setattr(control, trait, setting)
-                shown = shown_value(control, value)
-                self._sent[id(control)] = (value, shown)
-                if control.value != shown:
-                    control.value = shown
+                if control.value != value:
+                    control.value = value
         finally:
             self.syncing = syncing
 
-    def echo(self, control: widgets.Widget, value: Any) -> bool:
-        """``value`` arrived as a change of ``control``: is it only the last
-        value the widget put in, or that value as the slider rounds it?"""
-        sent = self._sent.get(id(control))
-        if sent is not None and any(_same(control, value, v) for v in sent):
-            return True
-        self._sent.pop(id(control), None)
-        return False
-
     def from_page(self, name: str, value: Any) -> None:
-        """Control ``name`` moved to ``value`` in the page (the live figure
-        passes slider moves on, see :mod:`.page`): taken as the slider's own
-        message is, but without an answer to the page (the page's slider is
-        ahead of it already). A name that is no slider of the widget, or a
-        value that is no finite number, is refused (ValueError, TypeError);
-        a number beyond the slider's range is held at its end, as the
-        slider does."""
-        sliders = [key for key, c in self.controls.items() if isinstance(c, _SLIDERS)]
+        """Control ``name`` changed to ``value`` in the page (the JSON form
+        of the page's ``values``: a number for a slider, an option's index
+        for a menu or toggle, a list of indices for a multiple choice, a
+        bool for a checkbox): taken as a student's change of the control.
+        A name that is no control of the widget (a readout is none), or a
+        value of the wrong type or out of range, is refused (ValueError,
+        TypeError); a number beyond a slider's range is held at its end, as
+        the slider does. A value equal to the one shown is nothing."""
         control = self.controls.get(name) if isinstance(name, str) else None
-        if not isinstance(control, _SLIDERS):
-            raise ValueError(f"no control {_short(name)} to move; sliders: {', '.join(sliders)}")
-        whole = isinstance(control, widgets.IntSlider)
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise TypeError(f"control {name!r} takes a number ({'an int' if whole else 'a float'})"
-                            f", got {_short(value)}")
-        try:
-            finite = math.isfinite(value)
-        except OverflowError:  # an integer beyond the float range
-            finite = False
-        if not finite:
-            raise ValueError(f"control {name!r} takes a finite number, got {_short(value)}")
-        if whole and value != int(value):
-            raise ValueError(f"control {name!r} takes a whole number, got {value!r}")
-        value = int(value) if whole else float(value)
-        with control._lock_property(value=value), control.hold_trait_notifications():
-            control.set_trait("value", value)
+        if control is None:
+            raise ValueError(f"no control {_short(name)} to change; controls: "
+                             f"{', '.join(self.controls)}")
+        new = control.from_json(value)
+        if new == control.value:
+            return
+        if control.disabled:
+            raise ValueError(f"control {name!r} is disabled here")
+        control.value = new
 
+    # -- following the state -----------------------------------------------------------
     def due(self) -> bool:
         """Whether a drag's controls should follow now (at most every INTERVAL)."""
         return time.monotonic() - self.synced_at >= self.INTERVAL
@@ -289,58 +611,21 @@ class ControlSync:
             self._later.cancel()
             self._later = None
         self.synced_at = time.monotonic()
-        self.syncing = True
+        syncing, self.syncing = self.syncing, True
         state = self._state()
         try:
-            for control, key, from_state in self._bindings:
-                if key in state:
-                    self.put(control, from_state(state[key]))
-            self._extra()
+            with self.held():
+                for control, key, from_state in self._bindings:
+                    if key in state:
+                        self.put(control, from_state(state[key]))
+                self._extra()
         finally:
-            self.syncing = False
+            self.syncing = syncing
 
     def close(self) -> None:
         if self._later is not None:
             self._later.cancel()
             self._later = None
-        for control in self.controls.values():
+        self.publish = None
+        for control in self.named().values():
             control.close()
-
-
-class Slider(widgets.FloatSlider):
-    """A ``FloatSlider`` that sends a new range or step *before* the value
-    when both change in one message.
-
-    The browser handles the changed keys of a message in their order: a
-    value handled before its new range is rounded to the old grid and sent
-    back as a change; the range handled first takes the new value with it.
-    """
-
-    def send_state(self, key: Any = None) -> None:
-        if key is not None and not isinstance(key, str):
-            first = ("min", "max", "step")
-            key = sorted(key, key=lambda k: (k == "value", first.index(k) if k in first else 3))
-        super().send_state(key)
-
-
-def dropdown(
-    description: str, options: Any, value: Any, width: str = "290px", **kwargs: Any
-) -> widgets.Dropdown:
-    """A dropdown with the house defaults: the label as wide as its text
-    (never cut off) and the rest of ``width`` for the choice."""
-    return widgets.Dropdown(
-        options=options, value=value, description=description,
-        style={"description_width": "initial"}, layout=widgets.Layout(width=width), **kwargs,
-    )
-
-
-def slider(
-    description: str, value: float, low: float, high: float, step: float = 0.01, **kwargs: Any
-) -> Slider:
-    """A float slider with the house defaults (live updates, compact)."""
-    kwargs.setdefault("continuous_update", True)
-    kwargs.setdefault("readout_format", ".2f")
-    return Slider(
-        value=value, min=low, max=high, step=step, description=description,
-        style={"description_width": "initial"}, layout=widgets.Layout(width="260px"), **kwargs,
-    )

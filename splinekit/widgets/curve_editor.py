@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
@@ -21,7 +20,7 @@ from .._validation import as_index, as_points, as_real
 from ..bezier import Bezier
 from ..continuity import continuity
 from ..segments import PiecewisePolynomial
-from .controls import dropdown, slider
+from .controls import Control, IntSlider, SelectMultiple, dropdown, slider
 from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -150,10 +149,10 @@ class CurveEditor(LiveFigure):
 
     Attributes
     ----------
-    widget : ipywidgets.VBox
-        What the notebook displays.
+    widget : PageCanvas
+        What the notebook displays (controls, message line and figure).
     figure : matplotlib.figure.Figure
-    controls : dict of ipywidgets
+    controls : dict of splinekit.widgets.controls.Control
     """
 
     OVERLAYS = ("polygon", "hull", "joints", "readout", "construction")
@@ -222,9 +221,8 @@ class CurveEditor(LiveFigure):
         self._bind("continuity", slider("C", continuity, -1, 1, 0.05))
         self._bind("bias", slider("B", bias, -1, 1, 0.05))
         self._bind("t", slider("t", t, start, end, 0.01))
-        self._bind("selected", widgets.IntSlider(value=0, min=0, max=len(points) - 1,
-                                                 description="point",
-                                                 layout=widgets.Layout(width="260px")))
+        self._bind("selected", IntSlider(value=0, min=0, max=len(points) - 1,
+                                         description="point"))
         # x / y show the picked point; they step by 0.01 from a multiple of
         # 0.01, so their readouts round the point's coordinates
         (low_x, high_x), (low_y, high_y) = _grid_range(ax.get_xlim()), _grid_range(ax.get_ylim())
@@ -232,10 +230,9 @@ class CurveEditor(LiveFigure):
         self.controls["y"] = slider("y", points[0, 1], low_y, high_y, COORDINATE_STEP)
         self._listen(self.controls["x"], lambda value: self._coordinate(0, value))
         self._listen(self.controls["y"], lambda value: self._coordinate(1, value))
-        self._bind("overlays", widgets.SelectMultiple(
+        self._bind("overlays", SelectMultiple(
             options=list(self.OVERLAYS), value=tuple(o for o in self.OVERLAYS if o in shown),
-            description="show", rows=len(self.OVERLAYS),
-            layout=widgets.Layout(width="220px")), to_state=frozenset,
+            description="show"), to_state=frozenset,
             from_state=lambda v: tuple(o for o in self.OVERLAYS if o in v))
         self._start({
             "points": points, "kind": kind, "tension": float(tension),
@@ -269,7 +266,7 @@ class CurveEditor(LiveFigure):
         linear = lambda c: c["linear"]  # noqa: E731
         on = self._on_curve
         tangent = self.tangent.ends
-        self._page_layer("hull", self.hull.patch)
+        self._page_layer("hull", self.hull.patch, follow="hull")
         self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
         self._page_layer("curve", self.curve.line, key=curve_key, linear=linear,
                          vertices=lambda c, P: on(c, P, c["samples"]))
@@ -565,10 +562,8 @@ class CurveEditor(LiveFigure):
     def _remove_point(self, name: str, index: int) -> bool:
         return self.remove_point(index)
 
-    def _controls_box(self) -> widgets.Widget:
+    def _controls_box(self) -> list[list[Control]]:
         c = self.controls
-        left = widgets.VBox([c["kind"], c["tension"], c["continuity"], c["bias"]])
-        middle = widgets.VBox([c["t"], c["selected"], c["x"], c["y"]])
-        return widgets.HBox([left, middle, c["overlays"]],
-                            layout=widgets.Layout(flex_flow="row wrap"))
+        return [[c["kind"], c["tension"], c["continuity"], c["bias"]],
+                [c["t"], c["selected"], c["x"], c["y"]], [c["overlays"]]]
 

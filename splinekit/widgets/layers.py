@@ -16,8 +16,12 @@ a text's anchor) come from one of three *sources*:
   against the vertices on every update: a function that is not linear
   raises :class:`LayerMismatch`;
 - ``"selected"``: the selected point of a target (``P[i]``), e.g. a ring;
-- ``"data"``: computed by the kernel, sent after each update (a convex
-  hull, anything not linear in the points).
+- ``"data"``: computed by the kernel, sent after each update (anything not
+  linear in the points);
+- ``"follow"``: computed by the page itself from the target's points by a
+  rule the page knows (``follow="hull"``: their convex hull, the corners
+  and order of :func:`splinekit.plot.convex_hull_vertices`); the kernel
+  sets the artist's data for the static picture and sends none.
 
 Rows of NaN in the vertices break a line (``LineCollection`` segments are
 sent that way). A scatter's sizes and colours per point and a text's string,
@@ -61,6 +65,9 @@ _NO_STYLE = ("none", "None", " ", "")
 #: The artists the page draws.
 DRAWABLE = (Line2D, LineCollection, Polygon, PathCollection, Text)
 
+#: The rules by which the page computes a layer from its target's points.
+FOLLOW_RULES = ("hull",)
+
 #: How far ``W @ P`` may be from a layer's vertices, relative to their size.
 TOLERANCE = 1e-9
 
@@ -99,6 +106,9 @@ class PageLayer:
         these values (default: always); where not, the page gets them as data.
     selected : bool
         The layer shows ``P[selected]`` of its target.
+    follow : {"hull"} or None
+        The page computes the vertices from the target's points by this
+        rule (:data:`FOLLOW_RULES`); ``_show`` sets the artist's data.
     """
 
     id: str
@@ -108,6 +118,7 @@ class PageLayer:
     key: Callable[[Any], Hashable] | None = None
     linear: Callable[[Any], bool] | None = None
     selected: bool = False
+    follow: str | None = None
     weights: np.ndarray | None = field(default=None, init=False, repr=False)
     _made: tuple[Any, np.ndarray] | None = field(default=None, init=False, repr=False)
 
@@ -119,6 +130,13 @@ class PageLayer:
                 f"(PathCollection) or a Text, got {type(self.artist).__name__}"
             )
         _check_placement(self.artist)
+        if self.follow is not None:
+            if self.follow not in FOLLOW_RULES:
+                raise ValueError(f"follow must be one of {', '.join(FOLLOW_RULES)}, "
+                                 f"got {self.follow!r}")
+            if self.vertices is not None or self.selected or self.target is None:
+                raise ValueError("a layer that follows its target's points has a target, "
+                                 "and no vertices nor selection")
         if self.vertices is not None:
             if self.selected:
                 raise ValueError("a layer shows the selected point or its vertices, not both")
@@ -148,6 +166,8 @@ class PageLayer:
         """Where the page takes the vertices from now (after :meth:`place`)."""
         if self.selected:
             return "selected"
+        if self.follow is not None:
+            return "follow"
         return "weights" if self.weights is not None else "data"
 
     def place(self, computed: Any, points: np.ndarray | None, selected: int | None) -> None:

@@ -32,12 +32,16 @@ How a live figure works
   adds or removes a point. All of it arrives as plain methods in data
   coordinates (``live.pointer.press / move / release / nudge / add /
   remove``), which tests call without a browser.
-- **Controls** (:mod:`.controls`): sliders and menus bound to state
-  entries; values put into a slider are ones the browser keeps. The page
-  hears the widget's sliders itself and passes their moves on, paced as
-  the pointer's (an ipywidgets slider sends its next value only after the
-  kernel has answered the last: about 20 a second here, where a slider the
-  kernel answers with new data for the page reaches about 25).
+- **Controls** (:mod:`.controls`): sliders, menus and readouts bound to
+  state entries, plain Python objects drawn by the page itself, inside the
+  figure's one widget (its traits ``controls``, ``values``, ``message``).
+  The page sends a slider's moves paced as the pointer's, and sets
+  ``values`` (and ``points``, after a drag) when a control is let go, so
+  that a cell observing the widget's traits sees the change.
+- **One widget, at once**: ``.widget`` is the page widget
+  (:class:`~.page.PageCanvas`); after the first update it already holds the
+  scene, the layers' data and ``W`` and a picture at device pixel ratio 1
+  (a page that tells its own ratio gets a new one).
 - **Static picture**: the display bundle of ``.widget`` carries an
   ``image/png`` of the whole figure (:meth:`LiveFigure.to_png`), what a
   notebook shows where no widget frontend runs (GitHub, nbviewer, nbval).
@@ -83,6 +87,10 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
      ``self._page_layer(id, artist, target=None)``: kernel-driven, but
      depending on no draggable point (a cursor at a slider's value): a
      drag need not reach the kernel for it.
+     ``self._page_layer(id, artist, follow="hull")``: the page computes
+     the vertices itself from the target's points (the convex hull,
+     counter-clockwise, as :func:`splinekit.plot.convex_hull_vertices`);
+     ``_show`` still sets the artist's data, for the static picture.
 
    The page draws ``Line2D`` (line, dashes, markers of any matplotlib
    shape; vertices in data coordinates or, as ``axvline``'s y, in axes
@@ -100,10 +108,13 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    with the projection of the picture it shows, so a time step costs no
    picture and turning the view only a new background.
 2. Build controls and bind them: ``self._bind(name, control, key=...,
-   to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` in
-   :mod:`.controls`); ``self._listen(control, handler)`` for a control that
-   is no plain copy of a state entry, and ``self._put(control, value,
-   min=..., max=...)`` in ``_sync_extra()`` to show the state in it.
+   to_state=..., from_state=...)`` (helpers ``slider``, ``dropdown`` and
+   the classes in :mod:`.controls`); ``self._listen(control, handler)`` for
+   a control that is no plain copy of a state entry, and ``self._put(control,
+   value, min=..., max=...)`` in ``_sync_extra()`` to show the state in it;
+   ``self._readout(name, Readout())`` for HTML the kernel writes among the
+   controls. ``_controls_box()`` returns the layout: groups (lists) of
+   controls, each group a column, the groups side by side.
 3. Implement ``_compute(state, preview) -> computed`` (pure; may raise: the
    widget shows the message and keeps its last good state) and
    ``_show(computed)``; call ``self._start(initial_state)`` last.
@@ -139,26 +150,17 @@ motion curve, speed and path samples kernel-driven) and ``camera_path.py``
 
 from __future__ import annotations
 
-import base64
-import html
 import logging
-from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
-
-try:
-    import ipywidgets as widgets
-    import traitlets
-except ImportError as error:  # pragma: no cover - the lessons extra installs it
-    raise ImportError(
-        "splinekit.widgets needs ipywidgets: pip install 'splinekit[lessons]'"
-    ) from error
+import traitlets
 
 from .._validation import as_index, as_xy
+from ..language import get_language, text
 from ..style import check_style, color
 from .background import Painter
-from .controls import ControlSync, nice_step
+from .controls import Control, ControlSync, Readout, nice_step
 from .figure import keep_inside, new_figure, short_message
 from .layers import PageLayer, drawn, page_vertices, style_of
 from .page import PageCanvas, pack_weights
@@ -176,23 +178,6 @@ def _plain(vertices: np.ndarray) -> list:
     if finite.all():
         return vertices.tolist()
     return np.where(finite, vertices, None).tolist()
-
-
-class _Panel(widgets.VBox):
-    """The displayed box: controls, message, live figure. Its display bundle
-    also carries a PNG of the figure, the picture shown without a widget
-    frontend (and nothing else: one picture per live figure)."""
-
-    def __init__(self, children: Iterable, owner: LiveFigure, **kwargs: Any):
-        super().__init__(children=list(children), **kwargs)
-        self._owner = owner
-
-    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
-        data = super()._repr_mimebundle_(**kwargs)
-        if isinstance(data, tuple):  # (data, metadata)
-            data = data[0]
-        data["image/png"] = base64.b64encode(self._owner.to_png()).decode("ascii")
-        return data
 
 
 class LiveFigure:
@@ -235,13 +220,12 @@ class LiveFigure:
         self._sync = ControlSync(lambda: self._state, self._apply, self._fail,
                                  lambda: self._sync_extra())
         self._sync.INTERVAL = self.CONTROLS_INTERVAL
-        self.controls: dict[str, widgets.Widget] = self._sync.controls
+        self.controls: dict[str, Control] = self._sync.controls
+        self._sync.publish = self._publish_controls
         self.painter = Painter(self.figure)
         self.pointer = PointerInput(self)
         self._layers: dict[str, PageLayer] = {}
         self._page: PageCanvas | None = None
-        self._panel: _Panel | None = None
-        self._message = widgets.HTML(value="", layout=widgets.Layout(min_height="22px"))
         self._message_text = ""
         self._stale_background = False
         self._page_seq = 0
@@ -253,24 +237,22 @@ class LiveFigure:
 
     # -- what a notebook uses --------------------------------------------------------
     @property
-    def widget(self) -> widgets.VBox:
-        """The box to display: controls, message line, live figure."""
-        if self._panel is None:
-            self._panel = _Panel([self._controls_box(), self._message, self.page], owner=self)
-        return self._panel
+    def widget(self) -> PageCanvas:
+        """What a notebook displays: the page widget (controls, message
+        line, live figure; its display bundle carries a PNG of the figure)."""
+        return self.page
 
     @property
     def page(self) -> PageCanvas:
-        """The live figure in the page (an anywidget)."""
+        """The live figure in the page (an anywidget): the figure's one widget."""
         if self._page is None:
             width, height = (float(v) for v in self.figure.bbox.size)
-            self._page = PageCanvas(self._page_message, self._refresh, layout=widgets.Layout(
-                width=f"{width:.0f}px", max_width="100%"))
+            self._page = PageCanvas(self._page_message, self._refresh, owner=self,
+                                    layout={"width": f"{width:.0f}px", "max_width": "100%"})
             self._page.scene = {"width": width, "height": height}
-            self._page.controls = {
-                name: control.model_id for name, control in self.controls.items()
-                if isinstance(control, (widgets.FloatSlider, widgets.IntSlider))
-                and control.continuous_update}
+            self._page.words = page_words()
+            self._page.on_page_state(self._page_state_set)
+            self._publish_controls()
         return self._page
 
     def _repr_mimebundle_(self, **kwargs: Any) -> dict:
@@ -298,9 +280,6 @@ class LiveFigure:
     def close(self) -> None:
         """Close the controls and the widgets of the page (frees their comms)."""
         self._sync.close()
-        self._message.close()
-        if self._panel is not None:
-            self._panel.close()
         if self._page is not None:
             self._page.close()
 
@@ -316,10 +295,10 @@ class LiveFigure:
     def _show(self, computed: Any) -> None:  # pragma: no cover
         raise NotImplementedError
 
-    def _controls_box(self) -> widgets.Widget:
-        return widgets.HBox(
-            list(self.controls.values()), layout=widgets.Layout(flex_flow="row wrap")
-        )
+    def _controls_box(self) -> list[list[Control]]:
+        """The layout of the controls: groups (each a column), side by side
+        and wrapping; by default each control in a group of its own."""
+        return [[control] for control in self._sync.named().values()]
 
     def _after(self, state: dict[str, Any], computed: Any) -> None:
         """Called after a successful update, e.g. to adjust control ranges."""
@@ -379,12 +358,12 @@ class LiveFigure:
     # -- declaring what moves ------------------------------------------------------------
     def _page_layer(self, id: str, artist: Any, vertices: Any = None, key: Any = None,
                     linear: Any = None, target: str | None = "points",
-                    selected: bool = False) -> PageLayer:
+                    selected: bool = False, follow: str | None = None) -> PageLayer:
         """Register ``artist`` as drawn by the page (see the module's documentation)."""
         if id in self._layers:
             raise ValueError(f"a page layer {id!r} exists already")
         layer = PageLayer(id, artist, target=target, vertices=vertices, key=key, linear=linear,
-                          selected=selected)
+                          selected=selected, follow=follow)
         self._layers[id] = layer
         return layer
 
@@ -403,6 +382,7 @@ class LiveFigure:
         if self.style != "default":  # larger points: margins for the labels
             keep_inside(self.figure)
         self._after(self._state, computed)
+        self.page  # the one widget, holding the first state from now on  # noqa: B018
         self._sync.sync()
         self._refresh(full=True)
 
@@ -500,29 +480,113 @@ class LiveFigure:
         if text == self._message_text:
             return
         self._message_text = text
-        color = "#b00020" if error else "#555"
-        self._message.value = (
-            f"<span style='color:{color}'>{html.escape(text)}</span>" if text else ""
-        )
+        if self._page is not None:
+            self._page.message = {"text": text, "error": bool(error and text)}
 
     # -- controls (see .controls) ------------------------------------------------------------
-    def _bind(self, name: str, control: widgets.Widget, key: str | None = None,
+    def _bind(self, name: str, control: Control, key: str | None = None,
               full: bool = False, to_state: Any = lambda v: v,
-              from_state: Any = lambda v: v) -> widgets.Widget:
+              from_state: Any = lambda v: v) -> Control:
         """Register ``control`` under ``name``; its value drives ``state[key]``."""
         return self._sync.bind(name, control, key, full, to_state, from_state)
 
-    def _listen(self, control: widgets.Widget, handler: Any) -> None:
+    def _listen(self, control: Control, handler: Any) -> None:
         """Call ``handler(value)`` when the student changes ``control``."""
         self._sync.listen(control, handler)
 
-    def _put(self, control: widgets.Widget, value: Any, **options: Any) -> None:
+    def _put(self, control: Control, value: Any, **options: Any) -> None:
         """Make ``control`` show ``value``, with new ``min``/``max``/``step``."""
         self._sync.put(control, value, **options)
 
     def _sync_controls(self) -> None:
         """Make the controls show the state."""
         self._sync.sync()
+
+    def _readout(self, name: str, readout: Readout) -> Readout:
+        """Register ``readout`` (HTML the kernel writes) among the controls."""
+        self._sync.readouts[name] = readout
+        return readout
+
+    def _control_specs(self) -> list[dict]:
+        """The controls as the page draws them, in display order (group by group)."""
+        named = self._sync.named()
+        names = {id(control): name for name, control in named.items()}
+        groups = [list(group) for group in self._controls_box()]
+        listed = {id(control) for group in groups for control in group}
+        groups += [[c] for c in named.values() if id(c) not in listed]  # any left out
+        specs, seen = [], set()
+        for number, group in enumerate(groups):
+            for control in group:
+                key = id(control)
+                if key in seen or key not in names:
+                    continue
+                seen.add(key)
+                specs.append({"name": names[key], **control.spec(), "group": number})
+        return specs
+
+    def _publish_controls(self) -> None:
+        """The controls' specs and values to the page, in one message."""
+        page = self._page
+        if page is None:
+            return
+        named = self._sync.named()
+        with page.hold_sync():
+            page.controls = self._control_specs()
+            page.values = {name: control.json_value() for name, control in named.items()}
+
+    def _page_state_set(self, keys: list[str]) -> None:
+        """The page set ``values`` or ``points`` (a control let go, a drag's
+        release): taken like the control and release messages; equal to
+        the state, nothing. What is wrong is the message; the figure keeps
+        its last good state and puts its own values back into the page."""
+        page = self._page
+        try:
+            if "values" in keys:
+                self._values_from_page(page.values)
+            if "points" in keys:
+                self._points_from_page(page.points)
+        except Exception as error:  # a handler never raises: the message line says it
+            self._fail(error)
+        finally:
+            self._publish_controls()
+            self._publish_points()
+
+    def _values_from_page(self, values: Any) -> None:
+        if not isinstance(values, dict):
+            raise TypeError(f"values must be an object {{name: value}}, got {type(values).__name__}")
+        for name, value in values.items():
+            control = self.controls.get(name) if isinstance(name, str) else None
+            if control is None:
+                if name in self._sync.readouts:
+                    continue  # a readout's text: the kernel's, not the page's
+                raise ValueError(f"no control {name!r} to change")
+            try:  # equal to the value shown: nothing
+                self._sync.from_page(name, value)
+            except (TypeError, ValueError, traitlets.TraitError) as error:
+                self._fail(error)
+
+    def _points_from_page(self, points: Any) -> None:
+        """A page-set ``points``: the points that differ are let go where
+        the page has them (each as a release); checked first, all of them."""
+        if not isinstance(points, dict):
+            raise TypeError(f"points must be an object {{target: [[x, y], ...]}}, "
+                            f"got {type(points).__name__}")
+        current = {name: np.asarray(p, dtype=float) for name, _ax, p in self._targets()}
+        moves = []
+        for name, given in points.items():
+            if name not in current:
+                raise ValueError(f"target must be one of the draggable point sets, got {name!r}")
+            have = current[name]
+            if not isinstance(given, list) or len(given) != len(have):
+                raise ValueError(f"points[{name!r}] must be a list of {len(have)} points "
+                                 f"[x, y], got {_count(given)}")
+            for index, xy in enumerate(given):
+                point = self._as_point(xy, "xy", name)
+                if not np.array_equal(point, have[index]):
+                    moves.append((name, index, point))
+        for name, index, point in moves:
+            if not self.pointer.release(name, index, point):
+                return  # refused: the message says why
 
     # -- to the page ----------------------------------------------------------------------
     def _refresh(self, full: bool = False) -> None:
@@ -534,7 +598,7 @@ class LiveFigure:
 
     def _render(self, full: bool) -> None:
         page = self._page
-        if page is None or not page.attached:
+        if page is None:
             return
         scene, update, matrices = self.page_state()
         local = {t["name"] for t in scene["targets"] if t["local"]}
@@ -548,7 +612,10 @@ class LiveFigure:
             return
         if key != self._offered_key:
             self._offered_key = key
-            page.offer_picture(self._picture)
+            if page.attached:
+                page.offer_picture(self._picture)
+            else:  # no page has told its view yet: the model holds the picture at once
+                page.put_picture(self._picture)
 
     def _publish(self, page: PageCanvas, scene: dict, update: dict, matrices: dict) -> None:
         """Scene, update and (when changed) ``W`` to the page, in one message."""
@@ -556,12 +623,19 @@ class LiveFigure:
         with page.hold_sync():
             page.scene = scene
             page.update = update
+            page.points = update["points"]
             if weights_key != self._sent_weights:
                 data, index = pack_weights(matrices)
                 self._weights_version += 1
                 page.weights = data
                 page.weights_index = {"layers": index, "version": self._weights_version}
                 self._sent_weights = weights_key
+
+    def _publish_points(self) -> None:
+        """The draggable points to the page's ``points`` (the kernel's own set)."""
+        if self._page is not None and self._computed is not None:
+            self._page.points = {name: np.asarray(points, dtype=float).tolist()
+                                 for name, _ax, points in self._targets()}
 
     def _picture(self, scale: float):
         try:
@@ -598,9 +672,11 @@ class LiveFigure:
                 matrices[layer.id] = layer.weights
             elif source == "data" and shown:
                 data[layer.id] = _plain(page_vertices(layer.artist))
-            layers.append({"id": layer.id, "axes": axes.index(layer.axes),
-                           "target": layer.target, "source": source,
-                           "style": style_of(layer.artist)})
+            entry = {"id": layer.id, "axes": axes.index(layer.axes),
+                     "target": layer.target, "source": source, "style": style_of(layer.artist)}
+            if layer.follow is not None:
+                entry["follow"] = layer.follow
+            layers.append(entry)
         # the kernel must hear every move while it draws something that
         # moves: a visible layer of its data that depends on the points
         kernel_moves = any(
@@ -669,3 +745,25 @@ class LiveFigure:
             return
         if kind in ("press", "mouse"):
             self._refresh()  # a selection, a turned 3-D view: show it
+
+
+def _count(given: Any) -> str:
+    return f"{len(given)} of them" if isinstance(given, list) else type(given).__name__
+
+
+#: The lines page.js shows by itself (in div.splinekit-note), in English:
+#: the page takes them from the ``words`` trait in the figure's language.
+PAGE_LINES = (
+    "Waiting for the kernel: the figure goes on drawing, and your last move goes to "
+    "the kernel when it answers.",
+    "This figure's kernel is gone: run the cell again to make it live.",
+    "This layer follows the points in Jupyter.",
+)
+
+
+def page_words() -> dict[str, str]:
+    """``{english: translation}`` of :data:`PAGE_LINES` in the current language
+    (English: none; a line without a translation shows in English)."""
+    if get_language() == "en":
+        return {}
+    return {line: text(line) for line in PAGE_LINES if text(line) != line}

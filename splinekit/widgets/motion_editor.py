@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 
 from .. import plot
@@ -22,7 +21,7 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from .controls import slider
+from .controls import Checkbox, slider
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -144,12 +143,9 @@ class MotionCurveEditor(LiveFigure):
         self._page_layer("dot", self.dot)
 
         self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
-        self._bind("keep_monotone", widgets.Checkbox(value=bool(keep_monotone),
-                                                     description="keep monotone",
-                                                     indent=False))
-        self._bind("ease_ends", widgets.Checkbox(value=ease_ends,
-                                                 description="ease in/out at the ends",
-                                                 indent=False))
+        self._bind("keep_monotone", Checkbox(value=bool(keep_monotone),
+                                             description="keep monotone"))
+        self._bind("ease_ends", Checkbox(value=ease_ends, description="ease in/out at the ends"))
         self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone),
                      "ease_ends": ease_ends, "held": False})
 

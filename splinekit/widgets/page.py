@@ -1,11 +1,13 @@
 """The page's end of a live figure: one anywidget, and the pacing of what it sends.
 
-:class:`PageCanvas` is the widget the notebook shows under the controls. Its
-front end is one ES module shipped beside this file (``page.js``, no build
-step, no dependencies), loaded by anywidget: small parts (what the page
-shows, the outbox and its pacing, the painter, pointer and keyboard input,
-the watching of controls), exported by name for their tests (``tests/js``,
-Node's test runner). What goes across:
+:class:`PageCanvas` is the one widget a live figure is: its controls, its
+message line and the figure. Its front end is one ES module shipped beside
+this file (``page.js``, no build step, no dependencies), loaded by
+anywidget: small parts (what the page shows, the controls, the outbox and
+its pacing, the painter, pointer and keyboard input), exported by name for
+their tests (``tests/js``, Node's test runner). Its display bundle carries
+a PNG of the figure beside the widget view (what a notebook shows where no
+widget frontend runs). What goes across:
 
 kernel -> page (synced traits, so a page opened later gets the current state)
     ``image`` + ``image_meta``: the background PNG matplotlib rendered and
@@ -15,20 +17,28 @@ kernel -> page (synced traits, so a page opened later gets the current state)
     ``weights`` + ``weights_index``: the matrices ``W`` of the linear layers,
     float64, one buffer; ``update``: the points, selection, visibility and
     the kernel-computed vertices of the current state, and the number of the
-    last page message it answers; ``controls``: the widget's sliders (name ->
-    model id), which the page hears itself (see below); ``pacing``: how many
-    messages the page may have unanswered, and after how long one counts as
-    lost (the constants below, sent so that they exist once).
+    last page message it answers; ``controls``: the specs of the controls,
+    in display order (:meth:`.controls.Control.spec`, with ``name`` and
+    ``group``); ``values``: ``{name: value}`` in JSON (a menu's option as
+    its index); ``message``: ``{"text", "error"}``, the message line;
+    ``points``: ``{target: [[x, y], ...]}``; ``words``: the page's own lines
+    in the figure's language; ``notice``: a line of HTML for the page's
+    note; ``pacing``: how many messages the page may have unanswered, and
+    after how long one counts as lost (the constants below, sent so that
+    they exist once).
+
+page -> kernel (synced traits)
+    ``values`` (a control let go) and ``points`` (a drag's release): taken
+    as the ``control`` and ``release`` messages are; equal to the state,
+    nothing (the owner's handler, :meth:`PageCanvas.on_page_state`).
 
 page -> kernel (custom messages, each answered by ``{"type": "ack", "seq": seq}``)
     ``view`` (device pixel ratio and fit, once and on change),
     ``image-ack``; ``press`` / ``move`` / ``release`` of a point,
     ``add`` / ``remove``, ``mouse`` (a press away from the points, passed to
-    matplotlib, e.g. to turn a 3-D view); ``control``: a slider of the
-    widget moved to ``value``. An ipywidgets slider sends its own changes
-    one at a time (the next only after the kernel's answer), which caps a
-    slider that the kernel answers with a new picture at about 20 changes a
-    second here; the page also passes them on, paced as the moves are.
+    matplotlib, e.g. to turn a 3-D view); ``control``: a control of the
+    widget changed to ``value`` (the JSON form of ``values``), paced as the
+    moves are.
 
     Bad input from the page never raises in the kernel: a message that is
     not an object is ignored (it has no ``seq`` to answer); one of a
@@ -51,6 +61,7 @@ state rendered when the page takes the next.
 
 from __future__ import annotations
 
+import base64
 import logging
 import math
 import pathlib
@@ -157,6 +168,8 @@ class PageCanvas(anywidget.AnyWidget):
         pictures; the answer (``ack``) follows when it returns.
     on_view : callable
         Called when a page tells its device pixel ratio (and on change).
+    owner : object, optional
+        The live figure (its ``to_png()`` is the PNG of the display bundle).
     """
 
     #: The page module as a file: anywidget reads it, and with ``ANYWIDGET_HMR=1``
@@ -170,7 +183,18 @@ class PageCanvas(anywidget.AnyWidget):
     update = traitlets.Dict().tag(sync=True)
     weights = traitlets.Bytes(b"").tag(sync=True)
     weights_index = traitlets.Dict().tag(sync=True)
-    controls = traitlets.Dict().tag(sync=True)
+    #: The controls as the page draws them: specs in display order.
+    controls = traitlets.List().tag(sync=True)
+    #: ``{name: value}`` of every control, in JSON (both ways).
+    values = traitlets.Dict().tag(sync=True)
+    #: The message line: ``{"text": str, "error": bool}`` ("" hides it).
+    message = traitlets.Dict({"text": "", "error": False}).tag(sync=True)
+    #: ``{target: [[x, y], ...]}``: the draggable points (both ways).
+    points = traitlets.Dict().tag(sync=True)
+    #: ``{english: translation}`` of the lines the page writes itself.
+    words = traitlets.Dict().tag(sync=True)
+    #: A line of HTML (links, bold, italics) for the page's note.
+    notice = traitlets.Unicode("").tag(sync=True)
     #: How the page paces its messages: at most ``in_flight`` unanswered, one
     #: unanswered for ``lost_after_ms`` counts as lost (as the pictures the
     #: other way, :class:`FramePacer`).
@@ -178,10 +202,12 @@ class PageCanvas(anywidget.AnyWidget):
                              "lost_after_ms": 1000 * FramePacer.TIMEOUT}).tag(sync=True)
 
     def __init__(self, handler: Callable[[dict], Any], on_view: Callable[[], Any],
-                 **kwargs: Any):
+                 owner: Any = None, **kwargs: Any):
         super().__init__(**kwargs)
         self._handler = handler
         self._on_view = on_view
+        self._owner = owner
+        self._on_state: Callable[[list[str]], Any] | None = None
         self.attached = False
         self.dpr = 1.0
         self.fit = 1.0
@@ -196,11 +222,45 @@ class PageCanvas(anywidget.AnyWidget):
         in steps of 1/8 (a resize by a few pixels renders nothing new)."""
         return max(0.25, round(8 * self.dpr * self.fit) / 8)
 
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict:
+        """The widget view, and a PNG of the figure for where no widget
+        frontend runs (GitHub, nbviewer, nbval): one picture per figure."""
+        data = super()._repr_mimebundle_(**kwargs)
+        if isinstance(data, tuple):  # (data, metadata)
+            data = data[0]
+        if data is None:  # pragma: no cover - no widget frontend
+            data = {}
+        if self._owner is not None:
+            data["image/png"] = base64.b64encode(self._owner.to_png()).decode("ascii")
+        return data
+
+    # -- traits the page sets ----------------------------------------------------------
+    def on_page_state(self, handler: Callable[[list[str]], Any]) -> None:
+        """Call ``handler(keys)`` after the page set ``values`` or ``points``
+        (never for the kernel's own settings of them)."""
+        self._on_state = handler
+
+    def set_state(self, sync_data: dict) -> None:
+        super().set_state(sync_data)
+        keys = [key for key in ("values", "points") if key in sync_data]
+        if keys and self._on_state is not None:
+            try:
+                self._on_state(keys)
+            except Exception:  # the page's update must never take the comm down
+                log.exception("page state %r failed", keys)
+
     # -- pictures ----------------------------------------------------------------
     def offer_picture(self, render: Callable[[float], Picture | None]) -> None:
         """A new picture is due; ``render(scale)`` makes it when it can go."""
         self._render = render
         self.pacer.offer()
+
+    def put_picture(self, render: Callable[[float], Picture | None]) -> None:
+        """Render the picture now and hold it, unpaced (no page has told its
+        view yet: nothing waits for it, and a page opened later finds it)."""
+        self._render = render
+        self.pacer.stale = False
+        self._send_picture()
 
     def _send_picture(self) -> bool:
         if self._render is None:

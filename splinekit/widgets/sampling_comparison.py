@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from typing import Any
 
-import ipywidgets as widgets
 import numpy as np
 
 from .. import motion as motions
@@ -22,7 +21,7 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
 from ..speed import ConstantSpeed
-from .controls import dropdown, slider
+from .controls import IntSlider, dropdown, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -130,9 +129,7 @@ class SamplingComparison(LiveFigure):
             for polygon in self.polygons:
                 polygon.set_visible(False)
 
-        self._bind("n", widgets.IntSlider(value=n, min=2, max=60, description="samples n",
-                                          style={"description_width": "initial"},
-                                          layout=widgets.Layout(width="260px")))
+        self._bind("n", IntSlider(value=n, min=2, max=60, description="samples n"))
         self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
         options = [(label, key) for key, (label, _) in self.motions.items()]
         self._bind("motion", dropdown("motion", options, motion))

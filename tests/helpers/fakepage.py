@@ -54,7 +54,10 @@ class FakePage:
         return content.get("seq")
 
     def ack_image(self):
-        self.say({"type": "image-ack", "version": self.images[-1]["version"]})
+        """The page shows the picture the model holds (the one it found when
+        it opened, or the last one sent)."""
+        meta = self.images[-1] if self.images else self.canvas.image_meta
+        self.say({"type": "image-ack", "version": meta["version"]})
 
     @property
     def acks(self):
