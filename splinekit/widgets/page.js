@@ -1006,6 +1006,12 @@ export function releasedPoints(P, index, xy) {
 
 let controlIds = 0;
 
+/** @param {ControlSpec} spec @returns {string} what makes the control (not where it goes) */
+function controlKey(spec) {
+  const { group, ...made } = spec;
+  return JSON.stringify(made);
+}
+
 /** @param {Document} doc @param {string} tag @param {string} [className] @param {string} [text] */
 function element(doc, tag, className, text) {
   const node = doc.createElement(tag);
@@ -1049,7 +1055,7 @@ function makeSlider(doc, spec, hooks) {
   const readout = element(doc, "span", "splinekit-readout");
   box.append(controlLabel(doc, spec, input.id), input, readout);
   const control = /** @type {Control} */ ({
-    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
     show(value) {
       control.value = value;
@@ -1108,7 +1114,7 @@ function makeSelect(doc, spec, hooks) {
   box.append(controlLabel(doc, spec, select.id), select);
   const selected = () => [...select.options].filter((o) => o.selected).map((o) => Number(o.value));
   const control = /** @type {Control} */ ({
-    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
     show(value) {
       control.value = value;
@@ -1139,7 +1145,7 @@ function makeCheckbox(doc, spec, hooks) {
   label.append(input, element(doc, "span", "splinekit-check-text", spec.label || ""));
   box.append(label);
   const control = /** @type {Control} */ ({
-    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
     show(value) { control.value = !!value; input.checked = !!value; },
     focusable: () => [input],
@@ -1173,7 +1179,7 @@ function makeToggle(doc, spec, hooks) {
   row.append(...buttons);
   box.append(controlLabel(doc, spec), row);
   const control = /** @type {Control} */ ({
-    spec, key: JSON.stringify(spec), el: box, value: null, held: false,
+    spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
     show(value) {
       control.value = value;
@@ -1212,7 +1218,7 @@ function makeReadout(doc, spec) {
   if (spec.label) box.append(controlLabel(doc, spec));
   box.append(html);
   const control = /** @type {Control} */ ({
-    spec, key: JSON.stringify(spec), el: box, value: "", held: false,
+    spec, key: controlKey(spec), el: box, value: "", held: false,
     /** @param {any} value */
     show(value) {
       const text = value === null || value === undefined ? "" : String(value);
@@ -1258,7 +1264,7 @@ export function createControls(doc, hooks) {
       const column = element(doc, "div", "splinekit-group");
       for (const spec of group) {
         const old = controls.get(spec.name);
-        const control = old && old.key === JSON.stringify(spec) ? old
+        const control = old && old.key === controlKey(spec) ? old
           : (CONTROL_MAKERS[spec.kind] || makeReadout)(doc, spec, hooks);
         kept.set(spec.name, control);
         column.append(control.el);
