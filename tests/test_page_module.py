@@ -140,7 +140,7 @@ def test_no_function_of_the_page_module_is_longer_than_150_lines():
     lengths = function_lengths(PAGE.read_text(encoding="utf-8"))
     names = {name for name, _, _ in lengths}
     assert {"render", "createOutbox", "createFigure", "createPainter", "createPointer",
-            "createKeyboard", "watchControls"} <= names
+            "createKeyboard", "createControls", "createLines", "createKernelWatch"} <= names
     longest = max(lengths, key=lambda item: item[2])
     too_long = [item for item in lengths if item[2] > LONGEST]
     assert not too_long, f"functions longer than {LONGEST} lines: {too_long}"
@@ -151,7 +151,7 @@ def test_the_parts_have_a_type_header_and_are_type_checked():
     source = PAGE.read_text(encoding="utf-8")
     assert source.startswith("// @ts-check\n")
     for part in ("createOutbox", "createFigure", "createPainter", "createPointer",
-                 "createKeyboard", "watchControls"):
+                 "createKeyboard", "createControls", "createLines", "createKernelWatch"):
         match = re.search(rf"/\*\*((?:(?!\*/).)*)\*/\s*export function {part}\(", source, re.S)
         assert match, f"{part}: no JSDoc header right before it"
     # one ES module, no build step: its parts are named exports beside the default
