@@ -49,9 +49,6 @@ COURSE = "splinekit"
 SOURCE = ROOT / "assignments" / "source" / SHEET / f"{NOTEBOOK}.ipynb"
 GRADING = ROOT / "deploy" / "one-machine" / "grading"
 #: Console errors of the test environment, there before nbgrader: the site's
-#: JupyterLite kernel extension (pyproject's site extra, not the hub's install)
-#: logs this on every JupyterLab page.
-KNOWN_ERRORS = ("Error: Shared module @jupyterlite/services doesn't exist",)
 
 
 class HubUser:
@@ -283,7 +280,7 @@ def test_a_sheet_released_answered_submitted_graded_and_fed_back(tmp_path):
             # (the same look-up finds them in the teacher's lab: it can fail)
             assert all(pages["teacher"]["grading ui in a lesson"].values()), pages["teacher"]
             for who in ("teacher", "student"):  # nbgrader adds no error to the console
-                errors = [e for e in pages[who]["errors"] if not e.startswith(KNOWN_ERRORS)]
+                errors = pages[who]["errors"]
                 assert errors == [], (who, errors)
             clock = step("browser: formgrader and assignment list pages", clock)
         started = hub.processes()  # the hub, the proxy, three servers and their kernels
