@@ -48,7 +48,6 @@ SHEET, NOTEBOOK = "sheet05", "sheet05_bspline"
 COURSE = "splinekit"
 SOURCE = ROOT / "assignments" / "source" / SHEET / f"{NOTEBOOK}.ipynb"
 GRADING = ROOT / "deploy" / "one-machine" / "grading"
-#: Console errors of the test environment, there before nbgrader: the site's
 
 
 class HubUser:
