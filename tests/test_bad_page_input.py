@@ -1,7 +1,8 @@
 """Bad input from the page: 500 random messages to the kernel side of each
 live figure (wrong types, objects that are no objects, NaN, infinity,
-1e308, unknown targets and controls, indices out of range, huge arrays),
-then one good move. Each message is refused with one clear line in the
+1e308, unknown targets and controls, indices out of range, huge arrays;
+control messages for every kind of control; page-set ``values`` and
+``points`` traits), then one good move. Each message is refused with one clear line in the
 figure's message (a ValueError or TypeError naming what was wrong), or
 ignored as :mod:`splinekit.widgets.page` documents; the figure keeps its
 last good state and keeps answering."""
@@ -27,7 +28,10 @@ SEED = 21
 #: The page's kinds of message, and how often each is sent (a view message
 #: makes a new picture, the slowest thing here: a few of them).
 KINDS = {"press": 1.0, "move": 3.0, "release": 2.0, "add": 1.0, "remove": 1.0,
-         "mouse": 1.0, "control": 2.0, "view": 0.25, "image-ack": 0.5}
+         "mouse": 1.0, "control": 3.0, "view": 0.25, "image-ack": 0.5,
+         "set-values": 1.0, "set-points": 1.0}
+#: Not messages: the page sets a synced trait (``values``, ``points``).
+TRAITS = {"set-values": "values", "set-points": "points"}
 HUGE = 200_000  # numbers in a huge array
 
 
@@ -40,8 +44,10 @@ class Garbage:
         self.rng = np.random.default_rng(seed)
         self.live = live
         self.targets = [name for name, _ax, _points in live._targets()]
-        self.sliders = list(live.page.controls)
-        self.controls = list(live.controls)
+        self.specs = {spec["name"]: spec for spec in live.page.controls}
+        self.sliders = [name for name, spec in self.specs.items()
+                        if spec["kind"] in ("slider", "int-slider")]
+        self.controls = list(self.specs)
 
     def pick(self, options):
         return options[int(self.rng.integers(len(options)))]
@@ -102,6 +108,50 @@ class Garbage:
         return self.pick([-1, count, count + 1, 10**12, 2**70, 1.0, 0.5, "0", None,
                           True, [0], math.nan])
 
+    def control_value(self, name):
+        """A value for control ``name``: often of the right JSON type for its
+        kind (in range or not), else anything."""
+        spec = self.specs.get(name)
+        if spec is None or self.rng.random() < 0.3:
+            return self.anything()
+        kind = spec["kind"]
+        if kind in ("slider", "int-slider"):
+            low, high = spec["min"], spec["max"]
+            value = float(self.rng.uniform(low - (high - low), high + (high - low)))
+            return round(value) if kind == "int-slider" and self.rng.random() < 0.7 else value
+        if kind in ("menu", "toggle"):
+            return self.pick([0, len(spec["options"]) - 1, len(spec["options"]), -1,
+                              int(self.rng.integers(len(spec["options"]))), 1.0, True, "0"])
+        if kind == "multi":
+            count = len(spec["options"])
+            return self.pick([[], [0], [0, 0], [count], [-1], list(range(count)),
+                              [int(self.rng.integers(count))], [True], 0, None])
+        if kind == "checkbox":
+            return self.pick([True, False, 0, 1, "true", None])
+        return self.anything()  # a readout: takes nothing
+
+    def values(self):
+        """A page-set ``values``: the shown values with one or two changed."""
+        values = dict(self.live.page.values)
+        for _ in range(int(self.rng.integers(1, 3))):
+            name = self.pick(self.controls + ["nothing"])
+            values[name] = self.control_value(name)
+        return self.pick([values, values, values, [], None, "values"])
+
+    def points(self):
+        """A page-set ``points``: the shown points with one changed, or wrong."""
+        points = {name: [list(p) for p in value]
+                  for name, value in self.live.page.points.items()}
+        if points and self.rng.random() < 0.8:
+            target = self.pick(list(points))
+            if points[target] and self.rng.random() < 0.8:
+                points[target][int(self.rng.integers(len(points[target])))] = self.xy(target)
+            else:
+                points[target] = self.pick([[], points[target][:-1], "points", None])
+        else:
+            points[self.pick(["nowhere", "", "0"])] = [[1.0, 2.0]]
+        return self.pick([points, points, points, [], None])
+
     def _count(self, target):
         for name, _ax, points in self.live._targets():
             if name == target:
@@ -132,7 +182,12 @@ class Garbage:
                            button=self.pick([1, 2, 3, None, "left", 99, math.nan]))
         if kind == "control":
             names = self.sliders + self.controls + ["nothing", "", None, 5]
-            content.update(name=self.pick(names), value=self.anything())
+            name = self.pick(names)
+            content.update(name=name, value=self.control_value(name))
+        if kind == "set-values":
+            return {"type": kind, "values": self.values()}
+        if kind == "set-points":
+            return {"type": kind, "points": self.points()}
         if kind == "view":
             content.update(dpr=self.anything(), fit=self.anything())
         if kind == "image-ack":
@@ -180,7 +235,7 @@ def good_move(live) -> None:
     page = live.page
     targets = live._targets()
     if not targets:  # a figure without draggable points: its first slider
-        name = next(iter(page.controls))
+        name = next(spec["name"] for spec in page.controls if spec["kind"] == "slider")
         control = live.controls[name]
         value = (control.min + control.max) / 2
         page._receive(page, {"type": "control", "name": name, "value": value, "seq": 10**6})
@@ -222,10 +277,16 @@ def test_random_page_messages_are_refused_clearly_and_keep_the_last_good_state(
         before = snapshot(live)
         acks = len(page.acks)
         live.last_error = None
-        if isinstance(content, dict) and content.get("type") not in ("view", "image-ack") \
+        kind = content.get("type") if isinstance(content, dict) else None
+        trait = TRAITS.get(kind) if isinstance(kind, str) else None
+        if trait is not None:  # the page sets a synced trait: no message, no answer
+            live.page.set_state({trait: content[trait]})
+            content = None
+        elif isinstance(content, dict) and content.get("type") not in ("view", "image-ack") \
                 and "seq" not in content:
             content["seq"] = k + 1
-        live.page._receive(live.page, content, [])
+        if content is not None:
+            live.page._receive(live.page, content, [])
         # nothing escaped the figure's own handling
         assert not caplog.records, (content, caplog.text[:2000])
         if isinstance(content, dict) and type(content.get("seq")) is int \
@@ -313,3 +374,110 @@ def test_a_page_message_that_is_not_an_object_is_ignored(editor, content):
                              "buffers": []})
     assert editor.message == "" and same(snapshot(editor), before)
     assert page.acks == []
+
+
+# -- every kind of control, from the page ---------------------------------------------------
+
+
+def _other_value(spec, shown):
+    """A good JSON value for the control of ``spec`` other than ``shown``."""
+    kind = spec["kind"]
+    if kind in ("slider", "int-slider"):
+        low, high = spec["min"], spec["max"]
+        value = low + (high - low) * (0.25 if shown > (low + high) / 2 else 0.75)
+        return round(value) if kind == "int-slider" else value
+    if kind in ("menu", "toggle"):
+        return (shown + 1) % len(spec["options"])
+    if kind == "multi":
+        return [0] if shown != [0] else [1, 2]
+    assert kind == "checkbox", kind
+    return not shown
+
+
+#: Values of the wrong JSON type for each kind, and what they raise.
+WRONG = {"slider": ["0.5", None, True, [0.5], math.nan],
+         "int-slider": [2.5, "2", None, False, math.inf],
+         "menu": [1.0, "0", True, None, -1, 99],
+         "toggle": [1.0, "0", True, None, -1, 99],
+         "multi": [0, [0.0], [True], [-1], [99], [0, 0], "0", None],
+         "checkbox": [0, 1, "true", None, [True]]}
+
+
+@pytest.mark.parametrize(("fixture", "cls"), WIDGETS, ids=[name for name, _ in WIDGETS])
+def test_every_kind_of_control_takes_its_json_value_from_the_page_and_refuses_others(
+        request, fixture, cls):
+    """A control message and a page-set ``values``, for every control of the
+    figure: a good value is taken (the control and the page's values then
+    show it); one of the wrong type or out of range is refused with a
+    TypeError or ValueError and nothing changes; a readout takes nothing."""
+    live = request.getfixturevalue(fixture)
+    page = FakePage(live)
+    specs = {spec["name"]: spec for spec in live.page.controls}
+    kinds = set()
+    for name, spec in specs.items():
+        if spec["kind"] == "readout":
+            before = snapshot(live)
+            page.say({"type": "control", "name": name, "value": "<b>x</b>"})
+            assert isinstance(live.last_error, ValueError) and same(snapshot(live), before)
+            continue
+        control = live.controls[name]
+        if control.disabled:
+            continue
+        kinds.add(spec["kind"])
+        for how in ("message", "values"):
+            live.last_error = None
+            spec = next(s for s in live.page.controls if s["name"] == name)  # ranges move
+            value = _other_value(spec, control.json_value())
+            if how == "message":
+                page.say({"type": "control", "name": name, "value": value})
+            else:
+                live.page.set_state({"values": {**live.page.values, name: value}})
+            if live.last_error is not None:  # a change the figure refuses (a kind, a count)
+                assert isinstance(live.last_error, ValueError), (name, value, live.message)
+                continue
+            assert control.json_value() == pytest.approx(value), (name, how)
+            assert live.page.values[name] == pytest.approx(value), (name, how)
+        for wrong in WRONG[spec["kind"]]:
+            before, shown = snapshot(live), dict(live.page.values)
+            live.last_error = None
+            if wrong is WRONG[spec["kind"]][0]:
+                live.page.set_state({"values": {**live.page.values, name: wrong}})
+                assert live.page.values == shown  # the page gets the kernel's back
+            else:
+                page.say({"type": "control", "name": name, "value": wrong})
+            assert isinstance(live.last_error, (TypeError, ValueError)), (name, wrong)
+            assert live.message and same(snapshot(live), before), (name, wrong)
+    assert kinds  # the figure has controls the page can change
+    if isinstance(live, widgets.CurveEditor):
+        assert kinds == {"menu", "slider", "int-slider", "multi"}
+    if isinstance(live, widgets.MotionCurveEditor):
+        assert "checkbox" in kinds
+    if isinstance(live, (widgets.CameraPath, widgets.ArcLengthExplorer)):
+        assert "toggle" in kinds
+
+
+@pytest.mark.parametrize(("fixture", "cls"), [w for w in WIDGETS if w[0] != "camera"],
+                         ids=[name for name, _ in WIDGETS if name != "camera"])
+def test_page_set_points_equal_to_the_state_are_nothing_and_others_a_release(
+        request, fixture, cls):
+    live = request.getfixturevalue(fixture)
+    FakePage(live)
+    name, ax, points = live._targets()[0]
+    before = snapshot(live)
+    live.page.set_state({"points": {name: np.asarray(points, dtype=float).tolist()}})
+    assert live.message == "" and same(snapshot(live), before)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    moved = np.asarray(points, dtype=float).copy()
+    index = len(moved) // 2
+    moved[index] = [x0 + 0.52 * (x1 - x0), y0 + 0.47 * (y1 - y0)]
+    live.page.set_state({"points": {name: moved.tolist()}})
+    assert not live.last_error, live.message
+    after = np.asarray(live._targets()[0][2], dtype=float)
+    assert not np.array_equal(after[index], np.asarray(points, dtype=float)[index])  # it moved
+    np.testing.assert_array_equal(live.page.points[name], after)  # the kernel's points back
+    # refused: a point beyond reach, a count the page cannot change this way
+    for bad in ([[1e308, 0.0]] * len(moved), moved.tolist()[:-1]):
+        kept = snapshot(live)
+        live.page.set_state({"points": {name: bad}})
+        assert isinstance(live.last_error, ValueError) and same(snapshot(live), kept)
+        np.testing.assert_array_equal(live.page.points[name], after)

@@ -107,14 +107,23 @@ def test_de_casteljau_skeleton_is_drawn_as_w_times_p(editor, kind):
 def test_the_selected_ring_and_the_hull_are_not_weights(editor):
     scene, update, W = editor.page_state()
     sources = {layer["id"]: layer["source"] for layer in scene["layers"]}
-    assert sources["selected"] == "selected" and sources["hull"] == "data"
-    assert "hull" not in update["data"]  # hidden: nothing sent
+    assert sources["selected"] == "selected" and sources["hull"] == "follow"
+    layer = next(layer for layer in scene["layers"] if layer["id"] == "hull")
+    assert layer["follow"] == "hull" and layer["target"] == "points"
+    assert "hull" not in update["data"] and "hull" not in W
     assert scene["move_interval_ms"] is None  # a drag costs the kernel nothing
     editor.controls["overlays"].value = ("hull", "polygon")
     scene, update, W = editor.page_state()
-    hull = plot.convex_hull_vertices(editor.points)
-    _close(update["data"]["hull"], np.vstack([hull, hull[:1]]))  # the polygon, closed
-    assert scene["move_interval_ms"] == 0  # the hull moves: every move goes to the kernel
+    assert update["visible"]["hull"]
+    # the page computes the hull itself (page.js): nothing sent, and a drag
+    # still costs the kernel nothing
+    assert "hull" not in update["data"] and scene["move_interval_ms"] is None
+    # the kernel's artist (the static picture) is the hull the page computes
+    for xy in (None, (9.0, 6.5), (5.0, -3.0)):
+        if xy is not None:
+            assert editor.move_point(4, xy), editor.message
+        hull = plot.convex_hull_vertices(editor.points)
+        _close(vertices_of(editor.hull.patch), np.vstack([hull, hull[:1]]))  # closed
 
 
 # -- a curve that is not linear in its points ------------------------------------------

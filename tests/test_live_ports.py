@@ -333,16 +333,19 @@ def test_a_refused_change_keeps_the_last_good_state(explorer, arclength):
     (widgets.BlendingExplorer, "t", 0.81)], ids=["n", "s", "t"])
 def test_a_slider_moved_in_the_page_arrives_through_the_live_figure(cls, name, value):
     """The page passes its sliders' moves on (two at a time): the state
-    follows, and nothing is sent back to the slider (the page's is ahead)."""
+    follows, and the values the page gets back hold the slider where the
+    page has it (the page's is ahead)."""
     live = cls()
     page = FakePage(live)
     control = live.controls[name]
-    assert live.page.controls[name] == control.model_id
+    spec = next(spec for spec in live.page.controls if spec["name"] == name)
+    assert spec["kind"] in ("slider", "int-slider") and spec["label"] == control.description
     sent = []
-    control._send = lambda message, buffers=None: sent.append(message)
+    live.page._send = lambda message, buffers=None: sent.append(message)
     page.say({"type": "control", "name": name, "value": value})
     assert control.value == value and live.message == ""
-    assert not [m for m in sent if "value" in m.get("state", {})]
+    values = [m["state"]["values"] for m in sent if "values" in m.get("state", {})]
+    assert values and all(v[name] == value for v in values)
     assert live.page.update["seq"] == page.seq
     if name == "n":
         assert len(live.samples()["uniform parameter"]) == 23

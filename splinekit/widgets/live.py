@@ -534,13 +534,16 @@ class LiveFigure:
             page.controls = self._control_specs()
             page.values = {name: control.json_value() for name, control in named.items()}
 
-    def _page_state_set(self, keys: list[str]) -> None:
+    def _page_state_set(self, keys: list[str], error: Exception | None = None) -> None:
         """The page set ``values`` or ``points`` (a control let go, a drag's
         release): taken like the control and release messages; equal to
         the state, nothing. What is wrong is the message; the figure keeps
         its last good state and puts its own values back into the page."""
         page = self._page
         try:
+            if error is not None:
+                raise TypeError(f"{' and '.join(keys)} from the page must be an object "
+                                "(a dict), got another value")
             if "values" in keys:
                 self._values_from_page(page.values)
             if "points" in keys:
@@ -552,22 +555,31 @@ class LiveFigure:
             self._publish_points()
 
     def _values_from_page(self, values: Any) -> None:
+        """A page-set ``values``: every entry checked first (a name that is no
+        control, a value of the wrong type: nothing is taken), then the
+        changed ones taken as control changes, all or none."""
         if not isinstance(values, dict):
             raise TypeError(f"values must be an object {{name: value}}, got {type(values).__name__}")
+        changes = []
         for name, value in values.items():
             control = self.controls.get(name) if isinstance(name, str) else None
             if control is None:
-                if name in self._sync.readouts:
+                if isinstance(name, str) and name in self._sync.readouts:
                     continue  # a readout's text: the kernel's, not the page's
-                raise ValueError(f"no control {name!r} to change")
-            try:  # equal to the value shown: nothing
-                self._sync.from_page(name, value)
-            except (TypeError, ValueError, traitlets.TraitError) as error:
-                self._fail(error)
+                raise ValueError(f"no control {_short(name)} to change; controls: "
+                                 f"{', '.join(self.controls)}")
+            new = control.from_json(value)
+            if new != control.value:  # equal to the value shown: nothing
+                if control.disabled:
+                    raise ValueError(f"control {name!r} is disabled here")
+                changes.append((name, value))
+        self._all_or_none([lambda n=name, v=value: self._sync.from_page(n, v)
+                           for name, value in changes])
 
     def _points_from_page(self, points: Any) -> None:
         """A page-set ``points``: the points that differ are let go where
-        the page has them (each as a release); checked first, all of them."""
+        the page has them (each as a release); checked first, all of them,
+        and taken all or none."""
         if not isinstance(points, dict):
             raise TypeError(f"points must be an object {{target: [[x, y], ...]}}, "
                             f"got {type(points).__name__}")
@@ -575,7 +587,8 @@ class LiveFigure:
         moves = []
         for name, given in points.items():
             if name not in current:
-                raise ValueError(f"target must be one of the draggable point sets, got {name!r}")
+                raise ValueError("target must be one of the draggable point sets, "
+                                 f"got {_short(name)}")
             have = current[name]
             if not isinstance(given, list) or len(given) != len(have):
                 raise ValueError(f"points[{name!r}] must be a list of {len(have)} points "
@@ -584,9 +597,25 @@ class LiveFigure:
                 point = self._as_point(xy, "xy", name)
                 if not np.array_equal(point, have[index]):
                     moves.append((name, index, point))
-        for name, index, point in moves:
-            if not self.pointer.release(name, index, point):
-                return  # refused: the message says why
+        self._all_or_none([lambda n=name, i=index, p=point: self.pointer.release(n, i, p)
+                           for name, index, point in moves])
+
+    def _all_or_none(self, steps: list) -> None:
+        """Run the changes ``steps``; when one is refused (its message shows),
+        go back to the state before the first."""
+        if not steps:
+            return
+        last = self._state, self._computed
+        self.last_error = None
+        for step in steps:
+            step()
+            if self.last_error is not None:
+                break
+        if self.last_error is None or len(steps) == 1:
+            return
+        error = self.last_error
+        self._state, self._computed = last
+        self._fail(error)  # the last good state drawn again, the message kept
 
     # -- to the page ----------------------------------------------------------------------
     def _refresh(self, full: bool = False) -> None:
@@ -745,6 +774,12 @@ class LiveFigure:
             return
         if kind in ("press", "mouse"):
             self._refresh()  # a selection, a turned 3-D view: show it
+
+
+def _short(value: Any) -> str:
+    """``repr(value)``, cut to a length a message line can take."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _count(given: Any) -> str:

@@ -235,19 +235,28 @@ class PageCanvas(anywidget.AnyWidget):
         return data
 
     # -- traits the page sets ----------------------------------------------------------
-    def on_page_state(self, handler: Callable[[list[str]], Any]) -> None:
-        """Call ``handler(keys)`` after the page set ``values`` or ``points``
-        (never for the kernel's own settings of them)."""
+    def on_page_state(self, handler: Callable[[list[str], Exception | None], Any]) -> None:
+        """Call ``handler(keys, error)`` after the page set ``values`` or
+        ``points`` (never for the kernel's own settings of them); ``error``:
+        why the page's value was not taken (not the trait's type), else None."""
         self._on_state = handler
 
     def set_state(self, sync_data: dict) -> None:
-        super().set_state(sync_data)
         keys = [key for key in ("values", "points") if key in sync_data]
+        error = None
+        try:
+            super().set_state(sync_data)
+        except Exception as refused:  # a value of the wrong type: the page gets ours back
+            if not keys:
+                raise
+            error = refused
         if keys and self._on_state is not None:
             try:
-                self._on_state(keys)
+                self._on_state(keys, error)
             except Exception:  # the page's update must never take the comm down
                 log.exception("page state %r failed", keys)
+        if error is not None:
+            self.send_state(keys)
 
     # -- pictures ----------------------------------------------------------------
     def offer_picture(self, render: Callable[[float], Picture | None]) -> None:
