@@ -339,7 +339,9 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
     assert after["state"] != before["state"], f"{name}: state unchanged after a drag"
     # the page set the synced points on the release: the points the kernel holds
     assert page_points is not None, f"{name}: the page did not set 'points' after the drag"
-    assert page_points.get(target["name"]) == pytest.approx(moved["points"], rel=1e-12), (
+    set_flat = [v for point in page_points.get(target["name"]) or [] for v in point]
+    held_flat = [v for point in moved["points"] for v in point]
+    assert set_flat == pytest.approx(held_flat, rel=1e-12), (
         f"{name}: the page set points {page_points.get(target['name'])}, "
         f"the kernel holds {moved['points']}")
     if {"x", "y"} <= readouts.keys():  # the editor shows the picked point's coordinates

@@ -252,10 +252,11 @@ def test_a_kernel_restarted_under_an_open_figure(faults, lab):
     page = faults
     figure = _figure(page)
     live.settle(page, figure, "editor", "the previous test", timeout=15)
-    # the layers of the kernel's data that follow the points (the curve)
+    # the layers of the kernel's data that follow the points, shown now (the curve)
     kernel_layers = jlab.kernel_value(
-        page, "", "[l['id'] for l in editor.page_state()[0]['layers'] "
-                  "if l['source'] == 'data' and l['target'] is not None]")
+        page, "_browser_scene, _browser_update, _ = editor.page_state()",
+        "[l['id'] for l in _browser_scene['layers'] if l['source'] == 'data' "
+        "and l['target'] is not None and _browser_update['visible'][l['id']]]")
     shown = {layer["id"]: layer["visible"] for layer in live.page_snapshot(figure)["layers"]}
     assert kernel_layers and all(shown[key] for key in kernel_layers), (kernel_layers, shown)
     old_pid = jlab.kernel_value(page, "", "__import__('os').getpid()")
