@@ -1113,3 +1113,24 @@ def test_curve_editor_moves_take_the_trusted_path_and_kind_changes_are_checked(m
     assert not refused.set_kind("bezier-spline")
     assert "3k+1" in refused.message or "points" in refused.message
     assert refused.state["kind"] == "catmull-rom"
+
+
+def test_a_german_figure_speaks_german_in_its_controls_and_its_page_lines():
+    from splinekit.widgets.live import GONE, WAITING
+
+    sk.set_language("de")
+    try:
+        editor, motion = widgets.CurveEditor(), widgets.MotionCurveEditor()
+        specs = {spec["name"]: spec for spec in editor.page.controls}
+        assert specs["kind"]["label"] == "Kurve" and specs["selected"]["label"] == "Punkt"
+        assert "konvexe Hülle" in specs["overlays"]["options"]
+        assert editor.controls["overlays"].value == ("polygon", "joints", "readout",
+                                                     "construction")  # values stay English
+        assert editor.page.words[WAITING].startswith("Warte auf den Kernel")
+        assert editor.page.words[GONE].startswith("Der Kernel dieser Abbildung")
+        assert motion.controls["keep_monotone"].description == "monoton halten"
+    finally:
+        sk.set_language(None)
+    english = widgets.CurveEditor()
+    assert english.page.words == {} and english.controls["kind"].description == "curve"
+    assert english.page.notice == ""

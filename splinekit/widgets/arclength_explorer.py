@@ -20,6 +20,7 @@ from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
 from ..speed import ConstantSpeed
+from ..language import text
 from .controls import Control, IntSlider, Readout, ToggleButtons, dropdown, nice_step, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -141,14 +142,15 @@ class ArcLengthExplorer(LiveFigure):
         # other rows must not move the figure below it while a point is dragged
         self.table_view = self._readout("table", Readout(points=True))
         # a round step (0.1 for a length of 57): round distances lie on its grid
-        self.controls["s"] = slider("distance s", fraction * table.length, 0.0, table.length,
+        self.controls["s"] = slider(text("distance s"), fraction * table.length, 0.0, table.length,
                                     nice_step(table.length / 500))
         self._listen(self.controls["s"], self.set_distance)
         self._bind("steps", IntSlider(value=steps, min=1, max=32,
-                                      description="steps per segment"))
-        self._bind("method", ToggleButtons(options=["quadrature", "chord"], value=method,
-                                           description="pieces by"))
-        self._bind("kind", dropdown("curve", [(label, key) for key, label in CURVE_KINDS.items()],
+                                      description=text("steps per segment")))
+        self._bind("method", ToggleButtons(
+            options=[(text("quadrature"), "quadrature"), (text("chord"), "chord")],
+            value=method, description=text("pieces by")))
+        self._bind("kind", dropdown(text("curve"), [(label, key) for key, label in CURVE_KINDS.items()],
                                     kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
                      "fraction": float(fraction)})

@@ -21,6 +21,7 @@ from matplotlib.transforms import offset_copy
 from .. import plot
 from .._validation import as_finite_array, as_points, as_real
 from ..basis import M_B, M_CR, M_H, M_I, M_S, blending
+from ..language import text
 from .controls import Control, Readout, dropdown, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -164,7 +165,7 @@ class BlendingExplorer(LiveFigure):
         self._declare_layers()
 
         options = [(label, key) for key, (label, _, _) in self.bases.items()]
-        self._bind("basis", dropdown("basis", options, basis, width="240px"))
+        self._bind("basis", dropdown(text("basis"), options, basis, width="240px"))
         self._bind("t", slider("t", t, 0.0, 1.0, 0.01))
         self._start({"basis": basis, "t": t, "points": points})
 
@@ -249,11 +250,10 @@ class BlendingExplorer(LiveFigure):
         for label, row, color in zip(self.labels, rows, colors, strict=True):
             label.set_text(computed["names"][row])
             label.set_color(color)
-        self.readout.value = (
-            f"t = {computed['t']:.2f}: b(t) = ("
-            + ", ".join(f"{w:.3f}" for w in computed["weights"])
-            + f"), sum {computed['weights'].sum():.3f}"
-        )
+        self.readout.value = text(
+            "t = {t}: b(t) = ({weights}), sum {total}", t=f"{computed['t']:.2f}",
+            weights=", ".join(f"{w:.3f}" for w in computed["weights"]),
+            total=f"{computed['weights'].sum():.3f}")
 
     def _controls_box(self) -> list[list[Control]]:
         return [[self.controls["basis"]], [self.controls["t"]], [self.readout]]

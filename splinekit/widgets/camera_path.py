@@ -18,6 +18,7 @@ import numpy as np
 
 from .._validation import as_choice, as_points, as_real
 from ..keyframes import INTERPOLATIONS, KeyframeAnimation
+from ..language import text
 from .controls import ToggleButtons, dropdown, nice_step, slider
 from .live import LiveFigure
 
@@ -39,6 +40,12 @@ METHODS = {
     "look-at": "look-at path (lecture)",
     "z-alone": "interpolate z alone",
     "slerp": "slerp of key frames",
+}
+#: The methods' labels in the current language (called when the buttons are made).
+_METHOD_LABELS = {
+    "look-at": lambda: text("look-at path (lecture)"),
+    "z-alone": lambda: text("interpolate z alone"),
+    "slerp": lambda: text("slerp of key frames"),
 }
 
 FRAME_COUNT = 13  # view frames drawn along the path
@@ -167,10 +174,10 @@ class CameraPath(LiveFigure):
         self._page_layer("error-cursor", self.error_cursor)
         self._page_layer("error-dot", self.error_dot)
 
-        self._bind("time", slider("time", float(time), start, end, nice_step((end - start) / 400)))
+        self._bind("time", slider(text("time"), float(time), start, end, nice_step((end - start) / 400)))
         self._bind("method", ToggleButtons(
-            options=[(label, key) for key, label in METHODS.items()], value=method), full=True)
-        self._bind("interpolation", dropdown("interpolation", list(INTERPOLATIONS), interpolation,
+            options=[(_METHOD_LABELS[key](), key) for key in METHODS], value=method), full=True)
+        self._bind("interpolation", dropdown(text("interpolation"), list(INTERPOLATIONS), interpolation,
                                              width="260px"), full=True)
         self._animation_cache: dict[str, Any] = {interpolation: animation}
         self._start({"time": float(time), "method": method, "interpolation": interpolation})

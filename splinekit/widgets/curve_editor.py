@@ -20,6 +20,7 @@ from .._validation import as_index, as_points, as_real
 from ..bezier import Bezier
 from ..continuity import continuity
 from ..segments import PiecewisePolynomial
+from ..language import text
 from .controls import Control, IntSlider, SelectMultiple, dropdown, slider
 from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -111,6 +112,14 @@ def _readout(curve: Any) -> str:
     return "joints: " + "  ".join(
         "—" if k < 0 else f"C{str(int(k)).translate(_SUPERSCRIPT)}" for k in orders
     )
+
+
+#: The overlays' labels in the current language (called when a menu is made).
+_OVERLAY_LABELS = {
+    "polygon": lambda: text("polygon"), "hull": lambda: text("hull"),
+    "joints": lambda: text("joints"), "readout": lambda: text("readout"),
+    "construction": lambda: text("construction"),
+}
 
 
 class CurveEditor(LiveFigure):
@@ -216,13 +225,13 @@ class CurveEditor(LiveFigure):
         self._declare_layers()
 
         options = [(extra.label, key) for key, extra in self.kinds.items()]
-        self._bind("kind", dropdown("curve", options, kind), full=False)
+        self._bind("kind", dropdown(text("curve"), options, kind), full=False)
         self._bind("tension", slider("T", tension, -1, 1, 0.05))
         self._bind("continuity", slider("C", continuity, -1, 1, 0.05))
         self._bind("bias", slider("B", bias, -1, 1, 0.05))
         self._bind("t", slider("t", t, start, end, 0.01))
         self._bind("selected", IntSlider(value=0, min=0, max=len(points) - 1,
-                                         description="point"))
+                                         description=text("point")))
         # x / y show the picked point; they step by 0.01 from a multiple of
         # 0.01, so their readouts round the point's coordinates
         (low_x, high_x), (low_y, high_y) = _grid_range(ax.get_xlim()), _grid_range(ax.get_ylim())
@@ -231,8 +240,9 @@ class CurveEditor(LiveFigure):
         self._listen(self.controls["x"], lambda value: self._coordinate(0, value))
         self._listen(self.controls["y"], lambda value: self._coordinate(1, value))
         self._bind("overlays", SelectMultiple(
-            options=list(self.OVERLAYS), value=tuple(o for o in self.OVERLAYS if o in shown),
-            description="show"), to_state=frozenset,
+            options=[(_OVERLAY_LABELS[o](), o) for o in self.OVERLAYS],
+            value=tuple(o for o in self.OVERLAYS if o in shown),
+            description=text("show")), to_state=frozenset,
             from_state=lambda v: tuple(o for o in self.OVERLAYS if o in v))
         self._start({
             "points": points, "kind": kind, "tension": float(tension),

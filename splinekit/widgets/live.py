@@ -788,17 +788,17 @@ def _count(given: Any) -> str:
 
 #: The lines page.js shows by itself (in div.splinekit-note), in English:
 #: the page takes them from the ``words`` trait in the figure's language.
-PAGE_LINES = (
-    "Waiting for the kernel: the figure goes on drawing, and your last move goes to "
-    "the kernel when it answers.",
-    "This figure's kernel is gone: run the cell again to make it live.",
-    "This layer follows the points in Jupyter.",
-)
+WAITING = ("Waiting for the kernel: the figure goes on drawing, and your last move goes to "
+           "the kernel when it answers.")
+GONE = "This figure's kernel is gone: run the cell again to make it live."
+FOLLOWS = "This layer follows the points in Jupyter."
 
 
 def page_words() -> dict[str, str]:
-    """``{english: translation}`` of :data:`PAGE_LINES` in the current language
-    (English: none; a line without a translation shows in English)."""
+    """``{english: translation}`` of the lines the page writes itself, in the
+    current language (English: none; a line without a translation shows in
+    English)."""
     if get_language() == "en":
         return {}
-    return {line: text(line) for line in PAGE_LINES if text(line) != line}
+    words = {WAITING: text(WAITING), GONE: text(GONE), FOLLOWS: text(FOLLOWS)}
+    return {english: said for english, said in words.items() if said != english}

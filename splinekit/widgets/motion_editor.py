@@ -21,6 +21,7 @@ from ..curve import Curve
 from ..hermite import CatmullRom
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
+from ..language import text
 from .controls import Checkbox, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -142,10 +143,10 @@ class MotionCurveEditor(LiveFigure):
         self._page_layer("tick-dots", self.path_ticks.dots)
         self._page_layer("dot", self.dot)
 
-        self._bind("time", slider("time", as_real(time, "time"), 0.0, 1.0, 0.01))
+        self._bind("time", slider(text("time"), as_real(time, "time"), 0.0, 1.0, 0.01))
         self._bind("keep_monotone", Checkbox(value=bool(keep_monotone),
-                                             description="keep monotone"))
-        self._bind("ease_ends", Checkbox(value=ease_ends, description="ease in/out at the ends"))
+                                             description=text("keep monotone")))
+        self._bind("ease_ends", Checkbox(value=ease_ends, description=text("ease in/out at the ends")))
         self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone),
                      "ease_ends": ease_ends, "held": False})
 
@@ -182,7 +183,7 @@ class MotionCurveEditor(LiveFigure):
         moved[index] = xy
         done = self._apply(preview=preview, keys=moved, held=held)
         if done and held:
-            self._set_message("kept monotone: a key stays between its neighbours")
+            self._set_message(text("kept monotone: a key stays between its neighbours"))
         return done
 
     def _hold(self, keys: np.ndarray, index: int, xy: np.ndarray) -> tuple[np.ndarray, bool]:
