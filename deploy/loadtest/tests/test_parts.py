@@ -10,11 +10,12 @@ import pathlib
 import signal
 import subprocess
 import sys
+import threading
 
 import psutil
 import pytest
 
-from deploy.loadtest.classroom import sizing, summarize, table
+from deploy.loadtest.classroom import carried, sizing, summarize, table
 from deploy.loadtest.figure_page import FigurePage
 from deploy.loadtest.hub import Hub
 from deploy.loadtest.kernel_page import pack, unpack
@@ -38,12 +39,14 @@ def test_a_text_frame_is_a_message_without_buffers():
 class StandInKernel:
     """The kernel side of one live figure, as the page sees it over the
     socket: it opens widget models, pushes state, and answers the page's
-    numbered messages with an ``ack`` (all of them, or only the release)."""
+    numbered messages with an ``ack`` (all of them, or only the release);
+    the traits the page sets are kept apart (``states``)."""
 
     def __init__(self, answer: str = "all"):
         self.comm_openers, self.comm_handlers = [], {}
         self.answer = answer
         self.received: list[dict] = []
+        self.states: list[tuple[int, dict]] = []  # (messages received before, state)
         self.most_unanswered = 0
         self._unanswered: set[int] = set()
 
@@ -56,6 +59,11 @@ class StandInKernel:
         self.comm_handlers[comm]({"content": {"data": {"method": "update", "state": state}}})
 
     def comm_send(self, comm: str, data: dict) -> None:
+        if data["method"] == "update":  # the page set traits (save_changes)
+            assert data["buffer_paths"] == []
+            self.states.append((len(self.received), data["state"]))
+            return
+        assert data["method"] == "custom"
         content = data["content"]
         self.received.append(content)
         if "seq" not in content:
@@ -114,19 +122,95 @@ def test_a_kernel_that_does_not_answer_gets_at_most_two_messages():
     assert numbers["moves"] == 3 and numbers["updates"] == 1
 
 
+POINTS = [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [1.0, 2.0], [3.0, 1.0]]
+
+
+def _figure_state(scene: dict, visible: dict | None = None) -> dict:
+    return {"scene": scene, "image_meta": {"version": 0}, "points": {"points": POINTS},
+            "update": {"points": {"points": POINTS}, "visible": visible or {}}}
+
+
 def test_a_target_the_page_draws_without_an_interval_sends_only_the_release():
     kernel = StandInKernel()
-    scene = {"targets": [{"name": "points", "local": True}], "move_interval_ms": None}
-    numbers = _page(kernel, scene).drag(TARGET, seconds=0.2)
+    scene = {"targets": [{"name": "points", "local": True}], "move_interval_ms": None,
+             "layers": [{"id": "hull", "target": "points", "source": "follow",
+                         "follow": "hull"}]}
+    page = FigurePage(kernel)
+    assert kernel.open("figure", _figure_state(scene))
+    assert page.kernel_layers("figure") == []  # the hull follows in the page
+    numbers = page.drag(TARGET, seconds=0.2)
     assert [m["type"] for m in kernel.received] == ["press", "release"]
-    assert numbers["interval_ms"] is None
+    assert numbers["interval_ms"] is None and numbers["move_messages"] == 0
+    # after the release (sent first: there was room), the points as let go
+    [(after, state)] = kernel.states
+    assert after == 2
+    let_go = [list(p) for p in POINTS]
+    let_go[3] = kernel.received[-1]["xy"]
+    assert state == {"points": {"points": let_go}} and numbers["saved_points"] == let_go
+    assert math.isfinite(numbers["release_ms"])
+
+
+def test_a_target_the_page_draws_with_an_interval_sends_moves_that_far_apart():
+    kernel = StandInKernel()
+    scene = {"targets": [{"name": "points", "local": True}], "move_interval_ms": 100}
+    page = FigurePage(kernel)
+    assert kernel.open("figure", _figure_state(scene))
+    page.drag(TARGET, seconds=0.55)
+    moves = [m for m in kernel.received if m["type"] == "move"]
+    assert 3 <= len(moves) <= 6  # every 0.1 s, not 60 a second
+
+
+def test_a_layer_of_the_kernels_data_makes_every_move_go_once_the_scene_says_so():
+    """page.js asks the scene for each move: the kernel starts drawing a
+    layer that depends on the points (its scene: ``move_interval_ms`` 0)
+    in the middle of a drag, and from then on the moves go."""
+    kernel = StandInKernel()
+    quiet = {"targets": [{"name": "points", "local": True}], "move_interval_ms": None,
+             "layers": [{"id": "curve", "target": "points", "source": "data"}]}
+    page = FigurePage(kernel)
+    assert kernel.open("figure", _figure_state(quiet, visible={"curve": False}))
+    assert page.kernel_layers("figure") == []  # hidden
+    timer = threading.Timer(0.3, lambda: kernel.push("figure", {
+        "scene": {**quiet, "move_interval_ms": 0},
+        "update": {"points": {"points": POINTS}, "visible": {"curve": True}}}))
+    timer.start()
+    try:
+        numbers = page.drag(TARGET, seconds=0.8)
+    finally:
+        timer.join()
+    assert page.kernel_layers("figure") == ["curve"]
+    assert numbers["interval_ms"] is None  # at the press
+    assert numbers["move_messages"] >= 10  # after the scene changed: as fast as answered
+
+
+def test_the_page_paces_by_the_models_pacing():
+    kernel = StandInKernel(answer="release")
+    page = FigurePage(kernel)
+    state = _figure_state(SCENE)
+    state["pacing"] = {"in_flight": 1, "lost_after_ms": 150}
+    assert kernel.open("figure", state)
+    assert page.pacing("figure") == (1, 0.15)
+    page.drag(TARGET, seconds=0.3)
+    # one unanswered at most: the press waits for its answer, no move goes
+    assert [m["type"] for m in kernel.received] == ["press", "release"]
+    assert kernel.most_unanswered == 1
 
 
 # -- the table and the rule ----------------------------------------------------------------
 def _student(name: str, updates: int, error: str = "") -> StudentResult:
+    """A student whose kernel heard every move."""
     return StudentResult(name, login_to_lesson=20.0, rss_mb=280.0, pss_mb=240.0,
-                         drag={"moves": 100, "updates": updates, "seconds": 10.0},
+                         drag={"moves": 100, "updates": updates, "seconds": 10.0,
+                               "interval_ms": 0.0, "held": True, "release_ms": 30.0},
                          kernel_cpu_s=2.0, server_cpu_s=1.0, error=error)
+
+
+def _page_drawn(name: str, release_ms: float, held: bool = True) -> StudentResult:
+    """A student whose page sent the press and the release alone."""
+    return StudentResult(name, login_to_lesson=20.0, rss_mb=280.0, pss_mb=240.0,
+                         drag={"moves": 2, "updates": 2, "seconds": 10.0, "interval_ms": None,
+                               "held": held, "release_ms": release_ms},
+                         kernel_cpu_s=0.05, server_cpu_s=0.02)
 
 
 def _run(size: int, results: list[StudentResult]) -> dict:
@@ -156,6 +240,24 @@ def test_the_table_has_a_row_per_class_and_the_rule_scales_the_smallest():
     assert rule.startswith("one student dragging costs 40 % of a core")
     assert "a class of 30 all dragging at once: 12.0 cores" in rule
     assert sizing([]) == "no measurements"
+
+
+def test_a_class_is_carried_when_the_kernel_keeps_up_with_what_its_pages_send():
+    # pages that send the kernel every move: their answers a second
+    assert carried(summarize(_run(2, [_student("a", 300), _student("b", 100)])))
+    assert not carried(summarize(_run(2, [_student("a", 300), _student("b", 90)])))
+    # pages that draw all that moves: two answers, not a rate; the release's counts
+    quick = summarize(_run(2, [_page_drawn("a", 40.0), _page_drawn("b", 150.0)]))
+    assert quick["rated"] == 0 and quick["updates_min"] != quick["updates_min"]  # NaN
+    assert carried(quick)
+    assert "| – / – |" in table([quick])
+    assert not carried(summarize(_run(2, [_page_drawn("a", 40.0), _page_drawn("b", 250.0)])))
+    # the kernel must hold the point where the page let it go
+    assert not carried(summarize(_run(2, [_page_drawn("a", 40.0),
+                                          _page_drawn("b", 40.0, held=False)])))
+    # a student who did not get through
+    assert not carried(summarize(_run(2, [_page_drawn("a", 40.0),
+                                          _student("b", 300, error="TimeoutError")])))
 
 
 # -- the hub's account of what runs ---------------------------------------------------------
