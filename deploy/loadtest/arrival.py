@@ -41,12 +41,7 @@ def arrive(student: KernelStudent, barrier: threading.Barrier, clock: dict) -> N
     barrier.wait(timeout=120)
     clock[student.name] = time.time()
     try:
-        student.log_in()
-        server = student.hub.server_of(student.name)
-        if server is not None:  # the shell's git (waited for) and the server itself
-            times = server.cpu_times()
-            student.result.phases_cpu["pull"] = times.children_user + times.children_system
-            student.result.phases_cpu["server start"] = times.user + times.system
+        student.log_in()  # notes the CPU of the pull and of the server's start
         student.run_lesson()
     except Exception as error:  # reported with the numbers
         student.result.error = f"{type(error).__name__}: {error}"

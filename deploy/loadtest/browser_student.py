@@ -168,7 +168,10 @@ class BrowserStudent:
         measure_memory(self)
 
     # -- the drag ----------------------------------------------------------------------
-    def prepare_drag(self, figure: str) -> dict:
+    def prepare_drag(self, figure: str, cell: str | None = None) -> dict:
+        if cell is not None:
+            raise ValueError("a student in Chromium drags the lesson's own figure "
+                             f"(cell=None), not {figure!r}")
         where = FigurePage.css_target(self.socket, figure)
         element = self.page.locator(FigurePage.CANVAS_SELECTOR).nth(where["nth"])
         element.scroll_into_view_if_needed()

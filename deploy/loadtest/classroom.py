@@ -9,7 +9,8 @@ each class size N, lets N students at once
 2. open lesson 05 and run it top to bottom (a notebook session, every code
    cell through the kernel's websocket, as JupyterLab's "Run All" does),
 3. drag a control point of the lesson's CurveEditor for a while, all
-   students at the same time.
+   students at the same time (``--figure kernel``: of a CurveEditor whose
+   curve the kernel computes, shown after the lesson; see :mod:`.figures`).
 
 Simulated students are pages without a browser (:mod:`.kernel_student`):
 they send the kernel exactly the widget messages the page sends
@@ -19,7 +20,9 @@ headless Chromium pages instead (JupyterLab, the mouse on the figure).
 Measured per student: seconds from login to a running lesson (server
 started, lessons pulled, every cell run), memory (RSS and PSS of the
 server plus the lesson's kernel), the kernel's CPU time per drag update,
-and the updates a second each student gets while all drag. Across the
+the updates a second each student gets while all drag (where the kernel
+hears the moves, or the student is a browser), how long the release's
+answer takes and whether the kernel holds the point let go. Across the
 class: the hub's and the proxy's memory, the machine's load. Each class
 size starts from a fresh hub (so first-login clones are measured), and is
 stopped, with every process group it started, before the next.
@@ -43,26 +46,31 @@ import psutil
 
 from .browser_student import BrowserStudent
 from .figure_page import FigurePage
+from .figures import FIGURES
 from .hub import Hub
 from .kernel_student import KernelStudent
 from .student import cpu_seconds, rss_bytes
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"
-FIGURE = "editor"  # lesson 05's CurveEditor
 SIZES = (1, 2, 4, 8, 16)
 #: a student "gets a live figure" when the drag shows at least this many
 #: updates a second: frames drawn by a browser student's page; for a
-#: simulated page, the kernel's answers (on the live layer the page draws
-#: the curve itself at the screen's rate, and what the kernel draws, the
-#: hull and the readout, follows each answer; below ~10 a second it
-#: visibly trails the pointer)
+#: simulated page whose kernel hears the moves, the kernel's answers (the
+#: page draws the curve itself at the screen's rate, and what the kernel
+#: draws follows each answer; below ~10 a second it visibly trails the
+#: pointer)
 USABLE_UPDATES = 10.0
+#: a page that sends only the press and the release (it draws all that
+#: moves): the release answered within this, as an answer is due every
+#: 1 / USABLE_UPDATES s with two unanswered
+RELEASE_WITHIN_MS = 2 * 1000 / USABLE_UPDATES
 
 
-def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None:
+def _student_thread(student, barrier: threading.Barrier, seconds: float,
+                    figure: str = "lesson") -> None:
     """One student's lesson: log in, run the lesson, wait for the class, drag."""
     try:
-        _lesson(student, barrier, seconds)
+        _lesson(student, barrier, seconds, figure)
     finally:
         try:
             student.close()  # in this thread: a browser belongs to the thread that opened it
@@ -70,12 +78,12 @@ def _student_thread(student, barrier: threading.Barrier, seconds: float) -> None
             student.result.error = student.result.error or f"closing: {error}"
 
 
-def _lesson(student, barrier: threading.Barrier, seconds: float) -> None:
+def _lesson(student, barrier: threading.Barrier, seconds: float, figure: str) -> None:
     try:
         student.log_in()
         student.run_lesson()
         student.measure_memory()
-        target = student.prepare_drag(FIGURE)
+        target = student.prepare_drag(*FIGURES[figure])
         ready = True
     except Exception as error:
         student.result.error = f"{type(error).__name__}: {error}"
@@ -94,8 +102,16 @@ def _lesson(student, barrier: threading.Barrier, seconds: float) -> None:
         student.result.error = f"{type(error).__name__}: {error}"
 
 
-def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) -> dict:
-    """One class of ``size`` students on a fresh hub; returns its measurements."""
+def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0,
+              figure: str = "lesson") -> dict:
+    """One class of ``size`` students on a fresh hub, dragging ``figure`` (a
+    key of :data:`.figures.FIGURES`); returns its measurements."""
+    if figure not in FIGURES:
+        raise ValueError(f"figure must be one of {', '.join(FIGURES)}, got {figure!r}")
+    if browsers and FIGURES[figure][1] is not None:
+        raise ValueError(f"students in Chromium drag the lesson's figure, not {figure!r}")
+    from .arrival import split_spawn
+
     load_before = os.getloadavg()
     with Hub(work / f"class-{size}") as hub:
         students = [KernelStudent(hub, f"student{i:02d}", LESSON)
@@ -108,8 +124,9 @@ def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) 
             drag_window["infra"] = cpu_seconds(hub.infrastructure())
 
         barrier = threading.Barrier(len(students), action=dragging_starts)
-        threads = [threading.Thread(target=_student_thread, args=(s, barrier, seconds),
-                                    daemon=True) for s in students]
+        threads = [threading.Thread(target=_student_thread,
+                                    args=(s, barrier, seconds, figure), daemon=True)
+                   for s in students]
         me = psutil.Process()
         mine_before = me.cpu_times()
         wall = time.monotonic()
@@ -125,11 +142,15 @@ def run_class(size: int, seconds: float, work: pathlib.Path, browsers: int = 0) 
         infra_mb = sum(rss_bytes(p) for p in infra) / 2**20
         mine = me.cpu_times()
         wall = time.monotonic() - wall
+        for student in students:  # the spawn's steps: the pull, then the server's start
+            if isinstance(student, KernelStudent) and hasattr(student, "clock"):
+                split_spawn(hub, student, student.clock)
         results = [s.result for s in students]
     return {
         "left_running": hub.left_running(),
         "drag_s": drag_s, "infra_drag_cpu_s": infra_drag_cpu,
-        "size": size, "results": results, "infra_mb": infra_mb, "infra_cpu_s": infra_cpu,
+        "size": size, "figure": figure, "results": results, "infra_mb": infra_mb,
+        "infra_cpu_s": infra_cpu,
         "harness_cpu_s": (mine.user + mine.system) - (mine_before.user + mine_before.system),
         "wall_s": wall, "load_before": load_before, "load_after": os.getloadavg(),
     }
@@ -143,9 +164,11 @@ def _median(values) -> float:
 def summarize(run: dict) -> dict:
     results = run["results"]
     ok = [r for r in results if not r.error and not r.cell_errors]
-    rates = [r.updates_per_s for r in ok]
+    rates = [r.updates_per_s for r in ok if r.rated]
+    checked = [r for r in ok if r.drag and r.drag.get("held") is not None]
     return {
         "size": run["size"],
+        "figure": run.get("figure", "lesson"),
         "ok": len(ok),
         "login_to_lesson_median": _median([r.login_to_lesson for r in ok]),
         "login_to_lesson_max": max([r.login_to_lesson for r in ok], default=float("nan")),
@@ -155,8 +178,14 @@ def summarize(run: dict) -> dict:
         "cpu_per_message_ms": _median([r.cpu_per_message_ms for r in ok]),
         "messages_per_s": _median([r.drag["moves"] / r.drag["seconds"] for r in ok if r.drag]),
         "latency_ms": _median([r.drag.get("latency_ms", float("nan")) for r in ok if r.drag]),
+        "release_ms_max": max([r.drag.get("release_ms", float("nan")) for r in ok if r.drag
+                               if r.drag.get("release_ms") == r.drag.get("release_ms")],
+                              default=float("nan")),
+        "rated": len(rates),
         "updates_min": min(rates, default=float("nan")),
         "updates_median": _median(rates),
+        "held": sum(bool(r.drag["held"]) for r in checked),
+        "checked": len(checked),
         "kernel_cpu_share": _median([r.kernel_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
         "server_cpu_share": _median([r.server_cpu_s / r.drag["seconds"] for r in ok if r.drag]),
         "infra_drag_cpu_share": run["infra_drag_cpu_s"] / max(run["drag_s"], 1e-9),
@@ -169,23 +198,41 @@ def summarize(run: dict) -> dict:
     }
 
 
+def carried(row: dict) -> bool:
+    """Every student ran the lesson and dragged with the kernel keeping up:
+    the kernel holds every point let go, the updates a second (where they
+    say what a student sees) at least :data:`USABLE_UPDATES`, and where no
+    one's do (pages that send the press and the release), the releases
+    answered within :data:`RELEASE_WITHIN_MS`."""
+    if row["ok"] != row["size"] or row["held"] != row["checked"]:
+        return False
+    if row["rated"] and not row["updates_min"] >= USABLE_UPDATES:
+        return False
+    return bool(row["rated"]) or row["release_ms_max"] <= RELEASE_WITHIN_MS
+
+
+def _number(value: float, format: str = ".1f") -> str:
+    return "–" if value != value else f"{value:{format}}"
+
+
 def table(rows: list[dict]) -> str:
     head = ("| students | ok | login → lesson running, median / max (s) | memory per student, "
             "RSS / PSS (MB) | page messages/s | kernel CPU per message / per update (ms) | "
-            "kernel answer (ms) | CPU while dragging, kernel / server / hub+proxy (% of a "
-            "core) | updates/s per "
-            "student, min / median | hub + proxy (MB) | load |")
+            "kernel answer, median / slowest release (ms) | CPU while dragging, kernel / "
+            "server / hub+proxy (% of a core) | updates/s per student, min / median | "
+            "hub + proxy (MB) | load |")
     lines = [head, "|" + "---|" * 11]
     for r in rows:
         lines.append(
             f"| {r['size']} | {r['ok']} | {r['login_to_lesson_median']:.1f} / "
             f"{r['login_to_lesson_max']:.1f} | {r['rss_mb']:.0f} / {r['pss_mb']:.0f} | "
             f"{r['messages_per_s']:.1f} | {r['cpu_per_message_ms']:.1f} / "
-            f"{r['cpu_per_update_ms']:.1f} | {r['latency_ms']:.0f} | "
+            f"{r['cpu_per_update_ms']:.1f} | {_number(r['latency_ms'], '.0f')} / "
+            f"{_number(r['release_ms_max'], '.0f')} | "
             f"{100 * r['kernel_cpu_share']:.0f} / {100 * r['server_cpu_share']:.0f} / "
             f"{100 * r['infra_drag_cpu_share']:.0f} | "
-            f"{r['updates_min']:.1f} / {r['updates_median']:.1f} | {r['infra_mb']:.0f} | "
-            f"{r['load']} |"
+            f"{_number(r['updates_min'])} / {_number(r['updates_median'])} | "
+            f"{r['infra_mb']:.0f} | {r['load']} |"
         )
     return "\n".join(lines)
 
@@ -241,27 +288,43 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--drag", type=float, default=10.0, help="seconds of dragging")
     parser.add_argument("--browsers", type=int, default=0,
                         help="students (of each class) that are headless Chromium pages")
+    parser.add_argument("--figure", choices=sorted(FIGURES), default="lesson",
+                        help="what the students drag: lesson 05's CurveEditor (lesson, "
+                             "the default) or one whose curve the kernel computes (kernel)")
     parser.add_argument("--json", type=pathlib.Path, help="also write the numbers here")
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    if args.browsers and FIGURES[args.figure][1] is not None:
+        parser.error(f"--browsers: students in Chromium drag the lesson's figure, "
+                     f"not --figure {args.figure}")
     print("# A class at once: deploy/one-machine under N students\n")
     print(f"machine: {machine()}")
-    print(f"widgets: {FigurePage.name}; drag {args.drag:.0f} s per student; "
+    print(f"widgets: {FigurePage.name}; figure: {args.figure}; "
+          f"drag {args.drag:.0f} s per student; "
           f"{args.browsers} student(s) of each class in headless Chromium, the others "
           f"simulated pages (widget messages over the kernel websocket)\n", flush=True)
-    rows = []
+    rows, arrivals = [], {}
     with tempfile.TemporaryDirectory(prefix="splinekit-classroom-") as work:
         for size in sizes:
             run = run_class(size, args.drag, pathlib.Path(work),
-                            browsers=min(args.browsers, size))
+                            browsers=min(args.browsers, size), figure=args.figure)
             rows.append(summarize(run))
+            arrivals[size] = run["results"]
             print(f"N={size}: {json.dumps(rows[-1], default=str)}", flush=True)
     print()
     print(table(rows))
-    carried = [r["size"] for r in rows if r["ok"] == r["size"]
-               and r["updates_min"] >= USABLE_UPDATES]
-    print(f"\ncarried (every student ran the lesson and got >= {USABLE_UPDATES:.0f} updates/s): "
-          f"{max(carried) if carried else 'none'} of sizes {sizes}")
+    sizes_carried = [r["size"] for r in rows if carried(r)]
+    print(f"\ncarried (every student ran the lesson, the kernel held every release, "
+          f">= {USABLE_UPDATES:.0f} updates/s where the kernel hears the moves, else the "
+          f"release answered within {RELEASE_WITHIN_MS:.0f} ms): "
+          f"{max(sizes_carried) if sizes_carried else 'none'} of sizes {sizes}")
+    if arrivals:
+        from .arrival import report
+
+        largest = max(arrivals)
+        print(f"\nthe arrival of the class of {largest}, step by step (simulated students):\n")
+        print(report({"results": [r for r in arrivals[largest] if r.kind == "kernel"],
+                      "left_running": []}))
     print("\nsizing rule: " + sizing(rows))
     for r in rows:
         for line in r["errors"]:

@@ -36,6 +36,7 @@ class KernelStudent:
     def log_in(self, timeout: float = 240.0) -> None:
         url = self.hub.url
         start = time.monotonic()
+        self.clock = time.time()  # when the login began (the pull log's clock)
         self.http.get(f"{url}/hub/login", timeout=30)
         self.http.post(f"{url}/hub/login", timeout=60, data={
             "username": self.name, "password": "class", "_xsrf": self.http.cookies.get("_xsrf"),
@@ -55,6 +56,11 @@ class KernelStudent:
                                    f"({answer.status_code})")
             time.sleep(0.5)
         phases["spawn"] = time.monotonic() - start - phases["login"]
+        server = self.hub.server_of(self.name)
+        if server is not None:  # the shell's git (waited for) and the server itself
+            times = server.cpu_times()
+            self.result.phases_cpu["pull"] = times.children_user + times.children_system
+            self.result.phases_cpu["server start"] = times.user + times.system
         # the lab page, as a browser opens it: the server's OAuth login with the
         # hub (redirects), then the page, which sets the server's _xsrf cookie
         page = self.http.get(f"{url}/user/{self.name}/lab/tree/{self.lesson}", timeout=60)
@@ -105,13 +111,26 @@ class KernelStudent:
     def measure_memory(self) -> None:
         measure_memory(self)
 
-    def prepare_drag(self, figure: str) -> dict:
-        return self.figures.target(figure)
+    def prepare_drag(self, figure: str, cell: str | None = None) -> dict:
+        """Where to drag ``figure`` (after running ``cell``, which shows it,
+        if given)."""
+        if cell is not None:
+            reply = self.socket.execute(cell, timeout=180)
+            if reply.get("status") != "ok":
+                raise RuntimeError(f"{figure}: {reply.get('ename')}: {reply.get('evalue')}")
+            self.figures.show()
+        return {**self.figures.target(figure), "figure": figure}
 
     def drag(self, target: dict, seconds: float) -> None:
         with DragCpu(self):
             self.result.drag = self.figures.drag(target, seconds)
             time.sleep(0.3)  # the release's answer
+        # the kernel holds the point where the page let it go
+        held = self.socket.evaluate(
+            f"[float(v) for v in {target['figure']}.points[{target['index']}]]")
+        released = self.result.drag["released"]
+        self.result.drag["held"] = len(held) == len(released) and all(
+            abs(a - b) <= 1e-9 for a, b in zip(held, released, strict=True))
 
     def close(self) -> None:
         if self.socket is not None:

@@ -36,6 +36,15 @@ class StudentResult:
     phases_cpu: dict = field(default_factory=dict)
 
     @property
+    def rated(self) -> bool:
+        """Whether the drag's updates a second say what the student sees:
+        a browser's frames, or the kernel's answers while its page sends it
+        the moves (a page that sends only the press and the release draws
+        everything that moves itself: its kernel's answers are two)."""
+        return bool(self.drag) and (self.kind == "browser"
+                                    or self.drag.get("interval_ms") is not None)
+
+    @property
     def updates_per_s(self) -> float:
         if not self.drag or not self.drag.get("seconds"):
             return float("nan")

@@ -2,8 +2,9 @@
 the default run; ``python -m pytest -m classroom deploy/loadtest/tests/test_faults.py``).
 
 One hub on 127.0.0.1 (dummy authenticator, local spawner), three students
-logged in, each with a CurveEditor showing its convex hull (so every move
-of a drag reaches the kernel). Then, in this order:
+logged in, each with a CurveEditor with chord-length keys (its curve is not
+linear in its points: the kernel computes it, so every move of a drag
+reaches the kernel; :mod:`deploy.loadtest.figures`). Then, in this order:
 
 - isolation: student A, logged in, cannot open B's server, files or
   kernel through the hub (403 or 404); what the local spawner does not
@@ -33,6 +34,7 @@ import websocket
 
 from deploy.loadtest.classroom import USABLE_UPDATES
 from deploy.loadtest.figure_page import FigurePage
+from deploy.loadtest.figures import kernel_figure_cell
 from deploy.loadtest.hub import Hub
 from deploy.loadtest.kernel_page import KernelSocket
 from deploy.loadtest.kernel_student import KernelStudent
@@ -41,9 +43,7 @@ pytestmark = pytest.mark.classroom
 
 LESSON = "splinekit/lessons/05_bspline.ipynb"  # what log_in opens, as a student does
 NOTEBOOK = "faults.ipynb"
-FIGURE_CELL = ("from splinekit.widgets import CurveEditor\n"
-               "editor = CurveEditor(overlays=('polygon', 'hull'))\n"
-               "editor")
+FIGURE_CELL = kernel_figure_cell("editor")
 
 
 def report(what: str, **numbers) -> None:
@@ -66,6 +66,9 @@ class Student(KernelStudent):
         self.lesson = NOTEBOOK
         self.run_lesson()
         assert not self.result.cell_errors, self.result.cell_errors
+        comm = self.target()["comm"]  # the kernel must hear every move of a drag
+        assert self.figures.move_interval(comm, self.target()["target"]) == 0
+        assert self.figures.kernel_layers(comm), self.figures.canvases[comm]
 
     @property
     def base(self) -> str:
@@ -87,11 +90,12 @@ class Student(KernelStudent):
         url = self.base.replace("http://", "ws://") + f"/api/kernels/{self.kernel_id}/channels"
         self.socket = KernelSocket(url, cookies, self.name)
         self.figures = FigurePage(self.socket)
-        comm = self.socket.evaluate(
-            "next(v for v in vars(editor).values() if type(v).__name__ == 'PageCanvas').model_id")
-        scene = self.socket.evaluate(
-            "next(v for v in vars(editor).values() if type(v).__name__ == 'PageCanvas').scene")
-        self.figures.canvases[comm] = scene
+        page = "next(v for v in vars(editor).values() if type(v).__name__ == 'PageCanvas')"
+        comm = self.socket.evaluate(f"{page}.model_id")
+        state = self.socket.evaluate(  # what the page's model holds
+            f"(lambda p: {{k: getattr(p, k) for k in "
+            f"('scene', 'update', 'points', 'pacing', 'image_meta')}})({page})")
+        assert self.figures._takes(comm, state)
         self.socket.comm_handlers[comm] = lambda m, comm=comm: self.figures._message(comm, m)
 
 
