@@ -1,0 +1,460 @@
+// A live figure without a kernel: anywidget's model interface served from a
+// saved state (splinekit/widgets/saved.py), so that page.js runs unchanged
+// on a static page (the course site, a figure saved as one HTML file).
+//
+// What the kernel would answer comes from the state's tables: a control
+// moved to a stop gets that stop's patch (what the kernel sent there); a
+// combination of controls the tables do not hold puts the other control
+// back to its saved value and says so. A drag of the points is drawn by the
+// page itself (W @ P); whatever else depends on the points (layers the
+// kernel computes, readouts marked "points", controls that show a point's
+// coordinates) is hidden or disabled, and the note says where it follows.
+// Nothing shown is wrong for the points on screen.
+
+/** @typedef {{label: string, href: string}} Link */
+
+const MERGED = ["values", "update"];
+
+const WORDS_DE = {
+  "This layer follows the points in Jupyter:": "Diese Ebene folgt den Punkten in Jupyter:",
+  "Adding and removing points works in Jupyter:":
+    "Punkte hinzufügen und entfernen geht in Jupyter:",
+  "Turning the view works in Jupyter:": "Die Ansicht drehen geht in Jupyter:",
+  "went back to": "ist zurück auf",
+  "together with": "zusammen mit",
+  "follows in Jupyter:": "folgt in Jupyter:",
+  "moves in steps of": "bewegt sich hier in Schritten von",
+  "here; every step in Jupyter:": "; jeden Schritt in Jupyter:",
+  "The picture's text follows the points in Jupyter:":
+    "Der Text im Bild folgt den Punkten in Jupyter:",
+};
+
+/** @param {string} text */
+function base64Bytes(text) {
+  const binary = atob(text || "");
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  return bytes;
+}
+
+/** @param {string} text @returns {Promise<any>} */
+async function inflateJSON(text) {
+  const stream = new Blob([base64Bytes(text)]).stream()
+    .pipeThrough(new DecompressionStream("deflate"));
+  return JSON.parse(await new Response(stream).text());
+}
+
+/** @param {string} text */
+function escapeHTML(text) {
+  return String(text).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
+}
+
+/** @param {any} a @param {any} b */
+function same(a, b) {
+  return JSON.stringify(a) === JSON.stringify(b);
+}
+
+/**
+ * The model of one saved figure.
+ * @param {any} state the saved state (`tables` or `tables_z`)
+ * @param {{launch?: Link[] | string, language?: string,
+ *          defer?: (f: () => void) => void}} [options]
+ *   `launch`: where the figure runs with a kernel (links, or HTML with
+ *   links only); `language`: "de" for German lines; `defer`: how the
+ *   kernel's answers are delayed (default: a macrotask, as a socket's)
+ */
+export function createStaticModel(state, options = {}) {
+  const defer = options.defer || ((f) => setTimeout(f, 0));
+  const language = options.language
+    || (typeof document !== "undefined" && document.documentElement.lang) || "en";
+  const words = { ...(language.startsWith("de") ? WORDS_DE : {}), ...(state.words || {}) };
+  /** @param {string} english */
+  const say = (english) => words[english] || english;
+  const launch = typeof options.launch === "string" ? options.launch
+    : (options.launch || []).map((l) => `<a href="${escapeHTML(l.href)}">${escapeHTML(l.label)}</a>`)
+      .join(" · ");
+
+  const bytesKeys = new Set(state._bytes || []);
+  /** @type {Object<string, any>} the saved traits */
+  const saved = {};
+  for (const [name, value] of Object.entries(state)) {
+    if (name === "_bytes" || name === "tables" || name === "tables_z") continue;
+    saved[name] = bytesKeys.has(name) ? value : structuredClone(value);
+  }
+  /** @type {Object<string, any>} what the page reads */
+  const traits = {};
+  for (const [name, value] of Object.entries(saved)) {
+    traits[name] = bytesKeys.has(name) ? new DataView(base64Bytes(value).buffer) : value;
+  }
+  /** identity of what the bytes traits show (for the version counters) */
+  const shownId = { image: "saved", weights: "saved" };
+  let imageVersion = (saved.image_meta && saved.image_meta.version) || 0;
+  let weightsVersion = (saved.weights_index && saved.weights_index.version) || 0;
+
+  let tables = state.tables || null;
+  const ready = tables ? Promise.resolve()
+    : state.tables_z ? inflateJSON(state.tables_z).then((t) => { tables = t; })
+      .catch(() => { tables = null; })
+      : Promise.resolve();
+
+  /** @type {Map<string, Set<Function>>} */
+  const listeners = new Map();
+  /** @param {string} event @param {...any} args */
+  function emit(event, ...args) {
+    for (const handler of [...(listeners.get(event) || [])]) handler(...args);
+  }
+
+  // -- what the figure shows: the saved state, one entry's patch, the page's points
+  /** @type {Object<string, any>} controls set away from their saved value */
+  let assigned = {};
+  /** @type {any} the applied entry's patch */
+  let patch = {};
+  /** @type {any} the pick of a point (press) on top */
+  let pick = {};
+  /** @type {Object<string, number[][]> | null} the page's points, once moved */
+  let moved = null;
+  let seq = 0;
+  /** @type {string[]} lines of the note, by what caused them */
+  let notes = [];
+  const imageCache = new Map();
+  const matrixCache = new Map();
+
+  /** @param {number} id */
+  function image(id) {
+    if (!imageCache.has(id)) imageCache.set(id, new DataView(base64Bytes(tables.images[id]).buffer));
+    return imageCache.get(id);
+  }
+  /** @param {number} id @returns {Float64Array} */
+  function matrix(id) {
+    if (!matrixCache.has(id)) {
+      const bytes = base64Bytes(tables.matrices[id]);
+      matrixCache.set(id, new Float64Array(bytes.buffer, 0, bytes.byteLength / 8));
+    }
+    return matrixCache.get(id);
+  }
+  /** @param {Object<string, number>} ids @param {any} index */
+  function weights(ids, index) {
+    let total = 0;
+    for (const [, [offset, rows, cols]] of Object.entries(index.layers || {})) {
+      total = Math.max(total, offset + rows * cols);
+    }
+    const out = new Float64Array(total);
+    for (const [layer, [offset]] of Object.entries(index.layers || {})) {
+      if (layer in ids) out.set(matrix(ids[layer]), offset);
+    }
+    return new DataView(out.buffer);
+  }
+
+  /** The traits the kernel would have sent for what is set now. */
+  function compose() {
+    /** @type {Object<string, any>} */
+    const next = {};
+    const layered = { ...patch };
+    // the pick (selection) on top, where the entry says nothing of its keys
+    for (const [name, value] of Object.entries(pick)) {
+      if (!(name in layered)) layered[name] = value;
+      else if (MERGED.includes(name) && !("full" in value) && !("full" in layered[name])) {
+        layered[name] = { ...value, ...layered[name] };
+      }
+    }
+    for (const [name, value] of Object.entries(saved)) {
+      if (!(name in layered) || name === "weights" || name === "image") {
+        next[name] = bytesKeys.has(name) ? null : structuredClone(value);
+        continue;
+      }
+      const p = layered[name];
+      if (MERGED.includes(name)) {
+        next[name] = "full" in p ? structuredClone(p.full) : { ...structuredClone(value), ...p };
+      } else if (bytesKeys.has(name)) {
+        next[name] = p;
+      } else {
+        next[name] = structuredClone(p);
+      }
+    }
+    const imageId = "image" in layered ? layered.image : "saved";
+    const weightsId = "weights" in layered ? JSON.stringify(layered.weights) : "saved";
+    if (next.update) next.update.seq = seq;
+    // the page's own points, once moved: what depends on them waits for Jupyter
+    const scene = next.scene || {};
+    const follows = (tables && tables.follows) || { controls: [], background: false };
+    if (moved && next.update) {
+      next.update.points = { ...(next.update.points || {}), ...structuredClone(moved) };
+      next.points = structuredClone(next.update.points);
+      const visible = { ...(next.update.visible || {}) };
+      for (const layer of scene.layers || []) {
+        if (layer.source === "data" && layer.target !== null && layer.target in moved) {
+          visible[layer.id] = false;
+          if (next.update.data) delete next.update.data[layer.id];
+        }
+      }
+      next.update.visible = visible;
+      const disabled = new Set(follows.controls || []);
+      next.controls = (next.controls || []).map((spec) => {
+        if (spec.kind === "readout" && spec.points) {
+          next.values = { ...next.values, [spec.name]: "" };
+          return spec;
+        }
+        return disabled.has(spec.name) ? { ...spec, disabled: true } : spec;
+      });
+    }
+    return { next, imageId, weightsId, layered };
+  }
+
+  function noticeLine() {
+    const lines = [...notes];
+    if (moved) {
+      const scene = traits.scene || {};
+      const hidden = (scene.layers || []).some((l) => l.source === "data" && l.target !== null
+                                                && l.target in moved);
+      const readouts = (traits.controls || []).some((s) => s.kind === "readout" && s.points);
+      const follows = (tables && tables.follows) || {};
+      if (hidden || readouts || (follows.controls || []).length) {
+        lines.unshift(`${say("This layer follows the points in Jupyter:")} ${launch}`);
+      }
+      if (follows.background) {
+        lines.push(`${say("The picture's text follows the points in Jupyter:")} ${launch}`);
+      }
+    }
+    return [...new Set(lines)].join("<br>");
+  }
+
+  /** Publish what differs from what the page has, as one kernel message. */
+  function publish() {
+    const { next, imageId, weightsId, layered } = compose();
+    /** @type {string[]} */
+    const changed = [];
+    if (imageId !== shownId.image) {
+      traits.image = imageId === "saved"
+        ? new DataView(base64Bytes(saved.image).buffer) : image(imageId);
+      shownId.image = imageId;
+      next.image_meta = { ...(next.image_meta || {}), version: ++imageVersion };
+      changed.push("image");
+    } else if (next.image_meta) {
+      next.image_meta.version = traits.image_meta ? traits.image_meta.version : imageVersion;
+    }
+    if (weightsId !== shownId.weights) {
+      traits.weights = weightsId === "saved"
+        ? new DataView(base64Bytes(saved.weights).buffer)
+        : weights(layered.weights, next.weights_index);
+      shownId.weights = weightsId;
+      next.weights_index = { ...(next.weights_index || {}), version: ++weightsVersion };
+      changed.push("weights");
+    } else if (next.weights_index) {
+      next.weights_index.version = traits.weights_index ? traits.weights_index.version
+        : weightsVersion;
+    }
+    next.notice = noticeLine() || saved.notice || "";
+    for (const [name, value] of Object.entries(next)) {
+      if (bytesKeys.has(name)) continue;
+      if (!same(value, traits[name])) {
+        traits[name] = value;
+        changed.push(name);
+      }
+    }
+    // the page takes them as a kernel's: the scene before what draws on it
+    const order = ["scene", "weights", "weights_index", "update", "image", "image_meta"];
+    const rank = (/** @type {string} */ n) => (order.includes(n) ? order.indexOf(n) : order.length);
+    changed.sort((a, b) => rank(a) - rank(b));
+    for (const name of changed) emit(`change:${name}`, model, traits[name]);
+  }
+
+  // -- the tables -------------------------------------------------------------------
+  /** @param {Object<string, any>} set */
+  const keyOf = (set) => JSON.stringify(Object.keys(set).sort().map((k) => [k, set[k]]));
+  /** @type {Map<string, any> | null} */
+  let byKey = null;
+  function index() {
+    if (byKey || !tables) return byKey;
+    byKey = new Map();
+    for (const entry of tables.entries || []) byKey.set(keyOf(entry.set), entry);
+    return byKey;
+  }
+  /** @param {string} name */
+  function spec(name) {
+    return (traits.controls || []).find((s) => s.name === name)
+      || (saved.controls || []).find((/** @type {any} */ s) => s.name === name);
+  }
+  /** @param {string} name */
+  const savedValue = (name) => (saved.values || {})[name];
+  /** @param {string} name @param {any} value */
+  function label(name, value) {
+    const s = spec(name) || {};
+    if ((s.kind === "menu" || s.kind === "toggle") && s.options) return s.options[value];
+    return typeof value === "number" ? String(+value.toFixed(4)) : JSON.stringify(value);
+  }
+  /** @param {any} s */
+  const numeric = (s) => s && (s.kind === "slider" || s.kind === "int-slider");
+
+  /**
+   * The entries that set exactly `others` and `name` (to any value), by
+   * value; `name` at its saved value is the entry of `others` alone.
+   * @param {string} name @param {Object<string, any>} others
+   */
+  function choices(name, others) {
+    const found = [];
+    const table = index();
+    if (!table) return found;
+    const wanted = Object.keys(others).length + 1;
+    for (const entry of table.values()) {
+      const keys = Object.keys(entry.set);
+      if (keys.length !== wanted || !(name in entry.set)) continue;
+      if (Object.entries(others).every(([k, v]) => same(entry.set[k], v))) {
+        found.push({ value: entry.set[name], entry });
+      }
+    }
+    if (!Object.keys(others).length) found.push({ value: savedValue(name), entry: null });
+    else if (table.has(keyOf(others))) {
+      found.push({ value: savedValue(name), entry: table.get(keyOf(others)) });
+    }
+    return found;
+  }
+
+  /** @param {string} name @param {any} value @param {any[]} found */
+  function nearest(name, value, found) {
+    if (!found.length) return null;
+    if (!numeric(spec(name))) return found.find((c) => same(c.value, value)) || null;
+    let best = found[0];
+    for (const c of found) if (Math.abs(c.value - value) < Math.abs(best.value - value)) best = c;
+    return best;
+  }
+
+  /** A control moved by the page to `value`. @param {string} name @param {any} value */
+  function control(name, value) {
+    const s = spec(name);
+    if (!s || s.kind === "readout") return;
+    notes = notes.filter((line) => !line.startsWith("\u200b"));
+    const others = { ...assigned };
+    delete others[name];
+    let found = nearest(name, value, choices(name, others));
+    let dropped = [];
+    if (!found && Object.keys(others).length) {
+      found = nearest(name, value, choices(name, {}));
+      dropped = Object.keys(others);
+    }
+    if (!found) return; // nothing known: the page keeps showing the last state
+    assigned = {};
+    if (found.entry) {
+      for (const [k, v] of Object.entries(found.entry.set)) {
+        if (!same(v, savedValue(k))) assigned[k] = v;
+      }
+    }
+    patch = found.entry ? found.entry.patch : {};
+    for (const other of dropped) {
+      const names = `<b>${escapeHTML((spec(other) || {}).label || other)}</b>`;
+      notes.push(`\u200b${names} ${say("went back to")} ${escapeHTML(label(other, savedValue(other)))}: `
+                 + `${say("together with")} <b>${escapeHTML(s.label || name)}</b> `
+                 + `${say("follows in Jupyter:")} ${launch}`);
+    }
+    const step = tables && tables.steps && tables.steps[name];
+    if (numeric(s) && Math.abs(found.value - value) > 1e-9 * Math.max(1, Math.abs(value))) {
+      const by = step || "";
+      notes.push(`\u200b<b>${escapeHTML(s.label || name)}</b> ${say("moves in steps of")} `
+                 + `${escapeHTML(String(by ? +(+by).toFixed(6) : "…"))} `
+                 + `${say("here; every step in Jupyter:")} ${launch}`);
+    }
+  }
+
+  /** A point picked (press): its selection, from the picks table. */
+  function picked(target, index) {
+    const picks = (tables && tables.picks && tables.picks[target]) || [];
+    if (index >= 0 && index < picks.length) pick = picks[index] || {};
+  }
+
+  /** @param {string} target @param {number} index @param {any} xy */
+  function movePoint(target, index, xy) {
+    const update = traits.update || {};
+    const points = (moved && moved[target]) || (update.points || {})[target];
+    if (!points || !Array.isArray(xy) || !(index >= 0 && index < points.length)) return;
+    if (!xy.every((v) => Number.isFinite(v))) return;
+    const copy = points.map((p) => p.slice());
+    copy[index] = xy.slice(0, copy[index].length);
+    moved = { ...(moved || {}), [target]: copy };
+  }
+
+  /** @param {any} content */
+  function handle(content) {
+    if (!content || typeof content !== "object") return;
+    if (Number.isSafeInteger(content.seq) && content.seq >= 0) seq = content.seq;
+    switch (content.type) {
+      case "control": control(content.name, content.value); break;
+      case "press": picked(content.target, content.index); break;
+      case "move": case "release": movePoint(content.target, content.index, content.xy); break;
+      case "add": case "remove":
+        notes = notes.filter((l) => !l.startsWith("\u200c"));
+        notes.push(`\u200c${say("Adding and removing points works in Jupyter:")} ${launch}`);
+        break;
+      case "mouse":
+        if (content.event === "press") {
+          notes = notes.filter((l) => !l.startsWith("\u200d"));
+          notes.push(`\u200d${say("Turning the view works in Jupyter:")} ${launch}`);
+        }
+        break;
+      default: return; // view, image-ack: only answered
+    }
+    publish();
+  }
+
+  /** @type {Set<string>} traits the page set since its last save_changes */
+  const pageSet = new Set();
+  let before = { values: traits.values, points: traits.points };
+
+  const model = {
+    /** @param {string} name */
+    get(name) { return traits[name]; },
+    /** @param {string} name @param {any} value */
+    set(name, value) {
+      if (!pageSet.has(name)) before = { ...before, [name]: traits[name] };
+      traits[name] = value;
+      pageSet.add(name);
+      emit(`change:${name}`, model, value);
+    },
+    save_changes() {
+      const names = [...pageSet];
+      pageSet.clear();
+      const was = before;
+      before = {};
+      ready.then(() => defer(() => {
+        let any = false;
+        if (names.includes("points")) {
+          for (const [target, list] of Object.entries(traits.points || {})) {
+            if (!same(list, (was.points || {})[target])) {
+              list.forEach((xy, i) => movePoint(target, i, xy));
+              any = true;
+            }
+          }
+        }
+        if (names.includes("values")) {
+          for (const [name, value] of Object.entries(traits.values || {})) {
+            if (!same(value, (was.values || {})[name])) { control(name, value); any = true; }
+          }
+        }
+        if (any || names.length) publish();
+      }));
+    },
+    /** @param {any} content */
+    send(content) {
+      ready.then(() => defer(() => {
+        handle(content);
+        if (content && Number.isSafeInteger(content.seq)) {
+          emit("msg:custom", { type: "ack", seq: content.seq }, []);
+        }
+      }));
+    },
+    /** @param {string} event @param {Function} handler */
+    on(event, handler) {
+      if (!listeners.has(event)) listeners.set(event, new Set());
+      /** @type {Set<Function>} */ (listeners.get(event)).add(handler);
+    },
+    /** @param {string} event @param {Function} handler */
+    off(event, handler) {
+      if (!event) { listeners.clear(); return; }
+      const set = listeners.get(event);
+      if (set) { if (handler) set.delete(handler); else set.clear(); }
+    },
+    /** for tests: the tables are read (a promise) */
+    ready,
+  };
+  return model;
+}
+
+export default { createStaticModel };
