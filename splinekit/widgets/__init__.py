@@ -1,4 +1,4 @@
-"""Live figures for the lessons (ipywidgets + anywidget + matplotlib).
+"""Live figures for the lessons (anywidget + matplotlib): one widget per figure.
 
 Each widget is a plain class: construct it with no arguments for the
 lecture's defaults, display ``.widget`` in a notebook, reach the matplotlib
@@ -17,18 +17,20 @@ The modules of the live layer, one job each (how to build a widget on it:
 :mod:`splinekit.widgets.live`):
 
 - ``live``: :class:`LiveFigure`, state -> compute -> show, errors and the
-  last good state, the message line, the panel and its static picture,
-  what the page gets (scene, update, ``W``);
+  last good state, the message line, what the page gets (scene, update,
+  ``W``, the controls and their values);
 - ``layers``: the artists the page draws, each declared once by the
   function that builds its vertices (``W`` from it), their styles;
 - ``background``: the Agg picture at the page's resolution, with the data
   -> pixel transforms;
-- ``page`` (+ ``page.js``): the anywidget and the pacing of pictures;
+- ``page`` (+ ``page.js``): the anywidget (the figure's one widget, its
+  display bundle with the figure's PNG) and the pacing of pictures;
   ``page.js`` in parts (what the page shows, outbox, painter, pointer,
   keyboard, controls), tested with Node's test runner (``tests/js``);
 - ``pointer``: pointer and keyboard input as plain methods in data
   coordinates;
-- ``controls``: sliders and menus bound to the state;
+- ``controls``: sliders, menus and readouts (plain traitlets objects the
+  page draws) bound to the state;
 - ``figure``: the matplotlib figure, kept out of pyplot;
 - ``editor_kinds``: the curve kinds of the editor, the registry's
   (:mod:`splinekit.kinds`) with what an editor must know of each (linear or

@@ -19,8 +19,8 @@ import numpy as np
 from .. import plot
 from .._validation import as_points, as_real
 from ..arclength import ArcLengthTable
-from ..speed import ConstantSpeed
 from ..language import text
+from ..speed import ConstantSpeed
 from .controls import Control, IntSlider, Readout, ToggleButtons, dropdown, nice_step, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -150,7 +150,8 @@ class ArcLengthExplorer(LiveFigure):
         self._bind("method", ToggleButtons(
             options=[(text("quadrature"), "quadrature"), (text("chord"), "chord")],
             value=method, description=text("pieces by")))
-        self._bind("kind", dropdown(text("curve"), [(label, key) for key, label in CURVE_KINDS.items()],
+        self._bind("kind", dropdown(text("curve"),
+                                    [(label, key) for key, label in CURVE_KINDS.items()],
                                     kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
                      "fraction": float(fraction)})

@@ -174,11 +174,12 @@ class CameraPath(LiveFigure):
         self._page_layer("error-cursor", self.error_cursor)
         self._page_layer("error-dot", self.error_dot)
 
-        self._bind("time", slider(text("time"), float(time), start, end, nice_step((end - start) / 400)))
+        self._bind("time", slider(text("time"), float(time), start, end,
+                                  nice_step((end - start) / 400)))
         self._bind("method", ToggleButtons(
             options=[(_METHOD_LABELS[key](), key) for key in METHODS], value=method), full=True)
-        self._bind("interpolation", dropdown(text("interpolation"), list(INTERPOLATIONS), interpolation,
-                                             width="260px"), full=True)
+        self._bind("interpolation", dropdown(text("interpolation"), list(INTERPOLATIONS),
+                                             interpolation, width="260px"), full=True)
         self._animation_cache: dict[str, Any] = {interpolation: animation}
         self._start({"time": float(time), "method": method, "interpolation": interpolation})
 

@@ -19,8 +19,8 @@ from .. import plot
 from .._validation import as_index, as_points, as_real
 from ..bezier import Bezier
 from ..continuity import continuity
-from ..segments import PiecewisePolynomial
 from ..language import text
+from ..segments import PiecewisePolynomial
 from .controls import Control, IntSlider, SelectMultiple, dropdown, slider
 from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
 from .figure import fixed_limits

@@ -559,7 +559,8 @@ class LiveFigure:
         control, a value of the wrong type: nothing is taken), then the
         changed ones taken as control changes, all or none."""
         if not isinstance(values, dict):
-            raise TypeError(f"values must be an object {{name: value}}, got {type(values).__name__}")
+            raise TypeError("values must be an object {name: value}, "
+                            f"got {type(values).__name__}")
         changes = []
         for name, value in values.items():
             control = self.controls.get(name) if isinstance(name, str) else None

@@ -19,9 +19,9 @@ from .. import plot
 from .._validation import as_finite_array, as_index, as_points, as_real
 from ..curve import Curve
 from ..hermite import CatmullRom
+from ..language import text
 from ..motion import MotionCurve
 from ..speed import ConstantSpeed
-from ..language import text
 from .controls import Checkbox, slider
 from .figure import fixed_limits
 from .live import LiveFigure
@@ -146,7 +146,8 @@ class MotionCurveEditor(LiveFigure):
         self._bind("time", slider(text("time"), as_real(time, "time"), 0.0, 1.0, 0.01))
         self._bind("keep_monotone", Checkbox(value=bool(keep_monotone),
                                              description=text("keep monotone")))
-        self._bind("ease_ends", Checkbox(value=ease_ends, description=text("ease in/out at the ends")))
+        self._bind("ease_ends", Checkbox(value=ease_ends,
+                                         description=text("ease in/out at the ends")))
         self._start({"keys": keys, "time": float(time), "keep_monotone": bool(keep_monotone),
                      "ease_ends": ease_ends, "held": False})
 

@@ -20,8 +20,8 @@ from .. import motion as motions
 from .. import plot
 from .._validation import as_points, as_real
 from ..curve import Curve
-from ..speed import ConstantSpeed
 from ..language import text
+from ..speed import ConstantSpeed
 from .controls import IntSlider, dropdown, slider
 from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
 from .figure import fixed_limits
@@ -134,7 +134,8 @@ class SamplingComparison(LiveFigure):
         self._bind("time", slider(text("time"), as_real(time, "time"), 0.0, 1.0, 0.01))
         options = [(label, key) for key, (label, _) in self.motions.items()]
         self._bind("motion", dropdown(text("motion"), options, motion))
-        self._bind("kind", dropdown(text("curve"), [(label, key) for key, label in CURVE_KINDS.items()],
+        self._bind("kind", dropdown(text("curve"),
+                                    [(label, key) for key, label in CURVE_KINDS.items()],
                                     kind, disabled=curve is not None))
         self._start({"points": points, "kind": kind, "n": n, "time": float(time),
                      "motion": motion})
