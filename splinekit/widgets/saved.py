@@ -61,7 +61,7 @@ MAX_STOPS = 101
 #: The tables of one figure, compressed (zlib, as a page's gzip), at most
 #: this many bytes: products of pairs are left out, and then sliders made
 #: coarser, until they fit.
-BUDGET = 250_000
+BUDGET = 200_000
 #: Products of a menu and a slider get at most this many stops of the slider.
 PAIR_STOPS = (11, 26, 51)
 #: Menus with more options than this get no products.

@@ -37,11 +37,22 @@ function base64Bytes(text) {
   return bytes;
 }
 
-/** @param {string} text @returns {Promise<any>} */
-async function inflateJSON(text) {
+/** @param {string} text @returns {Promise<ArrayBuffer>} zlib data, inflated */
+async function inflate(text) {
   const stream = new Blob([base64Bytes(text)]).stream()
     .pipeThrough(new DecompressionStream("deflate"));
-  return JSON.parse(await new Response(stream).text());
+  return new Response(stream).arrayBuffer();
+}
+
+/** @param {any} state @returns {Promise<any>} the tables of a packed state */
+async function unpack(state) {
+  const [json, buffer] = await Promise.all([inflate(state.tables_z),
+                                            inflate(state.matrices_z || "")]);
+  const tables = JSON.parse(new TextDecoder().decode(json));
+  const all = new Float64Array(buffer, 0, Math.floor(buffer.byteLength / 8));
+  tables.matrices = (tables.matrices || []).map(
+    (/** @type {number[]} */ [offset, count]) => all.subarray(offset, offset + count));
+  return tables;
 }
 
 /** @param {string} text */
@@ -93,7 +104,7 @@ export function createStaticModel(state, options = {}) {
 
   let tables = state.tables || null;
   const ready = tables ? Promise.resolve()
-    : state.tables_z ? inflateJSON(state.tables_z).then((t) => { tables = t; })
+    : state.tables_z ? unpack(state).then((t) => { tables = t; })
       .catch(() => { tables = null; })
       : Promise.resolve();
 
@@ -114,8 +125,8 @@ export function createStaticModel(state, options = {}) {
   /** @type {Object<string, number[][]> | null} the page's points, once moved */
   let moved = null;
   let seq = 0;
-  /** @type {string[]} lines of the note, by what caused them */
-  let notes = [];
+  /** @type {Map<string, string>} lines of the note, by what caused them */
+  const notes = new Map();
   const imageCache = new Map();
   const matrixCache = new Map();
 
@@ -127,8 +138,13 @@ export function createStaticModel(state, options = {}) {
   /** @param {number} id @returns {Float64Array} */
   function matrix(id) {
     if (!matrixCache.has(id)) {
-      const bytes = base64Bytes(tables.matrices[id]);
-      matrixCache.set(id, new Float64Array(bytes.buffer, 0, bytes.byteLength / 8));
+      const m = tables.matrices[id];
+      if (typeof m === "string") { // unpacked tables: base64 float64
+        const bytes = base64Bytes(m);
+        matrixCache.set(id, new Float64Array(bytes.buffer, 0, bytes.byteLength / 8));
+      } else {
+        matrixCache.set(id, m);
+      }
     }
     return matrixCache.get(id);
   }
@@ -188,6 +204,14 @@ export function createStaticModel(state, options = {}) {
         }
       }
       next.update.visible = visible;
+      // sliders that show a coordinate of the selected point: of the page's points
+      for (const [name, { target, axis }] of Object.entries((tables && tables.coordinates) || {})) {
+        const index = (next.update.selected || {})[target];
+        const P = next.update.points[target];
+        if (P && index !== undefined && P[index]) {
+          next.values = { ...next.values, [name]: P[index][axis] };
+        }
+      }
       const disabled = new Set(follows.controls || []);
       next.controls = (next.controls || []).map((spec) => {
         if (spec.kind === "readout" && spec.points) {
@@ -201,7 +225,7 @@ export function createStaticModel(state, options = {}) {
   }
 
   function noticeLine() {
-    const lines = [...notes];
+    const lines = [...notes.values()];
     if (moved) {
       const scene = traits.scene || {};
       const hidden = (scene.layers || []).some((l) => l.source === "data" && l.target !== null
@@ -215,7 +239,7 @@ export function createStaticModel(state, options = {}) {
         lines.push(`${say("The picture's text follows the points in Jupyter:")} ${launch}`);
       }
     }
-    return [...new Set(lines)].join("<br>");
+    return [...new Set(lines)].join(" ");
   }
 
   /** Publish what differs from what the page has, as one kernel message. */
@@ -322,7 +346,20 @@ export function createStaticModel(state, options = {}) {
   function control(name, value) {
     const s = spec(name);
     if (!s || s.kind === "readout") return;
-    notes = notes.filter((line) => !line.startsWith("\u200b"));
+    const coordinate = tables && tables.coordinates && tables.coordinates[name];
+    if (coordinate) { // moves the selected point, as a drag
+      const { target, axis } = coordinate;
+      const update = traits.update || {};
+      const index = (update.selected || {})[target];
+      const P = (moved && moved[target]) || (update.points || {})[target];
+      if (P && index !== undefined && P[index] && Number.isFinite(+value)) {
+        const xy = P[index].slice();
+        xy[axis] = +value;
+        movePoint(target, index, xy);
+      }
+      return;
+    }
+    notes.delete("control");
     const others = { ...assigned };
     delete others[name];
     let found = nearest(name, value, choices(name, others));
@@ -339,16 +376,19 @@ export function createStaticModel(state, options = {}) {
       }
     }
     patch = found.entry ? found.entry.patch : {};
+    // a control the pick (a press) also set: the pick gives way
+    if (pick.values && Object.keys(pick.values).some((k) => k in assigned || k === name)) pick = {};
     for (const other of dropped) {
       const names = `<b>${escapeHTML((spec(other) || {}).label || other)}</b>`;
-      notes.push(`\u200b${names} ${say("went back to")} ${escapeHTML(label(other, savedValue(other)))}: `
+      notes.set("control", `${names} ${say("went back to")} ${escapeHTML(label(other, savedValue(other)))}: `
                  + `${say("together with")} <b>${escapeHTML(s.label || name)}</b> `
                  + `${say("follows in Jupyter:")} ${launch}`);
     }
     const step = tables && tables.steps && tables.steps[name];
     if (numeric(s) && Math.abs(found.value - value) > 1e-9 * Math.max(1, Math.abs(value))) {
       const by = step || "";
-      notes.push(`\u200b<b>${escapeHTML(s.label || name)}</b> ${say("moves in steps of")} `
+      notes.set("control", `${notes.has("control") ? notes.get("control") + " " : ""}`
+                 + `<b>${escapeHTML(s.label || name)}</b> ${say("moves in steps of")} `
                  + `${escapeHTML(String(by ? +(+by).toFixed(6) : "…"))} `
                  + `${say("here; every step in Jupyter:")} ${launch}`);
     }
@@ -380,13 +420,11 @@ export function createStaticModel(state, options = {}) {
       case "press": picked(content.target, content.index); break;
       case "move": case "release": movePoint(content.target, content.index, content.xy); break;
       case "add": case "remove":
-        notes = notes.filter((l) => !l.startsWith("\u200c"));
-        notes.push(`\u200c${say("Adding and removing points works in Jupyter:")} ${launch}`);
+        notes.set("points", `${say("Adding and removing points works in Jupyter:")} ${launch}`);
         break;
       case "mouse":
         if (content.event === "press") {
-          notes = notes.filter((l) => !l.startsWith("\u200d"));
-          notes.push(`\u200d${say("Turning the view works in Jupyter:")} ${launch}`);
+          notes.set("view", `${say("Turning the view works in Jupyter:")} ${launch}`);
         }
         break;
       default: return; // view, image-ack: only answered
@@ -413,10 +451,11 @@ export function createStaticModel(state, options = {}) {
       pageSet.clear();
       const was = before;
       before = {};
+      const given = { values: traits.values, points: traits.points };
       ready.then(() => defer(() => {
         let any = false;
         if (names.includes("points")) {
-          for (const [target, list] of Object.entries(traits.points || {})) {
+          for (const [target, list] of Object.entries(given.points || {})) {
             if (!same(list, (was.points || {})[target])) {
               list.forEach((xy, i) => movePoint(target, i, xy));
               any = true;
@@ -424,7 +463,7 @@ export function createStaticModel(state, options = {}) {
           }
         }
         if (names.includes("values")) {
-          for (const [name, value] of Object.entries(traits.values || {})) {
+          for (const [name, value] of Object.entries(given.values || {})) {
             if (!same(value, (was.values || {})[name])) { control(name, value); any = true; }
           }
         }
