@@ -24,6 +24,8 @@ import shutil
 import sys
 import time
 
+from docs.figures import FOLDER, add_live_figures, all_states, launch_for
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 LESSONS = ROOT / "lessons"
@@ -69,7 +71,7 @@ def stage(source: pathlib.Path) -> None:
     for page in PAGES:
         shutil.copy2(DOCS / page, source / page)
     shutil.copytree(LESSONS, source / "lessons",
-                    ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+                    ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__", FOLDER))
     # the German edition's start page, beside its lessons
     shutil.copy2(DOCS / GERMAN_START, source / "lessons" / "de" / "index.md")
     for notebook_path in sorted((source / "lessons").glob("*.ipynb")):
@@ -78,6 +80,28 @@ def stage(source: pathlib.Path) -> None:
             notebook_path.write_text(json.dumps(notebook, ensure_ascii=False, indent=1) + "\n",
                                      encoding="utf-8")
     (source / "api.rst").write_text(api_page(), encoding="utf-8")
+    live_figures(source)
+
+
+def live_figures(source: pathlib.Path) -> dict[str, int]:
+    """Every lesson's live figures made live on its page (both editions):
+    their saved states (kept beside the notebooks, or made now) inline.
+    Returns the number of figures per lesson."""
+    lessons = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb")) + sorted(
+        LESSONS.glob("de/[0-9][0-9]_*.ipynb"))
+    states = all_states(lessons)
+    counts = {}
+    for original in lessons:
+        relative = original.relative_to(LESSONS).as_posix()
+        staged = source / "lessons" / relative
+        notebook = json.loads(staged.read_text(encoding="utf-8"))
+        language = "de" if relative.startswith("de/") else "en"
+        counts[relative] = add_live_figures(notebook, states[original],
+                                            launch_for(relative, language))
+        if counts[relative]:
+            staged.write_text(json.dumps(notebook, ensure_ascii=False, indent=1) + "\n",
+                              encoding="utf-8")
+    return counts
 
 
 def build_html(source: pathlib.Path, html: pathlib.Path, doctrees: pathlib.Path,

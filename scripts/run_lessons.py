@@ -8,7 +8,9 @@ notebook's own folder, as JupyterLab and nbval start it (so a lesson in
 ``lessons/de/`` runs in German: splinekit.language); its outputs are kept
 (static figures for GitHub), ``metadata.widgets`` and per-cell execution
 timestamps are dropped so the committed file is deterministic and renders
-on GitHub. Prints the run time of each lesson.
+on GitHub. The saved state of every live figure a lesson shows goes beside
+it, to ``.figures/<lesson>.json`` (for the course site, :mod:`docs.figures`;
+never committed). Prints the run time of each lesson.
 """
 
 from __future__ import annotations
@@ -18,10 +20,12 @@ import sys
 import time
 
 import nbformat
-from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LESSONS = ROOT / "lessons"
+sys.path.insert(0, str(ROOT))
+
+from docs.figures import execute, state_path  # noqa: E402
 
 
 def clean(notebook: nbformat.NotebookNode) -> None:
@@ -35,17 +39,8 @@ def clean(notebook: nbformat.NotebookNode) -> None:
 
 
 def run(path: pathlib.Path) -> float:
-    notebook = nbformat.read(path, as_version=4)
-    notebook.metadata["kernelspec"] = {
-        "display_name": "Python 3 (ipykernel)",
-        "language": "python",
-        "name": "python3",
-    }
     start = time.perf_counter()
-    NotebookClient(
-        notebook, timeout=300, kernel_name="python3",
-        resources={"metadata": {"path": str(path.resolve().parent)}},
-    ).execute()
+    notebook = execute(path, state_path(path))
     elapsed = time.perf_counter() - start
     clean(notebook)
     nbformat.write(notebook, path)

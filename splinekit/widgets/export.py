@@ -59,6 +59,14 @@ for (const holder of document.querySelectorAll("[data-splinekit-figure]")) {
     render({model, el});
     const fallback = holder.querySelector(".splinekit-fallback");
     if (fallback) fallback.style.display = "none";
+    if (holder.dataset.replaces === "previous") { // the picture of the output before
+      let node = holder;
+      while (node && !node.previousElementSibling) node = node.parentElement;
+      const before = node && node.previousElementSibling;
+      if (before && (before.tagName === "IMG" || before.querySelector("img"))) {
+        before.style.display = "none";
+      }
+    }
   } catch (error) {
     console.warn("splinekit: this figure stays a picture", error);
   }
