@@ -39,7 +39,7 @@ from collections.abc import Iterator
 
 from ._po import read_po
 
-__all__ = ["LANGUAGES", "ENVIRONMENT", "MARKER", "set_language", "get_language", "text",
+__all__ = ["LANGUAGES", "ENVIRONMENT", "MARKER", "set_language", "get_language", "speaking", "text",
            "translate", "catalogue", "fields", "needs_translation", "used_entries", "sentence"]
 
 #: The languages splinekit speaks; English is the default and the source.
@@ -90,6 +90,38 @@ def set_language(language: str | None) -> None:
     """
     global _chosen
     _chosen = None if language is None else _checked(language, "language")
+
+
+@contextlib.contextmanager
+def speaking(language: str) -> Iterator[str]:
+    """Speak ``language`` inside the ``with`` block, then what was chosen before.
+
+    A live figure keeps the language it was made in: what it writes later
+    (readouts, messages) is written inside ``speaking(figure.language)``.
+
+    Parameters
+    ----------
+    language : str
+        ``"en"`` or ``"de"``.
+
+    Raises
+    ------
+    ValueError
+        If ``language`` is not one of :data:`LANGUAGES`.
+
+    Examples
+    --------
+    >>> from splinekit.language import speaking, text
+    >>> with speaking("de"):
+    ...     text("curve")
+    'Kurve'
+    """
+    global _chosen
+    before, _chosen = _chosen, _checked(language, "language")
+    try:
+        yield _chosen
+    finally:
+        _chosen = before
 
 
 def get_language() -> str:
