@@ -179,13 +179,22 @@ class BrowserStudent:
         element.evaluate("e => e.closest('.jp-OutputArea-output')"
                          ".setAttribute('data-splinekit-watch', '')")
         box = element.bounding_box()
+        self._overlay = element
         return {"x": box["x"] + where["x"], "y": box["y"] + where["y"]}
+
+    def _sent(self) -> dict:
+        """What the figure's page has sent its kernel (numbered messages) and
+        the answers it got, from the page's probe."""
+        return self._overlay.evaluate(
+            "e => { const s = e.closest('.splinekit-live').__splinekit.stats; "
+            "return {sent: s.sent, acks: s.acks}; }")
 
     def drag(self, target: dict, seconds: float) -> None:
         page = self.page
         cpu = DragCpu(self).__enter__()
         x0, y0 = target["x"], target["y"]
         page.mouse.move(x0, y0)
+        before = self._sent()
         page.evaluate("() => { window.__splinekit.frames = 0; "
                       "window.__splinekit.counting = true; }")
         page.mouse.down()
@@ -200,7 +209,12 @@ class BrowserStudent:
         frames = page.evaluate("() => { window.__splinekit.counting = false; "
                                "return window.__splinekit.frames; }")
         page.wait_for_timeout(300)
-        self.result.drag = {"moves": moves, "updates": frames, "seconds": elapsed}
+        after = self._sent()
+        # moves: the messages the page sent the kernel (as for a simulated
+        # page); updates: the frames it drew
+        self.result.drag = {"moves": after["sent"] - before["sent"], "updates": frames,
+                            "seconds": elapsed, "pointer_moves": moves,
+                            "kernel_answers": after["acks"] - before["acks"]}
         cpu.__exit__(None, None, None)
 
     def screenshot(self, path) -> None:
