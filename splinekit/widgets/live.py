@@ -150,6 +150,7 @@ motion curve, speed and path samples kernel-driven) and ``camera_path.py``
 
 from __future__ import annotations
 
+import functools
 import logging
 from typing import Any
 
@@ -157,7 +158,7 @@ import numpy as np
 import traitlets
 
 from .._validation import as_index, as_xy
-from ..language import get_language, text
+from ..language import get_language, speaking, text
 from ..style import check_style, color
 from .background import Painter
 from .controls import Control, ControlSync, Readout, nice_step
@@ -178,6 +179,16 @@ def _plain(vertices: np.ndarray) -> list:
     if finite.all():
         return vertices.tolist()
     return np.where(finite, vertices, None).tolist()
+
+
+def _in_its_language(method: Any) -> Any:
+    """``method`` of a figure, run in the figure's language (what it writes
+    then, readouts and messages, is in the language the figure was made in)."""
+    @functools.wraps(method)
+    def run(self: LiveFigure, *args: Any, **kwargs: Any) -> Any:
+        with speaking(self.language):
+            return method(self, *args, **kwargs)
+    return run
 
 
 class LiveFigure:
@@ -210,6 +221,9 @@ class LiveFigure:
         return super().__new__(cls)
 
     def __init__(self, figsize: tuple[float, float], style: str | None = None):
+        #: The language the figure speaks, the current one when it was made
+        #: (:mod:`splinekit.language`): its readouts and messages stay in it.
+        self.language = get_language()
         #: "default" or "projector" (larger points, colour-blind-safe colours:
         #: :mod:`splinekit.style`)
         self.style = check_style(style)
@@ -218,7 +232,7 @@ class LiveFigure:
         self._state: dict[str, Any] = {}
         self._computed: Any = None
         self._sync = ControlSync(lambda: self._state, self._apply, self._fail,
-                                 lambda: self._sync_extra())
+                                 lambda: self._sync_extra_in_its_language())
         self._sync.INTERVAL = self.CONTROLS_INTERVAL
         self.controls: dict[str, Control] = self._sync.controls
         self._sync.publish = self._publish_controls
@@ -355,6 +369,10 @@ class LiveFigure:
     def _sync_extra(self) -> None:
         """Controls that are not a plain copy of one state entry."""
 
+    @_in_its_language
+    def _sync_extra_in_its_language(self) -> None:
+        self._sync_extra()
+
     # -- declaring what moves ------------------------------------------------------------
     def _page_layer(self, id: str, artist: Any, vertices: Any = None, key: Any = None,
                     linear: Any = None, target: str | None = "points",
@@ -386,6 +404,7 @@ class LiveFigure:
         self._sync.sync()
         self._refresh(full=True)
 
+    @_in_its_language
     def _apply(self, preview: bool = False, full: bool = False, **changes: Any) -> bool:
         """Change the state; redraw, or show why not and keep the last good state.
 
@@ -436,6 +455,7 @@ class LiveFigure:
         moved[index] = xy
         return self._apply(preview=preview, points=moved)
 
+    @_in_its_language
     def _fail(self, error: BaseException) -> None:
         log.debug("update refused", exc_info=error)
         self.last_error = error
@@ -534,6 +554,7 @@ class LiveFigure:
             page.controls = self._control_specs()
             page.values = {name: control.json_value() for name, control in named.items()}
 
+    @_in_its_language
     def _page_state_set(self, keys: list[str], error: Exception | None = None) -> None:
         """The page set ``values`` or ``points`` (a control let go, a drag's
         release): taken like the control and release messages; equal to
@@ -732,6 +753,7 @@ class LiveFigure:
         }
         return scene, update, matrices
 
+    @_in_its_language
     def _page_message(self, content: dict) -> None:
         """A message of the page: input (see :mod:`.pointer`). What is wrong
         with it (a target, an index or a point the figure has not, a value
