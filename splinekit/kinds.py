@@ -41,13 +41,14 @@ from .bezier import Bezier, BezierSpline
 from .bspline import BSpline
 from .curve import Curve
 from .hermite import CatmullRom, KochanekBartels
+from .language import text
 from .linear import LinearSpline
 from .natural import NaturalSpline
 from .polynomial import PiecewiseCubic, PolynomialCurve
 from .segments import PiecewisePolynomial
 from .weights import curve_weights
 
-__all__ = ["KINDS", "CurveKind", "curve_kind", "kind_weights", "make_curve"]
+__all__ = ["KINDS", "CurveKind", "curve_kind", "kind_label", "kind_weights", "make_curve"]
 
 PER_POINT, SPAN, NONE = "per point", "span", "none"
 
@@ -107,6 +108,25 @@ KINDS: Mapping[str, CurveKind] = MappingProxyType({kind.name: kind for kind in (
               options=("tension", "continuity", "bias")),
 )})
 """Every curve kind by name, in the lecture's order."""
+
+
+def kind_label(name: Any) -> str:
+    """The label of the kind ``name`` in the current language (the English
+    one is :attr:`CurveKind.label`); ``ValueError`` naming the kinds if unknown."""
+    kind = curve_kind(name)
+    labels = {
+        "linear": text("linear (straight segments)"),
+        "polynomial": text("polynomial (one, degree n-1)"),
+        "piecewise-cubic": text("piecewise cubic (M_I)"),
+        "bezier": text("Bézier (one, degree n-1)"),
+        "bezier-spline": text("Bézier spline (M_B)"),
+        "b-spline": text("B-spline (M_S)"),
+        "b-spline-tripled": text("B-spline, tripled ends"),
+        "natural": text("natural spline"),
+        "catmull-rom": text("Catmull-Rom (M_CR)"),
+        "kochanek-bartels": text("Kochanek-Bartels (TCB)"),
+    }
+    return labels.get(kind.name, kind.label)
 
 
 def curve_kind(name: Any) -> CurveKind:

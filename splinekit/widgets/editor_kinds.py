@@ -33,10 +33,11 @@ from .. import kinds as registry
 from .._validation import as_choice
 from ..bezier import Bezier
 from ..curve import Curve
+from ..language import text
 from ..polynomial import PiecewiseCubic
 
 __all__ = ["CURVE_KINDS", "EDITOR_KINDS", "MAX_POINTS", "EditorKind", "editor_kind",
-           "remake_curve"]
+           "kind_options", "remake_curve"]
 
 #: Most control points an editor takes (a polynomial of degree 24 is
 #: already far beyond what it shows well).
@@ -75,7 +76,8 @@ class EditorKind:
     Parameters
     ----------
     label : str
-        What the menu shows.
+        What the menu shows (in English; :meth:`menu_label` gives it in the
+        current language).
     build : callable, optional
         ``build(points, tension, continuity, bias) -> Curve``, for a kind of
         your own; leave out for a kind of the registry (``kind``).
@@ -123,14 +125,22 @@ class EditorKind:
         return registry.make_curve(self.kind.name, points, check=check, tension=tension,
                                    continuity=continuity, bias=bias)
 
+    def menu_label(self) -> str:
+        """The label in the current language: a registry kind's translated
+        label (:func:`splinekit.kinds.kind_label`); a label of your own as
+        you wrote it."""
+        if self.kind is not None and self.label == self.kind.label:
+            return registry.kind_label(self.kind.name)
+        return self.label
+
     def allows(self, count: int) -> bool:
         return count >= self.minimum and (count - self.minimum) % self.step == 0
 
     def counts(self) -> str:
-        """The allowed counts, in words."""
+        """The allowed counts, in words (in the current language)."""
         if self.step == 3:
-            return "3k+1 points (4, 7, 10, ...)"
-        return f"at least {self.minimum} points"
+            return text("3k+1 points (4, 7, 10, ...)")
+        return text("at least {count} points", count=self.minimum)
 
 
 #: The lecture's curve kinds in the editor: key -> entry (every kind of the
@@ -150,6 +160,11 @@ EDITOR_KINDS: Mapping[str, EditorKind] = MappingProxyType({
 
 #: Curve kinds: key -> label shown in the menu.
 CURVE_KINDS = MappingProxyType({key: kind.label for key, kind in EDITOR_KINDS.items()})
+
+
+def kind_options(kinds: Mapping[str, EditorKind] = EDITOR_KINDS) -> list[tuple[str, str]]:
+    """The curve menu's options, ``(label in the current language, key)``."""
+    return [(kind.menu_label(), key) for key, kind in kinds.items()]
 
 
 def editor_kind(key: Any, kinds: Mapping[str, EditorKind] = EDITOR_KINDS) -> EditorKind:
