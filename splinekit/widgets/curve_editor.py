@@ -22,9 +22,16 @@ from ..continuity import continuity
 from ..language import text
 from ..segments import PiecewisePolynomial
 from .controls import Control, IntSlider, SelectMultiple, dropdown, slider
-from .editor_kinds import EDITOR_KINDS, MAX_POINTS, EditorKind, editor_kind, remake_curve
+from .editor_kinds import (
+    EDITOR_KINDS,
+    MAX_POINTS,
+    EditorKind,
+    editor_kind,
+    kind_options,
+    remake_curve,
+)
 from .figure import fixed_limits
-from .live import LiveFigure
+from .live import LiveFigure, _in_its_language
 
 __all__ = ["CurveEditor", "continuity_order"]
 
@@ -100,18 +107,21 @@ def continuity_order(curve: Any, highest: int = 2) -> np.ndarray:
 
 
 def _readout(curve: Any) -> str:
+    """The continuity at the joints, in words (in the current language)."""
     if not isinstance(curve, PiecewisePolynomial) or curve.segments < 2:
-        return "one polynomial piece: C∞"
+        return text("one polynomial piece: C∞")
     orders = continuity_order(curve)
     if np.all(orders == orders[0]):
         k = int(orders[0])
-        return "not continuous at the joints" if k < 0 else (
-            f"C{str(k).translate(_SUPERSCRIPT)} at every joint"
-            + (" (checked to 2nd derivative)" if k == 2 else "")
-        )
-    return "joints: " + "  ".join(
+        if k < 0:
+            return text("not continuous at the joints")
+        order = str(k).translate(_SUPERSCRIPT)
+        if k == 2:
+            return text("C{order} at every joint (checked to 2nd derivative)", order=order)
+        return text("C{order} at every joint", order=order)
+    return text("joints: {orders}", orders="  ".join(
         "—" if k < 0 else f"C{str(int(k)).translate(_SUPERSCRIPT)}" for k in orders
-    )
+    ))
 
 
 #: The overlays' labels in the current language (called when a menu is made).
@@ -224,8 +234,7 @@ class CurveEditor(LiveFigure):
         self.text = plot.readout(ax, 0.02, 0.98, "")  # changes rarely: the background
         self._declare_layers()
 
-        options = [(extra.label, key) for key, extra in self.kinds.items()]
-        self._bind("kind", dropdown(text("curve"), options, kind), full=False)
+        self._bind("kind", dropdown(text("curve"), kind_options(self.kinds), kind), full=False)
         self._bind("tension", slider("T", tension, -1, 1, 0.05))
         self._bind("continuity", slider("C", continuity, -1, 1, 0.05))
         self._bind("bias", slider("B", bias, -1, 1, 0.05))
@@ -354,6 +363,7 @@ class CurveEditor(LiveFigure):
         self._keep_in_view(xy)
         return True
 
+    @_in_its_language
     def add_point(self, xy: Any, after: int | None = None) -> bool:
         """Add a control point, as a double-click at ``xy`` does (or the
         Insert key after point ``after``).
@@ -371,7 +381,8 @@ class CurveEditor(LiveFigure):
             points = self._state["points"]
             kind = self.kinds[self._state["kind"]]
             if len(points) + kind.step > MAX_POINTS:
-                raise ValueError(f"at most {MAX_POINTS} points here; remove one first")
+                raise ValueError(text("at most {count} points here; remove one first",
+                                      count=MAX_POINTS))
             if kind.step == 1:
                 index = (_insertion(points, xy) if after is None
                          else as_index(after, "after", len(points)) + 1)
@@ -381,12 +392,14 @@ class CurveEditor(LiveFigure):
                 new = kind.split(points, piece, u)
                 index = 3 * piece + 3
             else:
-                raise ValueError(f"{kind.label} takes {kind.counts()}: points cannot be added")
+                raise ValueError(text("{kind} takes {counts}: points cannot be added",
+                                      kind=kind.menu_label(), counts=kind.counts()))
         except (TypeError, ValueError) as error:
             self._fail(error)
             return False
         return self._apply(points=new, selected=index, t=self._same_fraction(len(new)))
 
+    @_in_its_language
     def remove_point(self, index: int) -> bool:
         """Remove control point ``index``, as a double-click on it does (or
         the Delete key).
@@ -401,14 +414,14 @@ class CurveEditor(LiveFigure):
             index = as_index(index, "index", len(points))
             kind = self.kinds[self._state["kind"]]
             if len(points) - kind.step < kind.minimum:
-                raise ValueError(f"{kind.label} needs {kind.counts()}: this point cannot go")
+                raise ValueError(text("{kind} needs {counts}: this point cannot go",
+                                      kind=kind.menu_label(), counts=kind.counts()))
             if kind.step == 1:
                 gone = [index]
             elif index % 3:
-                raise ValueError(
-                    f"{kind.label} takes {kind.counts()}: remove a joint (points 0, 3, 6, ...) "
-                    "and its two handles go with it"
-                )
+                raise ValueError(text(
+                    "{kind} takes {counts}: remove a joint (points 0, 3, 6, ...) and its two "
+                    "handles go with it", kind=kind.menu_label(), counts=kind.counts()))
             elif index == 0:
                 gone = [0, 1, 2]
             elif index == len(points) - 1:
@@ -480,6 +493,10 @@ class CurveEditor(LiveFigure):
         kind = state["kind"]
         points = state["points"]
         tcb = (state["tension"], state["continuity"], state["bias"])
+        entry = editor_kind(kind, self.kinds)
+        if not entry.allows(len(points)):  # e.g. another kind from the menu
+            raise ValueError(text("{kind} takes {counts}, not {count}", kind=entry.menu_label(),
+                                  counts=entry.counts(), count=len(points)))
         # moved points were checked on the way in (_check_move)
         curve = remake_curve(kind, points, self._computed, tcb, self.kinds)
         start, end = curve.domain
