@@ -22,6 +22,7 @@ import numpy as np
 
 from ._validation import as_choice, as_count, as_finite_array, as_parameter, check_domain
 from .curve import Curve
+from .language import text
 from .newton import solve_arc_length
 from .quadrature import RELATIVE_TOLERANCE, CurvePieces, Partition
 
@@ -327,8 +328,8 @@ class ArcLengthTable:
         styles, notes = styles or {}, notes or {}
         cells = "padding:1px 8px;text-align:right;font-family:monospace"
         head = (
-            f"<tr><th style='{cells}'>u</th><th style='{cells}'>Segment</th>"
-            f"<th style='{cells}'>arc length s<br><i>Bogenlänge</i></th>"
+            f"<tr><th style='{cells}'>u</th><th style='{cells}'>{escape(text('Segment'))}</th>"
+            f"<th style='{cells}'>{text('arc length s<br><i>Bogenlänge</i>')}</th>"
             + (f"<th style='{cells}'></th>" if notes else "")
             + "</tr>"
         )
@@ -387,39 +388,39 @@ class TableLookup:
     t: float
 
     def sentences(self) -> list[str]:
-        """The lookup as sentences, one per step of it."""
+        """The lookup as sentences, one per step of it (in the current language)."""
         s_col = self.table.s
-        lines = [
-            f"find s = {self.s:.4g} in {len(self.table)} rows (rows 0..{len(self.table) - 1})"
-        ]
+        s = f"{self.s:.4g}"
+        lines = [text("find s = {s} in {rows} rows (rows 0..{last})", s=s, rows=len(self.table),
+                      last=len(self.table) - 1)]
         for row, went in zip(self.visited, self.directions, strict=True):
-            relation = "<" if went == "right" else ">="
+            value = f"{s_col[row]:.4g}"
             lines.append(
-                f"  row {row}: s = {s_col[row]:.4g} {relation} {self.s:.4g}, continue to the "
-                f"{went}"
-            )
-        lines.append(
-            f"bracket: rows {self.lower} and {self.upper}, "
-            f"s from {s_col[self.lower]:.4g} to {s_col[self.upper]:.4g}"
-        )
-        lines.append(
-            f"weight w = ({self.s:.4g} - {s_col[self.lower]:.4g}) / "
-            f"({s_col[self.upper]:.4g} - {s_col[self.lower]:.4g}) = {self.weight:.4f}"
-        )
-        u_low = self.table.start_u[self.upper]
-        lines.append(
-            f"u = (1 - w) {u_low:.4f} + w {self.table.u[self.upper]:.4f} = {self.u:.4f} "
-            f"on segment {self.segment}, parameter t = {self.t:.6g}"
-        )
+                text("  row {row}: s = {value} < {s}, continue to the right", row=row,
+                     value=value, s=s) if went == "right" else
+                text("  row {row}: s = {value} >= {s}, continue to the left", row=row,
+                     value=value, s=s))
+        low, high = f"{s_col[self.lower]:.4g}", f"{s_col[self.upper]:.4g}"
+        lines.append(text("bracket: rows {lower} and {upper}, s from {low} to {high}",
+                          lower=self.lower, upper=self.upper, low=low, high=high))
+        lines.append(text("weight w = ({s} - {low}) / ({high} - {low}) = {w}", s=s, low=low,
+                          high=high, w=f"{self.weight:.4f}"))
+        lines.append(text(
+            "u = (1 - w) {start} + w {end} = {u} on segment {segment}, parameter t = {t}",
+            start=f"{self.table.start_u[self.upper]:.4f}", end=f"{self.table.u[self.upper]:.4f}",
+            u=f"{self.u:.4f}", segment=self.segment, t=f"{self.t:.6g}"))
         return lines
 
     def __str__(self) -> str:
         return "\n".join(self.sentences())
 
     def _marks(self) -> dict[int, str]:
-        marks = {row: f"visited #{i + 1}" for i, row in enumerate(self.visited)}
-        for row, name in ((self.lower, "lower"), (self.upper, "upper")):
-            marks[row] = (marks[row] + ", " if row in marks else "") + name
+        """The notes of the visited and bracketing rows (in the current language)."""
+        marks = {row: text("visited #{number}", number=i + 1)
+                 for i, row in enumerate(self.visited)}
+        for row, name in ((self.lower, text("lower")), (self.upper, text("upper"))):
+            marks[row] = (text("{visited}, {bound}", visited=marks[row], bound=name)
+                          if row in marks else name)
         return marks
 
     def to_text(self, decimals: int = 2) -> str:

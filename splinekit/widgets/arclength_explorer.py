@@ -22,9 +22,9 @@ from ..arclength import ArcLengthTable
 from ..language import text
 from ..speed import ConstantSpeed
 from .controls import Control, IntSlider, Readout, ToggleButtons, dropdown, nice_step, slider
-from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
+from .editor_kinds import EDITOR_KINDS, editor_kind, kind_options, remake_curve
 from .figure import fixed_limits
-from .live import LiveFigure
+from .live import LiveFigure, _in_its_language
 
 __all__ = ["ArcLengthExplorer"]
 
@@ -44,11 +44,9 @@ def _lookup_html(lookup: Any) -> str:
     of the lookup beside it, in a compact font (the HTML widget's own line
     height is that of a control row)."""
     styles = {row: "background:#fff3c4" for row in lookup.visited}
-    notes = {row: f"visited #{i + 1}" for i, row in enumerate(lookup.visited)}
-    for row, name in ((lookup.lower, "lower"), (lookup.upper, "upper")):
+    for row in (lookup.lower, lookup.upper):
         styles[row] = "background:#ffd27a;font-weight:bold"
-        notes[row] = (notes[row] + ", " if row in notes else "") + name
-    table = lookup.table.to_html(styles=styles, notes=notes)
+    table = lookup.table.to_html(styles=styles, notes=lookup._marks())
     steps = "<br>".join(html.escape(line) for line in lookup.sentences())
     return (
         "<div style='display:flex;flex-flow:row wrap;gap:0.5em 1.5em;align-items:flex-start;"
@@ -122,8 +120,8 @@ class ArcLengthExplorer(LiveFigure):
         self._s_limit = 1.3 * table.length
         right.set_ylim(0, self._s_limit)
         right.set_autoscale_on(False)
-        right.set_xlabel("parameter t", fontsize=9, labelpad=1)
-        right.set_ylabel("arc length s", fontsize=9, labelpad=1)
+        right.set_xlabel(text("parameter t"), fontsize=9, labelpad=1)
+        right.set_ylabel(text("arc length s"), fontsize=9, labelpad=1)
         right.tick_params(labelsize=8)
         right.locator_params(nbins=5)
         self.graph = plot.arc_length_table(right, table)
@@ -150,9 +148,7 @@ class ArcLengthExplorer(LiveFigure):
         self._bind("method", ToggleButtons(
             options=[(text("quadrature"), "quadrature"), (text("chord"), "chord")],
             value=method, description=text("pieces by")))
-        self._bind("kind", dropdown(text("curve"),
-                                    [(label, key) for key, label in CURVE_KINDS.items()],
-                                    kind))
+        self._bind("kind", dropdown(text("curve"), kind_options(), kind))
         self._start({"points": points, "kind": kind, "steps": steps, "method": method,
                      "fraction": float(fraction)})
 
@@ -182,13 +178,15 @@ class ArcLengthExplorer(LiveFigure):
         return EDITOR_KINDS[computed["kind"]].make(points, check=False)
 
     # -- public ---------------------------------------------------------------------
+    @_in_its_language
     def set_distance(self, s: float) -> bool:
         """Look up the arc length ``s`` (in ``[0, length]``)."""
         try:
             value = as_real(s, "s")
             length = self._computed["table"].length
             if not 0 <= value <= length:
-                raise ValueError(f"s must lie in [0, {length:.4g}] (the length), got {value:g}")
+                raise ValueError(text("s must lie in [0, {length}] (the length), got {value}",
+                                      length=f"{length:.4g}", value=f"{value:g}"))
         except (TypeError, ValueError) as error:
             self._fail(error)
             return False
