@@ -88,27 +88,52 @@ def _browser_watch(obj):
 
 def _browser_listen(obj):
     """Start recording what the page sets of the figure's synced traits
-    (``values`` when a control is let go, ``points`` after a drag's release),
-    as it arrives, before the figure takes it."""
+    (``values`` when a control is let go, ``points`` after a drag's release)
+    as it arrives, before the figure takes it; and, in the same log, the
+    kernel's own settings of ``points`` and the page's release messages."""
     page = obj.page
     if not getattr(page, "_browser_listening", False):
         page._browser_listening = True
-        page._browser_set = []
-        original = page.set_state
+        page._browser_log = []
+        page._browser_in_set = False
+        set_state, handler = page.set_state, page._handler
         def record(sync_data):
             got = {k: _browser_plain(sync_data[k]) for k in ("values", "points")
                    if k in sync_data}
             if got:
-                page._browser_set.append(got)
-            return original(sync_data)
-        page.set_state = record
-    page._browser_set.clear()
+                page._browser_log.append(["page", got])
+            page._browser_in_set = True
+            try:
+                return set_state(sync_data)
+            finally:
+                page._browser_in_set = False
+        def kernel_points(change):
+            if not page._browser_in_set:
+                page._browser_log.append(["kernel", {"points": _browser_plain(change["new"])}])
+        def message(content):
+            if isinstance(content, dict) and content.get("type") == "release":
+                page._browser_log.append(["release", {}])
+            return handler(content)
+        page.set_state, page._handler = record, message
+        page.observe(kernel_points, names="points")
+    page._browser_log[:] = [["kernel", {"points": _browser_plain(page.points)}]]
     return 0
 
 def _browser_page_set(obj, key):
     """The last ``key`` the page set since _browser_listen (None: none)."""
-    found = [entry[key] for entry in obj.page._browser_set if key in entry]
+    found = [entry[key] for who, entry in obj.page._browser_log if who == "page" and key in entry]
     return found[-1] if found else None
+
+def _browser_points_at_release(obj):
+    """The points the kernel had last set for the page when the first
+    release since _browser_listen arrived (what the page's model held)."""
+    points = None
+    for who, entry in obj.page._browser_log:
+        if who == "release":
+            break
+        if who == "kernel":
+            points = entry["points"]
+    return points
 
 def _browser_state(obj):
     return {"state": _browser_plain(obj.state), "message": obj.message}
@@ -182,6 +207,21 @@ def _figure(output):
     assert figures.count() >= 1, "no live figure in the widget's output"
     return figures.first
 
+
+
+def page_set(page, name: str, key: str, accept=lambda value: value is not None,
+             timeout: float = 5.0):
+    """The last ``key`` (``values`` or ``points``) the page set of ``name``'s
+    synced traits since ``_browser_listen``, once ``accept`` takes it (or
+    after ``timeout`` s): the widget front end holds a state change back
+    while an earlier message of the model waits for the kernel, and sends
+    it then."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = jlab.kernel_value(page, "", f"_browser_page_set({name}, {key!r})")
+        if accept(value) or time.monotonic() > deadline:
+            return value
+        time.sleep(0.1)
 
 
 def page_snapshot(figure) -> dict:
@@ -320,7 +360,8 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
     jlab.drag(page, figure, _to_css(geo, box, (px, py)), _to_css(geo, box, end))
     after_pixels = settle(page, figure, name, "a drag")
     foreign = jlab.kernel_value(page, "", f"{name}._browser_foreign")
-    page_points = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'points')")
+    page_points = page_set(page, name, "points", timeout=3)
+    held_at_release = jlab.kernel_value(page, "", f"_browser_points_at_release({name})")
     after = state(page, name)
     moved = geometry(page, name)["targets"][0]
     new_px = moved["pixels"][index]
@@ -337,19 +378,27 @@ def check_drag(page, output, name: str, offset: float = 40.0) -> dict:
     assert miss < 2.5, (f"{name}: point {index} ended {miss:.1f} px from where the mouse "
                         f"released it (figure pixels {new_px} vs {list(end)})")
     assert after["state"] != before["state"], f"{name}: state unchanged after a drag"
-    # the page set the synced points on the release: the points the kernel holds
-    assert page_points is not None, f"{name}: the page did not set 'points' after the drag"
-    set_flat = [v for point in page_points.get(target["name"]) or [] for v in point]
+    # the page set the synced points on the release: the points the kernel
+    # holds; a page whose model held them already (the kernel had set them
+    # after the last move) has nothing to send
     held_flat = [v for point in moved["points"] for v in point]
-    assert set_flat == pytest.approx(held_flat, rel=1e-12), (
-        f"{name}: the page set points {page_points.get(target['name'])}, "
-        f"the kernel holds {moved['points']}")
+    if page_points is None:
+        known = (held_at_release or {}).get(target["name"]) or []
+        assert [v for point in known for v in point] == pytest.approx(held_flat, rel=1e-12), (
+            f"{name}: the page did not set 'points' after the drag, and the kernel had not "
+            f"set the released points for it ({known} before the release, "
+            f"{moved['points']} after)")
+    else:
+        set_flat = [v for point in page_points.get(target["name"]) or [] for v in point]
+        assert set_flat == pytest.approx(held_flat, rel=1e-12), (
+            f"{name}: the page set points {page_points.get(target['name'])}, "
+            f"the kernel holds {moved['points']}")
     if {"x", "y"} <= readouts.keys():  # the editor shows the picked point's coordinates
         assert readouts["x"] == f"{new_point[0]:.2f}" and readouts["y"] == f"{new_point[1]:.2f}", (
             f"{name}: readouts x={readouts['x']} y={readouts['y']}, point {new_point}")
         assert readouts != before_readouts
     return {"index": index, "from": old_point, "to": new_point, "miss_px": round(miss, 2),
-            "readouts": readouts}
+            "readouts": readouts, "page_set_points": page_points is not None}
 
 
 def check_slider(page, output, name: str, label: str | None = None, presses: int = 5) -> dict:
@@ -383,8 +432,9 @@ def check_slider(page, output, name: str, label: str | None = None, presses: int
         assert after["message"] == "", f"{name}: the widget reports {after['message']!r}"
         # each key let the slider go: the page set the synced values with its new value
         key = names[candidate]
-        page_values = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'values')")
         held = jlab.kernel_value(page, "", f"_browser_plain({name}.controls[{key!r}].value)")
+        page_values = page_set(page, name, "values", lambda values, key=key, held=held: (
+            values is not None and values.get(key) == pytest.approx(held, rel=1e-12)))
         assert page_values is not None, (
             f"{name}: slider {candidate!r} moved by keys, the page did not set 'values'")
         assert page_values.get(key) == pytest.approx(held, rel=1e-12), (
@@ -421,7 +471,9 @@ def check_dropdown(page, output, name: str) -> dict:
         after_pixels = settle(page, figure, name, f"choosing {label!r}")
         after = state(page, name)
         # the menu's change set the synced values: the option's index
-        page_values = jlab.kernel_value(page, "", f"_browser_page_set({name}, 'values')")
+        chosen = options.index(label)
+        page_values = page_set(page, name, "values", lambda values, chosen=chosen: (
+            values is not None and values.get(key) == chosen))
         assert page_values is not None and page_values.get(key) == options.index(label), (
             f"{name}: {label!r} (option {options.index(label)}) chosen, the page set "
             f"values {page_values}")

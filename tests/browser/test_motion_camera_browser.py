@@ -102,7 +102,8 @@ def test_motion_editor_drag_slider_and_checkbox(notebook):
     assert after != before
     assert jlab.kernel_value(notebook, "", "motion.state['ease_ends']") is False
     # the click set the synced values: the checkbox off, the other one as it was
-    values = jlab.kernel_value(notebook, "", "_browser_page_set(motion, 'values')")
+    values = live.page_set(notebook, "motion", "values",
+                           lambda values: values is not None and "ease_ends" in values)
     assert values is not None and values.get("ease_ends") is False, values
     assert values.get("keep_monotone") is True, values
     MEASUREMENTS["motion editor drag, slider"] = json.dumps([dragged, slid])
