@@ -37,6 +37,17 @@ BASES = {
     "M_H": ("Hermite M_H", M_H, ("p0", "p1", "m0", "m1")),
 }
 
+
+
+def _basis_label(key: str, label: str) -> str:
+    """The menu's label of the basis ``key`` in the current language (a basis
+    of your own keeps its name)."""
+    labels = {"M_I": text("interpolation M_I"), "M_B": text("Bézier M_B"),
+              "M_S": text("B-spline M_S"), "M_CR": text("Catmull-Rom M_CR"),
+              "M_H": text("Hermite M_H")}
+    return labels[key] if label == BASES.get(key, (None,))[0] else label
+
+
 DEFAULT_POINTS = np.array([[0.5, 0.5], [1.5, 3.0], [4.0, 3.2], [5.0, 0.8]])
 
 #: Hermite tangents are drawn as handles at p0 + m0 / HANDLE and
@@ -164,7 +175,7 @@ class BlendingExplorer(LiveFigure):
         self._shown_matrix: np.ndarray | None = None
         self._declare_layers()
 
-        options = [(label, key) for key, (label, _, _) in self.bases.items()]
+        options = [(_basis_label(key, label), key) for key, (label, _, _) in self.bases.items()]
         self._bind("basis", dropdown(text("basis"), options, basis, width="240px"))
         self._bind("t", slider("t", t, 0.0, 1.0, 0.01))
         self._start({"basis": basis, "t": t, "points": points})

@@ -47,6 +47,14 @@ _METHOD_LABELS = {
     "z-alone": lambda: text("interpolate z alone"),
     "slerp": lambda: text("slerp of key frames"),
 }
+#: The interpolations' labels in the current language (the English ones are their names).
+_INTERPOLATION_LABELS = {
+    "linear": lambda: text("linear"),
+    "catmull-rom": lambda: text("catmull-rom"),
+    "kochanek-bartels": lambda: text("kochanek-bartels"),
+    "natural": lambda: text("natural"),
+    "b-spline": lambda: text("b-spline"),
+}
 
 FRAME_COUNT = 13  # view frames drawn along the path
 AXIS_LENGTH = 0.09  # length of the drawn frame axes, as a share of the scene's size
@@ -158,15 +166,14 @@ class CameraPath(LiveFigure):
         errors.set_xlim(start, end)
         errors.set_ylim(0, 90)
         errors.set_autoscale_on(False)
-        errors.set_xlabel("time", fontsize=9, labelpad=1)
-        errors.set_ylabel("view off target (degrees)", fontsize=9, labelpad=1)
+        errors.set_xlabel(text("time"), fontsize=9, labelpad=1)
+        errors.set_ylabel(text("view off target (degrees)"), fontsize=9, labelpad=1)
         errors.tick_params(labelsize=8)
         errors.locator_params(nbins=5)
         self.error_lines = {
-            key: errors.plot([], [], label=label, color=color, linewidth=1.5)[0]
-            for (key, label), color in zip(METHODS.items(), ("black", self.color("tab:blue"),
-                                                              self.color("tab:purple")),
-                                           strict=True)
+            key: errors.plot([], [], label=_METHOD_LABELS[key](), color=color, linewidth=1.5)[0]
+            for key, color in zip(METHODS, ("black", self.color("tab:blue"),
+                                            self.color("tab:purple")), strict=True)
         }
         errors.legend(fontsize=7, loc="upper right", frameon=False)
         (self.error_cursor,) = errors.plot([], [], color=red, linewidth=1.0)
@@ -178,8 +185,9 @@ class CameraPath(LiveFigure):
                                   nice_step((end - start) / 400)))
         self._bind("method", ToggleButtons(
             options=[(_METHOD_LABELS[key](), key) for key in METHODS], value=method), full=True)
-        self._bind("interpolation", dropdown(text("interpolation"), list(INTERPOLATIONS),
-                                             interpolation, width="260px"), full=True)
+        self._bind("interpolation", dropdown(
+            text("interpolation"), [(_INTERPOLATION_LABELS[key](), key) for key in INTERPOLATIONS],
+            interpolation, width="260px"), full=True)
         self._animation_cache: dict[str, Any] = {interpolation: animation}
         self._start({"time": float(time), "method": method, "interpolation": interpolation})
 

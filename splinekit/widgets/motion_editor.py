@@ -24,7 +24,7 @@ from ..motion import MotionCurve
 from ..speed import ConstantSpeed
 from .controls import Checkbox, slider
 from .figure import fixed_limits
-from .live import LiveFigure
+from .live import LiveFigure, _in_its_language
 
 __all__ = ["MotionCurveEditor"]
 
@@ -104,13 +104,13 @@ class MotionCurveEditor(LiveFigure):
             ax.set_autoscale_on(False)
             ax.tick_params(labelsize=8)
             ax.locator_params(nbins=4)
-            ax.set_xlabel("time", fontsize=9, labelpad=1)
+            ax.set_xlabel(text("time"), fontsize=9, labelpad=1)
         left.set_ylim(-0.02, 1.02)
-        left.set_ylabel("distance", fontsize=9, labelpad=1)
+        left.set_ylabel(text("distance"), fontsize=9, labelpad=1)
         left.plot([0, 1], [0, 1], color="0.8", linewidth=1, linestyle=":")
         self._speed_limit = 3.0
         middle.set_ylim(0, self._speed_limit)
-        middle.set_ylabel("speed", fontsize=9, labelpad=1)
+        middle.set_ylabel(text("speed"), fontsize=9, labelpad=1)
         middle.axhline(1.0, color="0.8", linewidth=1, linestyle=":")
         outline = self.path(plot.curve_samples(self.path, 32))
         fixed_limits(right, outline, margin=0.08)
@@ -162,6 +162,7 @@ class MotionCurveEditor(LiveFigure):
         """The inner keys (time, distance), a copy."""
         return self._state["keys"].copy()
 
+    @_in_its_language
     def move_key(self, index: int, xy: Any, preview: bool = False) -> bool:
         """Move inner key ``index`` to ``(time, distance)``.
 
@@ -192,7 +193,7 @@ class MotionCurveEditor(LiveFigure):
         before, after = every[index], every[index + 2]
         low_t, high_t = before[0] + MIN_GAP, after[0] - MIN_GAP
         if low_t > high_t:
-            raise ValueError("no room between the neighbouring keys to move this key")
+            raise ValueError(text("no room between the neighbouring keys to move this key"))
         held = np.array([np.clip(xy[0], low_t, high_t), np.clip(xy[1], before[1], after[1])])
         return held, bool(np.any(np.abs(held - xy) > 1e-12))
 
@@ -212,10 +213,9 @@ class MotionCurveEditor(LiveFigure):
         times = keys[:, 0]
         if np.any(np.diff(np.r_[0.0, times, 1.0]) < MIN_GAP):
             i = int(np.argmax(np.diff(np.r_[0.0, times, 1.0]) < MIN_GAP))
-            raise ValueError(
-                f"keys must not sit on top of each other: key {i + 1} is within {MIN_GAP:g} "
-                f"in time of key {i} (times must increase)"
-            )
+            raise ValueError(text(
+                "keys must not sit on top of each other: key {key} is within {gap} in time of "
+                "key {before} (times must increase)", key=i + 1, gap=f"{MIN_GAP:g}", before=i))
         motion = self._motion_of(keys, bool(state["ease_ends"]))  # refuses a non-monotone curve
         time = as_real(state["time"], "time")
         if not 0 <= time <= 1:

@@ -23,7 +23,7 @@ from ..curve import Curve
 from ..language import text
 from ..speed import ConstantSpeed
 from .controls import IntSlider, dropdown, slider
-from .editor_kinds import CURVE_KINDS, EDITOR_KINDS, editor_kind, remake_curve
+from .editor_kinds import EDITOR_KINDS, editor_kind, kind_options, remake_curve
 from .figure import fixed_limits
 from .live import LiveFigure
 
@@ -44,6 +44,20 @@ MOTIONS = {
 }
 
 PANELS = ("uniform parameter", "arc length: constant speed", "arc length + motion curve")
+
+
+def _panel_titles() -> tuple[str, str, str]:
+    """:data:`PANELS` in the current language."""
+    return (text("uniform parameter"), text("arc length: constant speed"),
+            text("arc length + motion curve"))
+
+
+def _motion_label(key: str, label: str) -> str:
+    """The menu's label of the motion ``key`` in the current language."""
+    labels = {"smoothstep": text("smoothstep (ease in/out)"), "sine": text("sine (ease in/out)"),
+              "constant-acceleration": text("constant acceleration (0.3, 0.7)"),
+              "linear": text("linear (constant speed)"), "custom": text("custom")}
+    return labels.get(key, label)
 
 
 class SamplingComparison(LiveFigure):
@@ -110,7 +124,7 @@ class SamplingComparison(LiveFigure):
         outline = first(plot.curve_samples(first, 32))
         colors = [self.color(c) for c in ("tab:blue", "tab:green", "tab:purple")]
         self.curves, self.polygons, self.ticks, self.dots = [], [], [], []
-        for k, title in enumerate(PANELS):
+        for k, title in enumerate(_panel_titles()):
             ax = self.figure.add_axes((0.01 + k * 0.33, 0.02, 0.31, 0.85))
             ax.set_title(title, fontsize=9, pad=3)
             fixed_limits(ax, np.vstack([points, outline]), margin=0.06)
@@ -132,11 +146,10 @@ class SamplingComparison(LiveFigure):
 
         self._bind("n", IntSlider(value=n, min=2, max=60, description=text("samples n")))
         self._bind("time", slider(text("time"), as_real(time, "time"), 0.0, 1.0, 0.01))
-        options = [(label, key) for key, (label, _) in self.motions.items()]
+        options = [(_motion_label(key, label), key) for key, (label, _) in self.motions.items()]
         self._bind("motion", dropdown(text("motion"), options, motion))
-        self._bind("kind", dropdown(text("curve"),
-                                    [(label, key) for key, label in CURVE_KINDS.items()],
-                                    kind, disabled=curve is not None))
+        self._bind("kind", dropdown(text("curve"), kind_options(), kind,
+                                    disabled=curve is not None))
         self._start({"points": points, "kind": kind, "n": n, "time": float(time),
                      "motion": motion})
 
@@ -238,8 +251,9 @@ class SamplingComparison(LiveFigure):
             self.ticks[k].set_points(computed["samples"][k], computed["derivatives"][k])
             dot = computed["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
-        label = self.motions[computed["motion"]][0].split(" (")[0]
-        self._set_static(self.axes[2].title, f"motion curve: {label}")
+        key = computed["motion"]
+        label = _motion_label(key, self.motions[key][0]).split(" (")[0]
+        self._set_static(self.axes[2].title, text("motion curve: {motion}", motion=label))
 
     def _targets(self):
         if self._fixed_curve is not None:
