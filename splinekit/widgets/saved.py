@@ -120,6 +120,14 @@ class _Driver:
     def message(self, content: dict) -> None:
         self.seq += 1
         self.page._receive(self.page, {**content, "seq": self.seq})
+        self.settle()
+
+    def settle(self) -> None:
+        """What the kernel's loop would do next: the controls that follow a
+        moving slider at most ten times a second follow now."""
+        sync = getattr(getattr(self.page, "_owner", None), "_sync", None)
+        if sync is not None and getattr(sync, "_later", None) is not None:
+            sync.sync()
 
     def ack_pictures(self) -> None:
         meta = self.page.image_meta or {}
@@ -129,6 +137,7 @@ class _Driver:
     def set_values(self, values: dict) -> None:
         """The page sets ``values`` (a control let go)."""
         self.page.set_state({"values": values})
+        self.settle()
         self.ack_pictures()
 
     def snapshot(self) -> dict:
@@ -247,7 +256,7 @@ def _grid(low: float, high: float, step: float, most: int) -> tuple[list[float],
     count = int(math.floor((high - low) / step + 1e-9)) + 1
     stride = max(1, math.ceil((count - 1) / max(1, most - 1)))
     decimals = max(0, -math.floor(math.log10(step)) + 3)
-    stops = [round(low + k * stride * step, decimals) for k in range(0, count, stride)]
+    stops = [round(low + k * step, decimals) for k in range(0, count, stride)]
     if stops[-1] < high - 1e-9 * max(1.0, abs(high)):
         stops.append(round(high, decimals))
     return stops, stride * step
@@ -451,10 +460,14 @@ class _Saver:
             spent[key] = now - start
             start = now
             chosen[key] = levels[0]
-        if start > budget:
-            for menu, option, slider, _ in wanted:
-                self._drop(menu, option, slider)
-            return sorted({f"{m} x {s}" for m, _, s, _ in wanted})
+        left_out = set()
+        for menu, option, slider, _ in sorted(wanted, key=lambda w: -spent[w[:3]]):
+            if start <= budget:
+                break  # the dearest products go first, until the rest fits
+            self._drop(menu, option, slider)
+            left_out.add(f"{menu} x {slider}")
+            start = table_size(self.tables.as_dict())
+        wanted = [w for w in wanted if f"{w[0]} x {w[2]}" not in left_out]
         order = sorted(wanted, key=lambda w: spent[w[:3]])
         for level in levels[1:]:
             for menu, option, slider, spec in order:
@@ -475,7 +488,7 @@ class _Saver:
         self.tables.pair_steps = {f"{m}={o} x {s}": _stops(spec, chosen[(m, o, s)])[1]
                                   for m, o, s, spec in wanted
                                   if _stops(spec, chosen[(m, o, s)])[1] is not None}
-        return []
+        return sorted(left_out)
 
     def _product(self, menu: str, option: Any, slider: str, spec: dict, most: int) -> None:
         self.set(menu, option)
@@ -495,8 +508,9 @@ class _Saver:
     def _differs(self, menu: str, option: int, slider: str, spec: dict, star: dict) -> bool:
         """Whether the slider shows something else under ``menu = option``
         than the menu's and the slider's own patches together."""
-        stops, _ = _stops(spec, 3)
-        for stop in stops[1:2] or stops:
+        stops, _ = _stops(spec, 5)
+        stops = [stop for stop in stops if not _same(stop, self.values.get(slider))]
+        for stop in stops[1:2] or stops[:1]:
             alone = star.get(json.dumps({slider: stop}, sort_keys=True))
             if alone is None:
                 continue
