@@ -561,3 +561,351 @@ def test_readme_names_the_site_command_and_what_the_lite_site_needs():
     assert "splinekit[site]" in project["optional-dependencies"]["test"]
     assert ("The lite site is built and checked here, and runs in the browser only "
             "where Pyodide's CDN is reachable.") in section
+
+
+# --- live figures without a kernel ------------------------------------------------
+#
+# Every live figure of a lesson page is live from the folder: its saved state
+# inline (docs/figures.py), the page module run against the static model.
+# One page load per file; every request must stay inside the site's folder.
+
+#: the pages with a figure of each of the six widgets
+LIVE_PAGES = ("lessons/05_bspline.html", "lessons/07_arc_length.html",
+              "lessons/08_motion_curves.html", "lessons/09_camera_and_orientation.html")
+#: a drag on the site: the share of an empty page's visible updates a
+#: second, as for JupyterLab at device pixel ratio 1 (test_live_layer.py)
+SITE_DRAG_FLOOR = 0.5
+#: what a lesson page may carry for its live figures, gzip-compressed
+PAGE_BUDGET = 1_500_000
+
+_LIVE_READY = """(count) => {
+  const roots = [...document.querySelectorAll('.splinekit-live')];
+  return roots.length >= count && roots.every(r => r.__splinekit
+      && r.__splinekit.snapshot().image_version >= 0);
+}"""
+
+
+class LiveVisit:
+    """A page opened from ``folder`` with every request outside it failed
+    (and noted), console errors and page errors collected."""
+
+    def __init__(self, browser, folder: pathlib.Path, path: pathlib.Path, **context):
+        self.context = browser.new_context(**({"viewport": {"width": 1280, "height": 900}}
+                                              | context))
+        self.outside, self.errors = [], []
+        inside = folder.resolve().as_uri() + "/"
+
+        def route(route):
+            url = route.request.url
+            if url.startswith(inside) or url.startswith(("data:", "blob:", "about:")):
+                route.continue_()
+            else:
+                self.outside.append(url)
+                route.abort()
+
+        self.context.route("**/*", route)
+        self.page = self.context.new_page()
+        self.page.set_default_timeout(60_000)
+        self.page.on("pageerror", lambda error: self.errors.append(str(error)))
+        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.goto(path.resolve().as_uri(), wait_until="load")
+
+    def wait_live(self, count: int, frame=None) -> None:
+        (frame or self.page).wait_for_function(_LIVE_READY, arg=count)
+
+    def check(self) -> None:
+        assert not self.outside, f"requests outside the folder: {self.outside}"
+        assert not self.errors, self.errors
+
+    def close(self) -> None:
+        self.context.close()
+
+
+def _states(name: str) -> list:
+    from docs.figures import state_path
+
+    lesson = LESSONS / (name.removeprefix("lessons/").removesuffix(".html") + ".ipynb")
+    return json.loads(state_path(lesson).read_text(encoding="utf-8"))
+
+
+def _point_css(figure, state: dict, index: int, target: str = "points") -> tuple[float, float]:
+    """Page coordinates of a point, from the picture's transform (the figure
+    may be shrunk to the column)."""
+    meta = state["image_meta"]
+    scene = next(t for t in state["scene"]["targets"] if t["name"] == target)
+    a, b, c, d, e, f = meta["axes"][scene["axes"]]["transform"]
+    x, y = figure.evaluate(f"(r) => r.__splinekit.snapshot().points[{json.dumps(target)}]"
+                           f"[{index}]")
+    box = figure.locator("canvas").last.bounding_box()
+    scale = box["width"] / meta["width"]
+    return (box["x"] + (a * x + c * y + e) * scale, box["y"] + (b * x + d * y + f) * scale)
+
+
+def _library_curve_differs(figure, kind: str) -> float:
+    """How far the curve the page draws is from the library's curve on the
+    points the page shows (data units)."""
+    import numpy as np
+
+    from splinekit import plot
+    from splinekit.widgets.editor_kinds import editor_kind
+
+    snap = figure.evaluate("(r) => r.__splinekit.snapshot()")
+    P = np.asarray(snap["points"]["points"], dtype=float)
+    curve = editor_kind(kind).make(P, (0.0, 0.0, 0.0))
+    expected = curve(plot.curve_samples(curve, 64))
+    drawn = np.asarray(next(l for l in snap["layers"] if l["id"] == "curve")["vertices"],
+                       dtype=float)
+    assert drawn.shape == expected.shape, (drawn.shape, expected.shape)
+    return float(np.max(np.abs(drawn - expected)))
+
+
+def _added_size(text: str) -> int:
+    """Bytes (gzip) of what a page carries for its live figures."""
+    import gzip
+
+    parts = re.findall(r'<div class="splinekit-saved".*?</script></div>', text, re.S)
+    parts += re.findall(r'<script type="application/json" id="splinekit-modules">.*?</script>',
+                        text, re.S)
+    return len(gzip.compress("".join(parts).encode("utf-8"))) if parts else 0
+
+
+def test_lesson_pages_carry_live_figures_within_their_budget(site):
+    sizes = {}
+    for lesson in LESSON_FILES + GERMAN_FILES:
+        relative = lesson.relative_to(LESSONS).with_suffix(".html").as_posix()
+        text = (site.html / "lessons" / relative).read_text(encoding="utf-8")
+        notebook = json.loads(lesson.read_text(encoding="utf-8"))
+        from docs.figures import widget_outputs
+
+        figures = len(widget_outputs(notebook))
+        assert text.count('class="splinekit-saved"') == figures, relative
+        assert text.count('id="splinekit-modules"') == (1 if figures else 0), relative
+        sizes[relative] = _added_size(text)
+        assert sizes[relative] <= PAGE_BUDGET, (relative, sizes[relative])
+    MEASUREMENTS["site live figures per page (gzip)"] = (
+        f"max {max(sizes.values()) / 1e3:.0f} kB, "
+        + ", ".join(f"{k} {v / 1e3:.0f} kB" for k, v in sizes.items() if v))
+    SCREENSHOTS.mkdir(exist_ok=True)
+    (SCREENSHOTS / "site_live_sizes.json").write_text(json.dumps(sizes, indent=1))
+
+
+def test_lesson_05_figures_drag_and_follow_from_a_folder(site, site_browser):
+    """The B-spline editor of lesson 05 from file://: a 2 s mouse drag at 60 Hz
+    drawn by the page (visible updates against an empty page's, 3 rounds),
+    the curve after the release the library's for the points shown, arrow
+    keys move the selected point, nothing requested outside the site."""
+    from . import rates
+
+    name = "lessons/05_bspline.html"
+    states = _states(name)
+    visit = LiveVisit(site_browser, site.html, site.html / name)
+    try:
+        visit.wait_live(2)
+        page = visit.page
+        figure = page.locator(".splinekit-live").first
+        figure.scroll_into_view_if_needed()
+        index = len(states[0]["update"]["points"]["points"]) // 2
+        x, y = _point_css(figure, states[0], index)
+        box = figure.locator("canvas").last.bounding_box()
+        rounds = []
+        for _ in range(3):
+            numbers = rates.drag_rate(page, figure, (x - box["x"], y - box["y"]))
+            numbers["baseline"] = rates.empty_page_rate(page.context)
+            reference = numbers["baseline"]["updates_per_second"]
+            numbers["ratio"] = round(numbers["updates_per_second"] / reference, 3) \
+                if reference else 0.0
+            rounds.append(numbers)
+        page.wait_for_timeout(300)
+        ups = sorted(r["updates_per_second"] for r in rounds)
+        empty = [r["baseline"]["updates_per_second"] for r in rounds]
+        SCREENSHOTS.mkdir(exist_ok=True)
+        (SCREENSHOTS / "site_drag.json").write_text(json.dumps({
+            "updates_per_second": ups[1], "rounds": rounds,
+            "floor": SITE_DRAG_FLOOR}, indent=1))
+        MEASUREMENTS["site drag (lesson 05 editor, file://)"] = (
+            f"updates/s min {ups[0]} median {ups[1]} max {ups[2]}; empty page {empty}")
+        assert max(r["ratio"] for r in rounds) >= SITE_DRAG_FLOOR, rounds
+        assert _library_curve_differs(figure, "b-spline") < 1e-9
+        # the keyboard: the selected point moves by the figure's key step
+        before = figure.evaluate("(r) => r.__splinekit.snapshot().points.points")
+        overlay = figure.locator(".splinekit-live-overlay")
+        overlay.focus()
+        for key in ("ArrowRight", "ArrowRight", "ArrowUp"):
+            page.keyboard.press(key)
+        page.wait_for_timeout(300)
+        after = figure.evaluate("(r) => r.__splinekit.snapshot().points.points")
+        assert after != before
+        assert _library_curve_differs(figure, "b-spline") < 1e-9
+        page.screenshot(path=str(SCREENSHOTS / "site_live_05.png"))
+        visit.check()
+    finally:
+        visit.close()
+
+
+def test_a_finger_drags_a_point_at_phone_width(site, site_browser):
+    name = "lessons/05_bspline.html"
+    states = _states(name)
+    visit = LiveVisit(site_browser, site.html, site.html / name,
+                      viewport={"width": 400, "height": 800}, has_touch=True)
+    try:
+        visit.wait_live(2)
+        page = visit.page
+        figure = page.locator(".splinekit-live").first
+        figure.scroll_into_view_if_needed()
+        start = _point_css(figure, states[0], 2)
+        end = (start[0] + 20, start[1] - 15)
+        cdp = page.context.new_cdp_session(page)
+
+        def touch(kind, xy):
+            points = [] if kind == "touchEnd" else [{"x": xy[0], "y": xy[1], "id": 1}]
+            cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": points})
+
+        before = figure.evaluate("(r) => r.__splinekit.snapshot().points.points[2]")
+        touch("touchStart", start)
+        for k in range(1, 21):
+            touch("touchMove", (start[0] + k / 20 * (end[0] - start[0]),
+                                start[1] + k / 20 * (end[1] - start[1])))
+            page.wait_for_timeout(16)
+        touch("touchEnd", end)
+        page.wait_for_timeout(300)
+        moved = _point_css(figure, states[0], 2)
+        assert figure.evaluate("(r) => r.__splinekit.snapshot().points.points[2]") != before
+        assert max(abs(moved[0] - end[0]), abs(moved[1] - end[1])) < 3
+        assert _library_curve_differs(figure, "b-spline") < 1e-9
+        visit.check()
+    finally:
+        visit.close()
+
+
+#: whether the page's controls show the values ``e`` (numbers to 1e-9)
+_SHOWS = """([r, e]) => {
+  const shown = r.__splinekit.controls();
+  return Object.entries(shown).every(([k, v]) => {
+    if (!(k in e)) return true;
+    if (typeof v === 'number' && typeof e[k] === 'number')
+      return Math.abs(v - e[k]) <= 1e-9 * Math.max(1, Math.abs(e[k]));
+    return JSON.stringify(v) === JSON.stringify(e[k]);
+  });
+}"""
+
+_SET_CONTROL = """([root, name, kind, value]) => {
+  const box = root.closest('.splinekit-figure') || root.parentElement.parentElement;
+  const control = box.querySelector(`.splinekit-control[data-name="${name}"]`);
+  if (kind === 'slider' || kind === 'int-slider') {
+    const input = control.querySelector('input[type=range]');
+    input.value = String(value);
+    input.dispatchEvent(new Event('input', {bubbles: true}));
+    input.dispatchEvent(new Event('change', {bubbles: true}));
+  } else if (kind === 'menu' || kind === 'multi') {
+    const select = control.querySelector('select');
+    const chosen = new Set(kind === 'multi' ? value : [value]);
+    [...select.options].forEach((o, i) => { o.selected = chosen.has(i); });
+    select.dispatchEvent(new Event('change', {bubbles: true}));
+  } else if (kind === 'checkbox') {
+    const input = control.querySelector('input[type=checkbox]');
+    if (input.checked !== value) input.click();
+  } else if (kind === 'toggle') {
+    control.querySelectorAll('button')[value].click();
+  }
+}"""
+
+
+@pytest.mark.parametrize("name", LIVE_PAGES)
+def test_every_widget_shows_what_the_kernel_draws_at_its_controls_steps(name, site,
+                                                                       site_browser):
+    """For each figure of the page, a sample of each control's stops set in
+    the page shows the values and the kernel's layers the tables hold (which
+    tests/test_saved_state.py holds to what the kernel computes)."""
+    states = _states(name)
+    visit = LiveVisit(site_browser, site.html, site.html / name)
+    try:
+        visit.wait_live(len(states))
+        roots = visit.page.locator(".splinekit-live")
+        checked = 0
+        for n, state in enumerate(states):
+            root = roots.nth(n).element_handle()
+            specs = {s["name"]: s for s in state["controls"]}
+            star = {}
+            for entry in state["tables"]["entries"]:
+                if len(entry["set"]) == 1:
+                    star.setdefault(next(iter(entry["set"])), []).append(entry)
+            for control, entries in star.items():
+                for entry in (entries[:1] + entries[-1:])[: len(entries)]:
+                    value = entry["set"][control]
+                    visit.page.evaluate(_SET_CONTROL,
+                                        [root, control, specs[control]["kind"], value])
+                    expected = {**state["values"], **entry["patch"].get("values", {})}
+                    visit.page.wait_for_function(_SHOWS, arg=[root, expected],
+                                                 timeout=10_000)
+                    shown = root.evaluate("(r) => r.__splinekit.snapshot()")
+                    update = {**state["update"], **entry["patch"].get("update", {})}
+                    for layer in shown["layers"]:
+                        assert layer["visible"] == bool(update["visible"].get(layer["id"])), \
+                            (control, value, layer["id"])
+                        if layer["source"] == "data" and layer["visible"]:
+                            assert _close(layer["vertices"], update["data"][layer["id"]]), \
+                                (control, value, layer["id"])
+                    checked += 1
+                # back to the saved value
+                visit.page.evaluate(_SET_CONTROL, [root, control, specs[control]["kind"],
+                                                   state["values"][control]])
+                visit.page.wait_for_function(_SHOWS, arg=[root, state["values"]],
+                                             timeout=10_000)
+        assert checked >= len(states)
+        visit.check()
+    finally:
+        visit.close()
+
+
+def _close(drawn, data, tolerance: float = 1e-9) -> bool:
+    if data is None or drawn is None or len(drawn) != len(data):
+        return False
+    for row, expected in zip(drawn, data, strict=True):
+        for a, b in zip(row, expected, strict=False):
+            if (a is None) != (b is None):
+                return False
+            if a is not None and abs(a - b) > tolerance * max(1.0, abs(b)):
+                return False
+    return True
+
+
+def test_a_saved_html_file_is_live_from_file_and_in_an_iframe(site_browser, tmp_path):
+    from splinekit.widgets import CurveEditor
+
+    editor = CurveEditor()
+    path = editor.save_html(tmp_path / "figure.html") if hasattr(editor, "save_html") \
+        else __import__("splinekit.widgets.export", fromlist=["save_html"]).save_html(
+            editor, tmp_path / "figure.html")
+    size = path.stat().st_size
+    MEASUREMENTS["save_html of CurveEditor()"] = f"{size / 1e3:.0f} kB"
+    host = tmp_path / "host.html"
+    host.write_text('<!doctype html><html><body><iframe src="figure.html" width="800" '
+                    'height="900"></iframe></body></html>', encoding="utf-8")
+    for opened, framed in ((path, False), (host, True)):
+        visit = LiveVisit(site_browser, tmp_path, opened)
+        try:
+            frame = visit.page.frames[1] if framed else visit.page
+            if framed:
+                visit.page.wait_for_function("() => document.querySelector('iframe')"
+                                             ".contentDocument?.readyState === 'complete'")
+                frame = visit.page.frames[1]
+            visit.wait_live(1, frame)
+            figure = frame.locator(".splinekit-live").first
+            state = json.loads(frame.evaluate(
+                "() => document.querySelector('script.splinekit-state').textContent"))
+            x, y = _point_css(figure, state, 3)
+            visit.page.mouse.move(x, y)
+            visit.page.mouse.down()
+            for k in range(1, 11):
+                visit.page.mouse.move(x + 2 * k, y - k)
+                visit.page.wait_for_timeout(16)
+            visit.page.mouse.up()
+            visit.page.wait_for_timeout(300)
+            assert _library_curve_differs(figure, "catmull-rom") < 1e-9
+            # a menu: the tables' answer
+            frame.locator('.splinekit-control[data-name="kind"] select').select_option(index=4)
+            frame.wait_for_function("() => document.querySelector('.splinekit-live')"
+                                    ".__splinekit.controls().kind === 4")
+            visit.check()
+        finally:
+            visit.close()
