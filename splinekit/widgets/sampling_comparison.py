@@ -60,6 +60,14 @@ def _motion_label(key: str, label: str) -> str:
     return labels.get(key, label)
 
 
+def _motion_name(key: str, label: str) -> str:
+    """The motion ``key``'s name in the third panel's title, in the current language."""
+    names = {"smoothstep": text("smoothstep"), "sine": text("sine"),
+             "constant-acceleration": text("constant acceleration"), "linear": text("linear"),
+             "custom": text("custom")}
+    return names.get(key, label.split(" (")[0])
+
+
 class SamplingComparison(LiveFigure):
     """The same curve sampled by parameter, by arc length and by a motion curve.
 
@@ -252,7 +260,7 @@ class SamplingComparison(LiveFigure):
             dot = computed["dots"][k]
             self.dots[k].set_data([dot[0]], [dot[1]])
         key = computed["motion"]
-        label = _motion_label(key, self.motions[key][0]).split(" (")[0]
+        label = _motion_name(key, self.motions[key][0])
         self._set_static(self.axes[2].title, text("motion curve: {motion}", motion=label))
 
     def _targets(self):
