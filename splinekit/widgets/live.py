@@ -272,6 +272,30 @@ class LiveFigure:
     def _repr_mimebundle_(self, **kwargs: Any) -> dict:
         return self.widget._repr_mimebundle_(**kwargs)
 
+    # -- marimo: ``mo.ui.anywidget(figure)`` ---------------------------------------------
+    # marimo wraps a widget through its comm (``comm``, ``_model_id``) and its
+    # state (``get_state``, ``set_state``) and passes every other attribute on
+    # to what it wraps. These four are the page widget's, so the wrapped
+    # figure is drawn by its page, its cells run again when a control or a
+    # point is let go, and ``.state``, ``.controls``, ``.message`` stay the
+    # figure's.
+    @property
+    def comm(self) -> Any:
+        """The page widget's comm."""
+        return self.page.comm
+
+    @property
+    def _model_id(self) -> str | None:
+        return self.page.model_id
+
+    def get_state(self, key: Any = None) -> dict:
+        """The page widget's synced traits (``ipywidgets.Widget.get_state``)."""
+        return self.page.get_state(key)
+
+    def set_state(self, sync_data: dict) -> None:
+        """Set the page widget's synced traits, as the page does."""
+        self.page.set_state(sync_data)
+
     @property
     def message(self) -> str:
         """The text of the message line (empty when the last update worked)."""
