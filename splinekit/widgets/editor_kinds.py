@@ -158,7 +158,7 @@ EDITOR_KINDS: Mapping[str, EditorKind] = MappingProxyType({
     "kochanek-bartels": EditorKind.of("kochanek-bartels"),
 })
 
-#: Curve kinds: key -> label shown in the menu.
+#: Curve kinds: key -> English label (the menus show kind_options(): in the current language).
 CURVE_KINDS = MappingProxyType({key: kind.label for key, kind in EDITOR_KINDS.items()})
 
 
