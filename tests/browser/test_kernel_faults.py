@@ -5,7 +5,8 @@ points: every move of a drag goes to the kernel, which sends the curve
 back), in a notebook of its own:
 
 - the kernel stopped (SIGSTOP) for about 3 s while a point is dragged, and
-  the point let go before it goes on (SIGCONT): within 2.5 s of the stop the
+  the point let go before it goes on (SIGCONT): within 2.5 s of the stop
+  (or of the kernel's last answer, if one was still on its way) the
   page's note says "Waiting for the kernel", the page goes on drawing the
   points it moves itself all the while, and when the kernel answers again
   the note goes and the kernel holds the point where the mouse let it go
@@ -48,7 +49,8 @@ WAITING = "Waiting for the kernel"
 GONE = "This figure's kernel is gone"
 
 #: The note says the kernel keeps the page waiting within this many seconds
-#: of the stop (the page's line comes after a message unanswered 2 s).
+#: of the stop (the page's line comes after a message unanswered 2 s), or of
+#: the last answer still on its way then (on a busy host it arrives later).
 WAITING_WITHIN_S = 2.5
 #: The note says the kernel is gone within this many seconds of the press
 #: of the first drag after the restart (unanswered 6 s, or a closed comm: at once).
@@ -60,8 +62,9 @@ STOPPED_S = 3.3
 STOP_AFTER_S = 1.0
 LET_GO_S = 2.9
 
-#: In the page: the note's text as it changes, and per drawn frame of the
-#: canvas of what moves, the points the page shows (``root.__faults``);
+#: In the page: the note's text as it changes, the count of the kernel's
+#: answers as it grows (per frame), and per drawn frame of the canvas of
+#: what moves, the points the page shows (``root.__faults``);
 #: times are ms since the epoch (``performance.timeOrigin + now``).
 RECORDER = """(root) => {
     if (root.__faults) { root.__faults.reset(); return; }
@@ -71,8 +74,10 @@ RECORDER = """(root) => {
         const note = figure.querySelector('.splinekit-note');
         return !note || note.hidden ? '' : note.textContent.trim();
     };
-    const rec = root.__faults = {notes: [], frames: [], marked: false};
-    rec.reset = () => { rec.notes = [[clock(), noteText()]]; rec.frames = []; };
+    const rec = root.__faults = {notes: [], frames: [], acks: [], marked: false};
+    const acks = () => root.__splinekit.stats.acks;
+    rec.reset = () => { rec.notes = [[clock(), noteText()]]; rec.frames = [];
+                        rec.acks = [[clock(), acks()]]; };
     rec.reset();
     const look = () => {
         const text = noteText();
@@ -87,6 +92,7 @@ RECORDER = """(root) => {
     }
     const tick = () => {
         look();
+        if (acks() !== rec.acks[rec.acks.length - 1][1]) rec.acks.push([clock(), acks()]);
         if (rec.marked) {
             rec.marked = false;
             rec.frames.push([clock(), JSON.stringify(root.__splinekit.snapshot().points)]);
@@ -208,11 +214,16 @@ def test_a_kernel_stopped_mid_drag(faults):
                if times["stop"] <= stamp / 1000 <= times["release"]]
     after_waiting = [points for stamp, points in frames
                      if waiting is not None and waiting <= stamp / 1000 <= times["release"]]
+    answers = [stamp / 1000 for stamp, _ in seen["acks"][1:]]
+    last_answer = max([t for t in answers if t < times["cont"]], default=None)
     moved = _point_css(page, figure, index)
     miss = max(abs(moved[0] - end[0]), abs(moved[1] - end[1]))
     numbers = {
         "stopped_s": round(times["cont"] - times["stop"], 2),
         "waiting_note_after_stop_s": None if waiting is None else round(waiting - times["stop"], 2),
+        # the kernel's answers on their way when it stopped still arrive
+        "last_answer_after_stop_s": None if last_answer is None
+        else round(last_answer - times["stop"], 2),
         "note_gone_after_cont_s": None if cleared is None else round(cleared - times["cont"], 2),
         "released_before_cont_s": round(times["cont"] - times["release"], 2),
         "frames_while_stopped": len(stopped),
@@ -225,7 +236,10 @@ def test_a_kernel_stopped_mid_drag(faults):
     assert _note_at(notes, times["stop"]) == "", (
         f"the note said something before the kernel stopped: {numbers}")
     assert waiting is not None, f"no '{WAITING}' while the kernel was stopped: {numbers}"
-    assert waiting - times["stop"] <= WAITING_WITHIN_S, numbers
+    # counted from the stop, or from the last answer that was already on its
+    # way then (before it arrives the page cannot know the kernel stopped)
+    known = max(times["stop"], last_answer or times["stop"])
+    assert waiting - known <= WAITING_WITHIN_S, numbers
     assert gone_note is None, f"the kernel counted as gone after a 3 s stop: {numbers}"
     # the page went on drawing what it moves itself, also while it said it waits
     assert numbers["distinct_points_while_stopped"] >= 5, numbers
