@@ -480,29 +480,6 @@ def press_slider(control, key: str = "ArrowRight", times: int = 5) -> None:
         control.page.wait_for_timeout(40)
 
 
-def drag_slider(page, control, to: float, steps: int = 10, pause_ms: float = 25) -> dict:
-    """Press the mouse on the thumb of the slider's range input, move it to
-    the share ``to`` (0..1) of its track in ``steps`` moves, release; return
-    the thumb as :func:`thumb` saw it before and after. Pressing on the thumb
-    does not move it (a press beside it would jump there): the value the
-    press leaves is checked, so a wrong idea of where the thumb is fails."""
-    before = thumb(control)
-    handle = range_input(control)
-    page.mouse.move(before["x"], before["y"])
-    page.mouse.down()
-    pressed = float(handle.input_value())
-    if pressed != before["value"]:
-        page.mouse.up()
-        raise AssertionError(f"pressing the thumb at x={before['x']:.1f} moved the slider "
-                             f"from {before['value']} to {pressed}: the thumb is not there")
-    x1 = before["left"] + to * (before["right"] - before["left"])
-    for i in range(1, steps + 1):
-        page.mouse.move(before["x"] + i / steps * (x1 - before["x"]), before["y"])
-        page.wait_for_timeout(pause_ms)
-    page.mouse.up()
-    return {"before": before, "after": thumb(control)}
-
-
 def dropdowns(scope):
     """The menus (``select``) of the live figures in ``scope``."""
     return scope.locator('.splinekit-control[data-kind="menu"] select')
