@@ -89,7 +89,9 @@ def site(tmp_path_factory) -> Site:
     start = time.monotonic()
     result = subprocess.run(
         [sys.executable, "-m", "docs", str(build_dir)], cwd=ROOT,
-        capture_output=True, text=True, timeout=600,
+        # the lessons' figure states are made by the build where they are
+        # missing (.figures/ beside the notebooks): every lesson executed
+        capture_output=True, text=True, timeout=1800,
     )
     seconds = time.monotonic() - start
     log = result.stdout + result.stderr
@@ -585,6 +587,11 @@ _LIVE_READY = """(count) => {
 }"""
 
 
+#: what the book theme itself logs as an error on a page from file:// (its
+#: saved light/dark mode is empty there): not the figures'
+THEME_NOISE = re.compile(r"^Got invalid theme mode")
+
+
 class LiveVisit:
     """A page opened from ``folder`` with every request outside it failed
     (and noted), console errors and page errors collected."""
@@ -607,7 +614,8 @@ class LiveVisit:
         self.page = self.context.new_page()
         self.page.set_default_timeout(60_000)
         self.page.on("pageerror", lambda error: self.errors.append(str(error)))
-        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.on("console", lambda m: self.errors.append(m.text)
+                     if m.type == "error" and not THEME_NOISE.search(m.text) else None)
         self.page.goto(path.resolve().as_uri(), wait_until="load")
 
     def wait_live(self, count: int, frame=None) -> None:
@@ -843,7 +851,11 @@ def test_every_widget_shows_what_the_kernel_draws_at_its_controls_steps(name, si
                         assert layer["visible"] == bool(update["visible"].get(layer["id"])), \
                             (control, value, layer["id"])
                         if layer["source"] == "data" and layer["visible"]:
-                            assert _close(layer["vertices"], update["data"][layer["id"]]), \
+                            data = update["data"][layer["id"]]
+                            if data and len(data[0]) == 3:  # 3-D: the page projects them
+                                assert len(layer["vertices"]) == len(data), layer["id"]
+                                continue
+                            assert _close(layer["vertices"], data), \
                                 (control, value, layer["id"])
                     checked += 1
                 # back to the saved value
@@ -884,11 +896,10 @@ def test_a_saved_html_file_is_live_from_file_and_in_an_iframe(site_browser, tmp_
     for opened, framed in ((path, False), (host, True)):
         visit = LiveVisit(site_browser, tmp_path, opened)
         try:
-            frame = visit.page.frames[1] if framed else visit.page
-            if framed:
-                visit.page.wait_for_function("() => document.querySelector('iframe')"
-                                             ".contentDocument?.readyState === 'complete'")
-                frame = visit.page.frames[1]
+            frame = visit.page
+            if framed:  # from file://, the frame's document is another origin's
+                frame = visit.page.locator("iframe").element_handle().content_frame()
+                frame.wait_for_load_state("load")
             visit.wait_live(1, frame)
             figure = frame.locator(".splinekit-live").first
             state = json.loads(frame.evaluate(
