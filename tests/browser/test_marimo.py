@@ -5,8 +5,9 @@ the module, on a free port, stopped at the end) and opened in one page:
 
 - every figure is there, drawn by its own page widget with every control
   its Python object has (``figure.controls`` = the page's
-  ``div.splinekit-control[data-name]``, in order), and marimo shows no
-  "Jupyter widgets are not supported" banner;
+  ``div.splinekit-control[data-name]``, in order), styled by the figure's
+  own style sheet inside the shadow root marimo draws widgets in, and
+  marimo shows no "Jupyter widgets are not supported" banner;
 - a 2-second drag of a CurveEditor point at 60 Hz, three rounds: the
   frames with a new drawing a second (``rates.drag_rate``), held to the
   share of an empty page's rate in the same run that the JupyterLab test
@@ -185,9 +186,35 @@ def _editor_geometry():
             float(editor.figure.bbox.width), float(editor.figure.bbox.height))
 
 
+def _kind(text: str) -> str | None:
+    """The curve kind the editor's cell names."""
+    found = re.search(r"points in Python\W+\(([^)]*)\)", text)
+    return found.group(1) if found else None
+
+
 def _css(box: dict, width: float, height: float, pixel) -> tuple[float, float]:
     scale = box["width"] / width
     return pixel[0] * scale, (height - pixel[1]) * scale
+
+
+def _drag_thumb(page, control, to: float) -> dict:
+    """Drag the thumb of a slider's range input (where ``jlab.thumb`` puts it)
+    to the share ``to`` of its track in ten moves and let it go; the thumb
+    before and after. A press that moved the slider (beside the thumb) fails."""
+    before = jlab.thumb(control)
+    page.mouse.move(before["x"], before["y"])
+    page.mouse.down()
+    pressed = float(jlab.range_input(control).input_value())
+    if pressed != before["value"]:
+        page.mouse.up()
+        raise AssertionError(f"pressing the thumb moved the slider from {before['value']} "
+                             f"to {pressed}: the thumb is not where its input puts it")
+    x1 = before["left"] + to * (before["right"] - before["left"])
+    for k in range(1, 11):
+        page.mouse.move(before["x"] + k / 10 * (x1 - before["x"]), before["y"])
+        page.wait_for_timeout(25)
+    page.mouse.up()
+    return {"before": before, "after": jlab.thumb(control)}
 
 
 def test_every_figure_with_every_control_and_no_banner(app):
@@ -208,6 +235,21 @@ def test_every_figure_with_every_control_and_no_banner(app):
             f"{name}: the page shows readouts {shown_readouts}, Python has {readouts}")
         probe = _live(page, index).evaluate("(root) => root.__splinekit.controls()")
         assert sorted(probe) == sorted(inputs + readouts), (name, probe)
+
+
+def test_the_figures_style_reaches_them(app):
+    """marimo draws a widget inside a shadow root, where the document's style
+    sheets do not reach: the figure's own style must be there (its controls
+    in a flex row of columns, the labels' width, the font of JupyterLab's
+    widgets), or the controls run together unstyled."""
+    page = app
+    for index, name in enumerate(FIGURES):
+        seen = _figure(page, index).evaluate(
+            """(f) => ({controls: getComputedStyle(f.querySelector('.splinekit-controls')).display,
+                        label: getComputedStyle(f.querySelector('.splinekit-label')).minWidth,
+                        font: getComputedStyle(f).fontSize})""")
+        assert seen == {"controls": "flex", "label": "80px", "font": "13px"}, (
+            f"{name}: the figure's style does not reach it in marimo: {seen}")
 
 
 def test_drag_rate_of_the_curve_editor(app, screenshots):
@@ -305,16 +347,10 @@ def test_the_curve_menu_and_the_t_slider(app):
 
     control = figure.locator('.splinekit-control[data-name="t"]')
     before = jlab.canvas_pixels(page, live)
-    moved = jlab.drag_slider(page, control, to=0.8)
+    moved = _drag_thumb(page, control, to=0.8)
     assert moved["after"]["value"] != moved["before"]["value"], moved
     after = jlab.wait_for_change(page, live, before)
     assert after != before, f"the t slider moved ({moved}) but the drawing did not change"
-
-
-def _kind(text: str) -> str | None:
-    """The curve kind the editor's cell names."""
-    found = re.search(r"points in Python\W+\(([^)]*)\)", text)
-    return found.group(1) if found else None
 
 
 def _settings(page, name: str) -> str:
@@ -335,7 +371,7 @@ def test_a_slider_of_each_other_figure(app, index):
         before = jlab.canvas_pixels(page, live)
         at = jlab.thumb(control)
         share = (at["value"] - at["min"]) / ((at["max"] - at["min"]) or 1.0)
-        moved = jlab.drag_slider(page, control, to=0.15 if share > 0.5 else 0.85)
+        moved = _drag_thumb(page, control, to=0.15 if share > 0.5 else 0.85)
         assert moved["after"]["value"] != moved["before"]["value"], (name, slider, moved)
         after = jlab.wait_for_change(page, live, before)
         value = live.evaluate("(root) => root.__splinekit.controls()")[slider["name"]]
