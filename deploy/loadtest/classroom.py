@@ -178,9 +178,11 @@ def summarize(run: dict) -> dict:
         "cpu_per_message_ms": _median([r.cpu_per_message_ms for r in ok]),
         "messages_per_s": _median([r.drag["moves"] / r.drag["seconds"] for r in ok if r.drag]),
         "latency_ms": _median([r.drag.get("latency_ms", float("nan")) for r in ok if r.drag]),
-        "release_ms_max": max([r.drag.get("release_ms", float("nan")) for r in ok if r.drag
-                               if r.drag.get("release_ms") == r.drag.get("release_ms")],
+        # the pages that send the press and the release alone: their release's answer
+        "release_ms_max": max([r.drag["release_ms"] for r in ok if r.drag and not r.rated
+                               and r.drag.get("release_ms", float("nan")) == r.drag["release_ms"]],
                               default=float("nan")),
+        "unrated": sum(1 for r in ok if r.drag and not r.rated),
         "rated": len(rates),
         "updates_min": min(rates, default=float("nan")),
         "updates_median": _median(rates),
@@ -208,7 +210,7 @@ def carried(row: dict) -> bool:
         return False
     if row["rated"] and not row["updates_min"] >= USABLE_UPDATES:
         return False
-    return bool(row["rated"]) or row["release_ms_max"] <= RELEASE_WITHIN_MS
+    return not row["unrated"] or row["release_ms_max"] <= RELEASE_WITHIN_MS
 
 
 def _number(value: float, format: str = ".1f") -> str:

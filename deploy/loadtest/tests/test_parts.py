@@ -252,6 +252,11 @@ def test_a_class_is_carried_when_the_kernel_keeps_up_with_what_its_pages_send():
     assert carried(quick)
     assert "| – / – |" in table([quick])
     assert not carried(summarize(_run(2, [_page_drawn("a", 40.0), _page_drawn("b", 250.0)])))
+    # a browser's frames do not stand for the others' releases
+    browser = _student("a", 300)
+    browser.kind = "browser"
+    assert not carried(summarize(_run(2, [browser, _page_drawn("b", 250.0)])))
+    assert carried(summarize(_run(2, [browser, _page_drawn("b", 150.0)])))
     # the kernel must hold the point where the page let it go
     assert not carried(summarize(_run(2, [_page_drawn("a", 40.0),
                                           _page_drawn("b", 40.0, held=False)])))
