@@ -1002,6 +1002,52 @@ def test_curve_editor_values_coming_back_from_the_page_do_not_move_the_point(edi
     assert editor.page.values["x"] == target
 
 
+@pytest.mark.parametrize("answered", [True, False], ids=["answered", "still-on-its-way"])
+def test_the_point_selector_let_go_in_the_page_moves_no_point(editor, answered):
+    """The page sets its whole ``values`` with the ``point`` selector at 3:
+    x and y in that dict are what the kernel sent for point 0 (when the
+    kernel's answers to the selector's moves have not reached the page yet,
+    they are so even though the kernel has point 3 selected already). They
+    are no moves: point 3 stays, and x / y then show point 3."""
+    before = editor.points
+    sent = dict(editor.page.values)
+    assert (sent["selected"], sent["x"], sent["y"]) == (0, before[0, 0], before[0, 1])
+    page = FakePage(editor)
+    if not answered:  # the slider's moves reached the kernel, its answer not the page
+        page.say({"type": "control", "name": "selected", "value": 3})
+        assert editor.state["selected"] == 3
+    else:
+        assert editor.state["selected"] == 0
+    editor.page.set_state({"values": {**sent, "selected": 3}})
+    np.testing.assert_array_equal(editor.points, before)
+    assert editor.state["selected"] == 3 and editor.message == ""
+    assert (editor.page.values["x"], editor.page.values["y"]) == (before[3, 0], before[3, 1])
+    assert (editor.controls["x"].value, editor.controls["y"].value) == tuple(before[3])
+    # a later change of x in the page moves point 3, and only it
+    page_sets(editor, x=before[3, 0] + 0.25)
+    assert editor.points[3, 0] == before[3, 0] + 0.25
+    np.testing.assert_array_equal(np.delete(editor.points, 3, axis=0),
+                                  np.delete(before, 3, axis=0))
+
+
+def test_a_page_set_values_from_an_older_publish_takes_only_the_entry_it_changed(editor):
+    """The page's dict made from values the kernel published before its
+    latest: the one entry it changed is taken, the others are no moves."""
+    before = editor.points
+    sent = dict(editor.page.values)
+    FakePage(editor).say({"type": "control", "name": "selected", "value": 2})
+    start, end = editor.current_curve.domain
+    t = round(start + 0.3 * (end - start), 2)
+    editor.page.set_state({"values": {**sent, "t": t}})
+    assert editor.state["t"] == pytest.approx(t) and editor.state["selected"] == 2
+    np.testing.assert_array_equal(editor.points, before)
+    # two entries changed at once (a dict set by code, not by one control):
+    # both are taken, against the kernel's last values
+    page_sets(editor, selected=4, t=start)
+    assert editor.state["selected"] == 4 and editor.state["t"] == pytest.approx(start)
+    np.testing.assert_array_equal(editor.points, before)
+
+
 @pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
 def test_the_page_always_holds_the_controls_values_and_takes_them_back_as_no_move(cls):
     """Drags, slider moves and menu choices; after each, the page's

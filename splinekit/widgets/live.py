@@ -150,6 +150,7 @@ motion curve, speed and path samples kernel-driven) and ``camera_path.py``
 
 from __future__ import annotations
 
+import collections
 import functools
 import logging
 from typing import Any
@@ -212,6 +213,10 @@ class LiveFigure:
     #: its view to it: such numbers overflow in the curves' arithmetic), and
     #: the move is refused.
     REACH = 100.0
+    #: How many of the ``values`` last published to the page are kept to
+    #: tell which entry a page-set ``values`` changed (the page may set it
+    #: before the kernel's latest publishes reached it).
+    VALUES_KEPT = 32
 
     def __new__(cls, *args: Any, **kwargs: Any) -> LiveFigure:
         if "canvas" in kwargs:
@@ -248,6 +253,8 @@ class LiveFigure:
         self._picture_failed = False
         self._weights_version = 0
         self._page_dragging: str | None = None
+        #: The last ``values`` published to the page, oldest first.
+        self._published: collections.deque[dict] = collections.deque(maxlen=self.VALUES_KEPT)
 
     # -- what a notebook uses --------------------------------------------------------
     @property
@@ -574,9 +581,12 @@ class LiveFigure:
         if page is None:
             return
         named = self._sync.named()
+        values = {name: control.json_value() for name, control in named.items()}
+        if not self._published or self._published[-1] != values:
+            self._published.append(values)
         with page.hold_sync():
             page.controls = self._control_specs()
-            page.values = {name: control.json_value() for name, control in named.items()}
+            page.values = values
 
     @_in_its_language
     def _page_state_set(self, keys: list[str], error: Exception | None = None) -> None:
@@ -601,12 +611,23 @@ class LiveFigure:
 
     def _values_from_page(self, values: Any) -> None:
         """A page-set ``values``: every entry checked first (a name that is no
-        control, a value of the wrong type: nothing is taken), then the
-        changed ones taken as control changes, all or none."""
+        control, a value of the wrong type: nothing is taken); then the
+        entries the page changed are taken as control changes, in one go,
+        all or none.
+
+        The page sends the whole dict it holds with the one entry it
+        changed: every other entry is what the kernel published to it. What
+        it changed is what differs from that publish, not from the state:
+        the page may not have had the kernel's latest values yet (the
+        ``point`` selector moved by its ``control`` messages: x and y then
+        still show the point before, and are no moves of the new one). The
+        publish taken is the newest of the last :attr:`VALUES_KEPT` from
+        which the page's dict differs in one entry at most; failing that,
+        the last one (every entry that differs from it is taken)."""
         if not isinstance(values, dict):
             raise TypeError("values must be an object {name: value}, "
                             f"got {type(values).__name__}")
-        changes = []
+        given = {}
         for name, value in values.items():
             control = self.controls.get(name) if isinstance(name, str) else None
             if control is None:
@@ -614,13 +635,33 @@ class LiveFigure:
                     continue  # a readout's text: the kernel's, not the page's
                 raise ValueError(f"no control {_short(name)} to change; controls: "
                                  f"{', '.join(self.controls)}")
-            new = control.from_json(value)
+            given[name] = (value, control.from_json(value))
+        base = self._page_base({name: value for name, (value, _) in given.items()})
+        changes = []
+        for name, (value, new) in given.items():
+            if name in base and _same_json(value, base[name]):
+                continue  # as the kernel sent it: no move
+            control = self.controls[name]
             if new != control.value:  # equal to the value shown: nothing
                 if control.disabled:
                     raise ValueError(f"control {name!r} is disabled here")
                 changes.append((name, value))
-        self._all_or_none([lambda n=name, v=value: self._sync.from_page(n, v)
-                           for name, value in changes])
+        with self._sync.held():  # the controls published once, after all of them
+            self._all_or_none([lambda n=name, v=value: self._sync.from_page(n, v)
+                               for name, value in changes])
+
+    def _page_base(self, values: dict) -> dict:
+        """The published ``values`` the page's dict was made from: the
+        newest kept one that differs from it in one entry at most, else the
+        last one."""
+        def differing(published: dict) -> int:
+            return sum(1 for name, value in values.items()
+                       if name not in published or not _same_json(value, published[name]))
+
+        for published in reversed(self._published):
+            if differing(published) <= 1:
+                return published
+        return self._published[-1] if self._published else {}
 
     def _points_from_page(self, points: Any) -> None:
         """A page-set ``points``: the points that differ are let go where
@@ -821,6 +862,19 @@ class LiveFigure:
             return
         if kind in ("press", "mouse"):
             self._refresh()  # a selection, a turned 3-D view: show it
+
+
+def _same_json(a: Any, b: Any) -> bool:
+    """Whether two values in the JSON form of ``values`` are the same (1 and
+    1.0 are; True and 1 are not)."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return type(a) is type(b) and a == b
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same_json(x, y) for x, y in zip(a, b, strict=True))
+    try:
+        return bool(a == b)
+    except Exception:  # noqa: BLE001 - values that do not compare are not the same
+        return False
 
 
 def _short(value: Any) -> str:
