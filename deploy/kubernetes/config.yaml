@@ -44,14 +44,15 @@ singleuser:
   defaultUrl: /lab/tree/splinekit/lessons/00_start_here.ipynb
   startTimeout: 300
   # the sizing rule (deploy/README.md): a student with lesson 05 open uses
-  # about 290 MB (server + kernel); a class dragging at once needs a quarter
-  # of a core per student (20 kernel updates/s each), one student alone may
-  # take up to 0.4 of a core
+  # about 300 MB (server + kernel); dragging lesson 05's figures takes 0.01
+  # of a core (the page draws what moves), a class's arrival about 11 CPU
+  # seconds a student, and a figure whose kernel draws what moves 0.16 of a
+  # core for 10 kernel updates/s; one student alone may take up to 0.4
   memory:
-    guarantee: 400M
+    guarantee: 350M
     limit: 1G
   cpu:
-    guarantee: 0.25
+    guarantee: 0.2
     limit: 1.0
   storage:
     type: dynamic
