@@ -1568,13 +1568,23 @@ const STYLE = `
 .splinekit-note a { color: var(--jp-content-link-color, #1976d2); }
 `;
 
-/** The figure's style sheet in `doc`, once (id "splinekit-style"). @param {Document} doc */
-function injectStyle(doc) {
-  if (doc.getElementById("splinekit-style")) return;
+/**
+ * The figure's style sheet in `doc`, once (id "splinekit-style"), or in the
+ * shadow root that holds `el`.
+ * @param {Document} doc @param {HTMLElement} [el]
+ */
+function injectStyle(doc, el) {
+  // a front end that draws each widget in a shadow root (marimo) keeps the
+  // document's style sheets out of it: the style goes into that root then
+  const root = el && typeof el.getRootNode === "function" ? el.getRootNode() : null;
+  const shadow = root && root.nodeType === 11 ? /** @type {ShadowRoot} */ (root) : null;
+  if (shadow ? shadow.getElementById("splinekit-style") : doc.getElementById("splinekit-style")) {
+    return;
+  }
   const style = doc.createElement("style");
   style.id = "splinekit-style";
   style.textContent = STYLE;
-  (doc.head || doc.documentElement).append(style);
+  (shadow || doc.head || doc.documentElement).append(style);
 }
 
 /**
@@ -1801,7 +1811,7 @@ function createPanel(model, doc, hooks) {
 /** @param {{model: any, el: HTMLElement}} context */
 function render({ model, el }) {
   const doc = el.ownerDocument || document;
-  injectStyle(doc);
+  injectStyle(doc, el);
   const frame = doc.createElement("div");
   frame.className = "splinekit-figure";
   el.append(frame);
