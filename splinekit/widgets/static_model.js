@@ -125,6 +125,9 @@ export function createStaticModel(state, options = {}) {
   /** @type {Object<string, number[][]> | null} the page's points, once moved */
   let moved = null;
   let seq = 0;
+  /** how much of its natural width the page gives the figure (its `view`) */
+  let fit = 1;
+  let fitShown = 1;
   /** @type {Map<string, string>} lines of the note, by what caused them */
   const notes = new Map();
   const imageCache = new Map();
@@ -247,7 +250,9 @@ export function createStaticModel(state, options = {}) {
     const { next, imageId, weightsId, layered } = compose();
     /** @type {string[]} */
     const changed = [];
-    if (imageId !== shownId.image) {
+    if (next.image_meta) next.image_meta.fit = fit; // the saved picture, drawn to the room
+    if (imageId !== shownId.image || fit !== fitShown) {
+      fitShown = fit;
       traits.image = imageId === "saved"
         ? new DataView(base64Bytes(saved.image).buffer) : image(imageId);
       shownId.image = imageId;
@@ -427,7 +432,16 @@ export function createStaticModel(state, options = {}) {
           notes.set("view", `${say("Turning the view works in Jupyter:")} ${launch}`);
         }
         break;
-      default: return; // view, image-ack: only answered
+      case "view": {
+        // the page has less room than the figure's natural width: the same
+        // picture, shown smaller (a kernel would render it anew)
+        const room = Number(content.fit);
+        const next = Number.isFinite(room) && room > 0 && room <= 1 ? room : 1;
+        if (next === fit) return;
+        fit = next;
+        break;
+      }
+      default: return; // image-ack: only answered
     }
     publish();
   }
