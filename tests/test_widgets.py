@@ -7,6 +7,9 @@ matplotlib.use("Agg")
 
 import base64  # noqa: E402
 import io  # noqa: E402
+import json  # noqa: E402
+import pathlib  # noqa: E402
+import re  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -1180,3 +1183,30 @@ def test_a_german_figure_speaks_german_in_its_controls_and_its_page_lines():
     english = widgets.CurveEditor()
     assert english.page.words == {} and english.controls["kind"].description == "curve"
     assert english.page.notice == ""
+
+
+# -- one HTML file of a figure -------------------------------------------------------
+
+
+@pytest.mark.parametrize("cls", WIDGET_CLASSES, ids=lambda c: c.__name__)
+def test_every_widget_saves_itself_as_one_html_file_that_fetches_nothing(cls, tmp_path):
+    """``figure.save_html(path)``, as lesson 00 tells lecturers: one file
+    with the page module and the model it runs against inline, the saved
+    state, no address to fetch anything from (no launch links given, so no
+    link at all)."""
+    live = cls()
+    written = live.save_html(tmp_path / "figure.html")
+    assert written == tmp_path / "figure.html"
+    text = written.read_text(encoding="utf-8")
+    assert "http://" not in text and "https://" not in text
+    assert f"<title>{cls.__name__}</title>" in text
+    modules = json.loads(re.search(r'<script type="application/json" id="splinekit-modules">'
+                                   r"(.*?)</script>", text, re.S).group(1))
+    here = pathlib.Path(widgets.__file__).parent
+    assert modules["page"] == (here / "page.js").read_text(encoding="utf-8")
+    assert modules["static_model"] == (here / "static_model.js").read_text(encoding="utf-8")
+    saved = json.loads(re.search(r'<script type="application/json" class="splinekit-state">'
+                                 r"(.*?)</script>", text, re.S).group(1))
+    assert saved["scene"]["layers"] and "tables_z" in saved
+    assert re.search(r'<img alt="the figure" src="data:image/png;base64,', text)
+    live.close()

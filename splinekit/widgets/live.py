@@ -153,6 +153,8 @@ from __future__ import annotations
 import collections
 import functools
 import logging
+import os
+import pathlib
 from typing import Any
 
 import numpy as np
@@ -321,6 +323,48 @@ class LiveFigure:
     def to_png(self) -> bytes:
         """The current figure as PNG bytes (everything drawn, full quality)."""
         return self.painter.full_png()
+
+    def save_html(self, path: str | os.PathLike, *, title: str | None = None,
+                  launch: list[dict] | None = None, budget: int | None = None) -> pathlib.Path:
+        """Write the figure as one self-contained HTML file that stays live
+        without a kernel (:func:`splinekit.widgets.export.save_html`).
+
+        The file holds the page module and the model it runs against
+        (``page.js``, ``static_model.js``), the figure's saved state with
+        its tables (the kernel's answers at the controls' stops,
+        :mod:`.saved`) and a picture of the figure for where no script
+        runs. It fetches nothing: it opens from ``file://``, offline, or in
+        an iframe. Points can be dragged (what the page draws itself
+        follows); controls move in the steps the tables hold. The default
+        :class:`~splinekit.widgets.CurveEditor` makes a file of about 400 kB.
+
+        Parameters
+        ----------
+        path : str or path-like
+            The file to write (``.html``).
+        title : str, optional
+            The page's title (default: the figure's class name).
+        launch : list of dict, optional
+            ``[{"label": ..., "href": ...}]``: where the figure runs with a
+            kernel; the page's notes link there (no links by default).
+        budget : int, optional
+            The tables' size at most, in bytes (default
+            :data:`splinekit.widgets.saved.BUDGET`).
+
+        Returns
+        -------
+        pathlib.Path
+            The file written.
+
+        Examples
+        --------
+        >>> editor = splinekit.widgets.CurveEditor()  # doctest: +SKIP
+        >>> editor.save_html("b-spline-editor.html")  # doctest: +SKIP
+        """
+        from . import export, saved
+
+        return export.save_html(self, path, title=title, launch=launch,
+                                budget=saved.BUDGET if budget is None else budget)
 
     def close(self) -> None:
         """Close the controls and the widgets of the page (frees their comms)."""
