@@ -66,8 +66,23 @@ class Student(KernelStudent):
         self.lesson = NOTEBOOK
         self.run_lesson()
         assert not self.result.cell_errors, self.result.cell_errors
-        comm = self.target()["comm"]  # the kernel must hear every move of a drag
-        assert self.figures.move_interval(comm, self.target()["target"]) == 0
+        # the kernel must hear every move of a drag: its scene says so once
+        # it has the page's view (its first state is the figure's before
+        # the chord-length keys)
+        target = self.target()
+        comm = target["comm"]
+        deadline = time.monotonic() + 30
+        while (self.figures.move_interval(comm, target["target"]) != 0
+               and time.monotonic() < deadline):
+            time.sleep(0.1)
+        kernel = self.socket.evaluate(
+            "[v.scene.get('move_interval_ms') for v in vars(editor).values() "
+            "if type(v).__name__ == 'PageCanvas'] + [editor.controls['kind'].value, "
+            "editor.message, editor.page_state()[0]['move_interval_ms'], "
+            "{k: v for k, v in editor.page_state()[1]['visible'].items()}]")
+        assert self.figures.move_interval(comm, target["target"]) == 0, (
+            self.name, kernel, self.figures.canvases[comm].get("move_interval_ms"),
+            self.figures.updates, self.socket.errors)
         assert self.figures.kernel_layers(comm), self.figures.canvases[comm]
 
     @property
