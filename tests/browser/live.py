@@ -163,6 +163,7 @@ def _browser_live(obj):
         vertices = vertices_of(layer.artist)
         layers[layer.id] = {
             "visible": bool(drawn(layer.artist)), "style": style_of(layer.artist),
+            "follow": layer.follow,
             "vertices": [[None if not np.isfinite(v) else float(v) for v in row]
                          for row in vertices]}
     return {"image_version": version, "image": _browser_fingerprints[(id(obj), version)],
@@ -235,7 +236,9 @@ def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
     points and selection (exactly), each layer's visibility and, where
     visible, its style (exactly: colours, widths, a scatter's sizes and
     colours per point, a text's string and font) and its vertices (to
-    ``tolerance`` times the size of the values)."""
+    ``tolerance`` times the size of the values; a convex hull the page
+    follows is its corners, the kernel's patch closes the ring with the
+    first corner again)."""
     kernel = jlab.kernel_value(page, "", f"_browser_live({name})")
     shown = page_snapshot(figure)
     problems = []
@@ -270,6 +273,11 @@ def live_difference(page, figure, name: str, tolerance: float = 1e-9) -> str:
                              if got["style"].get(k) != want["style"][k])
             problems.append(f"layer {key}: style differs in {changed}")
         a, b = got["vertices"], want["vertices"]
+        if (want.get("follow") == "hull" and a is not None and len(b) == len(a) + 1
+                and len(b) > 1 and b[-1] == b[0]):
+            # a hull the page follows: its corners (convex_hull_vertices), the
+            # kernel's patch the same ring closed by its first corner again
+            b = b[:-1]
         if a is None or len(a) != len(b):
             problems.append(f"layer {key}: {None if a is None else len(a)} vertices drawn, "
                             f"kernel {len(b)}")
