@@ -374,8 +374,16 @@ def test_scatter_and_text_layers_check_where_their_vertices_are():
     style = style_of(text)
     assert style["rotation"] == 30 and style["weight"] == 700 and style["offset"] == [0, 0]
     _close(vertices_of(text), [[1.0, 2.0]])
-    with pytest.raises(TypeError, match="anchored in data"):
-        PageLayer("title", ax.text(0.5, 0.5, "x", transform=ax.transAxes))
+    # anchored in axes fractions (a readout): sent in data coordinates of the view
+    corner = ax.text(0.25, 0.5, "x", transform=ax.transAxes)
+    PageLayer("readout", corner)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    _close(vertices_of(corner), [[x0 + 0.25 * (x1 - x0), y0 + 0.5 * (y1 - y0)]])
+    with pytest.raises(TypeError, match="in data coordinates"):  # it is not W @ P
+        PageLayer("moved", ax.text(0.5, 0.5, "x", transform=ax.transAxes),
+                  vertices=lambda c, P: P)
+    with pytest.raises(TypeError, match="anchored in data coordinates or axes fractions"):
+        PageLayer("title", ax.text(0.5, 0.5, "x", transform=figure.transFigure))
     line = ax.axhline(2.5)
     _close(vertices_of(line), [[ax.get_xlim()[0], 2.5], [ax.get_xlim()[1], 2.5]])
 

@@ -1185,6 +1185,64 @@ def test_a_german_figure_speaks_german_in_its_controls_and_its_page_lines():
     assert english.page.notice == ""
 
 
+# -- the continuity readout: a layer the kernel sends after a release --------------
+
+
+def readout_layer(live):
+    """The readout's layer as the page has it: its scene entry and vertices."""
+    scene = live.page.scene
+    layer = next(layer for layer in scene["layers"] if layer["id"] == "readout")
+    return layer, live.page.update["data"].get("readout")
+
+
+@pytest.mark.parametrize("kind", ["catmull-rom", "bezier-spline"])
+def test_the_continuity_readout_is_no_reason_to_send_every_move(kind):
+    """The readout depends on the points, but follows them on release only:
+    the kernel need not hear a drag's moves for it."""
+    live = widgets.CurveEditor(kind=kind)
+    layer, anchor = readout_layer(live)
+    assert (layer["source"], layer["target"], layer["follow"]) == ("data", "points", "release")
+    assert layer["style"]["type"] == "text" and layer["style"]["text"] == live.text.get_text()
+    scene, _, _ = live.page_state()
+    assert scene["move_interval_ms"] != 0 and scene["move_interval_ms"] is None
+    # placed in axes fractions (top left), sent in data coordinates of the view
+    (x0, x1), (y0, y1) = live.ax.get_xlim(), live.ax.get_ylim()
+    np.testing.assert_allclose(anchor, [[x0 + 0.02 * (x1 - x0), y0 + 0.98 * (y1 - y0)]])
+    assert live.text not in live.painter.figure.findobj(lambda a: not a.get_animated())
+    live.close()
+
+
+def test_the_continuity_readout_follows_a_drag_on_its_release_without_a_new_picture():
+    """A Bézier spline's joint made C1 by a drag of its handle, then broken
+    again: the readout layer's text is the kernel's after each release, the
+    same while the drag goes on; the background picture stays the same."""
+    live = widgets.CurveEditor(kind="bezier-spline")
+    page = FakePage(live)
+    page.ack_image()
+    P = live.points
+    key, pictures = live.painter.key(live.page.scale), len(page.images)
+    texts = []
+
+    def drag_handle(to):
+        page.say({"type": "press", "target": "points", "index": 4})
+        before = readout_layer(live)[0]["style"]["text"]
+        for k in (1, 2, 3):  # moves, if the page sends any: the readout waits
+            xy = P[4] + k / 4 * (np.asarray(to) - P[4])
+            page.say({"type": "move", "target": "points", "index": 4, "xy": xy.tolist()})
+            assert readout_layer(live)[0]["style"]["text"] == before
+        page.say({"type": "release", "target": "points", "index": 4, "xy": list(to)})
+        texts.append(readout_layer(live)[0]["style"]["text"])
+
+    texts.append(readout_layer(live)[0]["style"]["text"])
+    drag_handle((2 * P[3] - P[2]).tolist())  # aligned, equal length: C1
+    drag_handle((P[3] + [0.5, 1.5]).tolist())  # broken again: C0
+    assert texts == ["C⁰ at every joint", "C¹ at every joint", "C⁰ at every joint"]
+    assert live.text.get_text() == texts[-1] and live.message == ""
+    assert live.painter.key(live.page.scale) == key and len(page.images) == pictures
+    assert live.page.scene["move_interval_ms"] is None
+    live.close()
+
+
 # -- one HTML file of a figure -------------------------------------------------------
 
 

@@ -4,8 +4,9 @@ follow, with its control polygon, convex hull, joints and continuity.
 Drawn by the page (see :mod:`.live`): the curve, the control polygon and
 points, the selected ring, the joints, the de Casteljau skeleton at ``t``,
 the marked point and its tangent are all linear in the control points, so
-the page draws them as ``W @ P`` on every pointer move; the convex hull
-comes from the kernel; axes and the continuity readout are the background.
+the page draws them as ``W @ P`` on every pointer move; the page computes
+the convex hull itself; the continuity readout is the kernel's, sent after
+each update (a drag's: on its release); the axes are the background.
 """
 
 from __future__ import annotations
@@ -231,7 +232,7 @@ class CurveEditor(LiveFigure):
         self.tangent = plot.tangents(ax, curve, [t], zorder=6)
         (self.marker,) = ax.plot([], [], linestyle="none", marker="o", markersize=7,
                                  color=self.color("tab:red"), zorder=6)
-        self.text = plot.readout(ax, 0.02, 0.98, "")  # changes rarely: the background
+        self.text = plot.readout(ax, 0.02, 0.98, "")  # the kernel's, after each release
         self._declare_layers()
 
         self._bind("kind", dropdown(text("curve"), kind_options(self.kinds), kind), full=False)
@@ -279,13 +280,15 @@ class CurveEditor(LiveFigure):
     def _declare_layers(self) -> None:
         """Every moving artist, drawn by the page: linear in the points (as
         ``W @ P``, each from the construction that builds it), the selected
-        ring, and the hull from the kernel."""
+        ring, the hull (the page's own), and the continuity readout (the
+        kernel's text, which follows the points when a drag is let go)."""
         curve_key = lambda c: (c["kind"], c["tcb"])  # noqa: E731
         at_t = lambda c: (c["kind"], c["tcb"], c["t"])  # noqa: E731
         linear = lambda c: c["linear"]  # noqa: E731
         on = self._on_curve
         tangent = self.tangent.ends
         self._page_layer("hull", self.hull.patch, follow="hull")
+        self._page_layer("readout", self.text, follow="release")
         self._page_layer("polygon", self.polygon.line, vertices=lambda c, P: P)
         self._page_layer("curve", self.curve.line, key=curve_key, linear=linear,
                          vertices=lambda c, P: on(c, P, c["samples"]))
@@ -521,12 +524,13 @@ class CurveEditor(LiveFigure):
         return computed
 
     def _show(self, computed: dict[str, Any]) -> None:
-        """The hull, the readout and what is shown; the page layers' data
-        follow from their declarations (``_declare_layers``)."""
+        """The hull, the readout's text and what is shown; the other page
+        layers' data follow from their declarations (``_declare_layers``)."""
         points, shown = computed["points"], computed["shown"]
         self._skeleton_for(len(points))
         self.hull.update(points, check=False)  # the state's points, checked on the way in
-        self._set_static(self.text, computed["readout"], "readout" in shown)
+        self.text.set_text(computed["readout"])
+        self.text.set_visible("readout" in shown)
         self.polygon.set_visible("polygon" in shown)
         self.hull.set_visible("hull" in shown)
         self.joints.set_visible("joints" in shown)

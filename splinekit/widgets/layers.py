@@ -23,13 +23,19 @@ a text's anchor) come from one of three *sources*:
   and order of :func:`splinekit.plot.convex_hull_vertices`); the kernel
   sets the artist's data for the static picture and sends none.
 
+A ``"data"`` layer declared with ``follow="release"`` depends on the
+points but follows them only when a drag is let go (a readout of the
+continuity at the joints): it does not make the kernel hear every move of
+a drag, and the page shows it as the kernel last sent it until then.
+
 Rows of NaN in the vertices break a line (``LineCollection`` segments are
 sent that way). A scatter's sizes and colours per point and a text's string,
 font and colour are part of its style (sent again when they change); a
 text's offset in points from its anchor (``offset_copy``) too. A line may
 give a coordinate in axes fractions (``axvline``: x in data, y from 0 to 1
-of the axes); its vertices are then sent in data coordinates of the
-current view. A line in 3-D axes (``Line3D``) is a ``"data"`` layer whose
+of the axes), a text its anchor (``transform=ax.transAxes``, as
+:func:`splinekit.plot.readout` places it); their vertices are then sent in
+data coordinates of the current view. A line in 3-D axes (``Line3D``) is a ``"data"`` layer whose
 vertices go to the page in 3-D data coordinates (:func:`page_vertices`); the
 page projects them with the projection matrix of the picture it shows
 (:func:`project_3d`, matplotlib's own ``M``, see :mod:`.background`), so
@@ -65,8 +71,13 @@ _NO_STYLE = ("none", "None", " ", "")
 #: The artists the page draws.
 DRAWABLE = (Line2D, LineCollection, Polygon, PathCollection, Text)
 
-#: The rules by which the page computes a layer from its target's points.
-FOLLOW_RULES = ("hull",)
+#: How a layer follows its target's points besides ``W @ P``: ``"hull"``,
+#: the page computes it from them; ``"release"``, the kernel sends it after
+#: a drag's release only (its data while the drag goes on wait).
+FOLLOW_RULES = ("hull", "release")
+
+#: The rules by which the page itself computes a layer from the points.
+PAGE_RULES = ("hull",)
 
 #: How far ``W @ P`` may be from a layer's vertices, relative to their size.
 TOLERANCE = 1e-9
@@ -106,9 +117,12 @@ class PageLayer:
         these values (default: always); where not, the page gets them as data.
     selected : bool
         The layer shows ``P[selected]`` of its target.
-    follow : {"hull"} or None
-        The page computes the vertices from the target's points by this
-        rule (:data:`FOLLOW_RULES`); ``_show`` sets the artist's data.
+    follow : {"hull", "release"} or None
+        ``"hull"``: the page computes the vertices from the target's points
+        by this rule (:data:`PAGE_RULES`); ``"release"``: the kernel's data,
+        which follow the points when a drag is let go, not during it (a
+        drag's moves need not reach the kernel for it). ``_show`` sets the
+        artist's data.
     """
 
     id: str
@@ -137,13 +151,14 @@ class PageLayer:
             if self.vertices is not None or self.selected or self.target is None:
                 raise ValueError("a layer that follows its target's points has a target, "
                                  "and no vertices nor selection")
-        if self.vertices is not None:
-            if self.selected:
-                raise ValueError("a layer shows the selected point or its vertices, not both")
-            if isinstance(self.artist, Line2D) and self.artist.axes is not None \
-                    and any(_fractions(self.artist)):
-                raise TypeError("a line with vertices from a function has them in data "
-                                "coordinates (not in axes fractions)")
+        if self.vertices is not None and self.selected:
+            raise ValueError("a layer shows the selected point or its vertices, not both")
+        if (self.vertices is not None or self.selected) and self.artist.axes is not None \
+                and isinstance(self.artist, (Line2D, Text)) and not _in_3d(self.artist) \
+                and any(_fractions(self.artist)):
+            kind = "line" if isinstance(self.artist, Line2D) else "text"
+            raise TypeError(f"a {kind} with vertices from a function has them in data "
+                            "coordinates (not in axes fractions)")
         self.artist.set_animated(True)  # left out of the background
 
     def _check_3d(self) -> None:
@@ -166,7 +181,7 @@ class PageLayer:
         """Where the page takes the vertices from now (after :meth:`place`)."""
         if self.selected:
             return "selected"
-        if self.follow is not None:
+        if self.follow in PAGE_RULES:
             return "follow"
         return "weights" if self.weights is not None else "data"
 
@@ -269,7 +284,7 @@ def vertices_of(artist: Any) -> np.ndarray:
         offsets = np.ma.asarray(artist.get_offsets(), dtype=float)
         return np.ma.filled(offsets, np.nan).reshape(-1, 2)
     if isinstance(artist, Text):
-        return np.asarray(artist.get_position(), dtype=float).reshape(1, 2)
+        return _in_data(artist, np.asarray(artist.get_position(), dtype=float).reshape(1, 2))
     raise TypeError(f"no vertices for {type(artist).__name__}")  # pragma: no cover
 
 
@@ -437,33 +452,42 @@ def _check_placement(artist: Any) -> None:
         if len(artist.get_paths()) != 1:
             raise TypeError("a page scatter draws one marker shape for all its points")
     elif isinstance(artist, Text):
-        _text_offset(artist)  # raises for a text not anchored in data coordinates
+        _text_placement(artist)  # raises for a text placed otherwise
     elif isinstance(artist, Line2D):
         _fractions(artist)
 
 
-def _fractions(line: Line2D) -> tuple[bool, bool]:
-    """Which coordinates of ``line`` are axes fractions (x, y)."""
-    axes = line.axes
-    transform = line.get_transform()
-    for fractions, placed in (((False, False), axes.transData),
-                             ((False, True), axes.get_xaxis_transform()),
-                             ((True, False), axes.get_yaxis_transform()),
-                             ((True, True), axes.transAxes)):
+def _placements(axes: Any) -> tuple:
+    """``(fractions, transform)``: the ways of placing a vertex in ``axes``,
+    which coordinates (x, y) are axes fractions."""
+    return (((False, False), axes.transData),
+            ((False, True), axes.get_xaxis_transform()),
+            ((True, False), axes.get_yaxis_transform()),
+            ((True, True), axes.transAxes))
+
+
+def _fractions(artist: Line2D | Text) -> tuple[bool, bool]:
+    """Which coordinates of a line's vertices or a text's anchor are axes
+    fractions (x, y)."""
+    if isinstance(artist, Text):
+        return _text_placement(artist)[0]
+    transform = artist.get_transform()
+    for fractions, placed in _placements(artist.axes):
         if transform == placed:
             return fractions
     raise TypeError("a page line has its vertices in data coordinates or axes fractions")
 
 
-def _in_data(line: Line2D, vertices: np.ndarray) -> np.ndarray:
-    """``vertices`` of ``line`` in data coordinates of the current view."""
-    if line.axes is None:
+def _in_data(artist: Line2D | Text, vertices: np.ndarray) -> np.ndarray:
+    """``vertices`` of a line (or a text's anchor) in data coordinates of
+    the current view."""
+    if artist.axes is None:
         return vertices
-    fractions = _fractions(line)
+    fractions = _fractions(artist)
     if not any(fractions):
         return vertices
     vertices = vertices.copy()
-    limits = (line.axes.get_xlim(), line.axes.get_ylim())
+    limits = (artist.axes.get_xlim(), artist.axes.get_ylim())
     for k in (0, 1):
         if fractions[k]:
             low, high = limits[k]
@@ -472,15 +496,28 @@ def _in_data(line: Line2D, vertices: np.ndarray) -> np.ndarray:
 
 
 def _text_offset(text: Text) -> list[float]:
-    """How far (points, y up) ``text`` is drawn from its anchor in data
-    coordinates: zero for ``transData``, the shift of ``offset_copy``."""
+    """How far (points, y up) ``text`` is drawn from its anchor: zero for
+    ``transData`` (or ``transAxes``), the shift of ``offset_copy``."""
+    return _text_placement(text)[1]
+
+
+def _text_placement(text: Text) -> tuple[tuple[bool, bool], list[float]]:
+    """Which coordinates of ``text``'s anchor are axes fractions (x, y), and
+    its offset from the anchor in points (y up): its transform is one of
+    :func:`_placements` shifted by a fixed offset at most."""
     axes = text.axes
+    transform = text.get_transform()
     probe = np.array([[0.0, 0.0], [1.0, 1.0]])
-    shift = text.get_transform().transform(probe) - axes.transData.transform(probe)
-    if not np.allclose(shift[0], shift[1], atol=1e-9):
-        raise TypeError("a page text is anchored in data coordinates (offset_copy of "
-                        "ax.transData at most)")
-    return [float(v) for v in shift[0] * 72.0 / text.figure.dpi]
+    drawn_at = transform.transform(probe)
+    for fractions, placed in _placements(axes):
+        if transform == placed:
+            return fractions, [0.0, 0.0]
+    for fractions, placed in _placements(axes):
+        shift = drawn_at - placed.transform(probe)
+        if np.allclose(shift[0], shift[1], atol=1e-9):
+            return fractions, [float(v) for v in shift[0] * 72.0 / text.figure.dpi]
+    raise TypeError("a page text is anchored in data coordinates or axes fractions "
+                    "(offset_copy of ax.transData or ax.transAxes at most)")
 
 
 def _scatter_style(collection: PathCollection, common: dict) -> dict:

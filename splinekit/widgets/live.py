@@ -91,6 +91,10 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
      the vertices itself from the target's points (the convex hull,
      counter-clockwise, as :func:`splinekit.plot.convex_hull_vertices`);
      ``_show`` still sets the artist's data, for the static picture.
+     ``self._page_layer(id, artist, follow="release")``: kernel-driven
+     and depending on the points, but following them on a drag's release
+     only (a readout of the continuity): it does not make the kernel hear
+     every move; until the release the page shows what the kernel last sent.
 
    The page draws ``Line2D`` (line, dashes, markers of any matplotlib
    shape; vertices in data coordinates or, as ``axvline``'s y, in axes
@@ -99,8 +103,9 @@ Subclass :class:`LiveFigure` and, in ``__init__``:
    scatters (``PathCollection`` of ``ax.scatter``: one marker shape, sizes,
    face and edge colours and widths per point; its vertices are the
    offsets) and ``Text`` (plain text, the font matplotlib resolves, colour,
-   alignment, rotation; its one vertex is the anchor in data coordinates,
-   an ``offset_copy`` shift in points is kept), in 2-D rectilinear axes with
+   alignment, rotation; its one vertex is the anchor, sent in data
+   coordinates also when it is placed in axes fractions, an ``offset_copy``
+   shift in points is kept), in 2-D rectilinear axes with
    linear scales. Per-point sizes and colours and a text's string are
    style: the kernel sends them with each update (``W @ P`` moves the
    points, e.g. labels that follow their points). Lines in 3-D axes
@@ -838,9 +843,11 @@ class LiveFigure:
                 entry["follow"] = layer.follow
             layers.append(entry)
         # the kernel must hear every move while it draws something that
-        # moves: a visible layer of its data that depends on the points
+        # moves: a visible layer of its data that depends on the points (and
+        # follows them during a drag, not only on its release)
         kernel_moves = any(
             layer["source"] == "data" and visible[layer["id"]] and layer["target"] is not None
+            and layer.get("follow") != "release"
             for layer in layers)
         width, height = (float(v) for v in self.figure.bbox.size)
         scene = {
