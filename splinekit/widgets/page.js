@@ -1012,11 +1012,19 @@ function controlKey(spec) {
   return JSON.stringify(made);
 }
 
+/** Elements that take keys: the figure's, not the notebook's (JupyterLab's
+ * command mode takes the arrow keys of a focused range input otherwise). */
+const KEYED = new Set(["input", "select", "button"]);
+
 /** @param {Document} doc @param {string} tag @param {string} [className] @param {string} [text] */
 function element(doc, tag, className, text) {
   const node = doc.createElement(tag);
   if (className) node.className = className;
   if (text !== undefined) node.textContent = text;
+  if (KEYED.has(tag)) {
+    node.setAttribute("data-lm-suppress-shortcuts", "true"); // JupyterLab
+    node.setAttribute("data-p-suppress-shortcuts", "true"); // Notebook 7
+  }
   return node;
 }
 
