@@ -89,6 +89,12 @@ class Painter:
         self.static_version += 1
 
     def key(self, scale: float) -> tuple:
+        """What the picture at ``scale`` depends on: :meth:`view_key` and the
+        count of changes to static artists."""
+        return (*self.view_key(scale), self.static_version)
+
+    def view_key(self, scale: float) -> tuple:
+        """The scale, the figure size and every axes' view."""
         views = []
         for ax in self.figure.axes:
             views.append(tuple(float(v) for v in ax.viewLim.bounds))
@@ -96,7 +102,7 @@ class Painter:
             if ax.name == "3d":
                 views.append((ax.elev, ax.azim, ax.roll, *ax.get_w_lims()))
         size = tuple(float(v) for v in self.figure.get_size_inches())
-        return (round(float(scale), 6), size, tuple(views), self.static_version)
+        return (round(float(scale), 6), size, tuple(views))
 
     def render(self, scale: float) -> Picture:
         """The background at ``scale`` device pixels per CSS pixel: every

@@ -354,6 +354,13 @@ def _dashes(pattern: Any) -> tuple[float, list[float] | None]:
     return float(offset or 0.0), [float(v) for v in sequence]
 
 
+def _path_rows(codes: Any, vertices: Any) -> list[list]:
+    """A path as ``[[code, x, y], ...]`` (plain ints and floats)."""
+    return [[int(c), x, y] for c, (x, y) in zip(np.asarray(codes).tolist(),
+                                                 np.asarray(vertices, dtype=float).tolist(),
+                                                 strict=True)]
+
+
 def _marker_style(line: Line2D) -> dict | None:
     marker = line._marker
     if not line.get_marker() or line.get_marker() in _NO_STYLE or line.get_markersize() <= 0:
@@ -372,8 +379,7 @@ def _marker_style(line: Line2D) -> dict | None:
             and face is not None and edge is not None):
         edge[3] = face[3]  # matplotlib: an "auto" edge takes the face's alpha
     return {
-        "path": [[int(c), float(x), float(y)] for c, (x, y) in zip(codes, vertices,
-                                                                      strict=True)],
+        "path": _path_rows(codes, vertices),
         "face": face,
         "edge": edge,
         "edge_width": float(line.get_markeredgewidth()),
@@ -530,8 +536,7 @@ def _scatter_style(collection: PathCollection, common: dict) -> dict:
     codes = path.codes if path.codes is not None else [1] + [2] * (len(vertices) - 1)
     return {
         "type": "scatter", **common,
-        "path": [[int(c), float(x), float(y)] for c, (x, y) in zip(codes, vertices,
-                                                                      strict=True)],
+        "path": _path_rows(codes, vertices),
         "sizes": [float(v) for v in collection.get_sizes()],
         "faces": [_rgba(c) for c in collection.get_facecolors()],
         "edges": [_rgba(c) for c in collection.get_edgecolors()],

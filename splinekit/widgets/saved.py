@@ -44,12 +44,14 @@ back raises :class:`RuntimeError`).
 from __future__ import annotations
 
 import base64
+import contextlib
+import dataclasses
 import hashlib
 import itertools
 import json
 import math
 import zlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from typing import Any
 
 import numpy as np
@@ -82,9 +84,34 @@ def _synced(page: Any) -> list[str]:
                   if name not in _SKIPPED and not name.startswith(("_model_", "_view_")))
 
 
+class _NotPlain(Exception):
+    """A value that only a JSON round trip makes plain."""
+
+
 def _plain(value: Any) -> Any:
-    """A trait value as JSON has it (tuples as lists, numpy scalars as numbers)."""
-    return json.loads(json.dumps(value, default=_json_default))
+    """A trait value as JSON has it (tuples as lists, numpy scalars as numbers):
+    a copy made of dicts with string keys, lists, strings, numbers, booleans
+    and None as they are, else what a JSON round trip gives."""
+    try:
+        return _walk(value)
+    except _NotPlain:
+        return json.loads(json.dumps(value, default=_json_default))
+
+
+def _walk(value: Any) -> Any:
+    kind = type(value)
+    if kind is float or kind is int or kind is str or kind is bool or value is None:
+        return value
+    if kind is list or kind is tuple:
+        return [_walk(item) for item in value]
+    if kind is dict:
+        out = {}
+        for key, item in value.items():
+            if type(key) is not str:
+                raise _NotPlain
+            out[key] = _walk(item)
+        return out
+    raise _NotPlain
 
 
 def _json_default(value: Any) -> Any:
@@ -107,6 +134,57 @@ def _page_of(figure: Any) -> Any:
     return page
 
 
+def _fingerprint(value: Any) -> Any:
+    """``value`` (a figure's state entry) as something hashable that is equal
+    exactly when the value is: arrays by dtype, shape and bytes; anything
+    else unknown by its type and ``repr`` (at worst never equal: a picture
+    rendered again)."""
+    if isinstance(value, np.ndarray):
+        return ("ndarray", value.dtype.str, value.shape, value.tobytes())
+    if isinstance(value, dict):
+        return ("dict", tuple(sorted(((repr(k), _fingerprint(v)) for k, v in value.items()),
+                                     key=lambda item: item[0])))
+    if isinstance(value, (list, tuple)):
+        return (type(value).__name__, tuple(_fingerprint(v) for v in value))
+    if isinstance(value, (set, frozenset)):
+        return (type(value).__name__, tuple(sorted(repr(v) for v in value)))
+    return (type(value).__name__, repr(value))
+
+
+@contextlib.contextmanager
+def _pictures_by_state(page: Any) -> Iterator[None]:
+    """While the tables are made: a background already rendered for the same
+    figure state, selection and view is not rendered again.
+
+    A background is what ``_show`` draws from the state (``_compute`` is
+    pure) in the view of :meth:`.background.Painter.key`; the painter's key
+    also counts every change of a static artist, so a control that goes
+    back and forth (a menu, a readout shown and hidden) would render the
+    same picture again each time. The picture is the one rendered then;
+    its key is the painter's key now (what the figure compares)."""
+    owner = getattr(page, "_owner", None)
+    painter = getattr(owner, "painter", None)
+    if painter is None or not hasattr(owner, "_state") or "render" in vars(painter):
+        yield
+        return
+    render, rendered = painter.render, {}
+
+    def render_once(scale: float) -> Any:
+        selected = tuple((name, owner._selected(name)) for name, _ax, _p in owner._targets())
+        seen = (painter.view_key(scale), _fingerprint(owner._state), _fingerprint(selected),
+                getattr(owner, "language", None))
+        picture = rendered.get(seen)
+        if picture is None:
+            picture = rendered[seen] = render(scale)
+        return dataclasses.replace(picture, key=painter.key(scale))
+
+    painter.render = render_once
+    try:
+        yield
+    finally:
+        del painter.render
+
+
 class _Driver:
     """The page's side of one figure, in Python: messages and page-set traits
     as the page sends them, snapshots of what it gets back."""
@@ -114,6 +192,8 @@ class _Driver:
     def __init__(self, page: Any):
         self.page = page
         self.seq = 0
+        self._names = _synced(page)
+        self._last: dict[str, tuple] = {}
         self.message({"type": "view", "dpr": 1.0, "fit": 1.0})
         self.ack_pictures()
 
@@ -141,9 +221,17 @@ class _Driver:
         self.ack_pictures()
 
     def snapshot(self) -> dict:
-        page = self.page
-        return {name: (bytes(getattr(page, name)) if isinstance(getattr(page, name), bytes)
-                       else _plain(getattr(page, name))) for name in _synced(page)}
+        """The synced traits as JSON has them (bytes as they are); a trait
+        not set again since the last snapshot is not converted again."""
+        page, last, out = self.page, self._last, {}
+        for name in self._names:
+            value = getattr(page, name)
+            seen = last.get(name)
+            if seen is None or seen[0] is not value:
+                seen = last[name] = (value, bytes(value) if isinstance(value, bytes)
+                                     else _plain(value))
+            out[name] = seen[1]
+        return out
 
 
 def _matrices(snapshot: dict) -> dict[str, bytes]:
@@ -179,6 +267,11 @@ class _Tables:
         self.coordinates: dict[str, dict] = {}
         self.picks: dict[str, list] = {}
         self.pair_steps: dict[str, float] = {}
+        # what size() keeps between calls
+        self._entry_texts: dict[int, tuple[dict, str]] = {}
+        self._images_json: tuple[list | None, str] = (None, "")
+        self._matrix_counts: dict[str, int] = {}
+        self._stream: tuple[list, Any, int] = ([], zlib.compressobj(6), 0)
 
     def _pool(self, pool: list, ids: dict, data: bytes) -> int:
         key = hashlib.sha256(data).hexdigest()
@@ -188,7 +281,25 @@ class _Tables:
         return ids[key]
 
     def patch(self, snapshot: dict) -> dict:
-        """What differs in ``snapshot`` from the saved state."""
+        """What differs in ``snapshot`` from the saved state (pictures and
+        matrices as indices into the pools)."""
+        return self.pooled(self.difference(snapshot))
+
+    def pooled(self, difference: dict) -> dict:
+        """A :meth:`difference` with its picture and matrices pooled."""
+        patch = {}
+        for name, value in difference.items():
+            if name == "image":
+                value = self._pool(self.images, self._image_ids, value)
+            elif name == "weights":
+                value = {layer: self._pool(self.matrices, self._matrix_ids, data)
+                         for layer, data in value.items()}
+            patch[name] = value
+        return patch
+
+    def difference(self, snapshot: dict) -> dict:
+        """What differs in ``snapshot`` from the saved state, the picture and
+        the matrices as bytes."""
         base, patch = self.base, {}
         for name, value in snapshot.items():
             if name in ("weights", "image"):
@@ -198,13 +309,11 @@ class _Tables:
                 index = _without(value, "version")
                 if matrices != self.base_matrices or index != _without(base[name], "version"):
                     patch["weights_index"] = index
-                    patch["weights"] = {
-                        layer: self._pool(self.matrices, self._matrix_ids, data)
-                        for layer, data in matrices.items()}
+                    patch["weights"] = matrices
             elif name == "image_meta":
                 meta = _without(value, "version")
                 if snapshot["image"] != base["image"] or meta != _without(base[name], "version"):
-                    patch["image"] = self._pool(self.images, self._image_ids, snapshot["image"])
+                    patch["image"] = snapshot["image"]
                     patch["image_meta"] = meta
             elif name in _MERGED and isinstance(value, dict) and set(value) == set(base[name]):
                 counter = _COUNTERS.get(name)
@@ -235,11 +344,62 @@ class _Tables:
                 patch["image"] = image_map[patch["image"]]
             if "weights" in patch:
                 patch["weights"] = {k: matrix_map[v] for k, v in patch["weights"].items()}
+        self._entry_texts.clear()  # the patches were renumbered
         self.images = [self.images[i] for i in used_images]
         self.matrices = [self.matrices[i] for i in used]
         self._image_ids = {k: image_map[v] for k, v in self._image_ids.items() if v in image_map}
         self._matrix_ids = {k: matrix_map[v] for k, v in self._matrix_ids.items()
                             if v in matrix_map}
+
+    def size(self) -> int:
+        """:func:`table_size` of :meth:`as_dict`, from parts kept between
+        calls: each entry's JSON, the pictures' JSON, and the matrices'
+        buffer compressed as far as the pool is unchanged (the pool only
+        grows, but for :meth:`prune`)."""
+        tables = self.as_dict()
+        parts = []
+        for key, value in tables.items():
+            if key == "entries":
+                text = "[" + ",".join(self._entry_json(entry) for entry in value) + "]"
+            elif key == "images":
+                if self._images_json[0] != value:
+                    self._images_json = (list(value), _json(value))
+                text = self._images_json[1]
+            elif key == "matrices":
+                text = _json(self._offsets())
+            else:
+                text = _json(value)
+            parts.append(_json(key) + ":" + text)
+        text = ("{" + ",".join(parts) + "}").encode()
+        return _b64_length(len(zlib.compress(text, 6))) + _b64_length(self._matrices_z())
+
+    def _entry_json(self, entry: dict) -> str:
+        seen = self._entry_texts.get(id(entry))
+        if seen is None or seen[0] is not entry:
+            seen = self._entry_texts[id(entry)] = (entry, _json(entry))
+        return seen[1]
+
+    def _offsets(self) -> list[list[int]]:
+        offsets, offset = [], 0
+        for text in self.matrices:
+            count = self._matrix_counts.get(text)
+            if count is None:
+                count = self._matrix_counts[text] = len(base64.b64decode(text)) // 8
+            offsets.append([offset, count])
+            offset += count
+        return offsets
+
+    def _matrices_z(self) -> int:
+        """Bytes of the pooled matrices' buffer compressed (zlib, level 6)."""
+        fed, stream, length = self._stream
+        if len(fed) > len(self.matrices) or any(
+                a is not b for a, b in zip(fed, self.matrices, strict=False)):
+            fed, stream, length = [], zlib.compressobj(6), 0
+        for text in self.matrices[len(fed):]:
+            length += len(stream.compress(base64.b64decode(text)))
+            fed.append(text)
+        self._stream = (fed, stream, length)
+        return length + len(stream.copy().flush())
 
     def as_dict(self) -> dict:
         return {"images": self.images, "matrices": self.matrices, "entries": self.entries,
@@ -311,6 +471,10 @@ class _Saver:
         self.base = self.driver.snapshot()
         self.values = self.base.get("values", {})
         self.tables = _Tables(self.base)
+        #: what the page gets for settings made from the saved state, by the
+        #: settings (a control's stop, a menu's option and a slider's stop):
+        #: the same whichever way the figure went there, so computed once
+        self._reached: dict[str, dict] = {}
 
     def specs(self, snapshot: dict | None = None) -> dict[str, dict]:
         snapshot = snapshot or self.base
@@ -330,7 +494,7 @@ class _Saver:
         for name in reversed(list(names)):
             self.set(name, self.values[name])
         for _ in range(3):
-            patch = self.tables.patch(self.driver.snapshot())
+            patch = self.tables.difference(self.driver.snapshot())
             if not patch:
                 return
             if set(patch) == {"message"}:
@@ -341,7 +505,7 @@ class _Saver:
             for name in shown:
                 if name in specs and specs[name].get("kind") != "readout":
                     self.set(name, self.values[name])
-        patch = self.tables.patch(self.driver.snapshot())
+        patch = self.tables.difference(self.driver.snapshot())
         if patch:
             raise RuntimeError("the figure did not come back to its saved state: "
                                f"{sorted(patch)} differ")
@@ -360,6 +524,21 @@ class _Saver:
         for name, value in settings.items():
             self.set(name, value)
         return self.tables.patch(self.driver.snapshot())
+
+    def recall(self, settings: dict) -> dict | None:
+        """The patch of ``settings`` (made from the saved state) if it was
+        reached before, pooled in the tables now; else None."""
+        difference = self._reached.get(_settings_key(settings))
+        return None if difference is None else self.tables.pooled(difference)
+
+    def reach(self, settings: dict, moves: dict) -> dict:
+        """Make ``moves`` (the rest of the way to ``settings``, from where the
+        figure is) as the page does; the patch, kept for :meth:`recall`."""
+        for name, value in moves.items():
+            self.set(name, value)
+        difference = self.tables.difference(self.driver.snapshot())
+        self._reached[_settings_key(settings)] = difference
+        return self.tables.pooled(difference)
 
     def coordinates(self) -> None:
         """Sliders that show a coordinate of the selected point and move it
@@ -380,7 +559,7 @@ class _Saver:
                 continue
             for target, points in moved.items():
                 before = base_points.get(target, [])
-                changed = [(i, k) for i, (p, q) in enumerate(zip(points, before))
+                changed = [(i, k) for i, (p, q) in enumerate(zip(points, before, strict=False))
                            for k in range(len(p)) if p[k] != q[k]]
                 if (len(changed) == 1 and changed[0][0] == selected.get(target)
                         and _same(points[changed[0][0]][changed[0][1]], to)):
@@ -416,13 +595,19 @@ class _Saver:
             if step is not None:
                 tables.steps[name] = step
             sliding = spec.get("kind") in ("slider", "int-slider")
+            moved = False
             for stop in stops:
                 if _same(stop, self.values.get(name)):
                     continue
-                tables.entries.append({"set": {name: stop}, "patch": self.entry({name: stop})})
-                if not sliding:  # a menu's option from the saved state (a slider's
-                    self.restore([name])  # stops follow each other, as a drag)
-            self.restore([name])
+                settings = {name: stop}
+                patch = self.recall(settings)
+                if patch is None:
+                    patch, moved = self.reach(settings, settings), True
+                    if not sliding:  # a menu's option from the saved state (a slider's
+                        self.restore([name])  # stops follow each other, as a drag)
+                tables.entries.append({"set": settings, "patch": patch})
+            if moved:
+                self.restore([name])
 
     def pairs(self, budget: int) -> list[str]:
         """Products of a menu and a slider it changes (its range, whether it
@@ -452,11 +637,11 @@ class _Saver:
         levels = sorted(PAIR_STOPS)
         chosen: dict[tuple, int] = {}
         spent = {}
-        start = table_size(self.tables.as_dict())
+        start = self.tables.size()
         for menu, option, slider, spec in wanted:
             key = (menu, option, slider)
             self._product(menu, option, slider, spec, levels[0])
-            now = table_size(self.tables.as_dict())
+            now = self.tables.size()
             spent[key] = now - start
             start = now
             chosen[key] = levels[0]
@@ -466,7 +651,7 @@ class _Saver:
                 break  # the dearest products go first, until the rest fits
             self._drop(menu, option, slider)
             left_out.add(f"{menu} x {slider}")
-            start = table_size(self.tables.as_dict())
+            start = self.tables.size()
         wanted = [w for w in wanted if f"{w[0]} x {w[2]}" not in left_out]
         order = sorted(wanted, key=lambda w: spent[w[:3]])
         for level in levels[1:]:
@@ -476,11 +661,11 @@ class _Saver:
                     continue
                 self._drop(menu, option, slider)
                 self._product(menu, option, slider, spec, level)
-                now = table_size(self.tables.as_dict())
+                now = self.tables.size()
                 if now > budget:  # too much after all: back to the coarser one
                     self._drop(menu, option, slider)
                     self._product(menu, option, slider, spec, chosen[key])
-                    now = table_size(self.tables.as_dict())
+                    now = self.tables.size()
                 else:
                     chosen[key] = level
                 spent[key] += now - start
@@ -491,12 +676,19 @@ class _Saver:
         return sorted(left_out)
 
     def _product(self, menu: str, option: Any, slider: str, spec: dict, most: int) -> None:
-        self.set(menu, option)
+        moved = False
         for stop in _stops(spec, most)[0]:
-            self.tables.entries.append({"set": {menu: option, slider: stop},
-                                        "patch": self.entry({slider: stop})})
-        self.set(slider, self.values[slider])
-        self.restore([menu])
+            settings = {menu: option, slider: stop}
+            patch = self.recall(settings)
+            if patch is None:
+                if not moved:
+                    self.set(menu, option)
+                    moved = True
+                patch = self.reach(settings, {slider: stop})
+            self.tables.entries.append({"set": settings, "patch": patch})
+        if moved:
+            self.set(slider, self.values[slider])
+            self.restore([menu])
 
     def _drop(self, menu: str, option: Any, slider: str) -> None:
         """Forget a product's entries (and what only they held in the pools)."""
@@ -514,8 +706,11 @@ class _Saver:
             alone = star.get(json.dumps({slider: stop}, sort_keys=True))
             if alone is None:
                 continue
-            both = self.entry({menu: option, slider: stop})
-            self.restore([menu, slider])
+            settings = {menu: option, slider: stop}
+            both = self.recall(settings)
+            if both is None:
+                both = self.reach(settings, settings)
+                self.restore([menu, slider])
             merged = dict(star[json.dumps({menu: option}, sort_keys=True)])
             for key, value in alone.items():
                 if key in _MERGED and key in merged and "full" not in value:
@@ -557,6 +752,19 @@ class _Saver:
 
     def _readouts(self) -> set[str]:
         return {n for n, s in self.specs().items() if s.get("kind") == "readout"}
+
+
+def _settings_key(settings: dict) -> str:
+    return json.dumps(list(settings.items()))
+
+
+def _json(value: Any) -> str:
+    return json.dumps(value, separators=(",", ":"))
+
+
+def _b64_length(count: int) -> int:
+    """Characters of ``count`` bytes in base64."""
+    return 4 * ((count + 2) // 3)
 
 
 def _packed(tables: dict) -> tuple[str, str]:
@@ -613,6 +821,11 @@ def saved_state(figure: Any, tables: bool = True, budget: int = BUDGET) -> dict:
     if not isinstance(budget, int) or isinstance(budget, bool) or budget <= 0:
         raise ValueError(f"budget must be a positive whole number of bytes, got {budget!r}")
     page = _page_of(figure)
+    with _pictures_by_state(page):
+        return _saved_state(page, tables, budget)
+
+
+def _saved_state(page: Any, tables: bool, budget: int) -> dict:
     saver = _Saver(page)
     state: dict[str, Any] = {}
     for name, value in saver.base.items():
@@ -628,7 +841,7 @@ def saved_state(figure: Any, tables: bool = True, budget: int = BUDGET) -> dict:
         saver.tables = _Tables(saver.base)
         saver.tables.coordinates = coordinates
         saver.star(most)
-        size = table_size(saver.tables.as_dict())
+        size = saver.tables.size()
         if size <= budget or most <= 11:
             break
         most = max(11, most // 2 + 1)
