@@ -98,20 +98,33 @@ def _plain(value: Any) -> Any:
         return json.loads(json.dumps(value, default=_json_default))
 
 
+#: The types JSON keeps as they are.
+_SCALARS = frozenset({str, int, float, bool, type(None)})
+
+
 def _walk(value: Any) -> Any:
     kind = type(value)
-    if kind is float or kind is int or kind is str or kind is bool or value is None:
-        return value
     if kind is list or kind is tuple:
-        return [_walk(item) for item in value]
+        return [item if type(item) in _SCALARS else _walk(item) for item in value]
     if kind is dict:
         out = {}
         for key, item in value.items():
             if type(key) is not str:
                 raise _NotPlain
-            out[key] = _walk(item)
+            out[key] = item if type(item) in _SCALARS else _walk(item)
         return out
+    if kind in _SCALARS:
+        return value
     raise _NotPlain
+
+
+def _equal(value: Any, plain: Any) -> bool:
+    """Whether a trait value equals a plain one (then it is that one as
+    JSON has it: equal numbers, lists for tuples)."""
+    try:
+        return bool(value == plain)
+    except (TypeError, ValueError):  # an array inside: not plain
+        return False
 
 
 def _json_default(value: Any) -> Any:
@@ -194,6 +207,8 @@ class _Driver:
         self.seq = 0
         self._names = _synced(page)
         self._last: dict[str, tuple] = {}
+        #: the saved state's snapshot, once taken
+        self.saved: dict[str, Any] = {}
         self.message({"type": "view", "dpr": 1.0, "fit": 1.0})
         self.ack_pictures()
 
@@ -221,15 +236,20 @@ class _Driver:
         self.ack_pictures()
 
     def snapshot(self) -> dict:
-        """The synced traits as JSON has them (bytes as they are); a trait
-        not set again since the last snapshot is not converted again."""
-        page, last, out = self.page, self._last, {}
+        """The synced traits as JSON has them (bytes as they are): a trait
+        not set again since the last snapshot is not converted again, one
+        equal to the saved state is the saved state's value (what differs
+        from it is all a patch holds)."""
+        page, last, saved, out = self.page, self._last, self.saved, {}
         for name in self._names:
             value = getattr(page, name)
             seen = last.get(name)
             if seen is None or seen[0] is not value:
-                seen = last[name] = (value, bytes(value) if isinstance(value, bytes)
-                                     else _plain(value))
+                if name in saved and _equal(value, saved[name]):
+                    seen = (value, saved[name])
+                else:
+                    seen = (value, bytes(value) if isinstance(value, bytes) else _plain(value))
+                last[name] = seen
             out[name] = seen[1]
         return out
 
@@ -268,7 +288,7 @@ class _Tables:
         self.picks: dict[str, list] = {}
         self.pair_steps: dict[str, float] = {}
         # what size() keeps between calls
-        self._entry_texts: dict[int, tuple[dict, str]] = {}
+        self._entry_texts: dict[int, tuple[dict, tuple, list[str]]] = {}
         self._images_json: tuple[list | None, str] = (None, "")
         self._matrix_counts: dict[str, int] = {}
         self._stream: tuple[list, Any, int] = ([], zlib.compressobj(6), 0)
@@ -344,7 +364,6 @@ class _Tables:
                 patch["image"] = image_map[patch["image"]]
             if "weights" in patch:
                 patch["weights"] = {k: matrix_map[v] for k, v in patch["weights"].items()}
-        self._entry_texts.clear()  # the patches were renumbered
         self.images = [self.images[i] for i in used_images]
         self.matrices = [self.matrices[i] for i in used]
         self._image_ids = {k: image_map[v] for k, v in self._image_ids.items() if v in image_map}
@@ -374,10 +393,30 @@ class _Tables:
         return _b64_length(len(zlib.compress(text, 6))) + _b64_length(self._matrices_z())
 
     def _entry_json(self, entry: dict) -> str:
+        """``_json(entry)``: its text kept but for the pool indices of its
+        patch, which :meth:`prune` renumbers."""
+        patch = entry.get("patch")
+        if list(entry) != ["set", "patch"] or not isinstance(patch, dict):
+            return _json(entry)
         seen = self._entry_texts.get(id(entry))
-        if seen is None or seen[0] is not entry:
-            seen = self._entry_texts[id(entry)] = (entry, _json(entry))
-        return seen[1]
+        if seen is None or seen[0] is not entry or seen[1] != tuple(patch):
+            pieces, text = [], '{"set":' + _json(entry["set"]) + ',"patch":{'
+            for number, (key, value) in enumerate(patch.items()):
+                text += ("," if number else "") + _json(key) + ":"
+                if key in ("image", "weights"):
+                    pieces.append(text)
+                    text = ""
+                else:
+                    text += _json(value)
+            pieces.append(text + "}}")
+            seen = self._entry_texts[id(entry)] = (entry, tuple(patch), pieces)
+        pieces, filled = seen[2], []
+        indices = iter(_json(patch[key]) for key in patch if key in ("image", "weights"))
+        for piece in pieces[:-1]:
+            filled.append(piece)
+            filled.append(next(indices))
+        filled.append(pieces[-1])
+        return "".join(filled)
 
     def _offsets(self) -> list[list[int]]:
         offsets, offset = [], 0
@@ -469,6 +508,7 @@ class _Saver:
     def __init__(self, page: Any):
         self.driver = _Driver(page)
         self.base = self.driver.snapshot()
+        self.driver.saved = self.base
         self.values = self.base.get("values", {})
         self.tables = _Tables(self.base)
         #: what the page gets for settings made from the saved state, by the
@@ -821,8 +861,23 @@ def saved_state(figure: Any, tables: bool = True, budget: int = BUDGET) -> dict:
     if not isinstance(budget, int) or isinstance(budget, bool) or budget <= 0:
         raise ValueError(f"budget must be a positive whole number of bytes, got {budget!r}")
     page = _page_of(figure)
-    with _pictures_by_state(page):
+    with page.hold_sync(), _unheard(page), _pictures_by_state(page):
         return _saved_state(page, tables, budget)
+
+
+@contextlib.contextmanager
+def _unheard(page: Any) -> Iterator[None]:
+    """Nothing goes to a page while the figure is moved through its stops
+    (no answers, no echoes of the values set, no trait updates: they are
+    held by ``hold_sync`` and go once, as they are at the end)."""
+    if "_send" in vars(page):
+        yield
+        return
+    page._send = lambda *args, **kwargs: None
+    try:
+        yield
+    finally:
+        del page._send
 
 
 def _saved_state(page: Any, tables: bool, budget: int) -> dict:
