@@ -79,6 +79,10 @@ FOLLOW_RULES = ("hull", "release")
 #: The rules by which the page itself computes a layer from the points.
 PAGE_RULES = ("hull",)
 
+#: How many ``W`` a layer keeps, the last ones made, by their key (a control
+#: that goes back and forth does not make them again).
+KEPT_WEIGHTS = 8
+
 #: How far ``W @ P`` may be from a layer's vertices, relative to their size.
 TOLERANCE = 1e-9
 
@@ -134,7 +138,7 @@ class PageLayer:
     selected: bool = False
     follow: str | None = None
     weights: np.ndarray | None = field(default=None, init=False, repr=False)
-    _made: tuple[Any, np.ndarray] | None = field(default=None, init=False, repr=False)
+    _made: list[tuple[Any, np.ndarray]] = field(default_factory=list, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._check_3d()
@@ -204,14 +208,18 @@ class PageLayer:
         if points is None or (self.linear is not None and not self.linear(computed)):
             return
         key = (len(points), self.key(computed) if self.key is not None else None)
-        if self._made is None or self._made[0] != key:
+        kept = next((i for i, (made_for, _) in enumerate(self._made) if not made_for != key),
+                    None)
+        if kept is None:
             try:
                 made = linear_weights(lambda unit: self.vertices(computed, unit), len(points))
             except (ValueError, ArithmeticError) as error:
                 raise LayerMismatch(f"page layer {self.id!r}: no W from unit points "
                                     f"({error})") from error
-            self._made = (key, made)
-        weights = self._made[1]
+        else:
+            made = self._made.pop(kept)[1]
+        self._made = [*self._made[-(KEPT_WEIGHTS - 1):], (key, made)]
+        weights = made
         worst = _mismatch(weights, points, drawn_now)
         if worst > TOLERANCE:
             raise LayerMismatch(
