@@ -292,6 +292,7 @@ class _Tables:
         self._images_json: tuple[list | None, str] = (None, "")
         self._matrix_counts: dict[str, int] = {}
         self._stream: tuple[list, Any, int] = ([], zlib.compressobj(6), 0)
+        self._json_stream: tuple[str | None, list[str], Any, int] = (None, [], None, 0)
 
     def _pool(self, pool: list, ids: dict, data: bytes) -> int:
         key = hashlib.sha256(data).hexdigest()
@@ -372,15 +373,19 @@ class _Tables:
 
     def size(self) -> int:
         """:func:`table_size` of :meth:`as_dict`, from parts kept between
-        calls: each entry's JSON, the pictures' JSON, and the matrices'
-        buffer compressed as far as the pool is unchanged (the pool only
-        grows, but for :meth:`prune`)."""
+        calls: each entry's JSON, the pictures' JSON, and both compressed
+        streams (zlib's output does not depend on how its input is cut) as
+        far as they are unchanged: the tables' JSON up to its last entry
+        while the pools stay as they are and entries are only added, the
+        matrices' buffer while the pool only grows."""
         tables = self.as_dict()
-        parts = []
+        head, tail = [], []
         for key, value in tables.items():
             if key == "entries":
-                text = "[" + ",".join(self._entry_json(entry) for entry in value) + "]"
-            elif key == "images":
+                head.append(("," if head else "") + _json(key) + ":[")
+                tail = ["]"]
+                continue
+            if key == "images":
                 if self._images_json[0] != value:
                     self._images_json = (list(value), _json(value))
                 text = self._images_json[1]
@@ -388,9 +393,23 @@ class _Tables:
                 text = _json(self._offsets())
             else:
                 text = _json(value)
-            parts.append(_json(key) + ":" + text)
-        text = ("{" + ",".join(parts) + "}").encode()
-        return _b64_length(len(zlib.compress(text, 6))) + _b64_length(self._matrices_z())
+            (tail if tail else head).append(("," if tail or len(head) else "") + _json(key) + ":"
+                                            + text)
+        head_text = "{" + "".join(head)
+        tail_text = "".join(tail) + "}"
+        texts = [self._entry_json(entry) for entry in self.entries]
+        fed_head, fed, stream, length = self._json_stream
+        if fed_head != head_text or len(fed) > len(texts) or any(
+                a != b for a, b in zip(fed, texts, strict=False)):
+            fed, stream = [], zlib.compressobj(6)
+            fed_head, length = head_text, len(stream.compress(head_text.encode()))
+        for text in texts[len(fed):]:
+            length += len(stream.compress((("," if fed else "") + text).encode()))
+            fed.append(text)
+        self._json_stream = (fed_head, fed, stream, length)
+        rest = stream.copy()
+        compressed = length + len(rest.compress(tail_text.encode())) + len(rest.flush())
+        return _b64_length(compressed) + _b64_length(self._matrices_z())
 
     def _entry_json(self, entry: dict) -> str:
         """``_json(entry)``: its text kept but for the pool indices of its
