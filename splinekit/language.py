@@ -309,4 +309,46 @@ def translate(value: str, language: str | None = None) -> str | None:
         else:
             _note(english)
             return _fill(translated, fields)
+    english = _original(value, language)
+    if english is not None:  # written in the language already (text() at the time)
+        _note(english)
+        return value
+    return None
+
+
+@functools.cache
+def _translations(language: str) -> tuple[dict[str, str], list[tuple[str, re.Pattern]]]:
+    """The table read backwards: translation -> English entry, and the
+    entries with fields as patterns over their translation."""
+    table = catalogue(language)
+    exact = {translated: english for english, translated in table.items()}
+    found = []
+    for english, translated in table.items():
+        parts = _FIELD.split(translated)
+        if len(parts) == 1:
+            continue
+        seen: set[str] = set()
+        regex = ""
+        for i, part in enumerate(parts):
+            if i % 2 == 0:
+                regex += re.escape(part)
+            else:
+                regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
+                seen.add(part)
+        found.append((english, re.compile(regex + r"\Z", re.DOTALL)))
+    found.sort(key=lambda item: -len(_FIELD.sub("", item[0])))
+    return exact, found
+
+
+def _original(value: str, language: str) -> str | None:
+    """The English entry whose translation ``value`` is (its fields in the
+    language too), or None."""
+    exact, patterns = _translations(language)
+    if value in exact:
+        return exact[value]
+    for english, pattern in patterns:
+        match = pattern.match(value)
+        if match is not None and all(translate(part, language) is not None
+                                     for part in match.groupdict().values()):
+            return english
     return None

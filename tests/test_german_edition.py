@@ -74,6 +74,15 @@ def _printed(cell: nbformat.NotebookNode) -> str:
     return "".join(o.text for o in cell.get("outputs", []) if o.output_type == "stream")
 
 
+#: A number as a lesson prints it (the words around it may be German).
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _numbers(text: str) -> list[str]:
+    """The numbers in printed text, in order, as printed."""
+    return _NUMBER.findall(text)
+
+
 def _output_kinds(cell: nbformat.NotebookNode) -> list[tuple[str, ...]]:
     """The kinds of a cell's outputs in order: pictures, HTML, live figures,
     printed text (stdout or stderr, one entry however many messages)."""
@@ -90,7 +99,9 @@ def _output_kinds(cell: nbformat.NotebookNode) -> list[tuple[str, ...]]:
 def test_the_german_notebook_is_executed_like_the_english_one(source):
     """Every code cell ran, and shows the same kinds of output as in English
     (the same pictures, prints, live figures); the numbers a test compares
-    (# NBVAL_CHECK_OUTPUT) are printed the same in both editions."""
+    (# NBVAL_CHECK_OUTPUT) are printed the same in both editions (the words
+    around them are the edition's: the library's own printouts, such as the
+    arc-length lookup's steps, speak the lesson's language)."""
     english, german = _read(source), _read(translations.german_path(source))
     for i, (en, de) in enumerate(zip(english.cells, german.cells, strict=True)):
         if en.cell_type != "code":
@@ -98,7 +109,8 @@ def test_the_german_notebook_is_executed_like_the_english_one(source):
         assert de.execution_count is not None, f"cell {i} was not run"
         assert _output_kinds(de) == _output_kinds(en), f"cell {i}"
         if en.source.startswith("# NBVAL_CHECK_OUTPUT"):
-            assert _printed(de) == _printed(en), f"cell {i}"
+            assert _numbers(_printed(de)) == _numbers(_printed(en)), f"cell {i}"
+            assert _printed(de).count("\n") == _printed(en).count("\n"), f"cell {i}"
     assert "widgets" not in german.metadata       # stripped like the English lessons
 
 
