@@ -14,8 +14,15 @@ import pytest
 
 from splinekit.widgets import BlendingExplorer, CurveEditor
 from splinekit.widgets.export import figure_html, page_scripts, save_html
-from splinekit.widgets.saved import _COUNTERS, BUDGET, MAX_STOPS, _Saver, pack_tables, \
-    saved_state, table_size
+from splinekit.widgets.saved import (
+    _COUNTERS,
+    BUDGET,
+    MAX_STOPS,
+    _Saver,
+    pack_tables,
+    saved_state,
+    table_size,
+)
 
 
 @pytest.fixture(scope="module")
@@ -107,7 +114,8 @@ def test_tables_hold_what_the_kernel_shows_at_sampled_stops(editor_state):
     tables = state["tables"]
     fresh = _Saver(CurveEditor().page)
     entries = tables["entries"]
-    sample = entries[:: max(1, len(entries) // 25)] + [e for e in entries if len(e["set"]) == 2][::40]
+    pairs = [e for e in entries if len(e["set"]) == 2]
+    sample = entries[:: max(1, len(entries) // 25)] + pairs[::40]
     assert len(sample) >= 20
     for entry in sample:
         got = fresh.entry(entry["set"])
@@ -137,7 +145,8 @@ def test_saved_without_tables_is_the_traits_only():
     assert "tables" not in state and state["scene"]["layers"]
 
 
-_REMOTE = re.compile(r"""(?:src|href|action)\s*=\s*["']?\s*(?:https?:)?//|url\(\s*["']?(?:https?:)?//|"""
+_REMOTE = re.compile(r"""(?:src|href|action)\s*=\s*["']?\s*(?:https?:)?//|"""
+                     r"""url\(\s*["']?(?:https?:)?//|"""
                      r"""import\s*\(?\s*["'](?:https?:)?//""", re.IGNORECASE)
 
 

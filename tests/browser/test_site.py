@@ -661,7 +661,8 @@ def _library_curve_differs(figure, kind: str) -> float:
     P = np.asarray(snap["points"]["points"], dtype=float)
     curve = editor_kind(kind).make(P, (0.0, 0.0, 0.0))
     expected = curve(plot.curve_samples(curve, 64))
-    drawn = np.asarray(next(l for l in snap["layers"] if l["id"] == "curve")["vertices"],
+    curve_layer = next(layer for layer in snap["layers"] if layer["id"] == "curve")
+    drawn = np.asarray(curve_layer["vertices"],
                        dtype=float)
     assert drawn.shape == expected.shape, (drawn.shape, expected.shape)
     return float(np.max(np.abs(drawn - expected)))
