@@ -15,7 +15,11 @@ back), in a notebook of its own:
   JupyterLab's "Restart Kernel" does): the next drag shows "This figure's
   kernel is gone" within 7 s; from then on the page sends nothing, still
   moves the points it draws itself, hides the layers the kernel drew, and
-  no JavaScript error reaches the console.
+  no JavaScript error reaches the console;
+- the page reloaded with the kernel alive (the default CurveEditor, in a
+  notebook of its own, saved after a drag): JupyterLab comes back with the
+  same kernel and, without the cell run again, the figure is live again,
+  the point where it was let go, and a second drag reaches the kernel.
 
 The times measured are printed at the end of the run (``MEASUREMENTS``).
 """
@@ -343,3 +347,72 @@ def _page_points(page, figure):
         return live._to_css(geo, canvas.bounding_box(), (x, y))
 
     return where
+
+
+#: The default editor (its drags the page draws itself: the kernel hears the release).
+RELOAD_CELLS = ["from splinekit.widgets import CurveEditor",
+                "editor = CurveEditor()\neditor.widget"]
+
+
+def _drag_and_hold(page, figure, index: int, offset: tuple[float, float]) -> list[float]:
+    """Drag point ``index`` by ``offset`` (CSS px) and let go; once the
+    kernel has it, the point the kernel holds (within 2.5 px of the release)."""
+    start = _point_css(page, figure, index)
+    end = (start[0] + offset[0], start[1] + offset[1])
+    jlab.drag(page, figure, start, end, steps=15, pause_ms=30)
+    live.settle(page, figure, "editor", "a drag", timeout=30)
+    held = _point_css(page, figure, index)
+    miss = max(abs(held[0] - end[0]), abs(held[1] - end[1]))
+    assert miss < 2.5, f"the point ended {miss:.1f} px from the release"
+    return live.geometry(page, "editor")["targets"][0]["points"][index]
+
+
+def test_a_page_reload_with_the_kernel_alive(browser, lab):
+    name = "page_reload.ipynb"
+    jlab.write_notebook(lab.root / name, RELOAD_CELLS)
+    context, page = new_page(browser)
+    page.console_errors = []
+    page.on("console", lambda message: page.console_errors.append(
+        f"{message.text} ({message.location.get('url', '')})") if message.type == "error"
+        else None)
+    try:
+        live.open_and_run(page, lab, name)
+        figure = _figure(page)
+        live.settle(page, figure, "editor", "opening", timeout=15)
+        pid = jlab.kernel_value(page, "", "__import__('os').getpid()")
+        index = 1
+        released = _drag_and_hold(page, figure, index, (40, -25))
+        page.evaluate("() => window.jupyterapp.commands.execute('docmanager:save')")
+        page.wait_for_function(
+            "() => !window.jupyterapp.shell.currentWidget.context.model.dirty")
+        started = time.time()
+        page.reload()
+        page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell",
+                               timeout=90_000)
+        page.evaluate("async () => { await window.jupyterapp.restored; }")
+        jlab.open_notebook(page, lab, name)  # the notebook JupyterLab brought back
+        assert jlab.kernel_value(page, "", "__import__('os').getpid()") == pid
+        figure = _figure(page)
+        figure.wait_for(timeout=60_000)
+        page.wait_for_function(
+            "(root) => !!(root.__splinekit && root.__splinekit.snapshot)",
+            arg=figure.element_handle(), timeout=60_000)
+        live.settle(page, figure, "editor", "the reload", timeout=30)
+        back_s = time.time() - started
+        kernel = jlab.kernel_value(page, "", "_browser_live(editor)")["points"]
+        shown = live.page_snapshot(figure)["points"]
+        held = live.geometry(page, "editor")["targets"][0]["points"][index]
+        MEASUREMENTS["page reload, kernel alive"] = json.dumps(
+            {"live_again_after_reload_s": round(back_s, 2), "released": released})
+        assert shown == kernel, (shown, kernel)
+        assert held == released, (held, released)
+        # a second drag after the reload: the kernel holds the new release
+        again = _drag_and_hold(page, figure, index, (-30, 35))
+        assert again != released
+        assert live.page_snapshot(figure)["points"] == jlab.kernel_value(
+            page, "", "_browser_live(editor)")["points"]
+        assert jlab.kernel_value(page, "", "editor.message") == ""
+        assert not page.console_errors and not page.errors, (page.console_errors, page.errors)
+    finally:
+        jlab.shutdown_kernel(page)
+        context.close()
