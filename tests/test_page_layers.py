@@ -129,3 +129,20 @@ def test_a_layer_is_placed_from_its_function_and_refuses_what_is_not_linear():
         PageLayer("both", ax.plot([], [])[0], vertices=lambda c, P: P, selected=True)
     with pytest.raises(TypeError, match="data coordinates"):
         PageLayer("axvline", ax.axvline(0.5), vertices=lambda c, P: P)
+
+
+@pytest.mark.parametrize("make", [
+    "CurveEditor", "BlendingExplorer", "SamplingComparison", "ArcLengthExplorer",
+    "MotionCurveEditor", "CameraPath"])
+def test_a_layer_the_kernel_draws_names_the_points_it_follows(make):
+    """A kernel-drawn layer depends on one of the figure's draggable point
+    sets or on none (target None): a page without a kernel hides the layers
+    of the set a student moved, so a layer naming a set the figure has not
+    would stay, wrong for the moved points."""
+    from splinekit import widgets
+
+    figure = getattr(widgets, make)()
+    scene, _update, _weights = figure.page_state()
+    names = {target["name"] for target in scene["targets"]}
+    for layer in scene["layers"]:
+        assert layer["target"] is None or layer["target"] in names, (make, layer["id"])

@@ -157,11 +157,12 @@ class CameraPath(LiveFigure):
         self.current_axes = [ax.plot([], [], [], color=c, linewidth=3.0)[0]
                              for c in axis_colors]
         # drawn by the page, from 3-D points the kernel sends: a time step
-        # costs no picture (the page projects them with the picture's view)
-        self._page_layer("camera", self.camera)
-        self._page_layer("sight", self.sight)
+        # costs no picture (the page projects them with the picture's view);
+        # nothing here is dragged (target None)
+        self._page_layer("camera", self.camera, target=None)
+        self._page_layer("sight", self.sight, target=None)
         for name, line in zip("xyz", self.current_axes, strict=True):
-            self._page_layer(f"camera-{name}", line)
+            self._page_layer(f"camera-{name}", line, target=None)
 
         errors.set_xlim(start, end)
         errors.set_ylim(0, 90)
@@ -178,8 +179,8 @@ class CameraPath(LiveFigure):
         errors.legend(fontsize=7, loc="upper right", frameon=False)
         (self.error_cursor,) = errors.plot([], [], color=red, linewidth=1.0)
         (self.error_dot,) = errors.plot([], [], marker="o", color=red, markersize=6)
-        self._page_layer("error-cursor", self.error_cursor)
-        self._page_layer("error-dot", self.error_dot)
+        self._page_layer("error-cursor", self.error_cursor, target=None)
+        self._page_layer("error-dot", self.error_dot, target=None)
 
         self._bind("time", slider(text("time"), float(time), start, end,
                                   nice_step((end - start) / 400)))

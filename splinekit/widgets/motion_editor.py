@@ -135,13 +135,12 @@ class MotionCurveEditor(LiveFigure):
         # its neighbours, the kernel's keys instead); the rest from the kernel
         self._page_layer("keys", self.motion_curve.keys, target="keys",
                          vertices=lambda c, P: P, linear=lambda c: not c["held"])
-        self._page_layer("motion", self.motion_curve.line)
-        self._page_layer("cursor", self.cursor)
-        self._page_layer("speed", self.speed_line)
-        self._page_layer("speed-cursor", self.speed_cursor)
-        self._page_layer("ticks", self.path_ticks.ticks)
-        self._page_layer("tick-dots", self.path_ticks.dots)
-        self._page_layer("dot", self.dot)
+        # all of it follows the keys: what a page without a kernel hides once they move
+        for id, artist in (("motion", self.motion_curve.line), ("cursor", self.cursor),
+                           ("speed", self.speed_line), ("speed-cursor", self.speed_cursor),
+                           ("ticks", self.path_ticks.ticks), ("tick-dots", self.path_ticks.dots),
+                           ("dot", self.dot)):
+            self._page_layer(id, artist, target="keys")
 
         self._bind("time", slider(text("time"), as_real(time, "time"), 0.0, 1.0, 0.01))
         self._bind("keep_monotone", Checkbox(value=bool(keep_monotone),
