@@ -30,7 +30,7 @@ import time
 
 import requests
 
-from .classroom import LESSON
+from .figures import LESSON
 from .hub import Hub
 from .kernel_student import KernelStudent
 

@@ -46,12 +46,11 @@ import psutil
 
 from .browser_student import BrowserStudent
 from .figure_page import FigurePage
-from .figures import FIGURES
+from .figures import FIGURES, LESSON
 from .hub import Hub
 from .kernel_student import KernelStudent
 from .student import cpu_seconds, rss_bytes
 
-LESSON = "splinekit/lessons/05_bspline.ipynb"
 SIZES = (1, 2, 4, 8, 16)
 #: a student "gets a live figure" when the drag shows at least this many
 #: updates a second: frames drawn by a browser student's page; for a

@@ -13,6 +13,8 @@
 
 from __future__ import annotations
 
+#: The lesson every student of a class opens and runs (its path in their home).
+LESSON = "splinekit/lessons/05_bspline.ipynb"
 LESSON_FIGURE = "editor"
 
 

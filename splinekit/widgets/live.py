@@ -168,6 +168,7 @@ import traitlets
 from .._validation import as_index, as_xy
 from ..language import get_language, speaking, text
 from ..style import check_style, color
+from . import export, saved
 from .background import Painter
 from .controls import Control, ControlSync, Readout, nice_step
 from .figure import keep_inside, new_figure, short_message
@@ -366,8 +367,6 @@ class LiveFigure:
         >>> editor = splinekit.widgets.CurveEditor()  # doctest: +SKIP
         >>> editor.save_html("b-spline-editor.html")  # doctest: +SKIP
         """
-        from . import export, saved
-
         return export.save_html(self, path, title=title, launch=launch,
                                 budget=saved.BUDGET if budget is None else budget)
 
