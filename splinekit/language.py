@@ -233,22 +233,24 @@ def needs_translation(value: str) -> bool:
 def _patterns(language: str) -> list[tuple[str, re.Pattern, str]]:
     """The entries with fields, as patterns that match a finished text:
     (English entry, pattern, translation), most fixed text first."""
-    found = []
-    for english, translated in catalogue(language).items():
-        parts = _FIELD.split(english)
-        if len(parts) == 1:
-            continue
-        seen: set[str] = set()
-        regex = ""
-        for i, part in enumerate(parts):
-            if i % 2 == 0:
-                regex += re.escape(part)
-            else:  # a field named twice matches the same text twice
-                regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
-                seen.add(part)
-        found.append((english, re.compile(regex + r"\Z", re.DOTALL), translated))
+    found = [(english, _pattern(english), translated)
+             for english, translated in catalogue(language).items() if fields(english)]
     found.sort(key=lambda item: -len(_FIELD.sub("", item[0])))
     return found
+
+
+def _pattern(entry: str) -> re.Pattern:
+    """A text with fields as a pattern that matches it filled in: each field
+    any text, a field named twice the same text twice."""
+    seen: set[str] = set()
+    regex = ""
+    for i, part in enumerate(_FIELD.split(entry)):
+        if i % 2 == 0:
+            regex += re.escape(part)
+        else:
+            regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
+            seen.add(part)
+    return re.compile(regex + r"\Z", re.DOTALL)
 
 
 @contextlib.contextmanager
@@ -322,20 +324,8 @@ def _translations(language: str) -> tuple[dict[str, str], list[tuple[str, re.Pat
     entries with fields as patterns over their translation."""
     table = catalogue(language)
     exact = {translated: english for english, translated in table.items()}
-    found = []
-    for english, translated in table.items():
-        parts = _FIELD.split(translated)
-        if len(parts) == 1:
-            continue
-        seen: set[str] = set()
-        regex = ""
-        for i, part in enumerate(parts):
-            if i % 2 == 0:
-                regex += re.escape(part)
-            else:
-                regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
-                seen.add(part)
-        found.append((english, re.compile(regex + r"\Z", re.DOTALL)))
+    found = [(english, _pattern(translated))
+             for english, translated in table.items() if fields(translated)]
     found.sort(key=lambda item: -len(_FIELD.sub("", item[0])))
     return exact, found
 
