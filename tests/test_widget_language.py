@@ -22,26 +22,17 @@ import pytest
 import splinekit as sk
 from splinekit import language, widgets
 
-_FIELD = re.compile(r"\{([A-Za-z_]\w*)\}")
-
 
 @functools.cache
 def _german_patterns() -> tuple[frozenset[str], tuple[re.Pattern, ...]]:
     """The German texts of the table: exact ones, and patterns for those with fields."""
     exact, patterns = set(), []
     for said in language.catalogue("de").values():
-        parts = _FIELD.split(said.strip())  # texts are compared without their indent
-        if len(parts) == 1:
-            exact.add(said.strip())
+        said = said.strip()  # texts are compared without their indent
+        if not language.fields(said):
+            exact.add(said)
             continue
-        regex, seen = "", set()
-        for i, part in enumerate(parts):
-            if i % 2 == 0:
-                regex += re.escape(part)
-            else:
-                regex += f"(?P={part})" if part in seen else f"(?P<{part}>.+?)"
-                seen.add(part)
-        patterns.append(re.compile(regex + r"\Z", re.DOTALL))
+        patterns.append(language._pattern(said))
     return frozenset(exact), tuple(patterns)
 
 
