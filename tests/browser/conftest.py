@@ -172,6 +172,20 @@ def _free_port() -> int:
         return sock.getsockname()[1]
 
 
+def stop_server(process: subprocess.Popen) -> None:
+    """End a server started in a session of its own (``start_new_session``),
+    with everything it started: SIGTERM to the group, SIGKILL if it stays."""
+    try:
+        os.killpg(process.pid, signal.SIGTERM)
+        process.wait(timeout=20)
+    except (ProcessLookupError, subprocess.TimeoutExpired):
+        try:
+            os.killpg(process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        process.wait(timeout=10)
+
+
 class Lab:
     """A running JupyterLab server."""
 
@@ -246,15 +260,7 @@ def lab(tmp_path_factory):
                 time.sleep(0.3)
         yield Lab(url, token, root)
     finally:
-        try:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=20)
-        except (ProcessLookupError, subprocess.TimeoutExpired):
-            try:
-                os.killpg(process.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            process.wait(timeout=10)
+        stop_server(process)
         log.close()
 
 

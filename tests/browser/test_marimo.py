@@ -28,7 +28,6 @@ import json
 import os
 import pathlib
 import re
-import signal
 import statistics
 import subprocess
 import sys
@@ -39,7 +38,7 @@ import numpy as np
 import pytest
 
 from . import jlab, rates
-from .conftest import MEASUREMENTS, ROOT, _free_port, _missing_browser, new_page
+from .conftest import MEASUREMENTS, ROOT, _free_port, _missing_browser, new_page, stop_server
 from .test_live_layer import UPDATES_FLOOR
 
 NOTEBOOK = ROOT / "examples" / "marimo_figures.py"
@@ -101,15 +100,7 @@ def marimo_server(chromium, tmp_path_factory):
                 time.sleep(0.3)
         yield Marimo(url, log_path)
     finally:
-        try:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=20)
-        except (ProcessLookupError, subprocess.TimeoutExpired):
-            try:
-                os.killpg(process.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            process.wait(timeout=10)
+        stop_server(process)
         log.close()
 
 
