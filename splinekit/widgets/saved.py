@@ -202,14 +202,15 @@ class _Driver:
     """The page's side of one figure, in Python: messages and page-set traits
     as the page sends them, snapshots of what it gets back."""
 
-    def __init__(self, page: Any):
+    def __init__(self, page: Any, view: bool = True):
         self.page = page
         self.seq = 0
         self._names = _synced(page)
         self._last: dict[str, tuple] = {}
         #: the saved state's snapshot, once taken
         self.saved: dict[str, Any] = {}
-        self.message({"type": "view", "dpr": 1.0, "fit": 1.0})
+        if view:  # a page of its own, at device pixel ratio 1 (else the one it has)
+            self.message({"type": "view", "dpr": 1.0, "fit": 1.0})
         self.ack_pictures()
 
     def message(self, content: dict) -> None:
@@ -524,8 +525,8 @@ def _same(a: Any, b: Any) -> bool:
 
 
 class _Saver:
-    def __init__(self, page: Any):
-        self.driver = _Driver(page)
+    def __init__(self, page: Any, view: bool = True):
+        self.driver = _Driver(page, view)
         self.base = self.driver.snapshot()
         self.driver.saved = self.base
         self.values = self.base.get("values", {})
