@@ -262,10 +262,11 @@ class CurveEditor(LiveFigure):
 
     # -- what the page draws --------------------------------------------------------
     def _skeleton_for(self, count: int) -> None:
-        """De Casteljau's skeleton with room for ``count`` points (made again,
-        with more levels, when points are added)."""
+        """De Casteljau's skeleton for ``count`` points (made again, with as
+        many levels as they need, when points are added or removed: what the
+        page gets depends on the points, not on the counts they had before)."""
         if self.skeleton is not None:
-            if len(self.skeleton.levels) + 2 >= count:
+            if len(self.skeleton.levels) == max(count, 2) - 2:
                 return
             for artist in self.skeleton.artists:
                 artist.remove()
