@@ -9,11 +9,16 @@
 // page itself (W @ P); whatever else depends on the points (layers the
 // kernel computes, readouts marked "points", controls that show a point's
 // coordinates) is hidden or disabled, and the note says where it follows.
-// Nothing shown is wrong for the points on screen.
+// A point added or removed goes where the kernel puts it (the same rule)
+// and the page shows the kernel's patch for the new count (its W, its
+// controls), where the tables hold it; elsewhere the note says that it
+// works in Jupyter. Nothing shown is wrong for the points on screen.
 
 /** @typedef {{label: string, href: string}} Link */
 
 const MERGED = ["values", "update"];
+/** the page's messages after which the kernel's message line shows the new state's */
+const INPUTS = ["press", "move", "release", "control", "add", "remove"];
 
 const WORDS_DE = {
   "This layer follows the points in Jupyter:": "Diese Ebene folgt den Punkten in Jupyter:",
@@ -27,6 +32,10 @@ const WORDS_DE = {
   "here; every step in Jupyter:": "; jeden Schritt in Jupyter:",
   "The picture's text follows the points in Jupyter:":
     "Der Text im Bild folgt den Punkten in Jupyter:",
+  "with points added or removed follows in Jupyter:":
+    "folgt mit hinzugefügten oder entfernten Punkten in Jupyter:",
+  "with points added or removed it follows in Jupyter:":
+    "mit hinzugefügten oder entfernten Punkten folgt es in Jupyter:",
 };
 
 /** @param {string} text */
@@ -63,6 +72,53 @@ function escapeHTML(text) {
 /** @param {any} a @param {any} b */
 function same(a, b) {
   return JSON.stringify(a) === JSON.stringify(b);
+}
+
+/**
+ * Where a point added at `xy` goes, as the kernel puts it (CurveEditor's
+ * nearest edge, the same arithmetic as saved.py's `_nearest_edge`): into
+ * the nearest edge of the polygon `P`, before the first point or after the
+ * last one when it lies beyond that end of its nearest edge.
+ * @param {number[][]} P @param {number[]} xy @returns {number} its index
+ */
+export function insertion(P, xy) {
+  let best = Infinity;
+  let nearest = 0;
+  let first = 0;
+  let last = 0;
+  for (let i = 0; i + 1 < P.length; i++) {
+    const [ax, ay] = P[i];
+    const ex = P[i + 1][0] - ax;
+    const ey = P[i + 1][1] - ay;
+    const length2 = ex * ex + ey * ey;
+    const along = ((xy[0] - ax) * ex + (xy[1] - ay) * ey) / (length2 > 0 ? length2 : 1);
+    const clipped = Math.min(1, Math.max(0, along));
+    const dx = ax + clipped * ex - xy[0];
+    const dy = ay + clipped * ey - xy[1];
+    const distance = Math.sqrt(dx * dx + dy * dy);
+    if (distance < best) { best = distance; nearest = i; }
+    if (i === 0) first = along;
+    last = along;
+  }
+  if (nearest === 0 && first < 0) return 0;
+  if (nearest === P.length - 2 && last > 1) return P.length;
+  return nearest + 1;
+}
+
+/**
+ * The points a removal of point `index` takes, as the kernel removes them:
+ * rule "one", that point; "joint", a joint (every third point) with its
+ * two handles (the first or last joint with the two beside it); null for
+ * a handle alone, which the kernel refuses.
+ * @param {string} rule @param {number} count @param {number} index
+ * @returns {number[] | null}
+ */
+export function removal(rule, count, index) {
+  if (rule === "one") return [index];
+  if (rule !== "joint" || index % 3) return null;
+  if (index === 0) return [0, 1, 2];
+  if (index === count - 1) return [count - 3, count - 2, count - 1];
+  return [index - 1, index, index + 1];
 }
 
 /**
@@ -124,6 +180,8 @@ export function createStaticModel(state, options = {}) {
   let pick = {};
   /** @type {Object<string, number[][]> | null} the page's points, once moved */
   let moved = null;
+  /** @type {any} a refused add's or remove's patch (the kernel's message), until the next input */
+  let refused = null;
   let seq = 0;
   /** how much of its natural width the page gives the figure (its `view`) */
   let fit = 1;
@@ -168,7 +226,10 @@ export function createStaticModel(state, options = {}) {
   function compose() {
     /** @type {Object<string, any>} */
     const next = {};
-    const layered = { ...patch };
+    // another count of the points: the kernel's patch for it, under what is set
+    const target = counted();
+    const set = target ? countSet(target, assigned) : null;
+    const layered = { ...(set ? set.patches[String(pointsOf(target).length)] : patch) };
     // the pick (selection) on top, where the entry says nothing of its keys
     for (const [name, value] of Object.entries(pick)) {
       if (!(name in layered)) layered[name] = value;
@@ -224,6 +285,7 @@ export function createStaticModel(state, options = {}) {
         return disabled.has(spec.name) ? { ...spec, disabled: true } : spec;
       });
     }
+    for (const [name, value] of Object.entries(refused || {})) next[name] = structuredClone(value);
     return { next, imageId, weightsId, layered };
   }
 
@@ -352,6 +414,8 @@ export function createStaticModel(state, options = {}) {
     const s = spec(name);
     if (!s || s.kind === "readout") return;
     const coordinate = tables && tables.coordinates && tables.coordinates[name];
+    const target = counted();
+    if (target && !coordinate) { countControl(target, name, value, s); return; }
     if (coordinate) { // moves the selected point, as a drag
       const { target, axis } = coordinate;
       const update = traits.update || {};
@@ -399,10 +463,170 @@ export function createStaticModel(state, options = {}) {
     }
   }
 
-  /** A point picked (press): its selection, from the picks table. */
+  /** A point picked (a press): its selection; a control the press also sets gives way.
+   * @param {string} target @param {number} index */
   function picked(target, index) {
-    const picks = (tables && tables.picks && tables.picks[target]) || [];
-    if (index >= 0 && index < picks.length) pick = picks[index] || {};
+    const P = pointsOf(target);
+    if (!P || !Number.isInteger(index) || index < 0 || index >= P.length) return;
+    select(target, index);
+    const shown = Object.keys(pick.values || {}).filter((name) => name in assigned);
+    if (shown.length) {
+      for (const name of shown) delete assigned[name];
+      patch = entryPatch(assigned);
+    }
+  }
+
+  /** The selection of point `index` of `target`: the picks table's at the saved
+   * count, at another the kernel's (the point selected, its index in the selector).
+   * @param {string} target @param {number} index */
+  function select(target, index) {
+    if (pointsOf(target).length === savedCount(target)) {
+      pick = ((tables && tables.picks && tables.picks[target]) || [])[index] || {};
+      return;
+    }
+    const table = countTable(target) || {};
+    const selected = { ...((saved.update || {}).selected || {}), [target]: index };
+    pick = { update: { selected } };
+    if (table.selector) pick.values = { [table.selector]: index };
+  }
+
+  // -- point counts: the kernel's patch for each count the tables hold ---------------------
+  /** @param {string} target */
+  function countTable(target) {
+    return ((tables && tables.counts) || {})[target] || null;
+  }
+  /** @param {string} target @returns {number[][] | undefined} the points the page shows */
+  function pointsOf(target) {
+    return (moved && moved[target]) || ((saved.update || {}).points || {})[target];
+  }
+  /** @param {string} target */
+  function savedCount(target) {
+    return (((saved.update || {}).points || {})[target] || []).length;
+  }
+  /** @returns {string | null} the target whose points are not as many as saved */
+  function counted() {
+    for (const [target, points] of Object.entries(moved || {})) {
+      if (points.length !== savedCount(target)) return target;
+    }
+    return null;
+  }
+  /** @param {string} target @param {Object<string, any>} settings the counts recorded under them */
+  function countSet(target, settings) {
+    const table = countTable(target);
+    const key = keyOf(settings);
+    return (table && (table.sets || []).find((/** @type {any} */ s) => keyOf(s.set) === key))
+      || null;
+  }
+  /** @param {Object<string, any>} settings @returns {any} their entry's patch ({} saved) */
+  function entryPatch(settings) {
+    if (!Object.keys(settings).length) return {};
+    const entry = (index() || new Map()).get(keyOf(settings));
+    return entry ? entry.patch : {};
+  }
+  /** @param {string} target @param {any} set @param {number} count whether the page has it */
+  function holds(target, set, count) {
+    return count === savedCount(target) || String(count) in (set.patches || {});
+  }
+
+  /** The counts of `target` for what is set now; the controls set that they were not
+   * recorded with (they go back to their saved values). @param {string} target */
+  function countsNow(target) {
+    const table = countTable(target);
+    const other = counted();
+    if (!table || (other && other !== target)) return null;
+    const keys = new Set((table.sets || []).flatMap((/** @type {any} */ s) => Object.keys(s.set)));
+    /** @type {Object<string, any>} */
+    const wanted = {};
+    const dropped = [];
+    for (const [name, value] of Object.entries(assigned)) {
+      if (name === table.selector) continue; // the selection moves to the new point
+      if (keys.has(name)) wanted[name] = value; else dropped.push(name);
+    }
+    const set = countSet(target, wanted);
+    return set ? { set, dropped } : null;
+  }
+
+  function inJupyter() {
+    notes.set("points", `${say("Adding and removing points works in Jupyter:")} ${launch}`);
+  }
+
+  /** A point added at `xy` (a double-click) or after point `after` (the Insert key).
+   * @param {string} target @param {any} xy @param {any} after */
+  function addPoint(target, xy, after) {
+    const P = pointsOf(target);
+    if (!P || !P.length || !Array.isArray(xy) || xy.length < P[0].length
+        || !xy.every((v) => Number.isFinite(v))) return;
+    const found = countsNow(target);
+    if (!found) { inJupyter(); return; }
+    const { set } = found;
+    const count = P.length;
+    if (set.most && set.most.count === count) { refused = set.most.patch; return; }
+    if (set.add !== "insert" || !holds(target, set, count + 1)) { inJupyter(); return; }
+    let index;
+    if (after === undefined || after === null) index = insertion(P, xy);
+    else if (Number.isInteger(after) && after >= 0 && after < count) index = after + 1;
+    else return;
+    const points = P.map((p) => p.slice());
+    points.splice(index, 0, xy.slice(0, P[0].length));
+    changeCount(target, points, index, found);
+  }
+
+  /** Point `index` removed (a double-click on it, the Delete key), with what goes with it.
+   * @param {string} target @param {any} index */
+  function removePoint(target, index) {
+    const P = pointsOf(target);
+    if (!P || !Number.isInteger(index) || index < 0 || index >= P.length) return;
+    const found = countsNow(target);
+    if (!found) { inJupyter(); return; }
+    const { set } = found;
+    const count = P.length;
+    if (set.fewest && set.fewest.count === count) { refused = set.fewest.patch; return; }
+    const gone = set.remove ? removal(set.remove, count, index) : null;
+    if (set.remove && gone === null && set.handle) { refused = set.handle.patch; return; }
+    const points = P.filter((_, i) => !(gone || []).includes(i)).map((p) => p.slice());
+    if (gone === null || !holds(target, set, points.length)) { inJupyter(); return; }
+    changeCount(target, points, Math.min(gone[0], points.length - 1), found);
+  }
+
+  /** The page's points of `target` are `points` now, point `selected` selected.
+   * @param {string} target @param {number[][]} points @param {number} selected
+   * @param {{set: any, dropped: string[]}} found */
+  function changeCount(target, points, selected, { set, dropped }) {
+    notes.delete("points");
+    notes.delete("control");
+    if (dropped.length) {
+      const names = dropped.map((name) => `<b>${escapeHTML((spec(name) || {}).label || name)}</b> `
+        + `${say("went back to")} ${escapeHTML(label(name, savedValue(name)))}`).join(", ");
+      notes.set("control", `${names}: ${say("with points added or removed it follows in Jupyter:")} `
+                 + launch);
+    }
+    assigned = { ...set.set };
+    patch = entryPatch(assigned);
+    moved = { ...(moved || {}), [target]: points };
+    select(target, selected);
+  }
+
+  /** A control moved while the points are not as many as saved: a menu's option the
+   * counts were recorded under, the selector; the others follow in Jupyter.
+   * @param {string} target @param {string} name @param {any} value @param {any} s its spec */
+  function countControl(target, name, value, s) {
+    notes.delete("control");
+    const table = countTable(target) || {};
+    const count = pointsOf(target).length;
+    if (name === table.selector) {
+      if (Number.isInteger(value) && value >= 0 && value < count) select(target, value);
+      return;
+    }
+    const wanted = { ...assigned };
+    if (same(value, savedValue(name))) delete wanted[name]; else wanted[name] = value;
+    const set = countSet(target, wanted);
+    if (set && String(count) in set.patches) {
+      assigned = wanted;
+      patch = entryPatch(wanted);
+      return;
+    }
+    notes.set("control", `<b>${escapeHTML(s.label || name)}</b> `
+               + `${say("with points added or removed follows in Jupyter:")} ${launch}`);
   }
 
   /** @param {string} target @param {number} index @param {any} xy */
@@ -420,13 +644,13 @@ export function createStaticModel(state, options = {}) {
   function handle(content) {
     if (!content || typeof content !== "object") return;
     if (Number.isSafeInteger(content.seq) && content.seq >= 0) seq = content.seq;
+    if (INPUTS.includes(content.type)) refused = null; // the kernel's message line clears
     switch (content.type) {
       case "control": control(content.name, content.value); break;
       case "press": picked(content.target, content.index); break;
       case "move": case "release": movePoint(content.target, content.index, content.xy); break;
-      case "add": case "remove":
-        notes.set("points", `${say("Adding and removing points works in Jupyter:")} ${launch}`);
-        break;
+      case "add": addPoint(content.target, content.xy, content.after); break;
+      case "remove": removePoint(content.target, content.index); break;
       case "mouse":
         if (content.event === "press") {
           notes.set("view", `${say("Turning the view works in Jupyter:")} ${launch}`);
@@ -468,6 +692,7 @@ export function createStaticModel(state, options = {}) {
       const given = { values: traits.values, points: traits.points };
       ready.then(() => defer(() => {
         let any = false;
+        if (names.length) refused = null;
         if (names.includes("points")) {
           for (const [target, list] of Object.entries(given.points || {})) {
             if (!same(list, (was.points || {})[target])) {
