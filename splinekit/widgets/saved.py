@@ -6,7 +6,9 @@ same the page gets from a kernel) and, with ``tables=True``, moves every
 control through the path the page takes (a page-set ``values``, as when a
 control is let go), one at a time from the saved values, and writes down
 what the page would then get: each entry a *patch*, the traits that differ
-from the saved state. ``static_model.js`` serves the page module from it.
+from the saved state; a target's points are added and removed as the page
+does it too, for each count its editor allows. ``static_model.js`` serves
+the page module from it.
 
 The saved state (JSON):
 
@@ -28,7 +30,32 @@ The saved state (JSON):
     ``coordinates``: sliders that show and move a coordinate of the selected
     point (``{name: {"target", "axis"}}``: the page moves the point itself);
     ``picks``: per target, the patch a press on each point gives (its
-    selection).
+    selection); ``counts``: per target that takes new points, what the page
+    gets at other counts of its points (below).
+
+``counts``
+    ``{target: {"selector": name, "sets": [...]}}``: ``selector``, the
+    control whose value is the selected point's index (or None). Each set:
+    ``set``, the settings its counts were recorded under (``{}``, the saved
+    ones, or a menu's option, ``{"kind": 3}``); ``count``, the saved count;
+    ``step``, how many points an add or a removal makes or takes; ``add``,
+    ``"insert"`` where the page places a new point itself (into the
+    nearest edge of the control polygon, or after the point ``after``), or
+    None (the kernel splits a piece: adding works in Jupyter only);
+    ``remove``, ``"one"`` (that point) or ``"joint"`` (a joint and its two
+    handles; a handle alone refused) or None; ``patches``: ``{count:
+    patch}`` as the kernel sent it after points were added or removed to
+    that count, without what the page has of its own then (its points, the
+    selection, the selector's and the coordinates' values, the data of the
+    kernel's layers that follow the points, hidden until Jupyter);
+    ``fewest`` / ``most``: ``{"count", "patch"}``, the kernel's refusal (its
+    message) to remove / add at that count; ``handle``: ``{"patch"}``, its
+    refusal to remove a handle alone; ``left_out``: counts the budget left
+    out (the page says they work in Jupyter). Each step was made through
+    the page's messages and checked to be the one the page makes itself
+    (``static_model.js``); the saved settings' counts come first, nearest
+    the saved count first, those nearest it in a share of the budget
+    (:data:`COUNTS_SHARE`) before the products of pairs.
 
 A patch holds ``image`` as an index into ``images`` (its ``image_meta``
 without ``version``), ``weights`` as ``{layer: index into matrices}``
@@ -56,7 +83,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BUDGET", "MAX_STOPS", "pack_tables", "saved_state", "table_size"]
+__all__ = ["BUDGET", "COUNTS_SHARE", "MAX_STOPS", "pack_tables", "saved_state",
+           "table_size"]
 
 #: At most this many stops per slider (a coarser step beyond it).
 MAX_STOPS = 101
@@ -70,6 +98,9 @@ PAIR_STOPS = (11, 26, 51)
 PAIR_OPTIONS = 16
 #: Multiple choices with at most this many options: every subset.
 SUBSETS_UP_TO = 6
+#: Point counts take at most this share of the room the controls' own
+#: stops leave before the products of pairs; the rest after them, as they fit.
+COUNTS_SHARE = 0.5
 
 #: Traits that are ipywidgets' own or not the figure's state.
 _SKIPPED = {"layout", "tabbable", "tooltip", "_dom_classes", "_esm", "_anywidget_id"}
@@ -288,8 +319,10 @@ class _Tables:
         self.coordinates: dict[str, dict] = {}
         self.picks: dict[str, list] = {}
         self.pair_steps: dict[str, float] = {}
+        self.counts: dict[str, dict] = {}
         # what size() keeps between calls
         self._entry_texts: dict[int, tuple[dict, tuple, list[str]]] = {}
+        self._patch_texts: dict[int, tuple[dict, tuple, list[str]]] = {}
         self._images_json: tuple[list | None, str] = (None, "")
         self._matrix_counts: dict[str, int] = {}
         self._stream: tuple[list, Any, int] = ([], zlib.compressobj(6), 0)
@@ -350,18 +383,20 @@ class _Tables:
                 patch[name] = {"full": value} if name in _MERGED else value
         return patch
 
+    def _patches(self) -> list[dict]:
+        """Every patch that may hold pool indices: entries', picks', counts'."""
+        return ([e["patch"] for e in self.entries] + [p for ps in self.picks.values() for p in ps]
+                + [patch for table in self.counts.values() for record in table["sets"]
+                   for patch in record["patches"].values()])
+
     def prune(self) -> None:
-        """Drop pooled pictures and matrices no entry uses, renumbered."""
-        used_images = sorted({e["patch"]["image"] for e in self.entries if "image" in e["patch"]}
-                             | {p["image"] for ps in self.picks.values() for p in ps
-                                if "image" in p})
-        used = sorted({i for e in self.entries for i in e["patch"].get("weights", {}).values()}
-                      | {i for ps in self.picks.values() for p in ps
-                         for i in p.get("weights", {}).values()})
+        """Drop pooled pictures and matrices no patch uses, renumbered."""
+        patches = self._patches()
+        used_images = sorted({p["image"] for p in patches if "image" in p})
+        used = sorted({i for p in patches for i in p.get("weights", {}).values()})
         image_map = {old: new for new, old in enumerate(used_images)}
         matrix_map = {old: new for new, old in enumerate(used)}
-        for patch in [e["patch"] for e in self.entries] + [
-                p for ps in self.picks.values() for p in ps]:
+        for patch in patches:
             if "image" in patch:
                 patch["image"] = image_map[patch["image"]]
             if "weights" in patch:
@@ -392,6 +427,8 @@ class _Tables:
                 text = self._images_json[1]
             elif key == "matrices":
                 text = _json(self._offsets())
+            elif key == "counts":
+                text = self._counts_json()
             else:
                 text = _json(value)
             (tail if tail else head).append(("," if tail or len(head) else "") + _json(key) + ":"
@@ -438,6 +475,43 @@ class _Tables:
         filled.append(pieces[-1])
         return "".join(filled)
 
+    def _counts_json(self) -> str:
+        """``_json(self.counts)``, each count's patch as :meth:`_patch_json`."""
+        def record_json(record: dict) -> str:
+            return "{" + ",".join(_json(key) + ":" + (
+                "{" + ",".join(_json(count) + ":" + self._patch_json(patch)
+                               for count, patch in value.items()) + "}"
+                if key == "patches" else _json(value)) for key, value in record.items()) + "}"
+
+        return "{" + ",".join(_json(target) + ":{" + ",".join(
+            _json(key) + ":" + ("[" + ",".join(record_json(r) for r in value) + "]"
+                                if key == "sets" else _json(value))
+            for key, value in table.items()) + "}"
+            for target, table in self.counts.items()) + "}"
+
+    def _patch_json(self, patch: dict) -> str:
+        """``_json(patch)``: its text kept but for its pool indices, which
+        :meth:`prune` renumbers."""
+        seen = self._patch_texts.get(id(patch))
+        if seen is None or seen[0] is not patch or seen[1] != tuple(patch):
+            pieces, text = [], "{"
+            for number, (key, value) in enumerate(patch.items()):
+                text += ("," if number else "") + _json(key) + ":"
+                if key in ("image", "weights"):
+                    pieces.append(text)
+                    text = ""
+                else:
+                    text += _json(value)
+            pieces.append(text + "}")
+            seen = self._patch_texts[id(patch)] = (patch, tuple(patch), pieces)
+        pieces, filled = seen[2], []
+        indices = iter(_json(patch[key]) for key in patch if key in ("image", "weights"))
+        for piece in pieces[:-1]:
+            filled.append(piece)
+            filled.append(next(indices))
+        filled.append(pieces[-1])
+        return "".join(filled)
+
     def _offsets(self) -> list[list[int]]:
         offsets, offset = [], 0
         for text in self.matrices:
@@ -464,7 +538,7 @@ class _Tables:
         return {"images": self.images, "matrices": self.matrices, "entries": self.entries,
                 "stops": self.stops, "steps": self.steps, "follows": self.follows,
                 "coordinates": self.coordinates, "picks": self.picks,
-                "pair_steps": self.pair_steps}
+                "pair_steps": self.pair_steps, "counts": self.counts}
 
 
 def _grid(low: float, high: float, step: float, most: int) -> tuple[list[float], float]:
@@ -535,6 +609,16 @@ class _Saver:
         #: settings (a control's stop, a menu's option and a slider's stop):
         #: the same whichever way the figure went there, so computed once
         self._reached: dict[str, dict] = {}
+        #: the products pairs() kept, what each cost, at how many stops
+        self._pairs: tuple[list, dict, dict] = ([], {}, {})
+        #: counts(): the figure's inputs as saved (once swept), the targets
+        #: swept under each option of a menu too, what a count next to the
+        #: saved one cost
+        self._inputs: dict[str, Any] | None = None
+        self._swept: set[str] = set()
+        self._count_cost = 0
+        #: the patches of each count set not yet kept: (fewer points, more), nearest first
+        self._waiting: dict[int, tuple[list, list]] = {}
 
     def specs(self, snapshot: dict | None = None) -> dict[str, dict]:
         snapshot = snapshot or self.base
@@ -671,8 +755,9 @@ class _Saver:
 
     def pairs(self, budget: int) -> list[str]:
         """Products of a menu and a slider it changes (its range, whether it
-        is disabled, or what it shows at a stop), as many and as fine as
-        fit in ``budget`` bytes of tables; returns the pairs left out."""
+        is disabled, or what it shows at a stop), each at its fewest stops,
+        as many as fit in ``budget`` bytes of tables (the dearest left out
+        first); returns the pairs left out. :meth:`refine` makes them finer."""
         specs = self.specs()
         menus = [n for n, s in specs.items() if s.get("kind") in ("menu", "toggle")
                  and self.movable(s) and len(s.get("options", [])) <= PAIR_OPTIONS]
@@ -692,8 +777,8 @@ class _Saver:
                         continue  # it cannot move under this option
                     if spec != specs[slider] or self._differs(menu, option, slider, spec, star):
                         wanted.append((menu, option, slider, spec))
-        # every product at the fewest stops first, then finer where it fits
-        # (cheapest first): a product's entries replaced by finer ones
+        # every product at the fewest stops first (the dearest go until the
+        # rest fits); refine() makes them finer where there is room
         levels = sorted(PAIR_STOPS)
         chosen: dict[tuple, int] = {}
         spent = {}
@@ -712,7 +797,17 @@ class _Saver:
             self._drop(menu, option, slider)
             left_out.add(f"{menu} x {slider}")
             start = self.tables.size()
-        wanted = [w for w in wanted if f"{w[0]} x {w[2]}" not in left_out]
+        self._pairs = ([w for w in wanted if f"{w[0]} x {w[2]}" not in left_out], spent, chosen)
+        self._pair_steps()
+        return sorted(left_out)
+
+    def refine(self, budget: int) -> None:
+        """The products :meth:`pairs` kept, finer where they fit in
+        ``budget`` bytes of tables (cheapest first): a product's entries
+        replaced by finer ones."""
+        wanted, spent, chosen = self._pairs
+        levels = sorted(PAIR_STOPS)
+        start = self.tables.size()
         order = sorted(wanted, key=lambda w: spent[w[:3]])
         for level in levels[1:]:
             for menu, option, slider, spec in order:
@@ -730,10 +825,13 @@ class _Saver:
                     chosen[key] = level
                 spent[key] += now - start
                 start = now
+        self._pair_steps()
+
+    def _pair_steps(self) -> None:
+        wanted, _, chosen = self._pairs
         self.tables.pair_steps = {f"{m}={o} x {s}": _stops(spec, chosen[(m, o, s)])[1]
                                   for m, o, s, spec in wanted
                                   if _stops(spec, chosen[(m, o, s)])[1] is not None}
-        return sorted(left_out)
 
     def _product(self, menu: str, option: Any, slider: str, spec: dict, most: int) -> None:
         moved = False
@@ -813,6 +911,439 @@ class _Saver:
     def _readouts(self) -> set[str]:
         return {n for n, s in self.specs().items() if s.get("kind") == "readout"}
 
+    # -- point counts ---------------------------------------------------------------------
+    def counts(self, budget: int, limit: int | None = None, others: bool = False) -> None:
+        """What the page gets at each point count of a target that takes new
+        points (``tables.counts``), kept while the tables fit in ``budget``
+        bytes, nearest the saved count first: ``limit``, only while they fit
+        in that many (the others wait for a later call); ``others``, also
+        under each option of a menu (each swept while there is room for
+        about one count). The saved settings are swept once, at the
+        first call: the target's points added or removed one step at a time
+        through the page's messages, each step checked to be the one the
+        page makes itself (``static_model.js``), the figure put back exactly
+        after each sweep (checked)."""
+        owner = getattr(self.driver.page, "_owner", None)
+        if owner is None or not callable(getattr(owner, "_apply", None)):
+            return
+        if self._inputs is None:
+            self._inputs = owner.state
+            for spec in (self.base.get("scene") or {}).get("targets", []):
+                target = spec.get("name")
+                if not spec.get("addable") or target not in self.tables.picks:
+                    continue
+                simple, selector = self._selector(target)
+                if simple:
+                    table = self.tables.counts[target] = {"selector": selector, "sets": []}
+                    self._count_set(table, target, {}, budget, owner)
+        for target, table in list(self.tables.counts.items()):
+            for record in table["sets"]:
+                self._keep_counts(record, budget, limit)
+            if others and target not in self._swept:
+                self._swept.add(target)
+                for settings in self._count_settings():
+                    # room for about one more count (the saved settings' next one)
+                    if budget - self.tables.size() < self._count_cost:
+                        break
+                    record = self._count_set(table, target, settings, budget, owner)
+                    if record is not None:
+                        self._keep_counts(record, budget)
+
+    def _count_set(self, table: dict, target: str, settings: dict, budget: int,
+                   owner: Any) -> dict | None:
+        """The counts of ``target`` under ``settings`` (set as the page sets
+        them), swept: removed down to the fewest points, then added up to the
+        most (as far as their patches could fit in what is left of
+        ``budget``); their patches wait to be kept (:meth:`_keep_counts`)."""
+        saved = self._inputs
+        record: dict[str, Any] = {"set": dict(settings), "count": 0, "step": 0, "add": None,
+                                  "remove": None, "patches": {}}
+        for name, value in settings.items():
+            self.set(name, value)
+        here = self.tables.difference(self.driver.snapshot())
+        if settings and "message" in here:  # the option does not take these points
+            self._put_back(owner, saved, {})
+            return None
+        start = owner.state, here
+        record["count"] = len(self._points(target))
+        room = [budget - self.tables.size()]  # what the waiting patches may take, roughly
+        selector = table["selector"]
+        below = self._sweep_down(record, target, selector, owner, start, room)
+        self._put_back(owner, *start)
+        if record["remove"] == "joint" and record.get("fewest", {}).get("count") != record["count"]:
+            before = self.tables.difference(self.driver.snapshot())
+            refusal = self._refusal(before, self._send({"type": "remove", "target": target,
+                                                        "index": 1}))
+            if refusal is not None:  # a handle alone does not go
+                record["handle"] = {"patch": refusal}
+            self._put_back(owner, *start)
+        above = self._sweep_up(record, target, selector, owner, start, room)
+        self._put_back(owner, saved, {})
+        self._waiting[id(record)] = (below, above)
+        table["sets"].append(record)
+        return record
+
+    def _keep_counts(self, record: dict, budget: int, limit: int | None = None) -> None:
+        """The waiting patches of ``record`` into the tables, nearest the
+        saved count first, while they fit in ``budget`` bytes: a direction
+        ends at its first count that does not fit (the page goes there one
+        step at a time). ``limit``: only while they fit in that many; the
+        rest wait."""
+        below, above = self._waiting.get(id(record), ([], []))
+        saved_count = record["count"]
+        while below or above:
+            side = below if below and (not above or saved_count - below[0][0]
+                                       <= above[0][0] - saved_count) else above
+            count, patch = side.pop(0)
+            before = self.tables.size()
+            record["patches"][str(count)] = self.tables.pooled(patch)
+            after = self.tables.size()
+            if limit is not None and budget >= after > limit:
+                del record["patches"][str(count)]
+                self.tables.prune()
+                side.insert(0, (count, patch))
+                break
+            if after > budget:
+                del record["patches"][str(count)]
+                self.tables.prune()
+                record.setdefault("left_out", []).extend(c for c, _ in [(count, patch), *side])
+                side.clear()
+            elif abs(count - saved_count) == 1 and not record["set"]:
+                self._count_cost = max(self._count_cost, after - before)
+
+    def finish_counts(self) -> None:
+        """The count tables as the page reads them: the refusals only where
+        the page can go, sets with nothing in them left out."""
+        for target, table in list(self.tables.counts.items()):
+            for record in list(table["sets"]):
+                below, above = self._waiting.pop(id(record), ([], []))
+                left = record.get("left_out", []) + [c for c, _ in below + above]
+                if left:
+                    record["left_out"] = sorted(set(left))
+                reached = [record["count"], *(int(c) for c in record["patches"])]
+                for end, count in (("fewest", min), ("most", max)):
+                    if end in record and record[end]["count"] != count(reached):
+                        del record[end]
+                if not record["patches"] and "fewest" not in record and "most" not in record:
+                    table["sets"].remove(record)
+            if not table["sets"]:
+                del self.tables.counts[target]
+
+    def _selector(self, target: str) -> tuple[bool, str | None]:
+        """The control that shows which point of ``target`` is selected (its
+        value the point's index), as the presses' patches show it: a press
+        on point ``i`` selects it and shows ``i`` there and the point's
+        coordinates, nothing else. ``(False, None)`` when a press shows more
+        (the page cannot select a point of another count by itself)."""
+        update = self.base.get("update") or {}
+        coordinates = {n for n, c in self.tables.coordinates.items() if c["target"] == target}
+        picks = self.tables.picks[target]
+        showing = None
+        for index, pick in enumerate(picks):
+            selected = pick.get("update", {}).get("selected", update.get("selected", {}))
+            if (set(pick) - {"update", "values"} or set(pick.get("update", {})) - {"selected"}
+                    or selected != {**update.get("selected", {}), target: index}):
+                return False, None
+            values = {**self.values, **pick.get("values", {})}
+            here = {n for n, v in values.items()
+                    if type(v) is int and v == index and n not in coordinates}
+            showing = here if showing is None else showing & here
+        changed = set().union(*(set(p.get("values", {})) for p in picks)) - coordinates
+        if not changed:
+            return True, None
+        if len(changed) > 1 or not changed <= (showing or set()):
+            return False, None
+        return True, changed.pop()
+
+    def _count_settings(self) -> Iterator[dict]:
+        """The other settings counts are recorded under: each option of a
+        menu (one the tables hold)."""
+        held = {_settings_key(e["set"]) for e in self.tables.entries if len(e["set"]) == 1}
+        for name, spec in self.specs().items():
+            if spec.get("kind") not in ("menu", "toggle") or not self.movable(spec):
+                continue
+            for option in self.tables.stops.get(name, []):
+                settings = {name: option}
+                if not _same(option, self.values.get(name)) and _settings_key(settings) in held:
+                    yield settings
+
+    def _sweep_down(self, record: dict, target: str, selector: str | None, owner: Any,
+                    start: tuple[dict, dict], room: list[int]) -> list[tuple[int, dict]]:
+        """Points of ``target`` removed one step at a time, each as the page
+        removes one itself (the rule found at the first step, which is also
+        made with another point, to the same patch); the counts' patches,
+        nearest first. Ends at the kernel's refusal (``record["fewest"]``)
+        or where the patches would take more than ``room``."""
+        below: list[tuple[int, dict]] = []
+        rule = None
+        for k in itertools.count():
+            points = self._points(target)
+            count = len(points)
+            index = count - 1 if k == 0 else _removed_at(rule, count, k)
+            before = self.tables.difference(self.driver.snapshot())
+            snap = self._send({"type": "remove", "target": target, "index": index})
+            after = snap["update"]["points"][target]
+            if len(after) == count:
+                refusal = self._refusal(before, snap)
+                if refusal is not None:
+                    record["fewest"] = {"count": count, "patch": refusal}
+                self._clear_message()
+                break
+            rule = rule or {1: "one", 3: "joint"}.get(count - len(after))
+            if not self._removed_as_page_does(snap, target, selector, rule, points, index):
+                break
+            patch = self._own(self.tables.difference(snap), target, selector)
+            if k == 0:  # the count reached by removing the first point instead
+                self._put_back(owner, *start)
+                snap = self._send({"type": "remove", "target": target, "index": 0})
+                other = self._own(self.tables.difference(snap), target, selector)
+                if (not self._removed_as_page_does(snap, target, selector, rule, points, 0)
+                        or patch is None or _comparable(other, target) != _comparable(
+                            patch, target)):
+                    break
+            if patch is None:
+                break
+            record["remove"], record["step"] = rule, count - len(after)
+            below.append((len(after), patch))
+            room[0] -= _cost(patch)
+            if room[0] < 0:
+                break
+        return below
+
+    def _sweep_up(self, record: dict, target: str, selector: str | None, owner: Any,
+                  start: tuple[dict, dict], room: list[int]) -> list[tuple[int, dict]]:
+        """Points of ``target`` added one at a time, each where the page puts
+        it itself (by turns a double-click near an edge, beyond an end, the
+        Insert key; the first one also elsewhere, to the same patch); the
+        counts' patches, nearest first. Ends at the kernel's refusal
+        (``record["most"]``), at an add the page cannot make itself (a piece
+        split in two), or where the patches would take more than ``room``."""
+        above: list[tuple[int, dict]] = []
+        for k in itertools.count() if record["step"] in (0, 1) else ():
+            points = self._points(target)
+            count = len(points)
+            message, index = self._add_at(target, points, k)
+            before = self.tables.difference(self.driver.snapshot())
+            snap = self._send(message)
+            if len(snap["update"]["points"][target]) == count:
+                refusal = self._refusal(before, snap)
+                if refusal is not None:
+                    record["most"] = {"count": count, "patch": refusal}
+                self._clear_message()
+                break
+            if not self._added_as_page_does(snap, target, selector, points, message["xy"],
+                                            index):
+                break
+            patch = self._own(self.tables.difference(snap), target, selector)
+            if k == 0:  # the count reached by adding a point elsewhere
+                self._put_back(owner, *start)
+                message, index = self._add_at(target, points, 1)
+                snap = self._send(message)
+                other = self._own(self.tables.difference(snap), target, selector)
+                if (not self._added_as_page_does(snap, target, selector, points, message["xy"],
+                                                 index)
+                        or patch is None or _comparable(other, target) != _comparable(
+                            patch, target)):
+                    break
+            if patch is None:
+                break
+            record["add"], record["step"] = "insert", 1
+            above.append((count + 1, patch))
+            room[0] -= _cost(patch)
+            if room[0] < 0:
+                break
+        return above
+
+    def _send(self, content: dict) -> dict:
+        """A message of the page; the snapshot after its answer."""
+        self.driver.message(content)
+        self.driver.ack_pictures()
+        return self.driver.snapshot()
+
+    def _points(self, target: str) -> list:
+        return self.driver.snapshot()["update"]["points"][target]
+
+    def _put_back(self, owner: Any, state: dict, shown: dict) -> None:
+        """The figure back at ``state`` (its inputs, as the figure had them),
+        the page's traits then those of the saved state patched by ``shown``
+        (checked)."""
+        owner._apply(**state)
+        self.driver.settle()
+        self.driver.ack_pictures()
+        if not shown:
+            self.restore()
+        elif self.tables.difference(self.driver.snapshot()) != shown:
+            raise RuntimeError("the figure did not come back to where its points were "
+                               "added and removed")
+
+    def _refusal(self, before: dict, snap: dict) -> dict | None:
+        """What a refused add or remove shows (its message only, or None)."""
+        after = self.tables.difference(snap)
+        changed = {k for k in set(before) | set(after) if before.get(k) != after.get(k)}
+        if changed != {"message"} or not (after.get("message") or {}).get("error"):
+            return None
+        return {"message": after["message"]}
+
+    def _own(self, difference: dict, target: str, selector: str | None) -> dict | None:
+        """A count's difference without what the page has of its own: the
+        points, which point is selected (the selector's and the coordinates'
+        values), the data of the kernel's layers that follow the points
+        (hidden until Jupyter). None where it cannot be told apart."""
+        out = {k: v for k, v in difference.items() if k != "points"}
+        scene = out.get("scene", self.base.get("scene", {}))
+        following = {layer["id"] for layer in scene.get("layers", [])
+                     if layer.get("source") == "data" and layer.get("target") == target}
+        drop = {selector} | {n for n, c in self.tables.coordinates.items()
+                             if c["target"] == target}
+        for name, own in (("update", {"points", "selected"}), ("values", drop)):
+            value = out.get(name)
+            if value is None:
+                continue
+            if "full" in value:
+                return None
+            value = {k: v for k, v in value.items() if k not in own}
+            if name == "update" and "data" in value:
+                value["data"] = {k: v for k, v in value["data"].items() if k not in following}
+            if value:
+                out[name] = value
+            else:
+                del out[name]
+        return out
+
+    def _removed_as_page_does(self, snap: dict, target: str, selector: str | None,
+                              rule: str | None, points: list, index: int) -> bool:
+        """Whether a removal of ``index`` left what the page makes itself."""
+        gone = _gone(rule, len(points), index) if rule else None
+        if not gone:
+            return False
+        kept = [p for i, p in enumerate(points) if i not in gone]
+        return self._shows(snap, target, selector, kept, min(gone[0], len(kept) - 1))
+
+    def _added_as_page_does(self, snap: dict, target: str, selector: str | None, points: list,
+                            xy: list, after: int | None) -> bool:
+        """Whether an add at ``xy`` (after point ``after``) left what the page makes itself."""
+        index = _nearest_edge(points, xy) if after is None else after + 1
+        return self._shows(snap, target, selector, [*points[:index], list(xy), *points[index:]],
+                           index)
+
+    def _shows(self, snap: dict, target: str, selector: str | None, points: list,
+               selected: int) -> bool:
+        update = snap.get("update") or {}
+        return (update.get("points", {}).get(target) == points
+                and (update.get("selected") or {}).get(target) == selected
+                and (selector is None or snap.get("values", {}).get(selector) == selected)
+                and not (snap.get("message") or {}).get("error"))
+
+    def _add_at(self, target: str, points: list, k: int) -> tuple[dict, int | None]:
+        """The ``k``-th add of a sweep, as the page sends it: by turns a
+        double-click near the middle of an edge, before the first point,
+        beyond the last, or the Insert key after a point (``after``, the new
+        point halfway to the next); within the view. Also ``after``."""
+        count = len(points)
+        turn = k % 5
+        if turn == 2 or count < 2:
+            after = (3 * k) % count
+            return {"type": "add", "target": target, "xy": _between(points, after),
+                    "after": after}, after
+        if turn in (3, 4):
+            a, b = (points[1], points[0]) if turn == 3 else (points[-2], points[-1])
+            xy = [b[0] + 0.15 * (b[0] - a[0]), b[1] + 0.15 * (b[1] - a[1])]
+        else:
+            j = (7 * k + count // 2) % (count - 1)
+            a, b = points[j], points[j + 1]
+            xy = [(a[0] + b[0]) / 2 - 0.1 * (b[1] - a[1]), (a[1] + b[1]) / 2 + 0.1 * (b[0] - a[0])]
+        axes = next((t["axes"] for t in self.base.get("scene", {}).get("targets", [])
+                     if t["name"] == target), 0)
+        limits = ((self.base.get("image_meta") or {}).get("axes") or [{}] * (axes + 1))[
+            axes].get("limits")
+        if limits:
+            xy = [min(max(xy[0], min(limits[:2])), max(limits[:2])),
+                  min(max(xy[1], min(limits[2:])), max(limits[2:]))]
+        return {"type": "add", "target": target, "xy": xy}, None
+
+
+def _nearest_edge(points: list, xy: list) -> int:
+    """Where the page puts a point added at ``xy`` (``insertion`` in
+    static_model.js, the same arithmetic): into the nearest edge of the
+    polygon ``points``, before the first point or after the last one when
+    it lies beyond that end of its nearest edge."""
+    best, nearest, first, last = math.inf, 0, 0.0, 0.0
+    for i in range(len(points) - 1):
+        (ax, ay), (bx, by) = points[i][:2], points[i + 1][:2]
+        ex, ey = bx - ax, by - ay
+        length2 = ex * ex + ey * ey
+        along = ((xy[0] - ax) * ex + (xy[1] - ay) * ey) / (length2 if length2 > 0 else 1.0)
+        clipped = min(1.0, max(0.0, along))
+        dx, dy = ax + clipped * ex - xy[0], ay + clipped * ey - xy[1]
+        distance = math.sqrt(dx * dx + dy * dy)
+        if distance < best:
+            best, nearest = distance, i
+        if i == 0:
+            first = along
+        last = along
+    if nearest == 0 and first < 0:
+        return 0
+    if nearest == len(points) - 2 and last > 1:
+        return len(points)
+    return nearest + 1
+
+
+def _gone(rule: str, count: int, index: int) -> list[int] | None:
+    """The points a removal of point ``index`` takes (``removal`` in
+    static_model.js): ``"one"``, that point; ``"joint"``, a joint (every
+    third point) with its two handles, the first or last joint with the two
+    beside it; None for a handle alone (refused)."""
+    if rule == "one":
+        return [index]
+    if rule != "joint" or index % 3:
+        return None
+    if index == 0:
+        return [0, 1, 2]
+    if index == count - 1:
+        return [count - 3, count - 2, count - 1]
+    return [index - 1, index, index + 1]
+
+
+def _removed_at(rule: str | None, count: int, k: int) -> int:
+    """The point the ``k``-th removal of a sweep takes: by turns another one
+    (a joint, for ``"joint"``)."""
+    if rule == "joint":
+        return 3 * ((2 * k + 1) % ((count - 1) // 3 + 1))
+    return (3 * k + 1) % count
+
+
+def _between(points: list, index: int) -> list[float]:
+    """Where the page's Insert key puts a point after point ``index`` (as
+    page.js does): halfway to the next, or beyond the last as far again as
+    half its last edge."""
+    a = points[index]
+    if index + 1 < len(points):
+        b = points[index + 1]
+        return [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2]
+    if index > 0:
+        b = points[index - 1]
+        return [a[0] + (a[0] - b[0]) / 2, a[1] + (a[1] - b[1]) / 2]
+    return list(a)
+
+
+def _cost(patch: dict) -> int:
+    """Roughly what ``patch`` adds to the tables (its matrices compressed)."""
+    data = b"".join(patch.get("weights", {}).values())
+    return len(zlib.compress(data, 1)) if data else 64
+
+
+def _comparable(patch: dict | None, target: str) -> Any:
+    """A count's patch without the texts of the kernel's layers that follow
+    ``target``'s points (hidden on the page), to compare two ways to it."""
+    if patch is None or "scene" not in patch:
+        return patch
+    layers = []
+    for layer in patch["scene"].get("layers", []):
+        if layer.get("source") == "data" and layer.get("target") == target:
+            layer = {**layer, "style": _without(layer.get("style"), "text")}
+        layers.append(layer)
+    return {**patch, "scene": {**patch["scene"], "layers": layers}}
+
 
 def _settings_key(settings: dict) -> str:
     return json.dumps(list(settings.items()))
@@ -859,7 +1390,7 @@ def pack_tables(state: dict) -> dict:
 
 def saved_state(figure: Any, tables: bool = True, budget: int = BUDGET) -> dict:
     """The page model of ``figure`` as a JSON-able dict, with (``tables``) what
-    it shows at every stop of each control.
+    it shows at every stop of each control and at each count of its points.
 
     Parameters
     ----------
@@ -868,9 +1399,10 @@ def saved_state(figure: Any, tables: bool = True, budget: int = BUDGET) -> dict:
         Also compute ``"tables"`` (see the module); False: the synced traits only.
     budget : int, optional
         The tables' compressed size at most (bytes, default :data:`BUDGET`):
-        products of pairs are left out and sliders made coarser to fit
-        (``tables["steps"]`` says by how much, ``tables["left_out"]``
-        which products went).
+        products of pairs and point counts far from the saved one are left
+        out and sliders made coarser to fit (``tables["steps"]`` says by how
+        much, ``tables["left_out"]`` which products went, each count set's
+        ``left_out`` which counts).
 
     Returns
     -------
@@ -920,9 +1452,14 @@ def _saved_state(page: Any, tables: bool, budget: int) -> dict:
         if size <= budget or most <= 11:
             break
         most = max(11, most // 2 + 1)
-    left_out = saver.pairs(budget)
     saver.picks()
     saver.follows()
+    # the counts nearest the saved one in a share of the room the stops leave
+    saver.counts(budget, limit=round(size + COUNTS_SHARE * (budget - size)))
+    left_out = saver.pairs(budget)
+    saver.counts(budget, others=True)
+    saver.refine(budget)
+    saver.finish_counts()
     result = saver.tables.as_dict()
     result["left_out"] = left_out
     saver.restore()
