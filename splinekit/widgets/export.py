@@ -49,6 +49,7 @@ for (const holder of document.querySelectorAll("[data-splinekit-figure]")) {
     }
     const launch = JSON.parse(holder.dataset.launch || "[]");
     const model = statics.createStaticModel(state, {launch});
+    await model.ready; // its packed parts unpacked
     const el = document.createElement("div");
     el.className = "splinekit-static";
     const width = (state.scene && state.scene.width) || 0;

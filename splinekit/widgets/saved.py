@@ -66,6 +66,9 @@ as the keys that differ (merged over the saved ones), ``update`` without
 Everything is computed by the kernel as after the move itself, and the
 figure is put back exactly as it was (checked: a figure that does not come
 back raises :class:`RuntimeError`).
+
+A page carries the state packed (:func:`pack_tables`): the tables and the
+bytes traits that compress as zlib data, which ``static_model.js`` unpacks.
 """
 
 from __future__ import annotations
@@ -1379,12 +1382,23 @@ def table_size(tables: dict) -> int:
 
 
 def pack_tables(state: dict) -> dict:
-    """The state with its tables packed for a page: ``"tables_z"`` (JSON)
-    and ``"matrices_z"`` (the pooled ``W``, float64), each base64 of zlib
-    data; ``static_model.js`` unpacks them."""
+    """The state packed for a page: its tables as ``"tables_z"`` (JSON) and
+    ``"matrices_z"`` (the pooled ``W``, float64), each base64 of zlib data;
+    the bytes traits that compress (``weights``, not the PNG) as base64 of
+    zlib data too, under their own keys, listed in ``"_deflated"``.
+    ``static_model.js`` unpacks them (its ``ready``)."""
     packed = {k: v for k, v in state.items() if k != "tables"}
     if "tables" in state:
         packed["tables_z"], packed["matrices_z"] = _packed(state["tables"])
+    deflated = []
+    for name in state.get("_bytes", []):
+        data = base64.b64decode(state.get(name) or "")
+        small = zlib.compress(data, 9)
+        if len(small) < 0.75 * len(data):
+            packed[name] = base64.b64encode(small).decode("ascii")
+            deflated.append(name)
+    if deflated:
+        packed["_deflated"] = deflated
     return packed
 
 

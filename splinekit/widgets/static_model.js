@@ -142,16 +142,25 @@ export function createStaticModel(state, options = {}) {
       .join(" · ");
 
   const bytesKeys = new Set(state._bytes || []);
+  /** bytes traits packed as zlib data (saved.py's pack_tables), unpacked in `ready` */
+  const deflated = new Set(state._deflated || []);
   /** @type {Object<string, any>} the saved traits */
   const saved = {};
   for (const [name, value] of Object.entries(state)) {
-    if (name === "_bytes" || name === "tables" || name === "tables_z") continue;
+    if (["_bytes", "_deflated", "tables", "tables_z", "matrices_z"].includes(name)) continue;
     saved[name] = bytesKeys.has(name) ? value : structuredClone(value);
   }
+  /** @type {Object<string, Uint8Array>} the saved bytes traits */
+  const savedBytes = {};
+  for (const name of bytesKeys) {
+    if (name in saved) savedBytes[name] = deflated.has(name) ? new Uint8Array(0) : base64Bytes(saved[name]);
+  }
+  /** @param {string} name @returns {DataView} a saved bytes trait as the page reads it */
+  const savedView = (name) => new DataView((savedBytes[name] || new Uint8Array(0)).buffer);
   /** @type {Object<string, any>} what the page reads */
   const traits = {};
   for (const [name, value] of Object.entries(saved)) {
-    traits[name] = bytesKeys.has(name) ? new DataView(base64Bytes(value).buffer) : value;
+    traits[name] = bytesKeys.has(name) ? savedView(name) : value;
   }
   /** identity of what the bytes traits show (for the version counters) */
   const shownId = { image: "saved", weights: "saved" };
@@ -159,10 +168,18 @@ export function createStaticModel(state, options = {}) {
   let weightsVersion = (saved.weights_index && saved.weights_index.version) || 0;
 
   let tables = state.tables || null;
-  const ready = tables ? Promise.resolve()
-    : state.tables_z ? unpack(state).then((t) => { tables = t; })
-      .catch(() => { tables = null; })
-      : Promise.resolve();
+  const ready = Promise.all([
+    tables || !state.tables_z ? null
+      : unpack(state).then((t) => { tables = t; }).catch(() => { tables = null; }),
+    ...[...deflated].filter((name) => name in saved).map((name) => inflate(saved[name])
+      .then((buffer) => {
+        savedBytes[name] = new Uint8Array(buffer);
+        if (shownId[name] === "saved") {
+          traits[name] = savedView(name);
+          emit(`change:${name}`, model, traits[name]);
+        }
+      }).catch(() => {})),
+  ]).then(() => {});
 
   /** @type {Map<string, Set<Function>>} */
   const listeners = new Map();
@@ -316,7 +333,7 @@ export function createStaticModel(state, options = {}) {
     if (imageId !== shownId.image || fit !== fitShown) {
       fitShown = fit;
       traits.image = imageId === "saved"
-        ? new DataView(base64Bytes(saved.image).buffer) : image(imageId);
+        ? savedView("image") : image(imageId);
       shownId.image = imageId;
       next.image_meta = { ...(next.image_meta || {}), version: ++imageVersion };
       changed.push("image");
@@ -325,7 +342,7 @@ export function createStaticModel(state, options = {}) {
     }
     if (weightsId !== shownId.weights) {
       traits.weights = weightsId === "saved"
-        ? new DataView(base64Bytes(saved.weights).buffer)
+        ? savedView("weights")
         : weights(layered.weights, next.weights_index);
       shownId.weights = weightsId;
       next.weights_index = { ...(next.weights_index || {}), version: ++weightsVersion };

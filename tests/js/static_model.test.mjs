@@ -1,13 +1,14 @@
 // The static model (splinekit/widgets/static_model.js) without a browser:
 // points added and removed on a page without a kernel, where the kernel
 // puts them, with the kernel's patch for the new count; the refusals and
-// the notes where the tables hold no answer.
+// the notes where the tables hold no answer; the state's packed parts.
 // Run with `node --test tests/js/` (tests/test_page_module.py runs it; the
 // kernel's side of the same steps: tests/test_saved_counts.py).
 
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { test } from "node:test";
+import { deflateSync } from "node:zlib";
 
 const source = readFileSync(new URL("../../splinekit/widgets/static_model.js", import.meta.url));
 const statics = await import(`data:text/javascript;base64,${source.toString("base64")}`);
@@ -207,4 +208,16 @@ test("a press after the point selector moved selects the pressed point", async (
   await send({ type: "press", target: "points", index: 1 });
   assert.equal(m.get("update").selected.points, 1);
   assert.equal(m.get("values").selected, 1);
+});
+
+test("a packed state: W unpacked before the model is ready", async () => {
+  const state = figure();
+  const raw = Buffer.from(state.weights, "base64");
+  state.weights = deflateSync(raw).toString("base64");
+  state._deflated = ["weights"];
+  const { m, W, send } = await model(state);
+  assert.deepEqual(W(), identity(3));
+  await send({ type: "add", target: "points", xy: [3, 3] });
+  await send({ type: "remove", target: "points", index: 3 });
+  assert.deepEqual(W(), identity(3)); // the saved one again
 });
