@@ -951,6 +951,8 @@ class _Saver:
                     record = self._count_set(table, target, settings, budget, owner)
                     if record is not None:
                         self._keep_counts(record, budget)
+                        if not record["patches"]:
+                            break  # the next option's counts do not fit either
 
     def _count_set(self, table: dict, target: str, settings: dict, budget: int,
                    owner: Any) -> dict | None:
@@ -994,25 +996,26 @@ class _Saver:
         rest wait."""
         below, above = self._waiting.get(id(record), ([], []))
         saved_count = record["count"]
+        before = self.tables.size()
         while below or above:
             side = below if below and (not above or saved_count - below[0][0]
                                        <= above[0][0] - saved_count) else above
             count, patch = side.pop(0)
-            before = self.tables.size()
             record["patches"][str(count)] = self.tables.pooled(patch)
             after = self.tables.size()
-            if limit is not None and budget >= after > limit:
+            if after > (budget if limit is None else min(budget, limit)):
                 del record["patches"][str(count)]
                 self.tables.prune()
-                side.insert(0, (count, patch))
-                break
-            if after > budget:
-                del record["patches"][str(count)]
-                self.tables.prune()
+                if after <= budget:  # within the budget, beyond the limit: later
+                    side.insert(0, (count, patch))
+                    break
                 record.setdefault("left_out", []).extend(c for c, _ in [(count, patch), *side])
                 side.clear()
-            elif abs(count - saved_count) == 1 and not record["set"]:
+                before = self.tables.size()
+                continue
+            if abs(count - saved_count) == 1 and not record["set"]:
                 self._count_cost = max(self._count_cost, after - before)
+            before = after
 
     def finish_counts(self) -> None:
         """The count tables as the page reads them: the refusals only where
