@@ -175,6 +175,7 @@ from .figure import keep_inside, new_figure, short_message
 from .layers import PageLayer, drawn, page_vertices, style_of
 from .page import PageCanvas, pack_weights
 from .pointer import PICK_RADIUS, PointerInput
+from .slider_tables import SliderTables
 
 __all__ = ["LiveFigure"]
 
@@ -263,6 +264,8 @@ class LiveFigure:
         self._page_dragging: str | None = None
         #: The last ``values`` published to the page, oldest first.
         self._published: collections.deque[dict] = collections.deque(maxlen=self.VALUES_KEPT)
+        #: What the sliders the page asked for show at every stop (:mod:`.slider_tables`).
+        self.slider_tables = SliderTables(self)
 
     # -- what a notebook uses --------------------------------------------------------
     @property
@@ -635,6 +638,7 @@ class LiveFigure:
         with page.hold_sync():
             page.controls = self._control_specs()
             page.values = values
+        self.slider_tables.touched()
 
     @_in_its_language
     def _page_state_set(self, keys: list[str], error: Exception | None = None) -> None:
@@ -794,6 +798,7 @@ class LiveFigure:
                 page.weights = data
                 page.weights_index = {"layers": index, "version": self._weights_version}
                 self._sent_weights = weights_key
+        self.slider_tables.touched()
 
     def _publish_points(self) -> None:
         """The draggable points to the page's ``points`` (the kernel's own set)."""
@@ -881,6 +886,8 @@ class LiveFigure:
             self._page_input(content)
         except Exception as error:  # a handler never raises: the message line says it
             self._fail(error)
+        finally:
+            self.slider_tables.touched()  # the page is busy: the tables wait
 
     def _page_input(self, content: dict) -> None:
         kind = content.get("type")
@@ -908,6 +915,8 @@ class LiveFigure:
                 self._sync.from_page(content.get("name"), content.get("value"))
             except (TypeError, ValueError, traitlets.TraitError) as error:
                 self._fail(error)
+        elif kind == "tables":
+            self.slider_tables.want(content.get("names"))
         else:
             return
         if kind in ("press", "mouse"):

@@ -27,6 +27,8 @@
 //                   buttons, readouts), from the kernel's specs and values
 //   createLines     the message line and the note under the figure; the watch
 //                   of the kernel's answers (waiting, gone)
+//   createAnswering the kernel's model, with sliders answered in the page from
+//                   the tables the kernel makes (splinekit/widgets/slider_tables.py)
 //   render          anywidget's entry: the canvases, the model's traits, wiring
 
 /**
@@ -1001,7 +1003,8 @@ export function releasedPoints(P, index, xy) {
  * What a control tells: `moved` (send the value to the kernel now), `set`
  * (it was let go: the `values` trait takes it).
  * @typedef {{moved: (name: string, value: any) => void,
- *            set: (name: string, value: any) => void}} ControlHooks
+ *            set: (name: string, value: any) => void,
+ *            near?: (name: string) => void}} ControlHooks
  */
 
 let controlIds = 0;
@@ -1065,10 +1068,12 @@ function makeSlider(doc, spec, hooks) {
   const control = /** @type {Control} */ ({
     spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
-    show(value) {
+    show(value) { // what did not change is not written (each write costs the page a layout)
       control.value = value;
-      input.value = String(value);
-      readout.textContent = formatValue(spec.format, value, step);
+      const text = String(value);
+      if (input.value !== text) input.value = text;
+      const shown = formatValue(spec.format, value, step);
+      if (readout.textContent !== shown) readout.textContent = shown;
     },
     focusable: () => [input],
   });
@@ -1077,10 +1082,15 @@ function makeSlider(doc, spec, hooks) {
   const take = () => {
     const value = readValue(spec, input.value);
     control.value = value;
-    readout.textContent = formatValue(spec.format, value, step);
+    const shown = formatValue(spec.format, value, step);
+    if (readout.textContent !== shown) readout.textContent = shown;
     return value;
   };
   input.addEventListener("input", () => hooks.moved(spec.name, take()));
+  // the pointer or the keyboard on its way to the slider: the kernel may make its table
+  const near = () => { if (hooks.near) hooks.near(spec.name); };
+  input.addEventListener("pointerenter", near);
+  input.addEventListener("focus", near);
   input.addEventListener("change", () => { letGo(false); hooks.set(spec.name, take()); });
   /** @param {boolean} still whether nothing changed: then the kernel's value shows */
   function letGo(still) {
@@ -1127,7 +1137,7 @@ function makeSelect(doc, spec, hooks) {
     show(value) {
       control.value = value;
       const chosen = new Set(Array.isArray(value) ? value : [value]);
-      [...select.options].forEach((o, i) => { o.selected = chosen.has(i); });
+      [...select.options].forEach((o, i) => { if (o.selected !== chosen.has(i)) o.selected = chosen.has(i); });
     },
     focusable: () => [select],
   });
@@ -1155,7 +1165,7 @@ function makeCheckbox(doc, spec, hooks) {
   const control = /** @type {Control} */ ({
     spec, key: controlKey(spec), el: box, value: null, held: false,
     /** @param {any} value */
-    show(value) { control.value = !!value; input.checked = !!value; },
+    show(value) { control.value = !!value; if (input.checked !== !!value) input.checked = !!value; },
     focusable: () => [input],
   });
   input.addEventListener("change", () => {
@@ -1191,7 +1201,9 @@ function makeToggle(doc, spec, hooks) {
     /** @param {any} value */
     show(value) {
       control.value = value;
-      buttons.forEach((b, i) => b.setAttribute("aria-pressed", String(i === value)));
+      buttons.forEach((b, i) => {
+        if (b.getAttribute("aria-pressed") !== String(i === value)) b.setAttribute("aria-pressed", String(i === value));
+      });
     },
     focusable: () => buttons,
   });
@@ -1268,19 +1280,26 @@ export function createControls(doc, hooks) {
     const focus = focused();
     /** @type {Map<string, Control>} */
     const kept = new Map();
-    const columns = groupControls(specs).map((group) => {
-      const column = element(doc, "div", "splinekit-group");
-      for (const spec of group) {
-        const old = controls.get(spec.name);
-        const control = old && old.key === controlKey(spec) ? old
+    // elements that stay where they are are not moved: a slider taken out of
+    // the page, even for a moment, lets go of the pointer that drags it
+    const columns = groupControls(specs).map((group, number) => {
+      const old = /** @type {HTMLElement | undefined} */ (root.children[number]);
+      const column = old || element(doc, "div", "splinekit-group");
+      group.forEach((spec, index) => {
+        const before = controls.get(spec.name);
+        const control = before && before.key === controlKey(spec) ? before
           : (CONTROL_MAKERS[spec.kind] || makeReadout)(doc, spec, hooks);
         kept.set(spec.name, control);
-        column.append(control.el);
-      }
+        if (column.children[index] !== control.el) column.insertBefore(control.el, column.children[index] || null);
+      });
+      while (column.children.length > group.length) /** @type {Element} */ (column.lastChild).remove();
       return column;
     });
     controls = kept;
-    root.replaceChildren(...columns);
+    columns.forEach((column, number) => {
+      if (root.children[number] !== column) root.insertBefore(column, root.children[number] || null);
+    });
+    while (root.children.length > columns.length) /** @type {Element} */ (root.lastChild).remove();
     root.hidden = specs.length === 0;
     show(values);
     if (focus) refocus(focus);
@@ -1787,8 +1806,14 @@ function createPanel(model, doc, hooks) {
       watch.failed();
     }
   }
+  const asked = new Set();
   const controls = createControls(doc, {
     moved: (name, value) => hooks.send({ type: "control", name, value }),
+    near(name) {
+      if (asked.has(name) || lost) return;
+      asked.add(name);
+      hooks.send({ type: "tables", names: [name] });
+    },
     set: (name, value) => save("values", { ...(model.get("values") || {}), [name]: value }),
   });
   const lines = createLines(doc);
@@ -1816,8 +1841,326 @@ function createPanel(model, doc, hooks) {
   };
 }
 
+// -- sliders answered in the page -----------------------------------------------------------
+
+/** The traits a figure shows, in the order the page takes them (scene first). */
+const SHOWN = ["scene", "weights", "weights_index", "update", "image", "image_meta",
+               "controls", "values", "message", "notice", "points"];
+
+/** @param {any} view a DataView (bytes trait) @returns {Uint8Array} */
+function bytesOf(view) {
+  return view && view.buffer ? new Uint8Array(view.buffer, view.byteOffset, view.byteLength)
+    : new Uint8Array(0);
+}
+
+/** What counts up with every publish, or is the page's own, per trait. */
+const COUNTERS = /** @type {Object<string, string[]>} */ (
+  { update: ["seq"], image_meta: ["version", "fit"], weights_index: ["version"] });
+
+/** @param {string} name @param {any} value the trait without its counters */
+function uncounted(name, value) {
+  const counters = COUNTERS[name];
+  if (!counters || !value || typeof value !== "object") return value;
+  const out = { ...value };
+  for (const key of counters) delete out[key];
+  return out;
+}
+
+/**
+ * Whether two values of trait `name` show the same (counters aside: an
+ * update's `seq`, a picture's and the weights' `version`, the picture's `fit`).
+ * @param {string} name @param {any} a @param {any} b
+ */
+export function sameShown(name, a, b) {
+  if (name === "image" || name === "weights") {
+    const x = bytesOf(a);
+    const y = bytesOf(b);
+    if (x.length !== y.length) return false;
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    return true;
+  }
+  return JSON.stringify(uncounted(name, a)) === JSON.stringify(uncounted(name, b));
+}
+
+/**
+ * The page's picture versions, counting up across the models that send
+ * pictures (the kernel's, the tables'): a kernel's version is kept while it
+ * is the newest; each version maps back to its model and its own number
+ * (where the picture's ack goes).
+ */
+export function createPageVersions() {
+  /** @type {Map<number, [any, number]>} */
+  const versions = new Map();
+  let last = -Infinity;
+  /** @type {any[] | null} */ let seen = null;
+  return {
+    /**
+     * @param {any} from the model @param {boolean} kernel whether it is the kernel's
+     * @param {any} meta its picture's meta @returns {any} the meta with the page's version
+     */
+    meta(from, kernel, meta) {
+      if (!meta || meta.version === undefined) return meta;
+      if (seen && seen[0] === from && seen[1] === meta) return seen[2];
+      const known = [...versions].find(([, [m, v]]) => m === from && v === meta.version);
+      let version;
+      if (known) version = known[0];
+      else {
+        version = kernel && meta.version > last ? meta.version : last + 1;
+        last = version;
+        versions.set(version, [from, meta.version]);
+        if (versions.size > 64) versions.delete(/** @type {number} */ (versions.keys().next().value));
+      }
+      const made = version === meta.version ? meta : { ...meta, version };
+      seen = [from, meta, made];
+      return made;
+    },
+    /** @param {number} version the page's @returns {[any, number] | undefined} */
+    route: (version) => versions.get(version),
+  };
+}
+
+/**
+ * An update as answering the page's messages up to `answered` (those the
+ * tables answered): the same object while the update is the same.
+ * @returns {(update: any, answered: number) => any}
+ */
+function createSeqLift() {
+  /** @type {any} */ let of = null;
+  /** @type {any} */ let made = null;
+  return (update, answered) => {
+    if (!update || !(answered > (update.seq || 0))) return update;
+    if (of !== update) { of = update; made = { ...update, seq: answered }; }
+    return made;
+  };
+}
+
+/** @param {any} a @param {any} b whether two models show the same */
+const showsSame = (a, b) => SHOWN.every((n) => sameShown(n, a.get(n), b.get(n)));
+
+/** @param {number[] | undefined} stops @param {any} value the stop that is `value`, or null */
+function stopIn(stops, value) {
+  if (!stops || typeof value !== "number") return null;
+  const found = stops.find((s) => Math.abs(s - value) <= 1e-9 * Math.max(1, Math.abs(value)));
+  return found === undefined ? null : found;
+}
+
+/**
+ * Whether the tables `l` show what the kernel's `model` shows, at the kernel's
+ * value of slider `name` (the tables are moved there to see).
+ * @param {any} l @param {string} name @param {any} model
+ */
+async function showsKernel(l, name, model) {
+  const value = (model.get("values") || {})[name];
+  if (stopIn(l.stops[name], value) === null && !same(value, (l.model.get("values") || {})[name])) {
+    return false;
+  }
+  l.model.send({ type: "control", name, value });
+  await l.model.ready;
+  return showsSame(l.model, model);
+}
+
+/**
+ * The tables' `event` reaches the page (`emit`) while they show (`showing()`);
+ * their answers (`msg:custom`) always.
+ * @param {any} tables @param {string} event @param {() => boolean} showing
+ * @param {(event: string, ...args: any[]) => void} emit
+ */
+function listen(tables, event, showing, emit) {
+  tables.on(event, (/** @type {any[]} */ ...args) => {
+    if (event === "msg:custom" || showing()) emit(event, ...args);
+  });
+}
+
+/**
+ * The model of a `tables` message of the kernel: `static_model.js`'s, made
+ * of the saved state in it, drawn to the room the kernel's picture has.
+ * @param {any} statics the static model's module @param {any} message
+ * @param {number} fit @returns {Promise<{model: any, stops: Object<string, number[]>}>}
+ */
+async function tablesModel(statics, message, fit) {
+  const tables = statics.createStaticModel(message.state, { defer: (/** @type {any} */ f) => f() });
+  tables.send({ type: "view", fit });
+  await tables.ready;
+  return { model: tables, stops: message.stops || {} };
+}
+
+/**
+ * The kernel's model as the page uses it, with sliders answered in the page.
+ *
+ * The kernel sends a `tables` message for the sliders the page asked for: a
+ * saved state of the figure (what it shows now) and what it shows at every
+ * stop of each slider. A move of such a slider to one of its stops is then
+ * answered by a model made of that state (`static_model.js`, the one a page
+ * without a kernel uses) instead of the kernel, as long as that model shows
+ * exactly what the kernel shows at the slider's kernel value (checked before
+ * the first move, and again after every change from the kernel). Letting
+ * the slider go sets `values` in the kernel, as always; once the kernel's
+ * state is the one shown, the kernel's model shows again (nothing changes on
+ * screen). A kernel that shows something else (it changed meanwhile) is
+ * shown after `settleMs` without answers.
+ * @param {any} model the kernel's (anywidget's) model
+ * @param {{load?: (code: string) => Promise<any>, settleMs?: number,
+ *          setTimer?: (f: () => void, ms: number) => any, clearTimer?: (t: any) => void}} [options]
+ */
+export function createAnswering(model, options = {}) {
+  const load = options.load || ((code) => import(
+    URL.createObjectURL(new Blob([code], { type: "text/javascript" }))));
+  const { settleMs = 1000, setTimer = setTimeout, clearTimer = clearTimeout } = options;
+  /** @type {Map<string, Set<Function>>} */
+  const handlers = new Map();
+  /** @type {{model: any, stops: Object<string, number[]>} | null} the tables' model */
+  let local = null;
+  /** @type {{model: any, stops: Object<string, number[]>} | null} newer tables, waiting */
+  let newer = null;
+  let source = model;
+  let own = false; // the page sets a trait of the kernel's model
+  let answered = 0; // the newest message the tables answered
+  /** @type {string | null} the slider for which the tables were found to match the kernel */
+  let matched = null;
+  let queue = Promise.resolve(); // the order of the answers
+  let pending = 0; // answers still in the queue
+  /** @type {Promise<any> | null} */
+  let module = null;
+  let settle = /** @type {any} */ (null);
+  /** @type {Object<string, {target: string, axis: number}>} sliders that move the selected point */
+  let coordinates = {};
+  const stats = { tables: 0, answered: 0, mismatches: 0, differing: /** @type {string[]} */ ([]) };
+  const versions = createPageVersions();
+  const lift = createSeqLift();
+  /** @param {string} event @param {...any} args */
+  function emit(event, ...args) {
+    for (const handler of [...(handlers.get(event) || [])]) handler(...args);
+  }
+  /** @param {string} name */
+  function get(name) {
+    const value = source.get(name);
+    if (name === "image_meta") return versions.meta(source, source === model, value);
+    return name === "update" ? lift(value, answered) : value;
+  }
+  /** @param {any} next show `next`'s traits: the ones that differ change */
+  function show(next) {
+    if (next === source) return;
+    const before = source;
+    source = next;
+    if (source === model && newer) { local = newer; newer = null; matched = null; }
+    for (const name of SHOWN) {
+      if (!sameShown(name, before.get(name), next.get(name))) emit(`change:${name}`, wrapper, get(name));
+    }
+  }
+  /** @param {any} l @param {string} name whether `l` shows the kernel's state at its value */
+  async function check(l, name) {
+    const ok = await showsKernel(l, name, model) && local === l;
+    if (!ok) {
+      stats.mismatches += 1;
+      stats.differing = SHOWN.filter((n) => !sameShown(n, l.model.get(n), model.get(n)));
+      if (local === l && source !== l.model) local = null;
+    }
+    return ok;
+  }
+  /** @param {Message} message a control of the tables: answered by them, or by the kernel */
+  function answer(message) {
+    pending += 1;
+    queue = queue.then(async () => {
+      const l = local;
+      const name = message.name;
+      let usable = !!l && stopIn(l.stops[name], message.value) !== null;
+      if (usable && matched !== name) usable = await check(/** @type {any} */ (l), name);
+      if (usable) matched = name;
+      if (!usable || !l) {
+        if (source !== model) show(model);
+        model.send(message);
+        return;
+      }
+      show(l.model);
+      l.model.send(message);
+      await l.model.ready;
+      if (Number.isSafeInteger(message.seq)) answered = Math.max(answered, Number(message.seq));
+      stats.answered += 1;
+      clearTimer(settle); // the kernel's state comes back, or shows anyway after a while
+      settle = setTimer(() => { settle = null; matched = null; show(model); }, settleMs);
+    }).catch(() => { if (source !== model) show(model); model.send(message); })
+      .finally(() => { pending -= 1; });
+  }
+  /** @param {any} message the kernel's tables */
+  async function takeTables(message) {
+    try {
+      module = module || load(message.module);
+      const l = await tablesModel(await module, message, (model.get("image_meta") || {}).fit || 1);
+      for (const event of handlers.keys()) listen(l.model, event, () => source === l.model, emit);
+      stats.tables += 1;
+      coordinates = message.coordinates || {};
+      if (local && source === local.model) newer = l;
+      else { local = l; matched = null; }
+    } catch (error) {
+      module = null; // the kernel's answers go on
+    }
+  }
+  /** @param {string} event @returns {(...args: any[]) => void} */
+  function fromKernel(event) {
+    return (...args) => {
+      if (event === "msg:custom" && args[0] && args[0].type === "tables") takeTables(args[0]);
+      else if (event === "msg:custom" || (own && source === model)) emit(event, ...args);
+      else if (own) return;
+      else {
+        matched = null; // the kernel changed: the tables are checked again before use
+        if (source === model) emit(event, ...args);
+        else if (local && source === local.model && showsSame(local.model, model)) {
+          clearTimer(settle); settle = null;
+          show(model); // the kernel caught up: the same on screen
+        }
+      }
+    };
+  }
+  const wrapper = {
+    get,
+    /** @param {string} name @param {any} value */
+    set(name, value) { own = true; try { model.set(name, value); } finally { own = false; } },
+    save_changes() { model.save_changes(); },
+    /** @param {Message} message */
+    send(message) {
+      const known = message && message.type === "image-ack" && versions.route(message.version);
+      if (known) known[0].send({ ...message, version: known[1] });
+      else if (message && message.type === "control" && local && local.stops[message.name]) {
+        answer(message);
+      } else if (message && message.type === "control" && pending) { // after the answers before it
+        queue = queue.then(() => { show(model); model.send(message); }).catch(() => {});
+      } else {
+        if (message && message.type === "control") show(model);
+        model.send(message);
+      }
+    },
+    /** @param {string} event @param {Function} handler */
+    on(event, handler) {
+      if (!handlers.has(event)) {
+        handlers.set(event, new Set());
+        model.on(event, fromKernel(event));
+        const tables = local && local.model;
+        if (tables) listen(tables, event, () => source === tables, emit);
+      }
+      /** @type {Set<Function>} */ (handlers.get(event)).add(handler);
+    },
+    /** @param {string} event @param {Function} handler */
+    off(event, handler) { const set = handlers.get(event); if (set) set.delete(handler); },
+    /** @param {string} name @returns {{target: string, axis: number} | null} the
+     * coordinate of the selected point that slider `name` moves (the page moves it too) */
+    coordinate: (name) => coordinates[name] || null,
+    /** what the tables did (for tests and the curious) */
+    get answering() {
+      return { ...stats, sliders: local ? Object.keys(local.stops) : [], coordinates: Object.keys(
+        coordinates), showing: source === model ? "kernel" : "tables" };
+    },
+  };
+  return wrapper;
+}
+
+/** @param {any} a @param {any} b */
+function same(a, b) {
+  return JSON.stringify(a) === JSON.stringify(b);
+}
+
 /** @param {{model: any, el: HTMLElement}} context */
-function render({ model, el }) {
+function render({ model: kernel, el }) {
+  const model = createAnswering(kernel);
   const doc = el.ownerDocument || document;
   injectStyle(doc, el);
   const frame = doc.createElement("div");
@@ -1826,7 +2169,7 @@ function render({ model, el }) {
   const figure = createFigure();
   const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
   const panel = createPanel(model, doc, {
-    send: (m) => outbox.send(m),
+    send(m) { movedPoint(m); outbox.send(m); },
     gone(yes) { figure.gone = yes; outbox.setKernel(!yes); requestDraw(); },
   });
   frame.append(panel.controls.root, panel.lines.message);
@@ -1872,6 +2215,17 @@ function render({ model, el }) {
   }
   /** @type {Input} */
   const input = { figure, send, draw, surface: canvases.surface };
+  /** @param {Message} message a slider that moves a coordinate of the selected point
+   * moves it in the page at once, as a drag (the kernel's layers follow) */
+  function movedPoint(message) {
+    const moved = message.type === "control" && model.coordinate(message.name);
+    const P = moved && figure.points[moved.target];
+    const index = moved ? figure.selected[moved.target] : undefined;
+    if (!moved || !P || index === undefined || !P[index] || !Number.isFinite(message.value)) return;
+    const xy = P[index].slice();
+    xy[moved.axis] = message.value;
+    moveLocal(input, moved.target, index, xy);
+  }
   const pointer = createPointer(input);
   const keyboard = createKeyboard(input);
   const pictures = createPictures(model, canvases, (m) => outbox.sendNow(m), (meta) => {
@@ -1936,6 +2290,7 @@ function render({ model, el }) {
     controls: () => panel.controls.values(),
     note: () => panel.lines.note.textContent || "",
   });
+  /** @type {any} */ (canvases.root).__splinekit.answering = () => model.answering;
 
   return () => {
     for (const [type, handler] of listeners) over.removeEventListener(type, handler);

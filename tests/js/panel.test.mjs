@@ -318,6 +318,22 @@ class FakeElement {
     this.children = [];
     this.append(...nodes);
   }
+  insertBefore(node, before) {
+    if (node.parentNode) { // moved: a browser takes the focus from what it holds
+      node.parentNode.children.splice(node.parentNode.children.indexOf(node), 1);
+      if (node.contains(this.ownerDocument.activeElement)) this.ownerDocument.activeElement = null;
+    }
+    node.parentNode = this;
+    const at = before ? this.children.indexOf(before) : -1;
+    if (at < 0) this.children.push(node); else this.children.splice(at, 0, node);
+    return node;
+  }
+  remove() {
+    if (!this.parentNode) return;
+    this.parentNode.children.splice(this.parentNode.children.indexOf(this), 1);
+    this.parentNode = null;
+  }
+  get lastChild() { return this.children[this.children.length - 1] || null; }
   contains(node) {
     for (let n = node; n; n = n.parentNode) if (n === this) return true;
     return false;
@@ -518,6 +534,23 @@ test("new specs rebuild only what changed, and the focus stays on its control", 
   made.build([], {});
   assert.equal(made.root.hidden, true);
   assert.deepEqual(made.values(), {});
+});
+
+test("a new spec of one control leaves the others where they are (a held slider stays held)", () => {
+  const { made, box } = controls();
+  const held = box("t");
+  const column = held.parentNode;
+  let parent = column;
+  let moves = 0;
+  Object.defineProperty(held, "parentNode", {
+    get: () => parent, set: (p) => { if (p !== parent) moves += 1; parent = p; },
+  });
+  const next = SPECS.map((s) => (s.name === "basis" ? { ...s, disabled: true } : s));
+  made.build(next, { ...VALUES, basis: 0 });
+  assert.equal(box("t"), held);
+  assert.equal(held.parentNode, column);
+  assert.equal(moves, 0); // never out of the page, not even for a moment
+  assert.ok(made.root.children.includes(column));
 });
 
 test("the message line and the note: hidden when empty, the page's line before the notice", () => {
