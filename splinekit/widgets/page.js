@@ -1285,14 +1285,17 @@ export function createControls(doc, hooks) {
     const columns = groupControls(specs).map((group, number) => {
       const old = /** @type {HTMLElement | undefined} */ (root.children[number]);
       const column = old || element(doc, "div", "splinekit-group");
-      group.forEach((spec, index) => {
+      const made = group.map((spec) => {
         const before = controls.get(spec.name);
         const control = before && before.key === controlKey(spec) ? before
           : (CONTROL_MAKERS[spec.kind] || makeReadout)(doc, spec, hooks);
         kept.set(spec.name, control);
-        if (column.children[index] !== control.el) column.insertBefore(control.el, column.children[index] || null);
+        return control.el;
       });
-      while (column.children.length > group.length) /** @type {Element} */ (column.lastChild).remove();
+      for (const child of [...column.children]) if (!made.includes(child)) child.remove();
+      made.forEach((el, index) => {
+        if (column.children[index] !== el) column.insertBefore(el, column.children[index] || null);
+      });
       return column;
     });
     controls = kept;

@@ -538,16 +538,18 @@ test("new specs rebuild only what changed, and the focus stays on its control", 
 
 test("a new spec of one control leaves the others where they are (a held slider stays held)", () => {
   const { made, box } = controls();
-  const held = box("t");
+  const held = box("n"); // below "t", whose range changes: a new "t" takes its place
   const column = held.parentNode;
   let parent = column;
   let moves = 0;
   Object.defineProperty(held, "parentNode", {
     get: () => parent, set: (p) => { if (p !== parent) moves += 1; parent = p; },
   });
-  const next = SPECS.map((s) => (s.name === "basis" ? { ...s, disabled: true } : s));
-  made.build(next, { ...VALUES, basis: 0 });
-  assert.equal(box("t"), held);
+  const before = box("t");
+  const next = SPECS.map((s) => (s.name === "t" ? { ...s, max: 2 } : s));
+  made.build(next, VALUES);
+  assert.notEqual(box("t"), before);
+  assert.equal(box("n"), held);
   assert.equal(held.parentNode, column);
   assert.equal(moves, 0); // never out of the page, not even for a moment
   assert.ok(made.root.children.includes(column));
