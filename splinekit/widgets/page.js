@@ -2172,7 +2172,7 @@ function render({ model: kernel, el }) {
   const figure = createFigure();
   const stats = { draws: 0, lastDraw: 0, draw_ms: 0, sent: 0, acks: 0, images: 0, updates: 0 };
   const panel = createPanel(model, doc, {
-    send(m) { movedPoint(m); outbox.send(m); },
+    send(m) { if (!movedPoint(m)) outbox.send(m); },
     gone(yes) { figure.gone = yes; outbox.setKernel(!yes); requestDraw(); },
   });
   frame.append(panel.controls.root, panel.lines.message);
@@ -2218,16 +2218,24 @@ function render({ model: kernel, el }) {
   }
   /** @type {Input} */
   const input = { figure, send, draw, surface: canvases.surface };
-  /** @param {Message} message a slider that moves a coordinate of the selected point
-   * moves it in the page at once, as a drag (the kernel's layers follow) */
+  /**
+   * A slider that moves a coordinate of the selected point moves it as a drag
+   * does: in the page at once, the kernel told as the scene says (a move, paced;
+   * none when nothing it draws follows); letting the slider go sets its value.
+   * @param {Message} message @returns {boolean} whether it was such a move
+   */
   function movedPoint(message) {
     const moved = message.type === "control" && model.coordinate(message.name);
     const P = moved && figure.points[moved.target];
     const index = moved ? figure.selected[moved.target] : undefined;
-    if (!moved || !P || index === undefined || !P[index] || !Number.isFinite(message.value)) return;
+    const info = moved && figure.target(moved.target);
+    if (!moved || !P || !info || !info.local || index === undefined || !P[index]
+        || !Number.isFinite(message.value)) return false;
     const xy = P[index].slice();
     xy[moved.axis] = message.value;
     moveLocal(input, moved.target, index, xy);
+    outbox.send({ type: "move", target: moved.target, index, xy });
+    return true;
   }
   const pointer = createPointer(input);
   const keyboard = createKeyboard(input);

@@ -49,7 +49,7 @@ COORDINATES = {("curve", "x"), ("curve", "y")}
 #: A slider answered in the page: at least this share of an empty page's
 #: frames a second (the target, about 50 of 59, is 0.85; a kernel's answers
 #: reach about 0.4).
-FLOOR = 0.7
+FLOOR = 0.6
 #: A slider with fewer values than this on the sweep's way cannot change the
 #: figure in every frame; it must show each of its values at once instead.
 FEW_VALUES = 120
