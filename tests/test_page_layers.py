@@ -146,3 +146,73 @@ def test_a_layer_the_kernel_draws_names_the_points_it_follows(make):
     names = {target["name"] for target in scene["targets"]}
     for layer in scene["layers"]:
         assert layer["target"] is None or layer["target"] in names, (make, layer["id"])
+
+
+
+def _set(name: str, value):
+    return lambda figure: setattr(figure.controls[name], "value", value)
+
+
+#: Changes of each figure with layers from W: its menus, sliders and point
+#: counts; ``BACK`` marks a return to settings seen before (every W kept).
+BACK = True
+CHANGES = {
+    "CurveEditor": [
+        (_set("t", 1.25), 0), (_set("t", 4.5), 0), (_set("t", 1.25), BACK),
+        (lambda f: f.set_kind("kochanek-bartels"), 0), (_set("tension", 0.5), 0),
+        (_set("bias", -0.25), 0), (_set("t", 2.0), 0), (_set("tension", 0.0), 0),
+        (_set("bias", 0.0), 0), (lambda f: f.add_point((5.0, 5.0)), 0), (_set("t", 4.5), 0),
+        (lambda f: f.remove_point(len(f.points) - 1), 0), (_set("t", 1.25), BACK),
+        (lambda f: f.set_kind("bezier"), 0), (_set("t", 0.5), 0),
+        (lambda f: f.add_point((1.0, 5.0)), 0), (_set("t", 0.25), 0),
+        (lambda f: f.remove_point(1), 0), (lambda f: f.set_kind("b-spline"), 0),
+        (_set("t", 3.5), 0), (lambda f: f.set_kind("catmull-rom"), 0), (_set("t", 1.25), BACK),
+    ],
+    "BlendingExplorer": [
+        (_set("t", 0.8), 0), (_set("basis", "M_S"), 0), (_set("t", 0.35), 0),
+        (_set("basis", "M_B"), BACK), (_set("t", 0.8), BACK),
+        (lambda f: f.move_point(1, (0.4, 0.9)), BACK), (_set("basis", "M_S"), 0),
+    ],
+    "SamplingComparison": [
+        (_set("n", 30), 0), (_set("time", 0.8), 0), (_set("kind", "b-spline"), 0),
+        (_set("n", 15), 0), (_set("kind", "catmull-rom"), BACK), (_set("time", 0.3), BACK),
+        (_set("motion", "linear"), 0),
+    ],
+    "ArcLengthExplorer": [
+        (_set("steps", 4), 0), (_set("kind", "natural"), 0), (_set("steps", 8), 0),
+        (_set("kind", "catmull-rom"), BACK),
+    ],
+}
+
+
+@pytest.mark.parametrize("make", list(CHANGES))
+def test_a_kept_w_is_the_one_made_afresh(make, monkeypatch):
+    """Each layer keeps the W it made by its key (the point count and what
+    its declaration names): after changes of the curve type, of the point
+    count and of the parameters, every W the page gets is the one made
+    afresh from the layer's function on unit points, and a return to
+    settings seen before makes none."""
+    from splinekit import widgets
+    from splinekit.weights import linear_weights
+    from splinekit.widgets import layers
+
+    made = []
+    monkeypatch.setattr(layers, "linear_weights",
+                        lambda construction, count: made.append(count)
+                        or linear_weights(construction, count))
+    figure = getattr(widgets, make)()
+    for step, (change, back) in enumerate(CHANGES[make]):
+        before = len(made)
+        change(figure)
+        assert figure.message == "", (step, figure.message)
+        assert not back or len(made) == before, (step, len(made) - before)
+        targets = {name: np.asarray(points, float) for name, _, points in figure._targets()}
+        _, _, page_weights = figure.page_state()
+        assert page_weights, step
+        for id, weights in page_weights.items():
+            layer = figure._layers[id]
+            points = targets[layer.target]
+            fresh = linear_weights(lambda unit, layer=layer: layer.vertices(figure._computed,
+                                                                            unit), len(points))
+            np.testing.assert_array_equal(weights, fresh, err_msg=f"step {step}: {id}")
+    figure.close()

@@ -79,9 +79,13 @@ FOLLOW_RULES = ("hull", "release")
 #: The rules by which the page itself computes a layer from the points.
 PAGE_RULES = ("hull",)
 
-#: How many ``W`` a layer keeps, the last ones made, by their key (a control
-#: that goes back and forth does not make them again).
-KEPT_WEIGHTS = 8
+#: How many ``W`` a layer keeps by their key, and how many bytes of them at
+#: most: the least recently used go first. A control that goes back and
+#: forth, or a slider swept through its stops again (the sliders' tables
+#: after every change: up to 1501 stops), does not make them again; each
+#: one is checked against the vertices whenever it is used.
+KEPT_WEIGHTS = 2048
+KEPT_BYTES = 4 << 20
 
 #: How far ``W @ P`` may be from a layer's vertices, relative to their size.
 TOLERANCE = 1e-9
@@ -138,7 +142,7 @@ class PageLayer:
     selected: bool = False
     follow: str | None = None
     weights: np.ndarray | None = field(default=None, init=False, repr=False)
-    _made: list[tuple[Any, np.ndarray]] = field(default_factory=list, init=False, repr=False)
+    _made: dict[Hashable, np.ndarray] = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._check_3d()
@@ -208,24 +212,44 @@ class PageLayer:
         if points is None or (self.linear is not None and not self.linear(computed)):
             return
         key = (len(points), self.key(computed) if self.key is not None else None)
-        kept = next((i for i, (made_for, _) in enumerate(self._made) if not made_for != key),
-                    None)
-        if kept is None:
+        weights = self._kept(key)
+        if weights is None:
             try:
-                made = linear_weights(lambda unit: self.vertices(computed, unit), len(points))
+                weights = linear_weights(lambda unit: self.vertices(computed, unit), len(points))
             except (ValueError, ArithmeticError) as error:
                 raise LayerMismatch(f"page layer {self.id!r}: no W from unit points "
                                     f"({error})") from error
-        else:
-            made = self._made.pop(kept)[1]
-        self._made = [*self._made[-(KEPT_WEIGHTS - 1):], (key, made)]
-        weights = made
+            self._keep(key, weights)
         worst = _mismatch(weights, points, drawn_now)
         if worst > TOLERANCE:
             raise LayerMismatch(
                 f"page layer {self.id!r}: W @ P differs from its vertices by {worst:.3g} "
                 "of their size: they are not linear in the points (declare them not linear)")
         self.weights = weights
+
+    def _kept(self, key: Hashable) -> np.ndarray | None:
+        """The ``W`` made for ``key`` (now the most recently used), or None."""
+        try:
+            weights = self._made.pop(key)
+        except KeyError:
+            return None
+        except TypeError:  # a key that cannot be hashed: W is made every time
+            return None
+        self._made[key] = weights
+        return weights
+
+    def _keep(self, key: Hashable, weights: np.ndarray) -> None:
+        """Keep ``weights`` for ``key``, within :data:`KEPT_WEIGHTS` and
+        :data:`KEPT_BYTES` (the least recently used go first; the newest
+        stays even when it alone is larger)."""
+        try:
+            self._made[key] = weights
+        except TypeError:
+            return
+        kept = sum(w.nbytes for w in self._made.values())
+        while len(self._made) > 1 and (len(self._made) > KEPT_WEIGHTS or kept > KEPT_BYTES):
+            oldest = next(iter(self._made))
+            kept -= self._made.pop(oldest).nbytes
 
 
 def _mismatch(weights: np.ndarray, points: np.ndarray, drawn: np.ndarray) -> float:
