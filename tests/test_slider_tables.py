@@ -198,3 +198,12 @@ def test_the_page_answers_a_slider_from_the_tables_and_hands_back_to_the_kernel(
                            str(path)], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "ok" in done.stdout
+
+
+def test_a_readout_that_changes_with_a_slider_keeps_its_height():
+    """The arc-length table, marked anew at each stop of ``s``, sits in a box
+    of fixed height: nothing below it moves while the slider does."""
+    figure = widgets.ArcLengthExplorer()
+    spec = next(s for s in figure.page.controls if s["name"] == "table")
+    assert spec["height"] == 400
+    assert all("height" not in s for s in figure.page.controls if s["name"] != "table")

@@ -138,7 +138,7 @@ class ArcLengthExplorer(LiveFigure):
 
         # a box of fixed height (the table scrolls in it): a lookup that marks
         # other rows must not move the figure below it while a point is dragged
-        self.table_view = self._readout("table", Readout(points=True))
+        self.table_view = self._readout("table", Readout(points=True, height=TABLE_HEIGHT))
         # a round step (0.1 for a length of 57): round distances lie on its grid
         self.controls["s"] = slider(text("distance s"), fraction * table.length, 0.0, table.length,
                                     nice_step(table.length / 500))

@@ -342,14 +342,19 @@ class Checkbox(Control):
 
 class Readout(Control):
     """A readout the kernel writes (HTML: a table, a line of numbers); no input.
-    ``points``: its text depends on the draggable points."""
+    ``points``: its text depends on the draggable points. ``height``: a box
+    of that many CSS pixels that scrolls (a text that changes its length then
+    moves nothing below it), or None: as high as its text."""
 
     kind = "readout"
     value = traitlets.Unicode("")
     points = traitlets.Bool(False)
+    height = traitlets.Int(None, allow_none=True, min=1)
 
     def spec(self) -> dict[str, Any]:
         spec = {**super().spec(), "points": bool(self.points)}
+        if self.height is not None:
+            spec["height"] = int(self.height)
         return spec
 
 

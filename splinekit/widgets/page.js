@@ -879,7 +879,7 @@ function between(P, index) {
 /**
  * @typedef {{name: string, kind: string, label?: string, min?: number, max?: number,
  *            step?: number, format?: string, options?: string[], disabled?: boolean,
- *            group?: number, points?: boolean}} ControlSpec
+ *            group?: number, points?: boolean, height?: number}} ControlSpec
  *   one control of the `controls` trait (its value is in the `values` trait)
  */
 
@@ -1235,20 +1235,39 @@ function makeToggle(doc, spec, hooks) {
 function makeReadout(doc, spec) {
   const box = controlBox(doc, spec);
   const html = element(doc, "div", "splinekit-readout-html");
+  if (spec.height) { // a box of its own height: what changes inside moves nothing outside
+    html.style.height = `${spec.height}px`;
+    html.style.overflow = "auto";
+    html.style.contain = "layout paint";
+  }
   if (spec.label) box.append(controlLabel(doc, spec));
   box.append(html);
+  // new text more often than every READOUT_MS (a slider swept): the newest
+  // then, so that parsing and laying out HTML does not slow the figure down
+  let written = /** @type {string | null} */ (null);
+  let later = /** @type {any} */ (null);
+  const write = () => {
+    later = null;
+    if (control.value !== written) {
+      written = control.value;
+      html.innerHTML = written;
+      later = setTimeout(write, READOUT_MS);
+    }
+  };
   const control = /** @type {Control} */ ({
     spec, key: controlKey(spec), el: box, value: "", held: false,
     /** @param {any} value */
     show(value) {
-      const text = value === null || value === undefined ? "" : String(value);
-      if (text !== control.value || !html.innerHTML) html.innerHTML = text;
-      control.value = text;
+      control.value = value === null || value === undefined ? "" : String(value);
+      if (!later) write();
     },
     focusable: () => [],
   });
   return control;
 }
+
+/** Milliseconds a readout's HTML stays at least before the next (see makeReadout). */
+const READOUT_MS = 100;
 
 /** @type {Object<string, (doc: Document, spec: ControlSpec, hooks: ControlHooks) => Control>} */
 const CONTROL_MAKERS = {

@@ -85,16 +85,22 @@ def _answering(figure) -> dict:
     return figure.evaluate("(root) => root.__splinekit.answering()")
 
 
-def _wait_for_table(page, figure, control, name: str) -> dict:
-    """The pointer on the slider (the page asks for its table); the table's arrival."""
+def _wait_for_table(page, figure, control, name: str, figure_name: str) -> dict:
+    """The pointer on the slider (the page asks for its table); the kernel's
+    tables for the figure as it is now made and arrived (a student who
+    pauses between two moves)."""
     thumb = jlab.thumb(control)
     page.mouse.move(thumb["x"], thumb["y"] - 30)
     page.mouse.move(thumb["x"], thumb["y"])
-    for _ in range(TABLE_WAIT * 10):
+    answering = {}
+    for _ in range(TABLE_WAIT * 5):
         answering = _answering(figure)
         if name in answering["sliders"] or name in answering["coordinates"]:
-            return answering
-        page.wait_for_timeout(100)
+            tables = f"{figure_name}.slider_tables"
+            made = jlab.kernel_value(page, "", f"[{tables}.pending, {tables}.sent]")
+            if not made[0] and answering["tables"] >= made[1]:
+                return answering
+        page.wait_for_timeout(200)
     raise AssertionError(f"no table for slider {name!r} after {TABLE_WAIT} s: {answering}")
 
 
@@ -102,7 +108,7 @@ def _sweep(page, name: str, control_name: str, label: str) -> dict:
     figure = jlab.figures(_output(page, name)).first
     control = jlab.slider(_output(page, name), label)
     live.settle(page, figure, name, "the previous action", strict=False)
-    _wait_for_table(page, figure, control, control_name)
+    _wait_for_table(page, figure, control, control_name, name)
     thumb = jlab.thumb(control)
     step = float(thumb["step"] or 1)
     before = _answering(figure)
