@@ -78,6 +78,7 @@ def test_the_tables_hold_every_stop_and_leave_the_figure_as_it_was(name):
     before = traits(page)
     counters = (figure._page_seq, list(figure._published), page.pacer.in_flight,
                 page.image_version, figure._weights_version)
+    figure.slider_tables.AT_ONCE = len(sliders(figure))  # every slider at once
     figure.slider_tables.want(sliders(figure))
     figure.slider_tables.run()
     tables_sent = [m for m in sent if m.get("type") == "tables"]
@@ -174,6 +175,26 @@ def test_the_tables_are_made_in_the_kernels_idle_time_and_again_after_a_change()
         message = [m for m in sent if m.get("type") == "tables"][-1]
         assert message["state"]["points"]["keys"][0] == [0.25, 0.1]
     asyncio.run(scenario())
+
+
+def test_tables_for_the_sliders_asked_for_last():
+    """A class on one server: the kernel makes the tables of the last
+    AT_ONCE sliders the page came to; asking again for an older one makes it again."""
+    figure, sent, _ = attached("CurveEditor")
+    tables = figure.slider_tables
+    tables.want(["t"])
+    tables.want(["selected"])
+    tables.want(["x"])
+    tables.run()
+    message = [m for m in sent if m.get("type") == "tables"][-1]
+    assert set(message["stops"]) | set(message["coordinates"]) == {"selected", "x"}
+    tables.run()  # nothing changed: nothing made again
+    assert tables.sent == 1
+    tables.want(["t"])
+    tables.run()
+    message = [m for m in sent if m.get("type") == "tables"][-1]
+    assert set(message["stops"]) | set(message["coordinates"]) == {"t", "x"}
+    assert tables.sent == 2
 
 
 def test_a_page_asking_for_tables_with_bad_names_gets_a_message_not_an_exception():

@@ -1828,12 +1828,14 @@ function createPanel(model, doc, hooks) {
       watch.failed();
     }
   }
-  const asked = new Set();
+  /** @type {Map<string, number>} when the page last asked for a slider's table */
+  const asked = new Map();
   const controls = createControls(doc, {
     moved: (name, value) => hooks.send({ type: "control", name, value }),
-    near(name) {
-      if (asked.has(name) || lost) return;
-      asked.add(name);
+    near(name) { // each time again (the kernel makes the last ones asked for), once a second
+      const time = performance.now();
+      if (lost || time - (asked.get(name) ?? -Infinity) < 1000) return;
+      asked.set(name, time);
       hooks.send({ type: "tables", names: [name] });
     },
     set: (name, value) => save("values", { ...(model.get("values") || {}), [name]: value }),

@@ -68,10 +68,14 @@ class SliderTables:
     IDLE = 0.15
     #: Seconds of work at a time (then the kernel answers what came meanwhile).
     CHUNK = 0.04
+    #: Tables for at most this many sliders, the ones the page asked for last
+    #: (a class on one server: each table costs the kernel a second or more
+    #: after every change of the figure).
+    AT_ONCE = 2
 
     def __init__(self, figure: Any):
         self.figure = figure
-        #: the sliders the page asked for, in the order asked
+        #: the sliders the page asked for, the one asked for last at the end
         self.wanted: list[str] = []
         #: the figure is being moved through its stops (its publishes are no changes)
         self.sweeping = False
@@ -91,11 +95,19 @@ class SliderTables:
         the page may have controls of a newer state)."""
         if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
             raise TypeError(f"names must be a list of control names, got {names!r}"[:120])
-        added = [n for n in names if n not in self.wanted and self._is_slider(n)]
-        if added:
-            self.wanted.extend(added)
+        for name in names:
+            if self._is_slider(name):
+                if name in self.wanted:
+                    self.wanted.remove(name)
+                self.wanted.append(name)
+        if self._job is not None and not set(self.targets) <= set(self._job.names):
             self._job = None  # these too
         self.touched()
+
+    @property
+    def targets(self) -> list[str]:
+        """The sliders whose tables are made: the last :attr:`AT_ONCE` asked for."""
+        return self.wanted[-self.AT_ONCE:]
 
     def touched(self) -> None:
         """The figure changed or the page spoke: the tables start again once
@@ -193,7 +205,8 @@ class _Job:
         self.stops: dict[str, list] = {}
         #: sliders that move a coordinate of the selected point: {name: {"target", "axis"}}
         self.coordinates: dict[str, dict] = {}
-        for name in tables.wanted:
+        self.names = list(tables.targets)
+        for name in self.names:
             spec = specs.get(name)
             if spec is None or not self.saver.movable(spec):
                 continue
