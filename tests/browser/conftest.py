@@ -28,6 +28,9 @@ import urllib.request
 
 import pytest
 
+# the lessons, and those the browser runs (for the browser tests)
+from ..helpers.lessons import BROWSER_LESSONS, LESSON_NOTEBOOKS  # noqa: F401
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LESSONS = ROOT / "lessons"
 CHROMIUM = os.environ.get("SPLINEKIT_CHROMIUM", "/usr/bin/chromium")
@@ -42,15 +45,6 @@ CHROMIUM_FLAGS = [
     "--disable-quic",
     "--disable-dev-shm-usage",
 ]
-
-
-#: The lessons: every ``NN_*.ipynb`` below lessons/ (an edition in another
-#: language in a folder of its own, e.g. ``de/00_start_here.ipynb``), as
-#: paths relative to lessons/.
-LESSON_NOTEBOOKS = sorted(
-    path.relative_to(LESSONS).as_posix() for path in LESSONS.rglob("[0-9][0-9]_*.ipynb")
-    if ".ipynb_checkpoints" not in path.parts
-)
 
 
 def lesson_stem(name: str) -> str:
@@ -68,10 +62,6 @@ _MODULE_ORDER = {"test_lessons.py": 0, "test_widgets_browser.py": 1}
 def pytest_configure(config):
     config.addinivalue_line(
         "markers", "lesson(name): a browser test that uses the lesson notebook `name`"
-    )
-    config.addinivalue_line(
-        "markers", "runs_notebook(path): the test runs the notebook at `path` top to bottom "
-        "and asserts what --nbval-lax asserts of it, so nbval does not run it again"
     )
     config.pluginmanager.register(_NotebooksRunOnce(), "splinekit-notebooks-run-once")
 
@@ -99,10 +89,11 @@ def pytest_collection_modifyitems(config, items):
 
 class _NotebooksRunOnce:
     """Each notebook executed once per run: nbval's cells of a notebook that
-    a selected browser test runs (marker ``runs_notebook``) are deselected,
-    after ``-m`` and ``-k`` have chosen (so ``-m "not browser"`` keeps nbval
-    for every lesson), and only where the browser tests can run (without
-    Chromium they skip, and nbval keeps the lessons)."""
+    a selected test runs (marker ``runs_notebook``: a browser test, or a run
+    in a kernel, tests/test_lesson_runs.py) are deselected, after ``-m`` and
+    ``-k`` have chosen (so ``-m "not browser"`` keeps nbval for every lesson
+    the browser runs); a browser test's only where the browser tests can run
+    (without Chromium they skip, and nbval keeps their lessons)."""
 
     def __init__(self):
         self.handed_over: list[str] = []
@@ -111,10 +102,11 @@ class _NotebooksRunOnce:
     def pytest_collection_modifyitems(self, config, items):
         if not (config.getoption("nbval_lax", False) or config.getoption("nbval", False)):
             return
-        if not _browser_can_run():
-            return
+        here, browser = pathlib.Path(__file__).resolve().parent, _browser_can_run()
         run = {pathlib.Path(marker.args[0]).resolve()
-               for item in items for marker in item.iter_markers("runs_notebook")}
+               for item in items
+               if browser or here not in pathlib.Path(str(item.fspath)).resolve().parents
+               for marker in item.iter_markers("runs_notebook")}
         if not run:
             return
         from nbval.plugin import IPyNbCell
@@ -133,7 +125,8 @@ class _NotebooksRunOnce:
         if self.handed_over:
             terminalreporter.write_line(
                 f"nbval: {len(self.handed_over)} notebook(s) executed by the browser tests "
-                "instead (tests/browser/test_lessons.py holds them to nbval-lax's rules)")
+                "or in a kernel instead (tests/browser/test_lessons.py and "
+                "tests/test_lesson_runs.py hold them to nbval-lax's rules)")
 
 
 def _browser_can_run() -> bool:

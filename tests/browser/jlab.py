@@ -56,6 +56,20 @@ def widget_displays(path: pathlib.Path) -> list[Display]:
     return found
 
 
+def widget_classes(path: pathlib.Path) -> dict[str, str]:
+    """The class of each live figure the notebook at ``path`` displays:
+    ``{name: class}`` for each :func:`widget_displays` name, from the code
+    cell that makes it (``name = Class(...)``; ``"?"`` where none does)."""
+    notebook = json.loads(path.read_text(encoding="utf-8"))
+    code = "\n".join("".join(cell.get("source", "")) for cell in notebook.get("cells", [])
+                     if cell.get("cell_type") == "code")
+    classes = {}
+    for display in widget_displays(path):
+        made = re.findall(rf"^{re.escape(display.name)}\s*=\s*([A-Za-z_]\w*)\(", code, re.M)
+        classes[display.name] = made[-1] if made else "?"
+    return classes
+
+
 def write_notebook(path: pathlib.Path, cells: list[str]) -> None:
     """A minimal notebook of code cells with the default Python kernel."""
     notebook = {

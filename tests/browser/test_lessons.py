@@ -1,8 +1,11 @@
 """Every lesson, run like a student runs it: JupyterLab, Run All, look.
 
-For each ``NN_*.ipynb`` below lessons/ present at collection time: open it
-in JupyterLab (headless Chromium), run all cells, wait for the kernel to go
-idle, then check that
+For each lesson of ``BROWSER_LESSONS`` (tests/helpers/lessons.py: every
+English ``NN_*.ipynb`` below lessons/ present at collection time, and the
+German lessons that together show every class of live figure the German
+edition shows; the other German lessons run in a kernel,
+tests/test_lesson_runs.py): open it in JupyterLab (headless Chromium), run
+all cells, wait for the kernel to go idle, then check that
 
 - every code cell ran (run-all did not stop at an error),
 - what ``pytest --nbval-lax`` asserts holds: no cell raised, and the cells
@@ -27,14 +30,14 @@ import nbformat
 import pytest
 
 from . import jlab
-from .conftest import LESSON_NOTEBOOKS, LESSONS, MEASUREMENTS, lesson_stem
+from .conftest import BROWSER_LESSONS, LESSONS, MEASUREMENTS, lesson_stem
 from .notebook_check import lax_failures
 
 
 @pytest.mark.parametrize("name", [
     pytest.param(name, id=name.removesuffix(".ipynb"),
                  marks=[pytest.mark.lesson(name), pytest.mark.runs_notebook(str(LESSONS / name))])
-    for name in LESSON_NOTEBOOKS
+    for name in BROWSER_LESSONS
 ])
 def test_lesson_runs_in_the_browser(name, lessons, screenshots):
     run = lessons.get(name, fresh=True)

@@ -2,9 +2,11 @@
 
 Two sources of widgets:
 
-- every cell of a lesson that ends with ``name.widget`` (found in the
-  notebooks at collection time; the lesson page is the one test_lessons ran,
-  see ``Lessons`` in conftest), and
+- every cell of a lesson run in the browser (``BROWSER_LESSONS``,
+  tests/helpers/lessons.py: every English lesson, and the German lessons
+  that show every class of figure the German edition shows) that ends with
+  ``name.widget`` (found in the notebooks at collection time; the lesson
+  page is the one test_lessons ran, see ``Lessons`` in conftest), and
 - a small notebook written at test time that shows the default
   ``CurveEditor()`` and ``BlendingExplorer()``: the same checks independent
   of the lessons, and the updates a second the page takes from the kernel
@@ -23,11 +25,11 @@ import pathlib
 import pytest
 
 from . import jlab, live, rates
-from .conftest import LESSON_NOTEBOOKS, LESSONS, MEASUREMENTS, lesson_stem, new_page
+from .conftest import BROWSER_LESSONS, LESSONS, MEASUREMENTS, lesson_stem, new_page
 
 DISPLAYS = [
     (name, display)
-    for name in LESSON_NOTEBOOKS
+    for name in BROWSER_LESSONS
     for display in jlab.widget_displays(LESSONS / name)
 ]
 CASES = [
