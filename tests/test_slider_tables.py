@@ -228,3 +228,19 @@ def test_a_readout_that_changes_with_a_slider_keeps_its_height():
     spec = next(s for s in figure.page.controls if s["name"] == "table")
     assert spec["height"] == 400
     assert all("height" not in s for s in figure.page.controls if s["name"] != "table")
+
+
+def test_observers_outside_the_figure_hear_nothing_of_the_tables():
+    """A student's observer of a control and of the page widget (marimo's
+    cells observe it too) hears none of the stops the figure goes through."""
+    figure, _, _ = attached("SamplingComparison")
+    heard = []
+    figure.controls["n"].observe(lambda change: heard.append(("n", change["new"])), names="value")
+    figure.page.observe(lambda change: heard.append((change["name"], "page")),
+                        names=["values", "update", "points"])
+    figure.slider_tables.want(["n", "time"])
+    figure.slider_tables.run()
+    assert figure.slider_tables.sent == 1
+    assert heard == []
+    figure.controls["n"].value = 7  # and they hear the figure itself as before
+    assert ("n", 7) in heard

@@ -189,6 +189,39 @@ class SliderTables:
         self.sent += 1
 
 
+#: Packages whose observers follow the figure's stops (its own machinery).
+_OWN = frozenset({"splinekit", "ipywidgets", "anywidget", "traitlets", "comm"})
+
+
+def _own(handler: Any) -> bool:
+    """Whether an observer is the figure's own (or its widget library's)."""
+    for attribute in ("cb", "func", "__func__"):  # traitlets' wrapper, a partial, a method
+        handler = getattr(handler, attribute, handler)
+    module = getattr(handler, "__module__", None) or ""
+    return module.split(".")[0] in _OWN
+
+
+@contextlib.contextmanager
+def _unobserved(objects: list) -> Iterator[None]:
+    """While the figure goes through its stops, only its own observers hear
+    the changes: a student's ``controls["t"].observe(...)``, marimo's cells
+    and anything else hear nothing (the figure comes back as it was)."""
+    kept = []
+    for obj in objects:
+        notifiers = getattr(obj, "_trait_notifiers", None)
+        if not isinstance(notifiers, dict):
+            continue
+        kept.append((obj, notifiers))
+        obj._trait_notifiers = {
+            name: {kind: [h for h in handlers if _own(h)] for kind, handlers in by_kind.items()}
+            for name, by_kind in notifiers.items()}
+    try:
+        yield
+    finally:
+        for obj, notifiers in kept:
+            obj._trait_notifiers = notifiers
+
+
 class _Job:
     """One round of tables: from the figure's state when it began."""
 
@@ -238,7 +271,9 @@ class _Job:
                     figure._sent_weights)
         self.tables.sweeping = True
         try:
-            with page.hold_sync(), saved._unheard(page), saved._pictures_by_state(page):
+            with page.hold_sync(), saved._unheard(page), saved._pictures_by_state(page), \
+                    _unobserved([page, *figure.controls.values(),
+                                 *getattr(figure._sync, "readouts", {}).values()]):
                 try:
                     yield
                 finally:

@@ -100,7 +100,7 @@ def _browser_listen(obj):
         def record(sync_data):
             got = {k: _browser_plain(sync_data[k]) for k in ("values", "points")
                    if k in sync_data}
-            if got:
+            if got and not obj.slider_tables.sweeping:  # not the kernel's own, for its tables
                 page._browser_log.append(["page", got])
             page._browser_in_set = True
             try:
