@@ -30,6 +30,7 @@ import pytest
 
 # the lessons, and those the browser runs (for the browser tests)
 from ..helpers.lessons import BROWSER_LESSONS, LESSON_NOTEBOOKS  # noqa: F401
+from .site_build import BUILD as SITE_BUILD
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LESSONS = ROOT / "lessons"
@@ -64,6 +65,7 @@ def pytest_configure(config):
         "markers", "lesson(name): a browser test that uses the lesson notebook `name`"
     )
     config.pluginmanager.register(_NotebooksRunOnce(), "splinekit-notebooks-run-once")
+    config.pluginmanager.register(_SiteBuildAhead(), "splinekit-site-build-ahead")
 
 
 def pytest_collection_modifyitems(config, items):
@@ -85,6 +87,48 @@ def pytest_collection_modifyitems(config, items):
     ordered = [items[p] for p in sorted(ours, key=key)]
     for position, item in zip(ours, ordered, strict=True):
         items[position] = item
+    # the site's tests last: its build runs while the tests before them run
+    # (from the first one after the last browser test that measures rates)
+    site = [item for item in items if item.get_closest_marker("site")]
+    if site:
+        items[:] = [item for item in items if not item.get_closest_marker("site")] + site
+
+
+class _SiteBuildAhead:
+    """The site build begun at the setup of the first test after the last
+    browser test but the site's own (a plugin: the tests it begins at are
+    anywhere), stopped where it still runs when the session ends."""
+
+    def __init__(self):
+        self.start_at: str | None = None
+        self.background = False
+        self.config = None
+
+    def pytest_collection_finish(self, session):
+        items, self.config = session.items, session.config
+        if not any(item.get_closest_marker("site") for item in items):
+            return
+        browser = [k for k, item in enumerate(items)
+                   if item.get_closest_marker("browser") and not item.get_closest_marker("site")]
+        start = browser[-1] + 1 if browser else 0
+        self.start_at = items[start].nodeid
+        self.background = not items[start].get_closest_marker("site")
+
+    def pytest_runtest_logstart(self, nodeid, location):
+        if nodeid == self.start_at:  # before its setup (which may skip it)
+            site_build_starts(self.config, background=self.background)
+
+    def pytest_sessionfinish(self, session):
+        SITE_BUILD.stop()
+
+
+def site_build_starts(config, background: bool = False) -> None:
+    """Begin the site build (once), in the session's temporary folder."""
+    if SITE_BUILD.process is not None:
+        return
+    factory = getattr(config, "_tmp_path_factory", None)
+    SITE_BUILD.start(factory.mktemp("site_build") if factory is not None else None,
+                     background=background)
 
 
 class _NotebooksRunOnce:

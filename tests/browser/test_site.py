@@ -2,9 +2,10 @@
 them and opened in headless Chromium.
 
 Once per session the site is built into a temporary folder with the
-README's command (``python -m docs BUILD_DIR``). Then every lesson page, the
-glossary, the API page and the home page are opened from ``file://`` (the
-site must work from a folder) and checked: MathJax typeset every formula
+README's command (``python -m docs BUILD_DIR``), begun while the tests
+before the site's run (they run last; see site_build.py). Then every lesson
+page, the glossary, the API page and the home page are opened from
+``file://`` (the site must work from a folder) and checked: MathJax typeset every formula
 (no raw TeX left in the text), every image loaded, nothing was requested
 from outside the site, every internal link resolves, and on a 400 px phone
 screen nothing widens the page. The API page must list every name of
@@ -24,8 +25,6 @@ import json
 import pathlib
 import posixpath
 import re
-import subprocess
-import sys
 import threading
 import time
 import urllib.parse
@@ -38,6 +37,8 @@ from .conftest import (
     LESSONS,
     MEASUREMENTS,
     SCREENSHOTS,
+    SITE_BUILD,
+    site_build_starts,
 )
 
 try:
@@ -84,20 +85,20 @@ class Site:
 
 
 @pytest.fixture(scope="session")
-def site(tmp_path_factory) -> Site:
-    build_dir = tmp_path_factory.mktemp("site")
-    start = time.monotonic()
-    result = subprocess.run(
-        [sys.executable, "-m", "docs", str(build_dir)], cwd=ROOT,
-        # the lessons' figure states are made by the build where they are
-        # missing (.figures/ beside the notebooks): every lesson executed
-        capture_output=True, text=True, timeout=1800,
-    )
-    seconds = time.monotonic() - start
-    log = result.stdout + result.stderr
-    assert result.returncode == 0, f"python -m docs failed:\n{log[-5000:]}"
-    MEASUREMENTS["site build (site + lite)"] = f"{seconds:.1f} s"
-    return Site(build_dir, log, seconds)
+def site(request) -> Site:
+    """The site built with the README's command, ``python -m docs BUILD_DIR``
+    (the lessons' figure states are made by the build where they are missing,
+    .figures/ beside the notebooks: every lesson executed). The build began
+    while the tests before the site's ran, where there were any
+    (site_build.py); it begins here otherwise."""
+    site_build_starts(request.config)
+    status, log = SITE_BUILD.wait()
+    assert status == 0, f"python -m docs failed:\n{log[-5000:]}"
+    MEASUREMENTS["site build (site + lite)"] = (
+        f"{SITE_BUILD.seconds:.1f} s" + (f", begun beside the tests before the site's, "
+                                         f"waited for {SITE_BUILD.waited:.1f} s"
+                                         if SITE_BUILD.background else ""))
+    return Site(SITE_BUILD.build_dir, log, SITE_BUILD.seconds)
 
 
 @pytest.fixture(scope="session")
