@@ -11,6 +11,7 @@ import base64
 import json
 import shutil
 import subprocess
+import threading
 import zlib
 
 import pytest
@@ -174,7 +175,21 @@ def test_the_tables_are_made_in_the_kernels_idle_time_and_again_after_a_change()
         assert tables.sent == 2  # the figure changed: new tables
         message = [m for m in sent if m.get("type") == "tables"][-1]
         assert message["state"]["points"]["keys"][0] == [0.25, 0.1]
-    asyncio.run(scenario())
+    # an event loop of its own, as a kernel has (this thread may have one running)
+    failed = []
+    worker = threading.Thread(target=lambda: _run(scenario, failed))
+    worker.start()
+    worker.join(60)
+    assert not worker.is_alive()
+    if failed:
+        raise failed[0]
+
+
+def _run(scenario, failed: list) -> None:
+    try:
+        asyncio.run(scenario())
+    except BaseException as error:  # noqa: BLE001 - raised again in the test's thread
+        failed.append(error)
 
 
 def test_tables_for_the_sliders_asked_for_last():
