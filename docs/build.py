@@ -61,9 +61,10 @@ def drop_remote_stylesheets(notebook: dict) -> int:
     return dropped
 
 
-def stage(source: pathlib.Path) -> None:
+def stage(source: pathlib.Path, jobs: int = 2) -> None:
     """The Sphinx source: this folder's pages, the lessons as they are in
-    the checkout (notebooks, glossary, media) and the generated API page."""
+    the checkout (notebooks, glossary, media) and the generated API page;
+    ``jobs`` lessons executed at a time for their figures' states."""
     from docs.api_page import api_page
 
     shutil.rmtree(source, ignore_errors=True)
@@ -80,16 +81,16 @@ def stage(source: pathlib.Path) -> None:
             notebook_path.write_text(json.dumps(notebook, ensure_ascii=False, indent=1) + "\n",
                                      encoding="utf-8")
     (source / "api.rst").write_text(api_page(), encoding="utf-8")
-    live_figures(source)
+    live_figures(source, jobs)
 
 
-def live_figures(source: pathlib.Path) -> dict[str, int]:
+def live_figures(source: pathlib.Path, jobs: int = 2) -> dict[str, int]:
     """Every lesson's live figures made live on its page (both editions):
-    their saved states (kept beside the notebooks, or made now) inline.
-    Returns the number of figures per lesson."""
+    their saved states (kept beside the notebooks, or made now, ``jobs``
+    lessons at a time) inline. Returns the number of figures per lesson."""
     lessons = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb")) + sorted(
         LESSONS.glob("de/[0-9][0-9]_*.ipynb"))
-    states = all_states(lessons)
+    states = all_states(lessons, workers=jobs)
     counts = {}
     for original in lessons:
         relative = original.relative_to(LESSONS).as_posix()
@@ -118,7 +119,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m docs", description=__doc__.split("\n\n")[0])
     parser.add_argument("build_dir", nargs="?", type=pathlib.Path, default=DOCS / "_build",
                         help="where to build (default: docs/_build); the site is BUILD_DIR/html")
+    parser.add_argument("--jobs", type=int, default=2, metavar="N",
+                        help="lessons executed at a time where their figures' states are "
+                             "made (default: 2)")
     args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, got {args.jobs}")
     build_dir = args.build_dir.resolve()
     html = build_dir / "html"
     shutil.rmtree(html, ignore_errors=True)
@@ -126,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
     from docs.lite import build_lite
 
     start = time.perf_counter()
-    stage(build_dir / "source")
+    stage(build_dir / "source", args.jobs)
     status = build_html(build_dir / "source", html, build_dir / "doctrees",
                         build_dir / "sphinx-warnings.txt")
     if status:

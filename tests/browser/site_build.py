@@ -5,10 +5,11 @@ built with the README's command, ``python -m docs BUILD_DIR``: minutes on a
 fresh checkout (every lesson executed, each live figure's saved state
 computed). They run last in the session (see ``pytest_collection_modifyitems``
 in conftest.py), and the build begins as soon as no test that measures the
-browser's rates is left before them: while the tests that need neither the
-browser nor more than one core run, it takes the other core, at a lower
-priority (``nice``), so those tests keep theirs. The ``site`` fixture then
-waits for it; begun by nobody before, it begins there.
+browser's rates is left before them: the tests then run in one process, one
+core, and the build takes the other (``--jobs 1``: one lesson executed at a
+time; its own work at a lower priority, ``nice``, in the tests' session, so
+that the tests keep their core). The ``site`` fixture then waits for it;
+begun by nobody before, it begins there, with both cores (``--jobs 2``).
 """
 
 from __future__ import annotations
@@ -48,13 +49,18 @@ class SiteBuild:
         base.mkdir(parents=True, exist_ok=True)
         self.build_dir = base / "site"
         self.background = background
-        self._log = open(base / "site.log", "w", encoding="utf-8")  # noqa: SIM115
+        self._log = open(base / "site.log", "w", encoding="utf-8")
         self.started = time.monotonic()
+        # a process group of its own (stopped as one), in the tests' session:
+        # a nice value counts only against processes of the same session
+        group = {"process_group": 0} if sys.version_info >= (3, 11) else {
+            "preexec_fn": os.setpgrp}
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "docs", str(self.build_dir)], cwd=ROOT,
-            stdout=self._log, stderr=subprocess.STDOUT, start_new_session=True,
+            [sys.executable, "-m", "docs", "--jobs", "1" if background else "2",
+             str(self.build_dir)], cwd=ROOT,
+            stdout=self._log, stderr=subprocess.STDOUT, **group,
         )
-        if background:  # before it starts its kernels (they inherit it)
+        if background:
             os.setpriority(os.PRIO_PROCESS, self.process.pid, NICENESS)
 
     def wait(self) -> tuple[int, str]:
