@@ -12,14 +12,19 @@ The states come from executing the lesson (in a kernel, with nbclient) and
 dumping every figure it displayed, in display order: the n-th widget output
 of the committed notebook is the n-th state. They are kept beside the
 notebooks in ``.figures/<lesson>.json`` (never committed; written by
-``scripts/run_lessons.py``, and made here when missing or older than the
-notebook).
+``scripts/run_lessons.py``, and made here where they are missing), with
+``.figures/<lesson>.key``, a hash of what they were made from
+(:func:`state_key`: the notebook's code, its folder's language, splinekit,
+this module, the versions of Python, numpy and matplotlib); states made from
+anything else are made again.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import pathlib
+import platform
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 from urllib.parse import quote
@@ -58,6 +63,45 @@ def state_path(notebook: pathlib.Path) -> pathlib.Path:
     return notebook.parent / FOLDER / f"{notebook.stem}.json"
 
 
+def key_path(notebook: pathlib.Path) -> pathlib.Path:
+    """Where the :func:`state_key` of the kept states of ``notebook`` is."""
+    return notebook.parent / FOLDER / f"{notebook.stem}.key"
+
+
+def _made_with(package: pathlib.Path) -> str:
+    """A hash of every file of ``package`` (but compiled ones), of this
+    module and of the versions of Python, numpy and matplotlib."""
+    import matplotlib
+    import numpy
+
+    digest = hashlib.sha256()
+    files = sorted(path for path in package.rglob("*") if path.is_file()
+                   and "__pycache__" not in path.parts and path.suffix not in (".pyc", ".pyo"))
+    for path in [*files, pathlib.Path(__file__).resolve()]:
+        name = path.relative_to(package).as_posix() if package in path.parents else path.name
+        digest.update(name.encode() + b"\0" + hashlib.sha256(path.read_bytes()).digest())
+    digest.update(f"{platform.python_version()} {numpy.__version__} "
+                  f"{matplotlib.__version__}".encode())
+    return digest.hexdigest()
+
+
+def state_key(notebook: pathlib.Path, package: pathlib.Path = ROOT / "splinekit") -> str:
+    """What the states of ``notebook``'s figures are made from, as a hash:
+    the notebook's code cells (what the kernel runs; not its outputs), the
+    language file of its folder (if any), every file of ``package``
+    (splinekit), this module, and the versions of Python, numpy and
+    matplotlib."""
+    from splinekit.language import MARKER
+
+    cells = json.loads(notebook.read_text(encoding="utf-8")).get("cells", [])
+    code = ["".join(cell.get("source", "")) for cell in cells if cell.get("cell_type") == "code"]
+    digest = hashlib.sha256(_made_with(package.resolve()).encode())
+    digest.update(json.dumps(code).encode())
+    marker = notebook.parent / MARKER
+    digest.update(marker.read_bytes() if marker.is_file() else b"-")
+    return digest.hexdigest()
+
+
 def widget_outputs(notebook: dict) -> list[dict]:
     """The outputs that show a live figure, in display order."""
     return [output for cell in notebook.get("cells", []) for output in cell.get("outputs", [])
@@ -87,11 +131,15 @@ def dump_states(client: Any, notebook: Any, path: pathlib.Path) -> None:
 
 def execute(notebook_path: pathlib.Path, states: pathlib.Path | None = None):
     """Run ``notebook_path`` top to bottom in a fresh kernel started in its
-    folder; with ``states``, write its figures' states there. Returns the
+    folder; with ``states``, write its figures' states there, and their
+    :func:`state_key` beside them (``.key`` for ``.json``). Returns the
     executed notebook (nbformat)."""
     import nbformat
     from nbclient import NotebookClient
 
+    key = state_key(notebook_path) if states is not None else ""
+    if states is not None:
+        states.with_suffix(".key").unlink(missing_ok=True)
     notebook = nbformat.read(notebook_path, as_version=4)
     notebook.metadata["kernelspec"] = {"display_name": "Python 3 (ipykernel)",
                                        "language": "python", "name": "python3"}
@@ -102,14 +150,24 @@ def execute(notebook_path: pathlib.Path, states: pathlib.Path | None = None):
             client.execute_cell(cell, index)
         if states is not None:
             dump_states(client, notebook, states)
+            states.with_suffix(".key").write_text(key + "\n", encoding="utf-8")
     return notebook
+
+
+def kept_states_fit(notebook_path: pathlib.Path) -> bool:
+    """Whether the kept states of the lesson's figures were made from what
+    they would be made from now (:func:`state_key`)."""
+    key = key_path(notebook_path)
+    return state_path(notebook_path).is_file() and key.is_file() \
+        and key.read_text(encoding="utf-8").strip() == state_key(notebook_path)
 
 
 def states_of(notebook_path: pathlib.Path) -> list[dict | None]:
     """The saved states of the lesson's figures: kept, or made now (the
-    lesson executed) when missing or older than the notebook."""
+    lesson executed) where none are kept or they were made from something
+    else (:func:`kept_states_fit`)."""
     path = state_path(notebook_path)
-    if not path.is_file() or path.stat().st_mtime < notebook_path.stat().st_mtime:
+    if not kept_states_fit(notebook_path):
         execute(notebook_path, path)
     return json.loads(path.read_text(encoding="utf-8"))
 

@@ -9,8 +9,9 @@ notebook's own folder, as JupyterLab and nbval start it (so a lesson in
 (static figures for GitHub), ``metadata.widgets`` and per-cell execution
 timestamps are dropped so the committed file is deterministic and renders
 on GitHub. The saved state of every live figure a lesson shows goes beside
-it, to ``.figures/<lesson>.json`` (for the course site, :mod:`docs.figures`;
-never committed). Prints the run time of each lesson.
+it, to ``.figures/<lesson>.json``, with the hash of what it was made from in
+``.figures/<lesson>.key`` (for the course site, :mod:`docs.figures`; never
+committed). Prints the run time of each lesson.
 """
 
 from __future__ import annotations
