@@ -324,7 +324,6 @@ class _Tables:
         self.pair_steps: dict[str, float] = {}
         self.counts: dict[str, dict] = {}
         # what size() keeps between calls
-        self._entry_texts: dict[int, tuple[dict, tuple, list[str]]] = {}
         self._patch_texts: dict[int, tuple[dict, tuple, list[str]]] = {}
         self._images_json: tuple[list | None, str] = (None, "")
         self._matrix_counts: dict[str, int] = {}
@@ -458,25 +457,7 @@ class _Tables:
         patch = entry.get("patch")
         if list(entry) != ["set", "patch"] or not isinstance(patch, dict):
             return _json(entry)
-        seen = self._entry_texts.get(id(entry))
-        if seen is None or seen[0] is not entry or seen[1] != tuple(patch):
-            pieces, text = [], '{"set":' + _json(entry["set"]) + ',"patch":{'
-            for number, (key, value) in enumerate(patch.items()):
-                text += ("," if number else "") + _json(key) + ":"
-                if key in ("image", "weights"):
-                    pieces.append(text)
-                    text = ""
-                else:
-                    text += _json(value)
-            pieces.append(text + "}}")
-            seen = self._entry_texts[id(entry)] = (entry, tuple(patch), pieces)
-        pieces, filled = seen[2], []
-        indices = iter(_json(patch[key]) for key in patch if key in ("image", "weights"))
-        for piece in pieces[:-1]:
-            filled.append(piece)
-            filled.append(next(indices))
-        filled.append(pieces[-1])
-        return "".join(filled)
+        return '{"set":' + _json(entry["set"]) + ',"patch":' + self._patch_json(patch) + "}"
 
     def _counts_json(self) -> str:
         """``_json(self.counts)``, each count's patch as :meth:`_patch_json`."""
